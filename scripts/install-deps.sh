@@ -1,0 +1,42 @@
+#!/usr/bin/env bash
+# Installs every Debian 12 package this project needs to build, test and run.
+# Idempotent: packages already installed are skipped, and nothing runs when all are present.
+# Run as root (or with sudo available) on a fresh Debian 12 machine.
+set -euo pipefail
+
+PACKAGES=(
+  # toolchain
+  build-essential cmake pkg-config git
+  # Vulkan loader, Mesa's CPU driver (lavapipe), validation layers, vulkaninfo
+  libvulkan-dev mesa-vulkan-drivers vulkan-validationlayers vulkan-tools
+  # runtime GLSL -> SPIR-V and the SPIR-V optimizer
+  glslang-dev glslang-tools spirv-tools
+  # volumes
+  libopenvdb-dev libnanovdb-dev libboost-dev libboost-iostreams-dev libtbb-dev libblosc-dev zlib1g-dev
+  # surfaces, images, JSON
+  libtinygltf-dev nlohmann-json3-dev libopenexr-dev libimath-dev libstb-dev libpng-dev
+  # editor
+  libglfw3-dev libimgui-dev
+  # tests (GoogleTest, a virtual display for the editor tests)
+  googletest libgtest-dev xvfb xauth
+)
+
+missing=()
+for p in "${PACKAGES[@]}"; do
+  if ! dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed"; then
+    missing+=("$p")
+  fi
+done
+
+if [ ${#missing[@]} -eq 0 ]; then
+  echo "install-deps: all ${#PACKAGES[@]} packages already installed"
+  exit 0
+fi
+
+SUDO=""
+if [ "$(id -u)" -ne 0 ]; then SUDO="sudo"; fi
+echo "install-deps: installing ${#missing[@]} packages: ${missing[*]}"
+export DEBIAN_FRONTEND=noninteractive
+$SUDO apt-get update -qq
+$SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}"
+echo "install-deps: done"
