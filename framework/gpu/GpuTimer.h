@@ -1,0 +1,64 @@
+// GpuTimer: GPU durations of named scopes from timestamp queries, read a few frames late so the CPU never
+// waits for the GPU. Each frame in flight has its own range of queries in one pool (a ring of `latency`
+// frames); collect() returns the frames whose queries are complete and never blocks.
+//
+//   timer.beginFrame(cmd);            // once per frame, before any scope
+//   timer.begin(cmd, 0); ... timer.end(cmd, 0);
+//   for (auto& f : timer.collect()) use(f.frame, f.ms[0]);
+#pragma once
+
+#include <vulkan/vulkan.h>
+
+#include <cstdint>
+#include <memory>
+#include <vector>
+
+namespace ghost::gpu {
+
+class Device;
+class CommandList;
+
+class GpuTimer {
+public:
+    GpuTimer(std::shared_ptr<Device> device, uint32_t maxScopes, uint32_t latency = 4);
+    ~GpuTimer();
+    GpuTimer(const GpuTimer&) = delete;
+    GpuTimer& operator=(const GpuTimer&) = delete;
+
+    struct FrameTimes {
+        uint64_t frame = 0;
+        std::vector<double> ms;  // per scope; NaN for scopes not recorded that frame
+    };
+
+    // Starts frame N+1. When the ring slot still holds an uncollected frame (the caller ran more than `latency`
+    // frames ahead of the GPU) that frame is read first, waiting if it must; its result goes to the next collect().
+    void beginFrame(CommandList& cmd);
+    void begin(CommandList& cmd, uint32_t scope);
+    void end(CommandList& cmd, uint32_t scope);
+    // Complete frames, oldest first. Never blocks.
+    std::vector<FrameTimes> collect();
+    // Every frame begun so far, waiting for the GPU (end of a capture).
+    std::vector<FrameTimes> flush();
+
+    uint32_t maxScopes() const { return mMaxScopes; }
+    uint64_t framesBegun() const { return mFrame; }
+    bool supported() const { return mSupported; }
+
+private:
+    struct Slot {
+        uint64_t frame = 0;
+        bool pending = false;
+        std::vector<bool> recorded;  // per scope: both timestamps written
+    };
+    bool read(Slot& slot, bool wait, FrameTimes& out);
+
+    std::shared_ptr<Device> mDevice;
+    uint32_t mMaxScopes, mLatency;
+    VkQueryPool mPool = VK_NULL_HANDLE;
+    std::vector<Slot> mSlots;
+    uint64_t mFrame = 0;  // frames begun
+    bool mSupported = false;
+    std::vector<FrameTimes> mReady;  // read early by beginFrame
+};
+
+}  // namespace ghost::gpu
