@@ -4,6 +4,8 @@ add_library(ghost_core STATIC
   File.cpp
   Image.cpp
   Log.cpp
+  Profiler.cpp
+  Properties.cpp
 )
 target_include_directories(ghost_core PUBLIC ${CMAKE_SOURCE_DIR}/framework)
 target_compile_definitions(ghost_core PUBLIC

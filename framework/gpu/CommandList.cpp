@@ -77,7 +77,9 @@ bool CommandList::isComplete() const {
     return !mInFlight || vkGetFenceStatus(mDevice->vkDevice(), mFence) == VK_SUCCESS;
 }
 
-void CommandList::submitTo(VkQueue queue) {
+void CommandList::submitTo(VkQueue queue) { submitTo(queue, nullptr, nullptr); }
+
+void CommandList::submitTo(VkQueue queue, const VkSemaphoreSubmitInfo* wait, const VkSemaphoreSubmitInfo* signal) {
     GHOST_ASSERT(mRecording, "command list '", mName, "' submitted twice without reset");
     flushBarriers();
     VK_CHECK(vkEndCommandBuffer(mCmd));
@@ -88,6 +90,10 @@ void CommandList::submitTo(VkQueue queue) {
     VkSubmitInfo2 si{VK_STRUCTURE_TYPE_SUBMIT_INFO_2};
     si.commandBufferInfoCount = 1;
     si.pCommandBufferInfos = &ci;
+    si.waitSemaphoreInfoCount = wait ? 1 : 0;
+    si.pWaitSemaphoreInfos = wait;
+    si.signalSemaphoreInfoCount = signal ? 1 : 0;
+    si.pSignalSemaphoreInfos = signal;
     VK_CHECK(vkQueueSubmit2(queue, 1, &si, mFence));
     mInFlight = true;
 }

@@ -69,6 +69,8 @@ public:
 
     // framework/gpu internals.
     void submitTo(VkQueue queue);
+    // The same, waiting on and signalling binary semaphores (either may be null; Device::submit with semaphores).
+    void submitTo(VkQueue queue, const VkSemaphoreSubmitInfo* wait, const VkSemaphoreSubmitInfo* signal);
     VkCommandBuffer vkCommandBuffer() const { return mCmd; }
     void track(Buffer& buffer, VkPipelineStageFlags2 stage, VkAccessFlags2 access, bool write);
     void track(Texture& texture, VkPipelineStageFlags2 stage, VkAccessFlags2 access, bool write, VkImageLayout layout);

@@ -348,6 +348,22 @@ void Device::submit(CommandList& cmd) {
     cmd.submitTo(mQueue);
 }
 
+void Device::submit(CommandList& cmd, VkSemaphore wait, VkPipelineStageFlags2 waitStage, VkSemaphore signal) {
+    VkSemaphoreSubmitInfo waitInfo{VK_STRUCTURE_TYPE_SEMAPHORE_SUBMIT_INFO};
+    waitInfo.semaphore = wait;
+    waitInfo.stageMask = waitStage;
+    VkSemaphoreSubmitInfo signalInfo{VK_STRUCTURE_TYPE_SEMAPHORE_SUBMIT_INFO};
+    signalInfo.semaphore = signal;
+    signalInfo.stageMask = VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT;
+    std::lock_guard lock(mQueueMutex);
+    cmd.submitTo(mQueue, wait ? &waitInfo : nullptr, signal ? &signalInfo : nullptr);
+}
+
+VkResult Device::present(const VkPresentInfoKHR& info) {
+    std::lock_guard lock(mQueueMutex);
+    return vkQueuePresentKHR(mQueue, &info);
+}
+
 void Device::submitAndWait(CommandList& cmd) {
     submit(cmd);
     cmd.wait();

@@ -86,6 +86,10 @@ public:
     // Submits recorded commands; the list's fence signals on completion (CommandList::wait).
     void submit(CommandList& cmd);
     void submitAndWait(CommandList& cmd);
+    // framework/gpu internals (Presenter): a submission that waits on one binary semaphore at `waitStage` and
+    // signals another (either may be VK_NULL_HANDLE), and vkQueuePresentKHR, both under the queue lock.
+    void submit(CommandList& cmd, VkSemaphore wait, VkPipelineStageFlags2 waitStage, VkSemaphore signal);
+    VkResult present(const VkPresentInfoKHR& info);
     void waitIdle();
 
     // Synchronous conveniences (tests, loaders): staging copies through a temporary command list.

@@ -7,6 +7,7 @@
 #include "gpu/Device.h"
 #include "gpu/Formats.h"
 #include "gpu/GpuTimer.h"
+#include "gpu/ImageReadback.h"
 #include "gpu/Reflection.h"
 #include "gpu/ShaderCompiler.h"
 #include "gpu/ShaderVars.h"

@@ -65,6 +65,7 @@ void GpuTimer::end(CommandList& cmd, uint32_t scope) {
 bool GpuTimer::read(Slot& slot, bool wait, FrameTimes& out) {
     out.frame = slot.frame;
     out.ms.assign(mMaxScopes, std::numeric_limits<double>::quiet_NaN());
+    out.startMs.assign(mMaxScopes, std::numeric_limits<double>::quiet_NaN());
     if (mSupported) {
         const uint32_t first = uint32_t(slot.frame % mLatency) * mMaxScopes * 2;
         // Pairs of (value, availability) per query.
@@ -79,10 +80,15 @@ bool GpuTimer::read(Slot& slot, bool wait, FrameTimes& out) {
             if (r == VK_NOT_READY || data[size_t(s) * 4 + 1] == 0 || data[size_t(s) * 4 + 3] == 0) return false;
             VK_CHECK(r);
         }
+        const double period = mDevice->info().timestampPeriodNs * 1e-6;
+        uint64_t earliest = UINT64_MAX;
+        for (uint32_t s = 0; s < mMaxScopes; ++s)
+            if (slot.recorded[s]) earliest = std::min<uint64_t>(earliest, data[size_t(s) * 4]);
         for (uint32_t s = 0; s < mMaxScopes; ++s) {
             if (!slot.recorded[s]) continue;
             const uint64_t t0 = data[size_t(s) * 4], t1 = data[size_t(s) * 4 + 2];
-            out.ms[s] = t1 >= t0 ? double(t1 - t0) * mDevice->info().timestampPeriodNs * 1e-6 : 0.0;
+            out.ms[s] = t1 >= t0 ? double(t1 - t0) * period : 0.0;
+            out.startMs[s] = double(t0 - earliest) * period;
         }
     }
     slot.pending = false;

@@ -27,7 +27,8 @@ public:
 
     struct FrameTimes {
         uint64_t frame = 0;
-        std::vector<double> ms;  // per scope; NaN for scopes not recorded that frame
+        std::vector<double> ms;       // per scope; NaN for scopes not recorded that frame
+        std::vector<double> startMs;  // per scope: start relative to the frame's earliest timestamp (NaN if none)
     };
 
     // Starts frame N+1. When the ring slot still holds an uncollected frame (the caller ran more than `latency`

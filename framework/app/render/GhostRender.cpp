@@ -1,0 +1,169 @@
+// ghost-render: renders a graph file headless and writes every marked output as DIR/<Pass>.<field>.exr, a PNG
+// preview of the display output (the first marked output), and optionally a profile capture and a trace.
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <unistd.h>
+
+#include "core/Cli.h"
+#include "core/Error.h"
+#include "core/File.h"
+#include "core/Image.h"
+#include "core/Log.h"
+#include "core/Profiler.h"
+#include "graph/GraphFile.h"
+#include "graph/GraphRunner.h"
+#include "PassLibrary.h"
+
+using namespace ghost;
+namespace fs = std::filesystem;
+
+namespace {
+
+struct Options {
+    std::string graphFile, sceneFile, outDir = "out", profileFile, traceFile, deviceName;
+    uint32_t frames = 1, spp = 0, seed = 0, warmup = 0;
+    Resolution res{256, 256};
+    bool validation = false, listPasses = false, dumpPlan = false, warmupGiven = false;
+};
+
+// --spp N sets the "spp" property of every pass that has one.
+void applySpp(graph::RenderGraph& graph, uint32_t spp) {
+    int applied = 0;
+    for (auto& node : graph.passes()) {
+        Properties p = graph.currentProperties(node);
+        if (!p.has("spp")) continue;
+        p.set("spp", spp);
+        graph.setPassProperties(node.name, p);
+        ++applied;
+    }
+    if (!applied) log::warn("--spp ", spp, ": no pass in ", graph.label(), " has an 'spp' property; ignored");
+}
+
+std::string previewName(const std::string& output) { return output + ".png"; }
+
+void writePreview(const fs::path& path, const Image& img, bool displayReferred) {
+    Image p = img;
+    if (!displayReferred)
+        for (size_t i = 0; i < p.rgba.size(); ++i)
+            if (i % 4 != 3) p.rgba[i] = linearToSrgb(p.rgba[i]);
+    writePng(path, p);
+}
+
+int run(const Options& o) {
+    if (o.listPasses) {
+        std::printf("pass types:\n");
+        for (const auto& p : graph::PassRegistry::global().list()) std::printf("  %-16s %s\n", p.type.c_str(), p.description.c_str());
+        return 0;
+    }
+    if (o.graphFile.empty()) fail("ghost-render: --graph FILE is required (see --help)");
+    if (o.frames == 0) fail("option --frames: expected a positive integer, got 0");
+    if (!o.sceneFile.empty()) fail("option --scene '", o.sceneFile, "': scene loading is not in this build yet");
+    graph::RenderGraph graph = graph::loadGraph(o.graphFile);
+    if (o.spp) applySpp(graph, o.spp);
+
+    gpu::DeviceDesc desc;
+    desc.nameFilter = o.deviceName;
+    desc.validation = o.validation;
+    auto device = gpu::Device::create(desc);
+
+    Profiler profiler;
+    const uint32_t warmup = o.warmupGiven ? o.warmup : (o.frames > 4 ? 2 : 0);
+    profiler.setWarmupFrames(warmup);
+    profiler.setMetadata("graph", graph.name());
+    profiler.setMetadata("graph_file", o.graphFile);
+    profiler.setMetadata("scene", o.sceneFile);
+    profiler.setMetadata("resolution", {o.res.width, o.res.height});
+    profiler.setMetadata("device", device->info().name);
+    profiler.setMetadata("driver", device->info().driverName + " " + device->info().driverInfo);
+    profiler.setMetadata("seed", o.seed);
+    profiler.setMetadata("commit", GHOST_GIT_COMMIT);
+
+    graph::GraphRunner runner(device, graph, &profiler);
+    runner.setResolution(o.res.width, o.res.height);
+    runner.setSeed(o.seed);
+    auto& plan = runner.compile();
+    if (o.dumpPlan) std::fputs(plan.describe().c_str(), stdout);
+    std::fprintf(stderr, "rendering '%s' at %ux%u, %u frame%s, %zu passes\n", graph.name().c_str(), o.res.width,
+                 o.res.height, o.frames, o.frames == 1 ? "" : "s", plan.passes().size());
+
+    const bool tty = ::isatty(STDERR_FILENO);
+    auto start = std::chrono::steady_clock::now();
+    for (uint32_t f = 0; f < o.frames; ++f) {
+        auto t0 = std::chrono::steady_clock::now();
+        runner.renderFrame();
+        double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+        const bool milestone = o.frames <= 20 || (f + 1) % std::max(1u, o.frames / 10) == 0 || f + 1 == o.frames;
+        if (tty) std::fprintf(stderr, "\rframe %u/%u  %.1f ms/frame   ", f + 1, o.frames, ms);
+        else if (milestone) std::fprintf(stderr, "frame %u/%u  %.1f ms/frame (CPU, GPU runs behind)\n", f + 1, o.frames, ms);
+    }
+    runner.finish();
+    double totalMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+    if (tty) std::fprintf(stderr, "\n");
+    std::fprintf(stderr, "done: %u frames in %.1f ms (%.2f ms/frame)\n", o.frames, totalMs, totalMs / o.frames);
+
+    ensureDirectory(o.outDir);
+    const auto& outputs = runner.plan()->outputs();
+    for (size_t i = 0; i < outputs.size(); ++i) {
+        Image img = runner.readOutput(outputs[i]);
+        fs::path exr = fs::path(o.outDir) / (outputs[i] + ".exr");
+        writeExr(exr, img);
+        std::printf("wrote %s\n", exr.string().c_str());
+        if (i == 0) {
+            const bool display = runner.plan()->outputTexture(outputs[i])->format() == gpu::Format::RGBA8Unorm;
+            fs::path png = fs::path(o.outDir) / previewName(outputs[i]);
+            writePreview(png, img, display);
+            std::printf("wrote %s\n", png.string().c_str());
+        }
+    }
+    if (!o.profileFile.empty()) {
+        profiler.writeCapture(o.profileFile);
+        std::printf("wrote %s\n", o.profileFile.c_str());
+        for (const auto& pp : runner.plan()->passes()) {
+            auto s = profiler.stats(graph::ExecutionPlan::eventName(graph.name(), pp.name, "gpu_time"));
+            std::printf("  %-20s gpu median %8.3f ms  (min %.3f, max %.3f, %zu frames)\n", pp.name.c_str(), s.median,
+                        s.min, s.max, s.count);
+        }
+    }
+    if (!o.traceFile.empty()) {
+        profiler.writeTrace(o.traceFile);
+        std::printf("wrote %s\n", o.traceFile.c_str());
+    }
+    if (o.validation && device->validationMessageCount() > 0) {
+        std::fprintf(stderr, "ghost-render: %llu validation messages\n",
+                     static_cast<unsigned long long>(device->validationMessageCount()));
+        return 2;
+    }
+    return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    try {
+        passes::registerBuiltinPasses();
+        Options o;
+        Cli cli("ghost-render", "Renders a render graph headless and writes its outputs (EXR, PNG preview), a profile and a trace.");
+        cli.option("--graph", o.graphFile, "FILE", "graph file (JSON), e.g. graphs/test_pattern.json")
+            .option("--scene", o.sceneFile, "FILE", "scene file (JSON)")
+            .option("--frames", o.frames, "N", "frames to render (default 1)")
+            .option("--spp", o.spp, "N", "samples per pixel: sets the 'spp' property of every pass that has one")
+            .option("--res", o.res, "WxH", "output resolution (default 256x256)")
+            .option("--seed", o.seed, "N", "random seed; the same seed and device give the same images")
+            .option("--out", o.outDir, "DIR", "where outputs go (default out/)")
+            .option("--profile", o.profileFile, "FILE", "write a profile capture (Falcor's JSON layout)")
+            .option("--trace", o.traceFile, "FILE", "write Chrome trace events (open in Perfetto)")
+            .option("--warmup", o.warmup, "N", "frames left out of the profile (default 2 when more than 4 frames)")
+            .flag("--validation", o.validation, "enable Vulkan validation; any message makes the exit code 2")
+            .option("--device", o.deviceName, "NAME", "pick the device whose name contains NAME (or GHOST_DEVICE)")
+            .flag("--list-passes", o.listPasses, "list the pass types and exit")
+            .flag("--dump-plan", o.dumpPlan, "print the compiled execution plan");
+        if (!cli.parse(argc, argv)) return 0;
+        o.warmupGiven = cli.given("--warmup");
+        return run(o);
+    } catch (const Error& e) {
+        std::fprintf(stderr, "ghost-render: %s\n", e.what());
+        return 1;
+    }
+}

@@ -1,0 +1,21 @@
+// Ui: the widgets a pass's renderUI() may use. The editor implements it with Dear ImGui; tests implement it to
+// drive property edits. Each call returns true when the user changed the value.
+#pragma once
+
+#include <string>
+#include <vector>
+
+namespace ghost {
+
+class Ui {
+public:
+    virtual ~Ui() = default;
+    virtual bool checkbox(const std::string& label, bool& value) = 0;
+    virtual bool sliderFloat(const std::string& label, float& value, float min, float max, bool logarithmic = false) = 0;
+    virtual bool sliderInt(const std::string& label, int& value, int min, int max) = 0;
+    virtual bool combo(const std::string& label, std::string& value, const std::vector<std::string>& options) = 0;
+    virtual bool color(const std::string& label, float rgb[3]) = 0;
+    virtual void text(const std::string& text) = 0;
+};
+
+}  // namespace ghost

@@ -1,0 +1,149 @@
+#include "graph/ExecutionPlan.h"
+
+#include <chrono>
+#include <cmath>
+#include <sstream>
+
+namespace ghost::graph {
+
+const char* hazardName(HazardKind k) {
+    switch (k) {
+        case HazardKind::ReadAfterWrite: return "read-after-write";
+        case HazardKind::WriteAfterRead: return "write-after-read";
+        case HazardKind::WriteAfterWrite: return "write-after-write";
+    }
+    return "?";
+}
+
+ExecutionPlan::ExecutionPlan(gpu::DevicePtr device, std::string graphName, uint64_t graphVersion, uint32_t width,
+                             uint32_t height)
+    : mDevice(std::move(device)), mGraphName(std::move(graphName)), mGraphVersion(graphVersion), mWidth(width),
+      mHeight(height) {}
+
+void ExecutionPlan::createTimer() {
+    mTimer = std::make_unique<gpu::GpuTimer>(mDevice, uint32_t(std::max<size_t>(1, mPasses.size())), 4);
+}
+
+std::string ExecutionPlan::eventName(const std::string& graph, const std::string& pass, const char* kind) {
+    return "/frame/" + graph + "/" + pass + "/" + kind;
+}
+
+void ExecutionPlan::clearResources(gpu::CommandList& cmd) {
+    // New resources hold garbage; zero them once so a pass that reads history or an optional input never sees NaN.
+    for (auto& r : mResources)
+        for (int i = 0; i < 2; ++i) {
+            if (r.textures[i]) {
+                if (gpu::formatIsFloat(r.format)) cmd.clearTexture(*r.textures[i], {0, 0, 0, 0});
+                else cmd.clearTextureUint(*r.textures[i], {0, 0, 0, 0});
+            }
+            if (r.buffers[i]) cmd.fillBuffer(*r.buffers[i], 0);
+        }
+    mCleared = true;
+}
+
+void ExecutionPlan::execute(RenderContext& ctx, Profiler* profiler) {
+    gpu::CommandList& cmd = *ctx.cmd;
+    if (!mCleared) clearResources(cmd);
+    ctx.frame = mFrame;
+    mTimer->beginFrame(cmd);
+    mTimerFrameToGlobal.push_back(ctx.globalFrame);
+    mTimerFrameCpuStartUs.push_back(profiler ? profiler->nowUs() : 0.0);
+    for (const auto& pp : mPasses) {
+        RenderData data(pp.name, mWidth, mHeight, mHistoryValid);
+        for (const auto& b : pp.bindings) {
+            const auto& r = mResources[b.resource];
+            RenderData::Entry e;
+            e.texture = r.textures[0];
+            e.buffer = r.buffers[0];
+            if (r.history) {
+                e.historyTexture = r.textures[1];
+                e.historyBuffer = r.buffers[1];
+            }
+            data.set(b.field, std::move(e));
+        }
+        cmd.beginLabel(pp.name);
+        mTimer->begin(cmd, pp.timerScope);
+        const double t0 = profiler ? profiler->nowUs() : 0.0;
+        pp.pass->execute(ctx, data);
+        mTimer->end(cmd, pp.timerScope);
+        cmd.endLabel();
+        if (profiler) {
+            const double t1 = profiler->nowUs();
+            profiler->record(eventName(mGraphName, pp.name, "cpu_time"), ctx.globalFrame, (t1 - t0) * 1e-3);
+            profiler->traceSpan(pp.name, "CPU (recording)", t0, t1 - t0, ctx.globalFrame);
+        }
+    }
+    for (auto& r : mResources)
+        if (r.history) {
+            std::swap(r.textures[0], r.textures[1]);
+            std::swap(r.buffers[0], r.buffers[1]);
+        }
+    mHistoryValid = true;
+    ++mFrame;
+}
+
+void ExecutionPlan::collectTimings(Profiler& profiler, bool wait) {
+    auto frames = wait ? mTimer->flush() : mTimer->collect();
+    for (const auto& f : frames) {
+        const uint64_t global = mTimerFrameToGlobal.at(f.frame);
+        double total = 0;
+        bool any = false;
+        for (const auto& pp : mPasses) {
+            double ms = f.ms[pp.timerScope];
+            if (std::isnan(ms)) continue;
+            profiler.record(eventName(mGraphName, pp.name, "gpu_time"), global, ms);
+            // GPU spans are placed at the frame's CPU start: the two clocks are not calibrated against each other.
+            profiler.traceSpan(pp.name, "GPU", mTimerFrameCpuStartUs.at(f.frame) + f.startMs[pp.timerScope] * 1e3,
+                               ms * 1e3, global);
+            total += ms;
+            any = true;
+        }
+        if (any) profiler.record("/frame/" + mGraphName + "/gpu_time", global, total);
+    }
+}
+
+gpu::TexturePtr ExecutionPlan::outputTexture(const std::string& name) const {
+    for (size_t i = 0; i < mOutputNames.size(); ++i)
+        if (mOutputNames[i] == name) return mResources[mOutputResources[i]].textures[0];
+    std::string list;
+    for (const auto& n : mOutputNames) list += (list.empty() ? "" : ", ") + n;
+    fail("graph '", mGraphName, "': '", name, "' is not a marked output (outputs: ", list.empty() ? "none" : list, ")");
+}
+
+gpu::TexturePtr ExecutionPlan::fieldTexture(const std::string& name) const {
+    for (const auto& pp : mPasses)
+        for (const auto& b : pp.bindings)
+            if (pp.name + "." + b.field == name) return mResources[b.resource].textures[0];
+    return nullptr;
+}
+
+std::string ExecutionPlan::describe() const {
+    std::ostringstream os;
+    os << "plan for graph '" << mGraphName << "' at " << mWidth << "x" << mHeight << ": " << mPasses.size()
+       << " passes, " << mResources.size() << " resources\n";
+    for (size_t i = 0; i < mPasses.size(); ++i) {
+        const auto& pp = mPasses[i];
+        os << "  " << i << ". " << pp.name << " (" << pp.type << "), timer slot " << pp.timerScope << "\n";
+        for (const auto& b : pp.bindings)
+            os << "       " << b.field << (b.reads ? " r" : "") << (b.writes ? " w" : "") << " -> "
+               << mResources[b.resource].name << "\n";
+        for (const auto& h : pp.hazards)
+            os << "       barrier: " << hazardName(h.kind) << " on " << mResources[h.resource].name << " after "
+               << mPasses[h.earlierPass].name << "\n";
+    }
+    for (const auto& r : mResources) {
+        os << "  resource " << r.name << ": " << resourceKindName(r.kind);
+        if (r.kind == ResourceKind::Buffer) os << " " << r.extent.bytes << " bytes";
+        else os << " " << r.extent.width << "x" << r.extent.height << (r.kind == ResourceKind::Texture3D ? "x" + std::to_string(r.extent.depth) : "") << " " << gpu::formatName(r.format);
+        os << ", passes " << r.firstUse << ".." << r.lastUse << (r.history ? ", history pair" : "")
+           << (r.persistent ? ", persistent" : "") << "\n";
+    }
+    if (!mCulled.empty()) {
+        os << "  culled (no marked output needs them):";
+        for (const auto& c : mCulled) os << " " << c;
+        os << "\n";
+    }
+    return os.str();
+}
+
+}  // namespace ghost::graph

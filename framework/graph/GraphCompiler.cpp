@@ -1,0 +1,347 @@
+#include "graph/GraphCompiler.h"
+
+#include <algorithm>
+#include <functional>
+#include <map>
+#include <set>
+
+namespace ghost::graph {
+
+namespace {
+
+class Compiler {
+public:
+    Compiler(RenderGraph& graph, gpu::DevicePtr device, const CompileOptions& options)
+        : mGraph(graph), mDevice(std::move(device)), mOptions(options),
+          mRegistry(options.registry ? *options.registry : PassRegistry::global()) {}
+
+    std::unique_ptr<ExecutionPlan> run() {
+        resolveTypes();
+        reflect();
+        validate();
+        cull();
+        order();
+        auto plan = std::make_unique<ExecutionPlan>(mDevice, mGraph.name(), mGraph.version(), mOptions.width,
+                                                    mOptions.height);
+        allocate(*plan);
+        planBarriersAndTimers(*plan);
+        return plan;
+    }
+
+private:
+    std::string where(const std::string& pass) const { return mGraph.label() + ": pass '" + pass + "'"; }
+    size_t indexOf(const std::string& pass) const {
+        for (size_t i = 0; i < mGraph.passes().size(); ++i)
+            if (mGraph.passes()[i].name == pass) return i;
+        return SIZE_MAX;
+    }
+    std::string passNames() const {
+        std::string s;
+        for (const auto& n : mGraph.passes()) s += (s.empty() ? "" : ", ") + n.name;
+        return s.empty() ? "none" : s;
+    }
+
+    // Stage 1: every node gets an instance from the registry (kept across recompiles).
+    void resolveTypes() {
+        for (auto& node : mGraph.passes()) {
+            if (node.instance) continue;
+            const PassInfo* info = mRegistry.find(node.type);
+            if (!info)
+                fail(where(node.name), ": unknown pass type '", node.type, "' (known types: ", mRegistry.typeNames(), ")");
+            try {
+                Properties props = node.properties;
+                node.instance = info->factory(mDevice, props);
+                props.rejectUnread(where(node.name) + " (" + node.type + ")");
+            } catch (const gpu::ShaderCompileError&) {
+                throw;
+            } catch (const Error& e) {
+                const std::string msg = e.what();
+                if (msg.rfind(mGraph.label(), 0) == 0) throw;
+                fail(where(node.name), " (", node.type, "): ", msg);
+            }
+            node.instance->setName(node.name);
+        }
+        for (auto& node : mGraph.passes()) node.instance->setScene(mOptions.scene);
+    }
+
+    // Stage 2: each pass declares its fields for this resolution.
+    void reflect() {
+        mReflections.clear();
+        for (auto& node : mGraph.passes()) {
+            CompileData cd;
+            cd.outputWidth = mOptions.width;
+            cd.outputHeight = mOptions.height;
+            mReflections.push_back(node.instance->reflect(cd));
+        }
+    }
+
+    const Field& requireField(const std::string& pass, const std::string& field, const std::string& context) const {
+        size_t i = indexOf(pass);
+        if (i == SIZE_MAX) fail(mGraph.label(), ": ", context, ": no pass '", pass, "' (passes: ", passNames(), ")");
+        const Field* f = mReflections[i].find(field);
+        if (!f)
+            fail(where(pass), ": ", context, ": no field '", field, "' (fields: ", mReflections[i].fieldNames(), ")");
+        return *f;
+    }
+
+    // Stage 3: edges, fields, kinds and formats, one producer per input, outputs, cycles.
+    void validate() {
+        std::map<std::string, const Edge*> into;
+        for (const auto& e : mGraph.edges()) {
+            const std::string ctx = "edge '" + e.from() + "' -> '" + e.to() + "'";
+            if (e.isExecutionOrder()) {
+                for (const auto* p : {&e.fromPass, &e.toPass})
+                    if (indexOf(*p) == SIZE_MAX) fail(mGraph.label(), ": ", ctx, ": no pass '", *p, "' (passes: ", passNames(), ")");
+                continue;
+            }
+            const Field& src = requireField(e.fromPass, e.fromField, ctx);
+            const Field& dst = requireField(e.toPass, e.toField, ctx);
+            if (!src.isOutput() && src.visibility() != Visibility::Internal)
+                fail(where(e.fromPass), ": ", ctx, ": '", e.from(), "' is an ", visibilityName(src.visibility()),
+                     "; an edge must start at an output or inout field");
+            if (src.visibility() == Visibility::Internal)
+                fail(where(e.fromPass), ": ", ctx, ": '", e.from(), "' is internal to its pass and cannot be connected");
+            if (!dst.isInput())
+                fail(where(e.toPass), ": ", ctx, ": '", e.to(), "' is an ", visibilityName(dst.visibility()),
+                     "; an edge must end at an input or inout field");
+            if (src.kind() != dst.kind())
+                fail(where(e.toPass), ": ", ctx, ": kind mismatch: '", e.from(), "' is a ", resourceKindName(src.kind()),
+                     ", '", e.to(), "' expects a ", resourceKindName(dst.kind()));
+            if (dst.declaredFormat() && src.kind() != ResourceKind::Buffer && *dst.declaredFormat() != src.formatOrDefault())
+                fail(where(e.toPass), ": ", ctx, ": format mismatch: '", e.from(), "' is ",
+                     gpu::formatName(src.formatOrDefault()), ", '", e.to(), "' expects ",
+                     gpu::formatName(*dst.declaredFormat()));
+            if (src.kind() == ResourceKind::Buffer && src.elementSize() != dst.elementSize())
+                fail(where(e.toPass), ": ", ctx, ": buffer element size mismatch: ", src.elementSize(), " vs ",
+                     dst.elementSize(), " bytes");
+            auto [it, inserted] = into.try_emplace(e.to(), &e);
+            if (!inserted)
+                fail(where(e.toPass), ": input '", e.to(), "' has two edges into it: from '", it->second->from(),
+                     "' and from '", e.from(), "'");
+        }
+        for (const auto& o : mGraph.outputs()) {
+            const Field& f = requireField(o.pass, o.field, "marked output '" + o.str() + "'");
+            if (!f.isOutput())
+                fail(where(o.pass), ": marked output '", o.str(), "' is an ", visibilityName(f.visibility()),
+                     " field; only outputs and inouts can be marked");
+            if (f.kind() != ResourceKind::Texture2D)
+                fail(where(o.pass), ": marked output '", o.str(), "' is a ", resourceKindName(f.kind()),
+                     "; only 2D textures can be marked outputs");
+        }
+        findCycle();
+    }
+
+    std::vector<std::vector<size_t>> successors() const {
+        std::vector<std::vector<size_t>> succ(mGraph.passes().size());
+        for (const auto& e : mGraph.edges()) {
+            size_t a = indexOf(e.fromPass), b = indexOf(e.toPass);
+            if (std::find(succ[a].begin(), succ[a].end(), b) == succ[a].end()) succ[a].push_back(b);
+        }
+        return succ;
+    }
+
+    void findCycle() const {
+        auto succ = successors();
+        const size_t n = succ.size();
+        std::vector<int> state(n, 0);  // 0 new, 1 on stack, 2 done
+        std::vector<size_t> stack;
+        std::function<bool(size_t)> dfs = [&](size_t v) {
+            state[v] = 1;
+            stack.push_back(v);
+            for (size_t w : succ[v]) {
+                if (state[w] == 1) {
+                    std::string cycle;
+                    auto it = std::find(stack.begin(), stack.end(), w);
+                    for (; it != stack.end(); ++it) cycle += mGraph.passes()[*it].name + " -> ";
+                    cycle += mGraph.passes()[w].name;
+                    fail(mGraph.label(), ": the graph has a cycle: ", cycle);
+                }
+                if (state[w] == 0 && dfs(w)) return true;
+            }
+            stack.pop_back();
+            state[v] = 2;
+            return false;
+        };
+        for (size_t v = 0; v < n; ++v)
+            if (state[v] == 0) dfs(v);
+    }
+
+    // Stage 4: keep the passes a marked output needs, and passes with side effects (with what they need).
+    void cull() {
+        const size_t n = mGraph.passes().size();
+        mNeeded.assign(n, false);
+        std::vector<size_t> work;
+        for (const auto& o : mGraph.outputs()) work.push_back(indexOf(o.pass));
+        for (size_t i = 0; i < n; ++i)
+            if (mGraph.passes()[i].instance->hasSideEffects()) work.push_back(i);
+        if (work.empty()) fail(mGraph.label(), ": no marked outputs (add \"outputs\": [\"Pass.field\"]), nothing to render");
+        while (!work.empty()) {
+            size_t v = work.back();
+            work.pop_back();
+            if (mNeeded[v]) continue;
+            mNeeded[v] = true;
+            for (const auto& e : mGraph.edges())
+                if (indexOf(e.toPass) == v) work.push_back(indexOf(e.fromPass));
+        }
+        // Required inputs of the passes that will run must be connected.
+        for (size_t i = 0; i < n; ++i) {
+            if (!mNeeded[i]) continue;
+            for (const auto& f : mReflections[i].fields()) {
+                if (!f.isInput() || f.isOptional()) continue;
+                bool connected = false;
+                for (const auto& e : mGraph.edges())
+                    connected |= e.toPass == mGraph.passes()[i].name && e.toField == f.name();
+                if (!connected)
+                    fail(where(mGraph.passes()[i].name), ": required input '", f.name(), "' (", f.description(),
+                         ") is not connected");
+            }
+        }
+    }
+
+    // Stage 5: stable topological order (Kahn; among ready passes, the one declared first).
+    void order() {
+        const size_t n = mGraph.passes().size();
+        auto succ = successors();
+        std::vector<int> indegree(n, 0);
+        for (size_t v = 0; v < n; ++v)
+            if (mNeeded[v])
+                for (size_t w : succ[v])
+                    if (mNeeded[w]) indegree[w]++;
+        std::set<size_t> ready;
+        for (size_t v = 0; v < n; ++v)
+            if (mNeeded[v] && indegree[v] == 0) ready.insert(v);
+        mOrder.clear();
+        while (!ready.empty()) {
+            size_t v = *ready.begin();
+            ready.erase(ready.begin());
+            mOrder.push_back(v);
+            for (size_t w : succ[v])
+                if (mNeeded[w] && --indegree[w] == 0) ready.insert(w);
+        }
+        GHOST_ASSERT(mOrder.size() == size_t(std::count(mNeeded.begin(), mNeeded.end(), true)), "cycle missed by validate");
+    }
+
+    // Stage 6: one resource per produced field; inputs and connected inouts share their producer's.
+    void allocate(ExecutionPlan& plan) {
+        std::map<std::string, size_t> resourceOf;  // "Pass.field" -> resource index
+        auto sourceOf = [&](const std::string& pass, const std::string& field) -> const Edge* {
+            for (const auto& e : mGraph.edges())
+                if (e.toPass == pass && e.toField == field) return &e;
+            return nullptr;
+        };
+        for (size_t oi = 0; oi < mOrder.size(); ++oi) {
+            const size_t gi = mOrder[oi];
+            auto& node = mGraph.passes()[gi];
+            PlannedPass pp;
+            pp.name = node.name;
+            pp.type = node.type;
+            pp.pass = node.instance.get();
+            pp.reflection = mReflections[gi];
+            CompileData cd;
+            cd.outputWidth = mOptions.width;
+            cd.outputHeight = mOptions.height;
+            for (const auto& f : pp.reflection.fields()) {
+                const std::string key = node.name + "." + f.name();
+                size_t res = SIZE_MAX;
+                const Edge* src = f.isInput() ? sourceOf(node.name, f.name()) : nullptr;
+                if (src) {
+                    res = resourceOf.at(src->from());
+                    cd.connectedInputs[f.name()] = &requireField(src->fromPass, src->fromField, "input");
+                } else if (f.visibility() != Visibility::Input) {
+                    PlannedResource r;
+                    r.name = key;
+                    r.kind = f.kind();
+                    r.format = f.formatOrDefault();
+                    r.extent = f.resolve(mOptions.width, mOptions.height);
+                    r.firstUse = r.lastUse = oi;
+                    plan.mResources.push_back(r);
+                    res = plan.mResources.size() - 1;
+                }
+                if (res == SIZE_MAX) continue;  // unconnected optional input
+                resourceOf[key] = res;
+                PlannedResource& r = plan.mResources[res];
+                r.lastUse = std::max(r.lastUse, oi);
+                r.history |= f.isHistory();
+                r.persistent |= f.isPersistent() || f.isHistory();
+                FieldBinding b{f.name(), res, f.isInput() || f.visibility() == Visibility::Internal,
+                               f.isOutput() || f.visibility() == Visibility::Internal};
+                pp.bindings.push_back(b);
+            }
+            pp.pass->compile(cd);
+            plan.mPasses.push_back(std::move(pp));
+        }
+        for (size_t gi = 0; gi < mGraph.passes().size(); ++gi)
+            if (!mNeeded[gi]) plan.mCulled.push_back(mGraph.passes()[gi].name);
+        for (const auto& o : mGraph.outputs()) {
+            size_t res = resourceOf.at(o.str());
+            plan.mResources[res].lastUse = plan.mPasses.size();
+            plan.mOutputNames.push_back(o.str());
+            plan.mOutputResources.push_back(res);
+        }
+        // GPU memory: history resources get a pair.
+        for (auto& r : plan.mResources) {
+            for (int i = 0; i < (r.history ? 2 : 1); ++i) {
+                const std::string name = r.name + (i ? ".history" : "");
+                if (r.kind == ResourceKind::Buffer) {
+                    r.buffers[i] = mDevice->createBuffer({r.extent.bytes, gpu::MemoryType::DeviceLocal, name});
+                } else {
+                    gpu::TextureDesc td;
+                    td.type = r.kind == ResourceKind::Texture3D ? gpu::TextureType::Texture3D : gpu::TextureType::Texture2D;
+                    td.width = r.extent.width;
+                    td.height = r.extent.height;
+                    td.depth = r.extent.depth;
+                    td.format = r.format;
+                    td.name = name;
+                    r.textures[i] = mDevice->createTexture(td);
+                }
+            }
+        }
+    }
+
+    // Stage 7: where barriers will be needed between passes (the command list inserts them with exact access
+    // flags at record time), and one GPU timer slot per pass.
+    void planBarriersAndTimers(ExecutionPlan& plan) {
+        const size_t nr = plan.mResources.size();
+        std::vector<size_t> lastWriter(nr, SIZE_MAX);
+        std::vector<std::vector<size_t>> readersSinceWrite(nr);
+        for (size_t pi = 0; pi < plan.mPasses.size(); ++pi) {
+            auto& pp = plan.mPasses[pi];
+            pp.timerScope = uint32_t(pi);
+            for (const auto& b : pp.bindings) {
+                if (b.reads && lastWriter[b.resource] != SIZE_MAX)
+                    pp.hazards.push_back({b.resource, lastWriter[b.resource], HazardKind::ReadAfterWrite});
+                if (b.writes) {
+                    for (size_t reader : readersSinceWrite[b.resource])
+                        if (reader != pi) pp.hazards.push_back({b.resource, reader, HazardKind::WriteAfterRead});
+                    if (lastWriter[b.resource] != SIZE_MAX && !b.reads)
+                        pp.hazards.push_back({b.resource, lastWriter[b.resource], HazardKind::WriteAfterWrite});
+                }
+            }
+            for (const auto& b : pp.bindings) {
+                if (b.writes) {
+                    lastWriter[b.resource] = pi;
+                    readersSinceWrite[b.resource].clear();
+                }
+                if (b.reads && !b.writes) readersSinceWrite[b.resource].push_back(pi);
+            }
+        }
+        plan.createTimer();
+    }
+
+    RenderGraph& mGraph;
+    gpu::DevicePtr mDevice;
+    CompileOptions mOptions;
+    const PassRegistry& mRegistry;
+    std::vector<RenderPassReflection> mReflections;
+    std::vector<bool> mNeeded;
+    std::vector<size_t> mOrder;
+};
+
+}  // namespace
+
+std::unique_ptr<ExecutionPlan> compileGraph(RenderGraph& graph, gpu::DevicePtr device, const CompileOptions& options) {
+    if (options.width == 0 || options.height == 0) fail(graph.label(), ": output resolution must be positive");
+    return Compiler(graph, std::move(device), options).run();
+}
+
+}  // namespace ghost::graph

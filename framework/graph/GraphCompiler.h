@@ -1,0 +1,22 @@
+// GraphCompiler: turns a RenderGraph into an ExecutionPlan through named stages, each with one job:
+//   resolveTypes -> reflect -> validate -> cull -> order -> allocate -> planBarriersAndTimers
+// Every error names the graph, the pass and the field, and what was expected.
+#pragma once
+
+#include <memory>
+
+#include "graph/ExecutionPlan.h"
+#include "graph/PassRegistry.h"
+#include "graph/RenderGraph.h"
+
+namespace ghost::graph {
+
+struct CompileOptions {
+    uint32_t width = 64, height = 64;
+    scene::Scene* scene = nullptr;
+    const PassRegistry* registry = nullptr;  // nullptr = PassRegistry::global()
+};
+
+std::unique_ptr<ExecutionPlan> compileGraph(RenderGraph& graph, gpu::DevicePtr device, const CompileOptions& options);
+
+}  // namespace ghost::graph

@@ -1,0 +1,59 @@
+// GraphRunner: drives frames of one render graph: compiles it when it is stale (structure changed, resolution
+// changed, scene changed), keeps two frames in flight on alternating command lists, feeds the profiler, and
+// reads outputs back. ghost-render and the editor both render through it.
+#pragma once
+
+#include <memory>
+#include <string>
+
+#include "core/Image.h"
+#include "core/Profiler.h"
+#include "graph/ExecutionPlan.h"
+#include "graph/GraphCompiler.h"
+#include "graph/RenderGraph.h"
+
+namespace ghost::graph {
+
+class GraphRunner {
+public:
+    GraphRunner(gpu::DevicePtr device, RenderGraph& graph, Profiler* profiler = nullptr);
+    ~GraphRunner();
+
+    void setResolution(uint32_t width, uint32_t height);
+    void setScene(scene::Scene* scene);
+    void setSeed(uint32_t seed) { mSeed = seed; }
+    void setTime(double seconds) { mTime = seconds; }
+    // The next frame starts with invalid history (accumulation restarts).
+    void resetHistory();
+
+    // Compiles if needed (throws ghost::Error on a bad graph), records and submits one frame.
+    void renderFrame();
+    // Waits for the GPU and moves every pending GPU timing into the profiler.
+    void finish();
+    // Recompile now (e.g. to report errors early); returns the plan.
+    ExecutionPlan& compile();
+
+    ExecutionPlan* plan() { return mPlan.get(); }
+    RenderGraph& graph() { return mGraph; }
+    uint64_t framesRendered() const { return mGlobalFrame; }
+    uint32_t width() const { return mWidth; }
+    uint32_t height() const { return mHeight; }
+    // The texture of a marked output after the frames rendered so far (waits for the GPU).
+    Image readOutput(const std::string& name);
+
+private:
+    bool stale() const;
+    gpu::DevicePtr mDevice;
+    RenderGraph& mGraph;
+    Profiler* mProfiler;
+    std::unique_ptr<ExecutionPlan> mPlan;
+    std::unique_ptr<gpu::CommandList> mLists[2];
+    uint32_t mWidth = 64, mHeight = 64;
+    scene::Scene* mScene = nullptr;
+    bool mSceneChanged = false;
+    uint32_t mSeed = 0;
+    double mTime = 0;
+    uint64_t mGlobalFrame = 0;
+};
+
+}  // namespace ghost::graph

@@ -1,0 +1,98 @@
+// RenderPass: the unit of a render graph, after Falcor's. A pass is constructed from Properties (unknown keys
+// are errors), declares its fields in reflect(), may build pipelines in compile(), records GPU work in
+// execute() reading and writing graph resources by field name through RenderData, edits its properties in
+// renderUI(), and returns them from properties() exactly as a graph file would hold them.
+#pragma once
+
+#include <map>
+#include <memory>
+#include <string>
+
+#include "core/Properties.h"
+#include "core/Ui.h"
+#include "gpu/Gpu.h"
+#include "graph/RenderPassReflection.h"
+
+namespace ghost::scene {
+class Scene;
+}
+
+namespace ghost::graph {
+
+struct CompileData {
+    uint32_t outputWidth = 0, outputHeight = 0;
+    // The fields feeding each connected input, by input name (lets a pass adapt to its producer's format).
+    std::map<std::string, const Field*> connectedInputs;
+};
+
+struct RenderContext {
+    gpu::DevicePtr device;
+    gpu::CommandList* cmd = nullptr;
+    uint64_t frame = 0;       // frames executed by this plan since it was compiled or reset
+    uint64_t globalFrame = 0; // frames rendered by the runner, across recompiles
+    uint32_t seed = 0;        // the run's seed (ghost-render --seed); passes mix it into their random streams
+    double time = 0.0;        // scene time in seconds
+    scene::Scene* scene = nullptr;
+};
+
+// The resources of one pass for one frame, by field name.
+class RenderData {
+public:
+    struct Entry {
+        gpu::TexturePtr texture, historyTexture;
+        gpu::BufferPtr buffer, historyBuffer;
+    };
+    RenderData(std::string passName, uint32_t width, uint32_t height, bool historyValid)
+        : mPass(std::move(passName)), mWidth(width), mHeight(height), mHistoryValid(historyValid) {}
+
+    bool has(const std::string& field) const { return mEntries.count(field) > 0; }
+    gpu::TexturePtr texture(const std::string& field) const;
+    gpu::BufferPtr buffer(const std::string& field) const;
+    // Last frame's copy of a history field. Only meaningful when historyValid().
+    gpu::TexturePtr historyTexture(const std::string& field) const;
+    gpu::BufferPtr historyBuffer(const std::string& field) const;
+    // False on the first frame after compile, a resize, a graph switch or an explicit reset.
+    bool historyValid() const { return mHistoryValid; }
+    uint32_t outputWidth() const { return mWidth; }
+    uint32_t outputHeight() const { return mHeight; }
+
+    void set(const std::string& field, Entry e) { mEntries[field] = std::move(e); }
+
+private:
+    const Entry& entry(const std::string& field, const char* what) const;
+    std::string mPass;
+    uint32_t mWidth, mHeight;
+    bool mHistoryValid;
+    std::map<std::string, Entry> mEntries;
+};
+
+class RenderPass {
+public:
+    explicit RenderPass(gpu::DevicePtr device) : mDevice(std::move(device)) {}
+    virtual ~RenderPass() = default;
+    RenderPass(const RenderPass&) = delete;
+    RenderPass& operator=(const RenderPass&) = delete;
+
+    virtual std::string type() const = 0;
+    virtual RenderPassReflection reflect(const CompileData& data) const = 0;
+    virtual void compile(const CompileData&) {}
+    virtual void execute(RenderContext& ctx, const RenderData& data) = 0;
+    // Returns true when a property changed (the graph then resets accumulation and history).
+    virtual bool renderUI(Ui&) { return false; }
+    virtual void setScene(scene::Scene*) {}
+    virtual Properties properties() const = 0;
+    // Passes with side effects (e.g. writing files) are never culled.
+    virtual bool hasSideEffects() const { return false; }
+
+    const std::string& name() const { return mName; }
+    void setName(std::string name) { mName = std::move(name); }
+
+protected:
+    // A kernel beside the pass: passes/<type()>/<file>; its folder and shaders/ are on the include path.
+    gpu::ComputePipelinePtr createKernel(const std::string& file, std::vector<gpu::ShaderDefine> defines = {}) const;
+
+    gpu::DevicePtr mDevice;
+    std::string mName;
+};
+
+}  // namespace ghost::graph

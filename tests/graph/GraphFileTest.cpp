@@ -1,0 +1,115 @@
+#include <gtest/gtest.h>
+
+#include <filesystem>
+
+#include "GpuTestEnv.h"
+#include "PassLibrary.h"
+#include "core/File.h"
+#include "graph/GraphCompiler.h"
+#include "graph/GraphFile.h"
+
+using namespace ghost;
+using namespace ghost::graph;
+namespace fs = std::filesystem;
+
+namespace {
+
+std::vector<fs::path> graphFiles() {
+    std::vector<fs::path> files;
+    for (const auto& e : fs::directory_iterator(fs::path(GHOST_SOURCE_DIR) / "graphs"))
+        if (e.path().extension() == ".json") files.push_back(e.path());
+    std::sort(files.begin(), files.end());
+    return files;
+}
+
+std::string loadError(const std::string& text) {
+    fs::path p = test::tempDir("graphfile") / "bad.json";
+    writeTextFile(p, text);
+    try {
+        loadGraph(p);
+    } catch (const Error& e) {
+        return e.what();
+    }
+    ADD_FAILURE() << "expected an error for: " << text;
+    return "";
+}
+
+}  // namespace
+
+TEST(GraphFile, EveryShippedGraphRoundTripsExactly) {
+    auto files = graphFiles();
+    ASSERT_FALSE(files.empty());
+    for (const auto& f : files) {
+        SCOPED_TRACE(f.string());
+        RenderGraph g = loadGraph(f);
+        EXPECT_EQ(graphToText(g), readTextFile(f)) << "save(load(file)) differs from the file";
+        // Save to disk and load again: same graph, same text.
+        fs::path copy = test::tempDir("roundtrip") / f.filename();
+        saveGraph(g, copy);
+        EXPECT_EQ(graphToText(loadGraph(copy)), readTextFile(f));
+    }
+}
+
+class GraphFileGpu : public test::GpuTest {};
+
+TEST_F(GraphFileGpu, EveryShippedGraphSavesIdenticallyAfterItsPassesAreBuilt) {
+    // Each pass's properties() must mirror what it was constructed from, so a graph saved from the editor loads
+    // back identically. Passes that need a scene are compiled only once scenes exist; skip those that say so.
+    passes::registerBuiltinPasses();
+    for (const auto& f : graphFiles()) {
+        SCOPED_TRACE(f.string());
+        RenderGraph g = loadGraph(f);
+        CompileOptions o;
+        o.width = o.height = 8;
+        compileGraph(g, device, o);
+        EXPECT_EQ(graphToText(g), readTextFile(f));
+    }
+}
+
+TEST(GraphFile, ErrorsNameTheFileAndTheKey) {
+    auto contains = [](const std::string& s, const char* part) {
+        EXPECT_NE(s.find(part), std::string::npos) << "'" << part << "' not in: " << s;
+    };
+    std::string e = loadError(R"({"name": "x", "passes": [], "colour": 1})");
+    contains(e, "bad.json");
+    contains(e, "unknown key 'colour'");
+    e = loadError(R"({"name": "x", "passes": [{"name": "A", "type": "Blur", "propertes": {}}]})");
+    contains(e, "passes[0]");
+    contains(e, "unknown key 'propertes'");
+    e = loadError(R"({"name": 3, "passes": []})");
+    contains(e, ".name: expected a string");
+    e = loadError(R"({"name": "x"})");
+    contains(e, "missing key 'passes'");
+    e = loadError(R"({"name": "x", "passes": [], "edges": [{"from": "A.out"}]})");
+    contains(e, "edges[0]");
+    contains(e, "missing key 'to'");
+    e = loadError(R"({"name": "x", "passes": [], "outputs": [7]})");
+    contains(e, "outputs[0]");
+    e = loadError(R"({"name": "x", "passes": [)");
+    contains(e, "invalid JSON");
+    try {
+        loadGraph("/nonexistent/graph.json");
+        ADD_FAILURE();
+    } catch (const Error& err) {
+        contains(err.what(), "/nonexistent/graph.json");
+        contains(err.what(), "not found");
+    }
+}
+
+TEST(GraphFile, BadPropertyTypeNamesThePassAndProperty) {
+    passes::registerBuiltinPasses();
+    fs::path p = test::tempDir("graphprop") / "prop.json";
+    writeTextFile(p, R"({"name": "x", "passes": [{"name": "B", "type": "Blur", "properties": {"radius": "two"}}],
+                        "edges": [], "outputs": ["B.output"]})");
+    RenderGraph g = loadGraph(p);
+    CompileOptions o;
+    try {
+        compileGraph(g, test::gpuDevice(), o);
+        ADD_FAILURE();
+    } catch (const Error& e) {
+        std::string m = e.what();
+        EXPECT_NE(m.find("prop.json"), std::string::npos) << m;
+        EXPECT_NE(m.find("pass 'B'"), std::string::npos) << m;
+        EXPECT_NE(m.find("'radius': expected a non-negative integer, got \"two\""), std::string::npos) << m;
+    }
+}

@@ -1,0 +1,88 @@
+#include "TestPasses.h"
+
+#include <filesystem>
+
+namespace ghost::test {
+
+namespace {
+
+class Probe : public graph::RenderPass {
+public:
+    Probe(gpu::DevicePtr device, const Properties& props) : RenderPass(std::move(device)), mProps(props) {
+        mInputs = props.get<std::vector<std::string>>("inputs", {});
+        mOutputs = props.get<std::vector<std::string>>("outputs", {});
+        std::string fmt = props.get<std::string>("format", "rgba32f");
+        if (!gpu::parseFormat(fmt, mFormat)) fail("property 'format': unknown format '", fmt, "'");
+        mBuffer = props.get<std::string>("kind", "texture2D") == "buffer";
+        mSideEffects = props.get<bool>("sideEffects", false);
+    }
+    std::string type() const override { return "Probe"; }
+    graph::RenderPassReflection reflect(const graph::CompileData&) const override {
+        graph::RenderPassReflection r;
+        for (auto name : mInputs) {
+            bool optional = !name.empty() && name.back() == '?';
+            if (optional) name.pop_back();
+            auto& f = r.addInput(name, "probe input").flags(optional ? uint32_t(graph::Field::Optional) : 0u);
+            if (mBuffer) f.buffer(16);
+            else f.texture2D().format(mFormat);
+        }
+        for (const auto& name : mOutputs) {
+            auto& f = r.addOutput(name, "probe output");
+            if (mBuffer) f.buffer(16);
+            else f.texture2D().format(mFormat);
+        }
+        return r;
+    }
+    void execute(graph::RenderContext&, const graph::RenderData&) override { probeLog().push_back(name()); }
+    Properties properties() const override { return mProps; }
+    bool hasSideEffects() const override { return mSideEffects; }
+
+private:
+    Properties mProps;
+    std::vector<std::string> mInputs, mOutputs;
+    gpu::Format mFormat = gpu::Format::RGBA32Float;
+    bool mBuffer = false, mSideEffects = false;
+};
+
+class HistoryProbe : public graph::RenderPass {
+public:
+    HistoryProbe(gpu::DevicePtr device, const Properties&) : RenderPass(std::move(device)) {
+        mKernel = gpu::ComputePipeline::create(
+            mDevice, {std::filesystem::path(GHOST_SOURCE_DIR) / "tests/graph/kernels/HistoryProbe.comp"});
+    }
+    std::string type() const override { return "HistoryProbe"; }
+    graph::RenderPassReflection reflect(const graph::CompileData&) const override {
+        graph::RenderPassReflection r;
+        r.addInternal("count", "frames seen").texture2D().format(gpu::Format::R32Float).flags(graph::Field::History);
+        r.addOutput("output", "copy of count").texture2D().format(gpu::Format::R32Float);
+        return r;
+    }
+    void execute(graph::RenderContext& ctx, const graph::RenderData& data) override {
+        gpu::ShaderVars v(mKernel);
+        v["gPrevious"] = data.historyTexture("count");
+        v["gCurrent"] = data.texture("count");
+        v["gOutput"] = data.texture("output");
+        uint32_t size[2] = {data.outputWidth(), data.outputHeight()};
+        v["pc"]["size"] = size;
+        v["pc"]["historyValid"] = data.historyValid() ? 1u : 0u;
+        ctx.cmd->dispatchThreads(v, data.outputWidth(), data.outputHeight());
+    }
+    Properties properties() const override { return {}; }
+
+private:
+    gpu::ComputePipelinePtr mKernel;
+};
+
+}  // namespace
+
+std::vector<std::string>& probeLog() {
+    static std::vector<std::string> log;
+    return log;
+}
+
+void registerTestPasses(graph::PassRegistry& r) {
+    r.add<Probe>("Probe", "test pass with fields from its properties");
+    r.add<HistoryProbe>("HistoryProbe", "test pass counting frames through a history field");
+}
+
+}  // namespace ghost::test
