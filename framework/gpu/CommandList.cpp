@@ -34,11 +34,27 @@ CommandList::CommandList(std::shared_ptr<Device> device, std::string name) : mDe
     VkFenceCreateInfo fi{VK_STRUCTURE_TYPE_FENCE_CREATE_INFO};
     VK_CHECK(vkCreateFence(dev, &fi, nullptr, &mFence));
     mDevice->setObjectName(uint64_t(mCmd), VK_OBJECT_TYPE_COMMAND_BUFFER, mName);
+    mTracker->device = dev;
+    mTracker->fence = mFence;
     reset();
+}
+
+uint64_t SubmissionTracker::poll() {
+    if (completed < submitted && fence && vkGetFenceStatus(device, fence) == VK_SUCCESS) completed = submitted;
+    return completed;
+}
+
+void SubmissionTracker::wait(uint64_t n) {
+    GHOST_ASSERT(n <= submitted, "waiting for a submission that was never made");
+    if (completed >= n || !fence) return;
+    VK_CHECK(vkWaitForFences(device, 1, &fence, VK_TRUE, UINT64_MAX));
+    completed = submitted;
 }
 
 CommandList::~CommandList() {
     wait();
+    mTracker->completed = mTracker->submitted;
+    mTracker->fence = VK_NULL_HANDLE;
     VkDevice dev = mDevice->vkDevice();
     if (mRecording) vkEndCommandBuffer(mCmd);
     for (auto p : mDescriptorPools) vkDestroyDescriptorPool(dev, p, nullptr);
@@ -71,6 +87,7 @@ void CommandList::wait() {
     if (!mInFlight) return;
     VK_CHECK(vkWaitForFences(mDevice->vkDevice(), 1, &mFence, VK_TRUE, UINT64_MAX));
     mInFlight = false;
+    mTracker->completed = mTracker->submitted;
 }
 
 bool CommandList::isComplete() const {
@@ -96,6 +113,7 @@ void CommandList::submitTo(VkQueue queue, const VkSemaphoreSubmitInfo* wait, con
     si.pSignalSemaphoreInfos = signal;
     VK_CHECK(vkQueueSubmit2(queue, 1, &si, mFence));
     mInFlight = true;
+    mTracker->submitted++;
 }
 
 // Barrier planning from the resource's last access (see AccessState). A layout change reads and writes the whole

@@ -22,6 +22,18 @@ class Texture;
 class Resource;
 class ShaderVars;
 
+// How far a command list's submissions have got; shared so that a GpuTimer can ask without holding the list.
+struct SubmissionTracker {
+    VkDevice device = VK_NULL_HANDLE;
+    VkFence fence = VK_NULL_HANDLE;  // null once the list is destroyed (everything is complete then)
+    uint64_t submitted = 0;
+    uint64_t completed = 0;
+    // Submissions known complete, polling the fence without waiting.
+    uint64_t poll();
+    // Blocks until submission n is complete (a later submission's fence covers earlier ones on one queue).
+    void wait(uint64_t n);
+};
+
 class CommandList {
 public:
     CommandList(std::shared_ptr<Device> device, std::string name);
@@ -66,6 +78,7 @@ public:
     // Blocks until the last submission completes (no-op when nothing is in flight).
     void wait();
     bool isComplete() const;
+    const std::shared_ptr<SubmissionTracker>& tracker() const { return mTracker; }
 
     // framework/gpu internals.
     void submitTo(VkQueue queue);
@@ -105,6 +118,7 @@ private:
     uint32_t mBarrierCount = 0;
     uint32_t mDispatchCount = 0;
     bool mAutomaticBarriers = true;
+    std::shared_ptr<SubmissionTracker> mTracker = std::make_shared<SubmissionTracker>();
 };
 
 }  // namespace ghost::gpu

@@ -250,7 +250,6 @@ void Device::init(const DeviceDesc& descIn) {
     e12.storageBuffer8BitAccess = f12.storageBuffer8BitAccess;
     e12.shaderInt8 = f12.shaderInt8;
     e12.hostQueryReset = f12.hostQueryReset;
-    mInfo.timestampsSupported = mInfo.timestampsSupported && f12.hostQueryReset;
     e12.timelineSemaphore = f12.timelineSemaphore;
     VkPhysicalDeviceFeatures2 e2{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_FEATURES_2};
     e2.pNext = &e12;

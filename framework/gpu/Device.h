@@ -49,7 +49,7 @@ struct DeviceInfo {
     std::string apiVersion;
     DeviceType type = DeviceType::Other;
     double timestampPeriodNs = 1.0;
-    bool timestampsSupported = false;  // timestamps on the queue and host query reset (GpuTimer needs both)
+    bool timestampsSupported = false;  // timestamp queries on the chosen queue
     uint64_t maxStorageBufferRange = 0;
     uint64_t maxComputeWorkGroupInvocations = 0;
     uint64_t minUniformBufferOffsetAlignment = 256;

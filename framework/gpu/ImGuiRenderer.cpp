@@ -3,9 +3,9 @@
 
 #define GLFW_INCLUDE_NONE
 #include <GLFW/glfw3.h>
-#include <imgui.h>
 #include <backends/imgui_impl_glfw.h>
 #include <backends/imgui_impl_vulkan.h>
+#include <imgui.h>
 
 #include "core/Error.h"
 #include "gpu/CommandList.h"
@@ -174,7 +174,11 @@ void ImGuiRenderer::render(CommandList& cmd) {
     vkCmdEndRenderPass(cb);
 }
 
-bool ImGuiRenderer::wantsMouse() const { return ImGui::GetIO().WantCaptureMouse; }
-bool ImGuiRenderer::wantsKeyboard() const { return ImGui::GetIO().WantCaptureKeyboard; }
+bool ImGuiRenderer::wantsMouse() const {
+    return ImGui::GetIO().WantCaptureMouse;
+}
+bool ImGuiRenderer::wantsKeyboard() const {
+    return ImGui::GetIO().WantCaptureKeyboard;
+}
 
 }  // namespace ghost::gpu

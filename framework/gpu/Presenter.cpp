@@ -28,15 +28,22 @@ constexpr VkPipelineStageFlags2 kTransfer = VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT
 
 const char* presentModeText(VkPresentModeKHR m) {
     switch (m) {
-        case VK_PRESENT_MODE_IMMEDIATE_KHR: return "immediate";
-        case VK_PRESENT_MODE_MAILBOX_KHR: return "mailbox";
-        case VK_PRESENT_MODE_FIFO_KHR: return "fifo";
-        case VK_PRESENT_MODE_FIFO_RELAXED_KHR: return "fifo-relaxed";
-        default: return "other";
+        case VK_PRESENT_MODE_IMMEDIATE_KHR:
+            return "immediate";
+        case VK_PRESENT_MODE_MAILBOX_KHR:
+            return "mailbox";
+        case VK_PRESENT_MODE_FIFO_KHR:
+            return "fifo";
+        case VK_PRESENT_MODE_FIFO_RELAXED_KHR:
+            return "fifo-relaxed";
+        default:
+            return "other";
     }
 }
 
-bool isBgra(VkFormat f) { return f == VK_FORMAT_B8G8R8A8_UNORM; }
+bool isBgra(VkFormat f) {
+    return f == VK_FORMAT_B8G8R8A8_UNORM;
+}
 
 }  // namespace
 
@@ -44,8 +51,9 @@ std::vector<std::string> Presenter::requiredInstanceExtensions() {
     uint32_t n = 0;
     const char** names = glfwGetRequiredInstanceExtensions(&n);
     if (!names || n == 0)
-        fail("GLFW reports no Vulkan presentation support (glfwGetRequiredInstanceExtensions returned nothing): "
-             "is a Vulkan loader with a window-system driver installed?");
+        fail(
+            "GLFW reports no Vulkan presentation support (glfwGetRequiredInstanceExtensions returned nothing): "
+            "is a Vulkan loader with a window-system driver installed?");
     return std::vector<std::string>(names, names + n);
 }
 
@@ -111,7 +119,9 @@ Presenter::~Presenter() {
     if (mSurface) vkDestroySurfaceKHR(mDevice->vkInstance(), mSurface, nullptr);
 }
 
-const char* Presenter::presentModeName() const { return presentModeText(mPresentMode); }
+const char* Presenter::presentModeName() const {
+    return presentModeText(mPresentMode);
+}
 
 std::string Presenter::formatName() const {
     return mFormat.format == VK_FORMAT_B8G8R8A8_UNORM ? "B8G8R8A8_UNORM" : "R8G8B8A8_UNORM";
@@ -201,7 +211,7 @@ bool Presenter::beginFrame() {
     GHOST_ASSERT(!mFrameOpen, "Presenter::beginFrame called twice without endFrame");
     int w = 0, h = 0;
     glfwGetFramebufferSize(mWindow, &w, &h);
-    if (w <= 0 || h <= 0) return false;  // minimized
+    if (w <= 0 || h <= 0 || glfwGetWindowAttrib(mWindow, GLFW_ICONIFIED)) return false;  // minimized
     if (mNeedRebuild || uint32_t(w) != mExtent.width || uint32_t(h) != mExtent.height) createSwapchain();
 
     mSlot = uint32_t(mFrameCounter % kFramesInFlight);
@@ -213,8 +223,10 @@ bool Presenter::beginFrame() {
         mNeedRebuild = true;
         return false;
     }
-    if (r == VK_SUBOPTIMAL_KHR) mNeedRebuild = true;  // still presentable: show it, rebuild before the next one
-    else if (r != VK_SUCCESS) fail("vkAcquireNextImageKHR failed: ", vkResultName(r));
+    if (r == VK_SUBOPTIMAL_KHR)
+        mNeedRebuild = true;  // still presentable: show it, rebuild before the next one
+    else if (r != VK_SUCCESS)
+        fail("vkAcquireNextImageKHR failed: ", vkResultName(r));
     mFrameCounter++;
     mFrameOpen = true;
     mScreenshotRequested = false;
@@ -259,9 +271,9 @@ void Presenter::drawTexture(Texture& display) {
     vkGetPhysicalDeviceFormatProperties(mDevice->vkPhysicalDevice(), toVkFormat(display.format()), &fp);
     if (!(fp.optimalTilingFeatures & VK_FORMAT_FEATURE_BLIT_SRC_BIT))
         fail("device '", mDevice->info().name, "' cannot blit from ", gpu::formatName(display.format()), " textures");
-    const VkFilter filter =
-        (fp.optimalTilingFeatures & VK_FORMAT_FEATURE_SAMPLED_IMAGE_FILTER_LINEAR_BIT) ? VK_FILTER_LINEAR
-                                                                                       : VK_FILTER_NEAREST;
+    const VkFilter filter = (fp.optimalTilingFeatures & VK_FORMAT_FEATURE_SAMPLED_IMAGE_FILTER_LINEAR_BIT)
+                                ? VK_FILTER_LINEAR
+                                : VK_FILTER_NEAREST;
     CommandList& c = cmd();
     c.track(display, kTransfer, VK_ACCESS_2_TRANSFER_READ_BIT, false, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL);
     transitionCurrentImage(VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, kTransfer, VK_ACCESS_2_TRANSFER_WRITE_BIT);
@@ -308,8 +320,8 @@ std::optional<Image> Presenter::endFrame() {
     // Screenshot: copy the final image into a readback buffer before it goes to the presentation engine.
     std::shared_ptr<Buffer> staging;
     if (mScreenshotRequested) {
-        staging = mDevice->createBuffer({uint64_t(mExtent.width) * mExtent.height * 4, MemoryType::Readback,
-                                         "screenshot"});
+        staging =
+            mDevice->createBuffer({uint64_t(mExtent.width) * mExtent.height * 4, MemoryType::Readback, "screenshot"});
         transitionCurrentImage(VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, kTransfer, VK_ACCESS_2_TRANSFER_READ_BIT);
         c.track(*staging, kTransfer, VK_ACCESS_2_TRANSFER_WRITE_BIT, true);
         c.flushBarriers();
@@ -332,8 +344,10 @@ std::optional<Image> Presenter::endFrame() {
     pi.pSwapchains = &mSwapchain;
     pi.pImageIndices = &mImageIndex;
     VkResult r = mDevice->present(pi);
-    if (r == VK_ERROR_OUT_OF_DATE_KHR || r == VK_SUBOPTIMAL_KHR) mNeedRebuild = true;
-    else if (r != VK_SUCCESS) fail("vkQueuePresentKHR failed: ", vkResultName(r));
+    if (r == VK_ERROR_OUT_OF_DATE_KHR || r == VK_SUBOPTIMAL_KHR)
+        mNeedRebuild = true;
+    else if (r != VK_SUCCESS)
+        fail("vkQueuePresentKHR failed: ", vkResultName(r));
     mFramesPresented++;
 
     if (!staging) return std::nullopt;

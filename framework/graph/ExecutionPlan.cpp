@@ -73,6 +73,7 @@ void ExecutionPlan::execute(RenderContext& ctx, Profiler* profiler) {
             profiler->traceSpan(pp.name, "CPU (recording)", t0, t1 - t0, ctx.globalFrame);
         }
     }
+    mTimer->endFrame(cmd);
     for (auto& r : mResources)
         if (r.history) {
             std::swap(r.textures[0], r.textures[1]);

@@ -1,5 +1,7 @@
 #include "graph/GraphRunner.h"
 
+#include <chrono>
+
 namespace ghost::graph {
 
 GraphRunner::GraphRunner(gpu::DevicePtr device, RenderGraph& graph, Profiler* profiler)
@@ -49,8 +51,12 @@ ExecutionPlan& GraphRunner::compile() {
 
 void GraphRunner::renderFrame() {
     if (stale()) compile();
+    using Clock = std::chrono::steady_clock;
+    auto ms = [](Clock::time_point a, Clock::time_point b) { return std::chrono::duration<double, std::milli>(b - a).count(); };
+    auto t0 = Clock::now();
     gpu::CommandList& cmd = *mLists[mGlobalFrame % 2];
     cmd.reset();  // waits for the frame that used this list two frames ago
+    auto t1 = Clock::now();
     RenderContext ctx;
     ctx.device = mDevice;
     ctx.cmd = &cmd;
@@ -59,8 +65,11 @@ void GraphRunner::renderFrame() {
     ctx.time = mTime;
     ctx.scene = mScene;
     mPlan->execute(ctx, mProfiler);
+    auto t2 = Clock::now();
     mDevice->submit(cmd);
+    auto t3 = Clock::now();
     if (mProfiler) mPlan->collectTimings(*mProfiler, false);
+    mLastTimes = {ms(t0, t1), ms(t1, t2), ms(t2, t3), ms(t3, Clock::now())};
     ++mGlobalFrame;
 }
 

@@ -36,6 +36,12 @@ public:
     ExecutionPlan* plan() { return mPlan.get(); }
     RenderGraph& graph() { return mGraph; }
     uint64_t framesRendered() const { return mGlobalFrame; }
+    // CPU time of the last frame: waiting for its command list to be free, recording the plan, submitting, and
+    // collecting finished GPU timings into the profiler.
+    struct FrameCpuTimes {
+        double waitMs = 0, recordMs = 0, submitMs = 0, collectMs = 0;
+    };
+    const FrameCpuTimes& lastFrameCpuTimes() const { return mLastTimes; }
     uint32_t width() const { return mWidth; }
     uint32_t height() const { return mHeight; }
     // The texture of a marked output after the frames rendered so far (waits for the GPU).
@@ -54,6 +60,7 @@ private:
     uint32_t mSeed = 0;
     double mTime = 0;
     uint64_t mGlobalFrame = 0;
+    FrameCpuTimes mLastTimes;
 };
 
 }  // namespace ghost::graph

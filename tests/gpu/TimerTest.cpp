@@ -40,6 +40,7 @@ TEST_F(Timer, TimestampsGiveOrderedPositiveDurations) {
             cmd.dispatchThreads(v, 4096);
             timer.end(cmd, s);
         }
+        timer.endFrame(cmd);
         device->submit(cmd);
         for (auto& r : timer.collect()) results.push_back(r);
     }
@@ -73,6 +74,7 @@ TEST_F(Timer, CollectNeverReturnsAFrameBeforeItRan) {
         timer.begin(*cmd, 0);
         cmd->fillBuffer(*device->createBuffer({1024, gpu::MemoryType::DeviceLocal, "x"}), 0);
         timer.end(*cmd, 0);
+        timer.endFrame(*cmd);
         device->submitAndWait(*cmd);
         collected += timer.collect().size();
     }
@@ -82,7 +84,10 @@ TEST_F(Timer, CollectNeverReturnsAFrameBeforeItRan) {
     timer.begin(*cmd, 0);
     timer.end(*cmd, 0);
     EXPECT_TRUE(timer.collect().empty()) << "returned a frame that has not run";
-    device->submitAndWait(*cmd);
+    timer.endFrame(*cmd);
+    EXPECT_TRUE(timer.collect().empty()) << "returned a frame that was not submitted";
+    device->submit(*cmd);
+    cmd->wait();
     auto late = timer.collect();
     ASSERT_EQ(late.size(), 1u);
     EXPECT_EQ(late[0].frame, 2u);
