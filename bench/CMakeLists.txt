@@ -1,3 +1,17 @@
-# Benchmarks: built by default, never run by CI. Each prints its figures; ratios are measured side by side.
+# Benchmark programs: built by default, never run by CI. Each prints its figures; ratios are measured side by
+# side in one run. Each area adds a guarded block.
+
+# GPU layer: pipeline creation with and without the SPIR-V optimizer, and from a warm cache.
 add_executable(bench-pipeline BenchPipeline.cpp)
 target_link_libraries(bench-pipeline PRIVATE ghost_gpu ghost_warnings)
+
+# Render graph: compile time and per-frame CPU cost of a 10-pass plan.
+add_executable(bench-graph BenchGraph.cpp)
+target_link_libraries(bench-graph PRIVATE ghost_passes ghost_graph ghost_warnings)
+
+# Scene loading: VDB read, NanoVDB conversion, majorant build, glTF load, BVH build, CPU rays per second.
+if(TARGET ghost_scene)
+  add_executable(ghost-bench-scene SceneBench.cpp)
+  target_link_libraries(ghost-bench-scene PRIVATE ghost_scene ghost_core ghost_warnings)
+  add_dependencies(ghost-bench-scene ghost-scene-assets)
+endif()

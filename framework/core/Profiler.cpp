@@ -41,6 +41,7 @@ void Profiler::record(const std::string& event, uint64_t frame, double ms) {
     auto [it, inserted] = mEvents.try_emplace(event);
     if (inserted) mOrder.push_back(event);
     it->second.byFrame[frame] = ms;
+    if (mRetain && it->second.byFrame.size() > mRetain) it->second.byFrame.erase(it->second.byFrame.begin());
     auto& r = it->second.recent;
     if (r.size() == kRecentCapacity) r.erase(r.begin());
     r.push_back(ms);
@@ -48,7 +49,9 @@ void Profiler::record(const std::string& event, uint64_t frame, double ms) {
 
 void Profiler::traceSpan(const std::string& name, const std::string& track, double startUs, double durationUs,
                          uint64_t frame) {
+    if (!mTraceEnabled) return;
     mSpans.push_back({name, track, startUs, durationUs, frame});
+    if (mRetain && mSpans.size() > mRetain * 64) mSpans.erase(mSpans.begin(), mSpans.begin() + std::ptrdiff_t(mSpans.size() / 2));
 }
 
 void Profiler::clear() {

@@ -27,6 +27,12 @@ public:
     void setWarmupFrames(uint64_t frames) { mWarmup = frames; }
     uint64_t warmupFrames() const { return mWarmup; }
     void setMetadata(const std::string& key, nlohmann::json value) { mMetadata[key] = std::move(value); }
+    // Bounds memory for long interactive sessions: keep only the last n frames per event and the last n * 64
+    // trace spans (0 = keep everything, the default for captures).
+    void setRetainedFrames(size_t n) { mRetain = n; }
+    // Trace spans are recorded only when enabled (ghost-render --trace turns it on).
+    void setTraceEnabled(bool on) { mTraceEnabled = on; }
+    bool traceEnabled() const { return mTraceEnabled; }
 
     // One value (ms) of an event for a frame. Events keep the order in which they were first recorded.
     void record(const std::string& event, uint64_t frame, double ms);
@@ -69,6 +75,8 @@ private:
     nlohmann::json mMetadata = nlohmann::json::object();
     uint64_t mWarmup = 0;
     int64_t mEpochNs = 0;
+    size_t mRetain = 0;
+    bool mTraceEnabled = true;
 
 public:
     Profiler();

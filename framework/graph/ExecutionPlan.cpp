@@ -46,8 +46,9 @@ void ExecutionPlan::execute(RenderContext& ctx, Profiler* profiler) {
     if (!mCleared) clearResources(cmd);
     ctx.frame = mFrame;
     mTimer->beginFrame(cmd);
-    mTimerFrameToGlobal.push_back(ctx.globalFrame);
-    mTimerFrameCpuStartUs.push_back(profiler ? profiler->nowUs() : 0.0);
+    mTimerFrameToGlobal[mTimerFrames % kFrameRing] = ctx.globalFrame;
+    mTimerFrameCpuStartUs[mTimerFrames % kFrameRing] = profiler ? profiler->nowUs() : 0.0;
+    ++mTimerFrames;
     for (const auto& pp : mPasses) {
         RenderData data(pp.name, mWidth, mHeight, mHistoryValid);
         for (const auto& b : pp.bindings) {
@@ -86,7 +87,7 @@ void ExecutionPlan::execute(RenderContext& ctx, Profiler* profiler) {
 void ExecutionPlan::collectTimings(Profiler& profiler, bool wait) {
     auto frames = wait ? mTimer->flush() : mTimer->collect();
     for (const auto& f : frames) {
-        const uint64_t global = mTimerFrameToGlobal.at(f.frame);
+        const uint64_t global = mTimerFrameToGlobal[f.frame % kFrameRing];
         double total = 0;
         bool any = false;
         for (const auto& pp : mPasses) {
@@ -94,7 +95,7 @@ void ExecutionPlan::collectTimings(Profiler& profiler, bool wait) {
             if (std::isnan(ms)) continue;
             profiler.record(eventName(mGraphName, pp.name, "gpu_time"), global, ms);
             // GPU spans are placed at the frame's CPU start: the two clocks are not calibrated against each other.
-            profiler.traceSpan(pp.name, "GPU", mTimerFrameCpuStartUs.at(f.frame) + f.startMs[pp.timerScope] * 1e3,
+            profiler.traceSpan(pp.name, "GPU", mTimerFrameCpuStartUs[f.frame % kFrameRing] + f.startMs[pp.timerScope] * 1e3,
                                ms * 1e3, global);
             total += ms;
             any = true;

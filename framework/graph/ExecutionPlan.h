@@ -94,8 +94,11 @@ private:
     bool mHistoryValid = false;
     bool mCleared = false;
     std::unique_ptr<gpu::GpuTimer> mTimer;
-    std::vector<uint64_t> mTimerFrameToGlobal;  // GpuTimer frame index -> runner frame
-    std::vector<double> mTimerFrameCpuStartUs;
+    // Per GpuTimer frame (a ring far longer than the timer's latency): the runner's frame and the CPU start time.
+    static constexpr size_t kFrameRing = 64;
+    uint64_t mTimerFrameToGlobal[kFrameRing] = {};
+    double mTimerFrameCpuStartUs[kFrameRing] = {};
+    uint64_t mTimerFrames = 0;
 };
 
 }  // namespace ghost::graph

@@ -71,6 +71,7 @@ int run(const Options& o) {
     Profiler profiler;
     const uint32_t warmup = o.warmupGiven ? o.warmup : (o.frames > 4 ? 2 : 0);
     profiler.setWarmupFrames(warmup);
+    profiler.setTraceEnabled(!o.traceFile.empty());
     profiler.setMetadata("graph", graph.name());
     profiler.setMetadata("graph_file", o.graphFile);
     profiler.setMetadata("scene", o.sceneFile);

@@ -1,0 +1,322 @@
+// Editor: window, device, presenter, main loop and automation (see Editor.h; the panels are in EditorPanels.cpp).
+#include "editor/Editor.h"
+
+#define GLFW_INCLUDE_NONE
+#include <GLFW/glfw3.h>
+
+#include <algorithm>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+
+#include "core/Image.h"
+#include "core/Log.h"
+#include "editor/ScopeTimer.h"
+#include "gpu/ImGuiRenderer.h"
+#include "gpu/Presenter.h"
+
+namespace ghost::editor {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+constexpr size_t kNone = size_t(-1);
+constexpr double kAnimationStep = 1.0 / 60.0;  // seconds of animation per rendered frame
+
+void glfwErrorCallback(int code, const char* message) {
+    log::error("GLFW error ", code, ": ", message);
+}
+
+double msSince(std::chrono::steady_clock::time_point t) {
+    return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t).count();
+}
+
+}  // namespace
+
+void scrollCallback(GLFWwindow* window, double dx, double dy);
+
+void scrollCallback(GLFWwindow* window, double, double dy) {
+    if (auto* editor = static_cast<Editor*>(glfwGetWindowUserPointer(window))) editor->mScroll += float(dy);
+}
+
+Editor::Editor(const EditorOptions& options, std::vector<RendererEntry> renderers) : mOptions(options) {
+    if (renderers.empty()) fail("ghost-editor: no graphs to show");
+    for (auto& r : renderers) mSlots.push_back({std::move(r), nullptr});
+    for (const auto& s : mOptions.switches) indexOf(s.graph);  // unknown names fail before a window opens
+    mActive = kNone;
+    mPaused = mOptions.paused;
+
+    glfwSetErrorCallback(&glfwErrorCallback);
+    if (!glfwInit()) {
+        const char* display = std::getenv("DISPLAY");
+        fail("cannot open a window: GLFW failed to initialize (DISPLAY is ",
+             display ? "'" + std::string(display) + "'" : "unset",
+             "); for a virtual display run under xvfb-run -a -s \"-screen 0 1280x800x24\"");
+    }
+    if (!glfwVulkanSupported()) fail("GLFW finds no Vulkan loader able to present to a window");
+    glfwWindowHint(GLFW_CLIENT_API, GLFW_NO_API);
+    mWindow = glfwCreateWindow(int(mOptions.resolution.width), int(mOptions.resolution.height), "ghost-editor", nullptr,
+                               nullptr);
+    if (!mWindow)
+        fail("cannot create a ", mOptions.resolution.width, "x", mOptions.resolution.height,
+             " window (see the GLFW error above)");
+    glfwSetWindowUserPointer(mWindow, this);
+    glfwSetScrollCallback(mWindow, &scrollCallback);  // before ImGui, which chains to it
+
+    createDeviceAndPresenter();
+    if (!mOptions.noUi) mImGui = std::make_unique<gpu::ImGuiRenderer>(mDevice, *mPresenter, mWindow);
+    mTimer = std::make_unique<ScopeTimer>(mDevice, mProfiler);
+    mCamera.set(mDefaultCamera);
+    mProfiler.setMetadata("device", mDevice->info().name);
+    mProfiler.setRetainedFrames(4096);  // an interactive session runs for hours
+    mProfiler.setTraceEnabled(false);
+    log::info("window: ", mPresenter->width(), "x", mPresenter->height(), " ", mPresenter->formatName(),
+              ", present mode ", mPresenter->presentModeName(), mImGui ? "" : ", no UI");
+}
+
+// The device must be able to present to this window. Without --device (or GHOST_DEVICE), a device that cannot
+// (e.g. a headless GPU under a virtual X server) gives way to the next device present that can.
+void Editor::createDeviceAndPresenter() {
+    gpu::DeviceDesc dd;
+    dd.validation = mOptions.validation;
+    dd.instanceExtensions = gpu::Presenter::requiredInstanceExtensions();
+    dd.presentation = true;
+    std::vector<std::string> candidates{mOptions.device};
+    const bool chosen = !mOptions.device.empty() || std::getenv("GHOST_DEVICE");
+    if (!chosen)
+        for (const auto& d : gpu::Device::listDevices()) candidates.push_back(d.substr(0, d.rfind(" [")));
+    std::string firstError;
+    for (const auto& name : candidates) {
+        try {
+            dd.nameFilter = name;
+            mDevice = gpu::Device::create(dd);
+            mPresenter =
+                std::make_unique<gpu::Presenter>(mDevice, mWindow, gpu::PresenterDesc{.vsync = !mOptions.noVsync});
+            return;
+        } catch (const Error& e) {
+            mPresenter.reset();
+            mDevice.reset();
+            if (chosen) throw;
+            if (firstError.empty()) firstError = e.what();
+            log::warn("device '", name.empty() ? "(default)" : name, "' cannot show the window: ", e.what());
+        }
+    }
+    fail("no Vulkan device can present to the window: ", firstError);
+}
+
+Editor::~Editor() {
+    if (mDevice) mDevice->waitIdle();
+    mDisplay.reset();
+    for (auto& s : mSlots) s.renderer.reset();
+    mTimer.reset();
+    mImGui.reset();
+    mPresenter.reset();
+    mDevice.reset();
+    if (mWindow) glfwDestroyWindow(mWindow);
+    glfwTerminate();
+}
+
+size_t Editor::indexOf(const std::string& name) const {
+    for (size_t i = 0; i < mSlots.size(); ++i)
+        if (mSlots[i].entry.name == name) return i;
+    std::string names;
+    for (const auto& s : mSlots) names += (names.empty() ? "" : ", ") + s.entry.name;
+    fail("unknown graph '", name, "' (graphs: ", names, ")");
+}
+
+// Makes a renderer the selected one: a fresh timer scope set and profile, the renderer told to reset.
+void Editor::select(size_t index) {
+    if (index == mActive) return;
+    mTimer->reset();
+    mProfiler.clear();
+    Slot& slot = mSlots[index];
+    if (!slot.renderer) {
+        slot.renderer = slot.entry.create(mDevice);
+        if (!slot.renderer) fail("graph '", slot.entry.name, "': its factory returned nothing");
+    }
+    slot.renderer->activate();
+    mActive = index;
+    mRendererFrame = 0;
+    mNeedsRender = true;
+    mCameraChanged = true;
+    mProfiler.setMetadata("graph", slot.entry.name);
+    log::info("graph: ", slot.entry.name, " (frame ", mFrame, ")");
+}
+
+bool Editor::keyPressed(int key) {
+    const bool down = glfwGetKey(mWindow, key) == GLFW_PRESS;
+    const bool pressed = down && !mKeyWasDown[key];
+    mKeyWasDown[key] = down;
+    return pressed;
+}
+
+void Editor::readInput(float dt) {
+    const bool mouseFree = !mImGui || !mImGui->wantsMouse();
+    const bool keysFree = !mImGui || !mImGui->wantsKeyboard();
+    double x = 0, y = 0;
+    glfwGetCursorPos(mWindow, &x, &y);
+    CameraInput in;
+    if (mHaveCursor && mouseFree) {
+        in.mouseDx = float(x - mLastCursorX);
+        in.mouseDy = float(y - mLastCursorY);
+        in.orbitDrag = glfwGetMouseButton(mWindow, GLFW_MOUSE_BUTTON_LEFT) == GLFW_PRESS;
+        in.lookDrag = glfwGetMouseButton(mWindow, GLFW_MOUSE_BUTTON_RIGHT) == GLFW_PRESS;
+        in.scroll = mScroll;
+    }
+    mLastCursorX = x;
+    mLastCursorY = y;
+    mHaveCursor = true;
+    mScroll = 0.f;
+    if (keysFree) {
+        auto held = [&](int key) { return glfwGetKey(mWindow, key) == GLFW_PRESS; };
+        in.forward = held(GLFW_KEY_W);
+        in.back = held(GLFW_KEY_S);
+        in.left = held(GLFW_KEY_A);
+        in.right = held(GLFW_KEY_D);
+        in.down = held(GLFW_KEY_Q);
+        in.up = held(GLFW_KEY_E);
+        in.fast = held(GLFW_KEY_LEFT_SHIFT) || held(GLFW_KEY_RIGHT_SHIFT);
+        if (keyPressed(GLFW_KEY_P)) mPaused = !mPaused;
+        if (keyPressed(GLFW_KEY_N)) {
+            mPaused = true;
+            mStep = true;
+        }
+        if (keyPressed(GLFW_KEY_F12))
+            mPendingScreenshots.push_back(
+                (fs::path(mOptions.screenshotDir) / ("ghost-editor-" + std::to_string(mFrame) + ".png")).string());
+        if (keyPressed(GLFW_KEY_ESCAPE)) glfwSetWindowShouldClose(mWindow, GLFW_TRUE);
+    }
+    if (mCamera.update(in, dt)) mCameraChanged = true;
+}
+
+void Editor::saveScreenshot(const Image& image, const std::string& path) {
+    const fs::path p(path);
+    if (p.has_parent_path()) fs::create_directories(p.parent_path());
+    writePng(p, image);
+    mLastMessage = "saved " + path;
+    log::info("screenshot: frame ", mFrame, " -> ", path, " (", image.width, "x", image.height, ")");
+}
+
+void Editor::updateFps() {
+    mFpsFrames++;
+    const double ms = msSince(mFpsStart);
+    if (ms >= 500.0) {
+        mFps = mFpsFrames * 1000.0 / ms;
+        mFpsFrames = 0;
+        mFpsStart = std::chrono::steady_clock::now();
+    }
+}
+
+// One presented frame. The presenter's frame is open.
+void Editor::renderFrame() {
+    mCpuFrameStart = std::chrono::steady_clock::now();
+    const float dt = std::min(float(msSince(mLastFrameTime) * 1e-3), 0.1f);
+    mLastFrameTime = mCpuFrameStart;
+    gpu::CommandList& cmd = mPresenter->cmd();
+
+    // Graph selection: the schedule, then the UI's request, then the default (first entry).
+    for (const auto& s : mOptions.switches)
+        if (s.frame == mFrame) select(indexOf(s.graph));
+    if (mOptions.pauseAt && *mOptions.pauseAt == mFrame) mPaused = true;
+    if (mPendingSelect) select(*mPendingSelect);
+    mPendingSelect.reset();
+    if (mActive == kNone) select(0);
+
+    if (mImGui) mImGui->newFrame();
+    readInput(dt);
+    Slot& slot = mSlots[mActive];
+    const uint32_t w = mPresenter->width(), h = mPresenter->height();
+    if (slot.width != w || slot.height != h) {
+        mDevice->waitIdle();  // renderers may free what earlier frames still use
+        slot.renderer->resize(w, h);
+        slot.width = w;
+        slot.height = h;
+        mNeedsRender = true;
+    }
+
+    mTimer->beginFrame(cmd, mFrame);
+    if (!mPaused || mStep || mNeedsRender || !mDisplay) {
+        // Time stands still while paused; a switch or resize then renders the same instant again.
+        if ((!mPaused || mStep) && mRenderedTotal > 0) mAnimationFrames++;
+        FrameContext ctx;
+        ctx.frameIndex = mRendererFrame;
+        ctx.editorFrame = mFrame;
+        ctx.timeSeconds = double(mAnimationFrames) * kAnimationStep;
+        ctx.camera = mCamera.camera();
+        ctx.cameraChanged = mCameraChanged;
+        ctx.timer = mTimer.get();
+        ctx.profiler = &mProfiler;
+        mTimer->setPrefix("/frame/" + slot.entry.name + "/");
+        mDisplay = slot.renderer->render(cmd, ctx);
+        if (!mDisplay) fail("graph '", slot.entry.name, "' rendered no display texture");
+        mRendererFrame++;
+        mRenderedTotal++;
+        mStep = mNeedsRender = mCameraChanged = false;
+    }
+
+    mTimer->setPrefix("/frame/editor/");
+    mTimer->begin(cmd, "present");
+    mPresenter->drawTexture(*mDisplay);
+    if (mImGui) {
+        drawPanels();
+        mImGui->render(cmd);
+    }
+    mTimer->end(cmd, "present");
+    mTimer->endFrame(cmd);
+
+    std::vector<std::string> shots = std::move(mPendingScreenshots);
+    mPendingScreenshots.clear();
+    for (const auto& s : mOptions.screenshots)
+        if (s.frame == mFrame) shots.push_back(s.path);
+    if (!shots.empty()) mPresenter->requestScreenshot();
+    mProfiler.record("/frame/editor/cpu_time", mFrame, msSince(mCpuFrameStart));
+    auto image = mPresenter->endFrame();
+    if (image)
+        for (const auto& path : shots) saveScreenshot(*image, path);
+    mTimer->collect();
+    mFrame++;
+    updateFps();
+}
+
+int Editor::run() {
+    const std::optional<uint64_t> last = mOptions.lastFrame();
+    mFpsStart = mLastFrameTime = std::chrono::steady_clock::now();
+    std::vector<ScheduledResize> resizes = mOptions.resizes;
+    while (!glfwWindowShouldClose(mWindow) && !(last && mFrame > *last)) {
+        glfwPollEvents();
+        // Resizes go in before the frame opens, so the presenter rebuilds the swapchain for it.
+        for (auto it = resizes.begin(); it != resizes.end();)
+            if (it->frame <= mFrame) {
+                glfwSetWindowSize(mWindow, int(it->size.width), int(it->size.height));
+                log::info("resize: ", it->size.width, "x", it->size.height, " (frame ", mFrame, ")");
+                it = resizes.erase(it);
+            } else {
+                ++it;
+            }
+        if (!mPresenter->beginFrame()) {  // minimized, or the swapchain was out of date
+            glfwWaitEventsTimeout(0.05);
+            continue;
+        }
+        renderFrame();
+    }
+    mDevice->waitIdle();
+    mTimer->flush();
+    if (!mOptions.profilePath.empty()) {
+        mProfiler.setMetadata("resolution",
+                              std::to_string(mPresenter->width()) + "x" + std::to_string(mPresenter->height()));
+        mProfiler.writeCapture(mOptions.profilePath);
+        log::info("profile: ", mProfiler.eventNames().size(), " events -> ", mOptions.profilePath);
+    }
+    std::printf("ghost-editor: %llu frames presented, %llu rendered, last graph '%s'\n",
+                static_cast<unsigned long long>(mFrame), static_cast<unsigned long long>(mRenderedTotal),
+                mActive == kNone ? "" : mSlots[mActive].entry.name.c_str());
+    if (mDevice->validationEnabled()) {
+        const uint64_t n = mDevice->validationMessageCount();
+        std::printf("ghost-editor: validation messages: %llu\n", static_cast<unsigned long long>(n));
+        if (n > 0) return 1;
+    }
+    return 0;
+}
+
+}  // namespace ghost::editor

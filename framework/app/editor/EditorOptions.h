@@ -1,0 +1,66 @@
+// EditorOptions: ghost-editor's command line, parsed with ghost::Cli, and the automation schedule it implies.
+// Frames are numbered from 0 in the order they are presented (a minimized window presents nothing).
+//
+//   --frames N                        exit after N frames (frames 0 .. N-1)
+//   --switch-graph NAME --at-frame K  switch to graph NAME before frame K (pairs, repeatable, matched in order)
+//   --screenshot-at K:FILE            save frame K, panels included, as PNG (repeatable)
+//   --screenshot FILE                 save the last frame (needs --frames or --exit)
+//   --resize-at K:WxH                 resize the window before frame K (repeatable)
+//   --pause-at K                      pause before frame K (frame K shows frame K-1's image again)
+//   --exit                            exit after the last scheduled action (switch, screenshot, resize)
+//   --profile FILE                    at exit, write the profiler's capture (the selected graph's events)
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/Cli.h"
+
+namespace ghost::editor {
+
+struct GraphSwitch {
+    uint64_t frame = 0;
+    std::string graph;
+};
+struct ScheduledScreenshot {
+    uint64_t frame = 0;
+    std::string path;
+};
+struct ScheduledResize {
+    uint64_t frame = 0;
+    Resolution size;
+};
+
+struct EditorOptions {
+    std::string device;
+    bool validation = false;
+    Resolution resolution{1280, 720};
+    bool noUi = false;
+    bool noVsync = false;
+    bool paused = false;
+    bool listGraphs = false;
+    std::string screenshotDir = ".";  // where F12 / the Screenshot button write
+    // Automation.
+    uint64_t frames = 0;  // 0: run until the window closes (or --exit)
+    bool exitWhenDone = false;
+    std::vector<GraphSwitch> switches;
+    std::vector<ScheduledScreenshot> screenshots;
+    std::vector<ScheduledResize> resizes;
+    std::optional<uint64_t> pauseAt;
+    std::string finalScreenshot;
+    std::string profilePath;  // --profile: a capture of the last graph's timings (Falcor's layout) at exit
+
+    // The last frame to present, when the run is scripted to end; nullopt: run until the window closes.
+    std::optional<uint64_t> lastFrame() const;
+};
+
+// Parses argv; returns nullopt when --help was printed. Throws ghost::Error naming the option on bad input.
+std::optional<EditorOptions> parseEditorOptions(int argc, const char* const* argv);
+
+// "K:REST" -> (K, REST); throws naming the option when K is not a frame number or REST is empty.
+std::pair<uint64_t, std::string> parseFramePrefixed(const std::string& option, const std::string& text,
+                                                    const std::string& restName);
+
+}  // namespace ghost::editor

@@ -1,0 +1,168 @@
+// EditorPanels: the editor's ImGui panels: status line, graph selector with pause / step / screenshot and the
+// graph's own UI, profiler (per-scope GPU ms from the ghost::Profiler the timers feed), camera.
+#include <imgui.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+
+#include "editor/Editor.h"
+#include "editor/ImGuiUi.h"
+#include "editor/ScopeTimer.h"
+#include "gpu/Presenter.h"
+
+namespace ghost::editor {
+
+namespace {
+
+constexpr size_t kAverageFrames = 60;   // moving average window
+constexpr size_t kHistoryFrames = 240;  // plot length
+
+// "/frame/<graph>/<scope>/gpu_time" -> "<graph>/<scope> (gpu)" for display.
+std::string shortEventName(const std::string& event) {
+    std::string s = event;
+    if (s.rfind("/frame/", 0) == 0) s = s.substr(7);
+    for (const char* suffix : {"/gpu_time", "/cpu_time"}) {
+        const std::string suf = suffix;
+        if (s.size() > suf.size() && s.compare(s.size() - suf.size(), suf.size(), suf) == 0)
+            return s.substr(0, s.size() - suf.size()) + (suf == "/gpu_time" ? " (gpu)" : " (cpu)");
+    }
+    if (s == "cpu_time") return "cpu";
+    return s;
+}
+
+// Default panel placement: the graph panel on the left, the profiler on the right, the camera below the graph
+// panel; in a small window (under 640 pixels wide) they start collapsed so the image stays visible.
+struct PanelLayout {
+    float width, top;
+    bool collapsed;
+};
+PanelLayout panelLayout(uint32_t windowWidth) {
+    return {std::min(320.f, float(windowWidth) * 0.5f - 6.f), 34.f, windowWidth < 640};
+}
+
+}  // namespace
+
+void Editor::drawPanels() {
+    drawStatus();
+    drawGraphPanel();
+    drawProfilerPanel();
+    drawCameraPanel();
+}
+
+void Editor::drawStatus() {
+    ImGui::SetNextWindowPos(ImVec2(4, 4), ImGuiCond_Always);
+    ImGui::SetNextWindowBgAlpha(0.75f);
+    const ImGuiWindowFlags flags = ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_AlwaysAutoResize |
+                                   ImGuiWindowFlags_NoSavedSettings | ImGuiWindowFlags_NoFocusOnAppearing |
+                                   ImGuiWindowFlags_NoNav | ImGuiWindowFlags_NoMove;
+    if (ImGui::Begin("##status", nullptr, flags)) {
+        // The device's short name ("llvmpipe (LLVM ...)" -> "llvmpipe"); the full one in the tooltip.
+        const std::string& device = mDevice->info().name;
+        const std::string shortDevice = device.substr(0, device.find(" ("));
+        ImGui::Text("%s | %ux%u | frame %llu (%llu) | %.1f fps | %s%s", shortDevice.c_str(), mPresenter->width(),
+                    mPresenter->height(), static_cast<unsigned long long>(mFrame),
+                    static_cast<unsigned long long>(mRendererFrame), mFps, mSlots[mActive].entry.name.c_str(),
+                    mPaused ? " | PAUSED" : "");
+        if (ImGui::IsWindowHovered())
+            ImGui::SetTooltip("%s\nframe: presented (rendered by this graph)\npresent mode %s",
+                              mDevice->info().summary().c_str(), mPresenter->presentModeName());
+        if (!mLastMessage.empty()) ImGui::TextUnformatted(mLastMessage.c_str());
+    }
+    ImGui::End();
+}
+
+void Editor::drawGraphPanel() {
+    const PanelLayout layout = panelLayout(mPresenter->width());
+    ImGui::SetNextWindowPos(ImVec2(4, layout.top), ImGuiCond_FirstUseEver);
+    ImGui::SetNextWindowSize(ImVec2(layout.width, 200), ImGuiCond_FirstUseEver);
+    ImGui::SetNextWindowCollapsed(layout.collapsed, ImGuiCond_FirstUseEver);
+    if (ImGui::Begin("Graph")) {
+        const std::string& current = mSlots[mActive].entry.name;
+        if (ImGui::BeginCombo("graph", current.c_str())) {
+            for (size_t i = 0; i < mSlots.size(); ++i) {
+                const bool selected = i == mActive;
+                if (ImGui::Selectable(mSlots[i].entry.name.c_str(), selected) && !selected) mPendingSelect = i;
+                if (ImGui::IsItemHovered() && !mSlots[i].entry.description.empty())
+                    ImGui::SetTooltip("%s", mSlots[i].entry.description.c_str());
+                if (selected) ImGui::SetItemDefaultFocus();
+            }
+            ImGui::EndCombo();
+        }
+        if (ImGui::Button(mPaused ? "Resume (P)" : "Pause (P)")) mPaused = !mPaused;
+        ImGui::SameLine();
+        if (ImGui::Button("Step (N)")) {
+            mPaused = true;
+            mStep = true;
+        }
+        ImGui::SameLine();
+        if (ImGui::Button("Screenshot (F12)"))
+            mPendingScreenshots.push_back(
+                (std::filesystem::path(mOptions.screenshotDir) / ("ghost-editor-" + std::to_string(mFrame) + ".png"))
+                    .string());
+        ImGui::Separator();
+        ImGuiUi ui;
+        mSlots[mActive].renderer->renderUI(ui);
+    }
+    ImGui::End();
+}
+
+void Editor::drawProfilerPanel() {
+    const PanelLayout layout = panelLayout(mPresenter->width());
+    ImGui::SetNextWindowPos(ImVec2(float(mPresenter->width()) - layout.width - 4.f, layout.top),
+                            ImGuiCond_FirstUseEver);
+    ImGui::SetNextWindowSize(ImVec2(layout.width, 300), ImGuiCond_FirstUseEver);
+    ImGui::SetNextWindowCollapsed(layout.collapsed, ImGuiCond_FirstUseEver);
+    if (ImGui::Begin("Profiler")) {
+        static bool showPlots = true;
+        ImGui::Checkbox("history plots", &showPlots);
+        ImGui::SameLine();
+        ImGui::TextDisabled("(ms: last / mean of %zu)", kAverageFrames);
+        for (const auto& event : mProfiler.eventNames()) {
+            const auto values = mProfiler.recentValues(event, kHistoryFrames);
+            if (values.empty()) continue;
+            const double mean = mProfiler.recentMean(event, kAverageFrames);
+            const std::string label = shortEventName(event);
+            ImGui::Text("%s: %.3f / %.3f", label.c_str(), double(values.back()), mean);
+            if (showPlots) {
+                float maxValue = 0.f;
+                for (float v : values) maxValue = std::max(maxValue, v);
+                ImGui::PushID(event.c_str());
+                ImGui::PlotLines("##history", values.data(), int(values.size()), 0, nullptr, 0.f,
+                                 std::max(maxValue * 1.1f, 1e-3f),
+                                 ImVec2(ImGui::GetContentRegionAvail().x, 32.f));  // 1.86: no negative widths
+                ImGui::PopID();
+            }
+        }
+        if (!mTimer->supported()) ImGui::TextDisabled("GPU timestamps are not supported on this device");
+    }
+    ImGui::End();
+}
+
+void Editor::drawCameraPanel() {
+    const PanelLayout layout = panelLayout(mPresenter->width());
+    ImGui::SetNextWindowPos(ImVec2(4, layout.top + (layout.collapsed ? 24.f : 210.f)), ImGuiCond_FirstUseEver);
+    ImGui::SetNextWindowSize(ImVec2(layout.width, 170), ImGuiCond_FirstUseEver);
+    ImGui::SetNextWindowCollapsed(true, ImGuiCond_FirstUseEver);
+    if (ImGui::Begin("Camera")) {
+        CameraState cam = mCamera.camera();
+        bool changed = false;
+        changed |= ImGui::DragFloat3("position", cam.position.data(), 0.01f);
+        changed |= ImGui::DragFloat3("target", cam.target.data(), 0.01f);
+        changed |= ImGui::SliderFloat("fov y", &cam.fovYDegrees, 10.f, 120.f, "%.1f deg");
+        ImGui::SliderFloat("move speed", &mCamera.moveSpeed, 0.1f, 20.f, "%.2f", ImGuiSliderFlags_Logarithmic);
+        if (ImGui::Button("Reset")) {
+            cam = mDefaultCamera;
+            changed = true;
+        }
+        if (changed) {
+            mCamera.set(cam);
+            mCameraChanged = true;
+        }
+        ImGui::TextDisabled("left-drag orbit, right-drag look, wheel dolly, WASD/QE fly");
+    }
+    ImGui::End();
+}
+
+}  // namespace ghost::editor

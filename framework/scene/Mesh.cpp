@@ -1,0 +1,297 @@
+// Mesh: glTF 2.0 -> world-space indexed triangles and factor-only materials.
+#include "scene/Mesh.h"
+
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
+#include <cstring>
+
+#include "core/Error.h"
+#include "core/File.h"
+#include "core/Log.h"
+#include "scene/TinyGltf.h"
+
+namespace ghost {
+
+namespace fs = std::filesystem;
+
+Bounds3f TriangleMesh::bounds() const {
+    Bounds3f b;
+    for (const Vertex& v : vertices) b.expand(v.position);
+    return b;
+}
+
+void TriangleMesh::append(const TriangleMesh& o) {
+    const uint32_t vOffset = uint32_t(vertices.size()), mOffset = uint32_t(materials.size());
+    vertices.insert(vertices.end(), o.vertices.begin(), o.vertices.end());
+    for (uint32_t i : o.indices) indices.push_back(i + vOffset);
+    for (uint32_t m : o.materialIds) materialIds.push_back(m + mOffset);
+    materials.insert(materials.end(), o.materials.begin(), o.materials.end());
+    materialDoubleSided.insert(materialDoubleSided.end(), o.materialDoubleSided.begin(), o.materialDoubleSided.end());
+}
+
+const std::vector<std::string>& supportedGltfExtensions() {
+    // Material extensions whose absence changes only shading details; emissive strength is applied.
+    static const std::vector<std::string> kSupported = {"KHR_materials_emissive_strength", "KHR_materials_ior",
+                                                        "KHR_materials_specular"};
+    return kSupported;
+}
+
+namespace {
+
+// Images are never decoded; the callback keeps tinygltf from asking for stb.
+bool skipImage(tinygltf::Image*, const int, std::string*, std::string*, int, int, const unsigned char*, int, void*) {
+    return true;
+}
+
+// Buffers of a .gltf that point to files must exist; say which one is missing before tinygltf does.
+void checkExternalBuffers(const fs::path& path, const std::string& pre) {
+    nlohmann::json j;
+    try {
+        j = nlohmann::json::parse(readTextFile(path));
+    } catch (const nlohmann::json::parse_error& e) {
+        fail(pre, "glTF '", path.string(), "': not valid JSON (", e.what(), ")");
+    }
+    if (!j.is_object() || !j.contains("buffers") || !j["buffers"].is_array()) return;
+    for (size_t i = 0; i < j["buffers"].size(); ++i) {
+        const auto& b = j["buffers"][i];
+        if (!b.is_object() || !b.contains("uri") || !b["uri"].is_string()) continue;
+        std::string uri = b["uri"].get<std::string>();
+        if (uri.rfind("data:", 0) == 0) continue;
+        fs::path file = path.parent_path() / uri;
+        if (!fs::exists(file))
+            fail(pre, "glTF '", path.string(), "': buffers[", i, "] refers to '", uri, "', which is missing (looked for '",
+                 file.string(), "')");
+    }
+}
+
+float4x4 nodeMatrix(const tinygltf::Node& n) {
+    if (n.matrix.size() == 16) {
+        float4x4 m;  // glTF matrices are column-major
+        for (int c = 0; c < 4; ++c)
+            for (int r = 0; r < 4; ++r) m.m[r][c] = float(n.matrix[size_t(c * 4 + r)]);
+        return m;
+    }
+    float4x4 T, R, S;
+    if (n.translation.size() == 3)
+        T = float4x4::translate({float(n.translation[0]), float(n.translation[1]), float(n.translation[2])});
+    if (n.scale.size() == 3) S = float4x4::scale({float(n.scale[0]), float(n.scale[1]), float(n.scale[2])});
+    if (n.rotation.size() == 4) {
+        // Unit quaternion (x, y, z, w) to a rotation matrix.
+        float x = float(n.rotation[0]), y = float(n.rotation[1]), z = float(n.rotation[2]), w = float(n.rotation[3]);
+        R.m[0][0] = 1 - 2 * (y * y + z * z), R.m[0][1] = 2 * (x * y - z * w), R.m[0][2] = 2 * (x * z + y * w);
+        R.m[1][0] = 2 * (x * y + z * w), R.m[1][1] = 1 - 2 * (x * x + z * z), R.m[1][2] = 2 * (y * z - x * w);
+        R.m[2][0] = 2 * (x * z - y * w), R.m[2][1] = 2 * (y * z + x * w), R.m[2][2] = 1 - 2 * (x * x + y * y);
+    }
+    return T * R * S;
+}
+
+struct Loader {
+    const tinygltf::Model& model;
+    std::string where;  // "glTF 'file'"
+    TriangleMesh out;
+
+    // Byte pointer and stride of an accessor's elements, checked against its buffer.
+    const uint8_t* accessorData(int index, size_t elementSize, size_t& stride, size_t& count) const {
+        if (index < 0 || size_t(index) >= model.accessors.size()) fail(where, ": accessor ", index, " does not exist");
+        const tinygltf::Accessor& a = model.accessors[size_t(index)];
+        if (a.sparse.isSparse) fail(where, ": accessor ", index, " is sparse; sparse accessors are not supported");
+        if (a.bufferView < 0 || size_t(a.bufferView) >= model.bufferViews.size())
+            fail(where, ": accessor ", index, " has no buffer view");
+        const tinygltf::BufferView& view = model.bufferViews[size_t(a.bufferView)];
+        if (view.buffer < 0 || size_t(view.buffer) >= model.buffers.size())
+            fail(where, ": buffer view ", a.bufferView, " refers to a missing buffer");
+        const tinygltf::Buffer& buffer = model.buffers[size_t(view.buffer)];
+        stride = view.byteStride ? view.byteStride : elementSize;
+        count = a.count;
+        const size_t begin = view.byteOffset + a.byteOffset;
+        const size_t end = count == 0 ? begin : begin + stride * (count - 1) + elementSize;
+        if (end > view.byteOffset + view.byteLength || end > buffer.data.size())
+            fail(where, ": accessor ", index, " reads past the end of buffer ", view.buffer, " (", buffer.data.size(),
+                 " bytes)");
+        return buffer.data.data() + begin;
+    }
+
+    std::vector<float3> readVec3(int index, const char* what) const {
+        const tinygltf::Accessor& a = model.accessors.at(size_t(index));
+        if (a.componentType != TINYGLTF_COMPONENT_TYPE_FLOAT || a.type != TINYGLTF_TYPE_VEC3)
+            fail(where, ": accessor ", index, " (", what, ") must hold float VEC3 values");
+        size_t stride, count;
+        const uint8_t* p = accessorData(index, 12, stride, count);
+        std::vector<float3> v(count);
+        for (size_t i = 0; i < count; ++i) std::memcpy(&v[i], p + i * stride, 12);
+        return v;
+    }
+
+    std::vector<float2> readUv(int index) const {
+        const tinygltf::Accessor& a = model.accessors.at(size_t(index));
+        if (a.componentType != TINYGLTF_COMPONENT_TYPE_FLOAT || a.type != TINYGLTF_TYPE_VEC2) return {};
+        size_t stride, count;
+        const uint8_t* p = accessorData(index, 8, stride, count);
+        std::vector<float2> v(count);
+        for (size_t i = 0; i < count; ++i) std::memcpy(&v[i], p + i * stride, 8);
+        return v;
+    }
+
+    std::vector<uint32_t> readIndices(int index) const {
+        const tinygltf::Accessor& a = model.accessors.at(size_t(index));
+        size_t size = a.componentType == TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE    ? 1
+                      : a.componentType == TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT ? 2
+                      : a.componentType == TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT   ? 4
+                                                                                  : 0;
+        if (size == 0 || a.type != TINYGLTF_TYPE_SCALAR)
+            fail(where, ": accessor ", index, " (indices) must hold unsigned byte, short or int scalars");
+        size_t stride, count;
+        const uint8_t* p = accessorData(index, size, stride, count);
+        std::vector<uint32_t> v(count);
+        for (size_t i = 0; i < count; ++i) {
+            const uint8_t* e = p + i * stride;
+            if (size == 1) v[i] = e[0];
+            else if (size == 2) { uint16_t s; std::memcpy(&s, e, 2); v[i] = s; }
+            else std::memcpy(&v[i], e, 4);
+        }
+        return v;
+    }
+
+    void readMaterials() {
+        for (const tinygltf::Material& m : model.materials) {
+            Material mat;
+            const auto& pbr = m.pbrMetallicRoughness;
+            if (pbr.baseColorFactor.size() >= 3)
+                mat.baseColor = {float(pbr.baseColorFactor[0]), float(pbr.baseColorFactor[1]), float(pbr.baseColorFactor[2])};
+            mat.metallic = float(pbr.metallicFactor);
+            mat.roughness = float(pbr.roughnessFactor);
+            float strength = 1.f;
+            if (auto it = m.extensions.find("KHR_materials_emissive_strength"); it != m.extensions.end())
+                if (it->second.Has("emissiveStrength") && it->second.Get("emissiveStrength").IsNumber())
+                    strength = float(it->second.Get("emissiveStrength").GetNumberAsDouble());
+            if (m.emissiveFactor.size() == 3)
+                mat.emission = float3{float(m.emissiveFactor[0]), float(m.emissiveFactor[1]), float(m.emissiveFactor[2])} *
+                               strength;
+            out.materials.push_back(mat);
+            out.materialDoubleSided.push_back(m.doubleSided ? 1 : 0);
+        }
+        out.materials.push_back(Material{});  // the default material, for primitives without one
+        out.materialDoubleSided.push_back(0);
+    }
+
+    void addPrimitive(const tinygltf::Primitive& prim, const float4x4& M, size_t meshIndex) {
+        if (prim.mode != TINYGLTF_MODE_TRIANGLES && prim.mode != -1) {
+            log::warn(where, ": mesh ", meshIndex, " has a primitive of mode ", prim.mode, " (not triangles), skipped");
+            return;
+        }
+        auto pos = prim.attributes.find("POSITION");
+        if (pos == prim.attributes.end()) fail(where, ": mesh ", meshIndex, " has a primitive without POSITION");
+        std::vector<float3> P = readVec3(pos->second, "POSITION");
+        std::vector<float3> N;
+        if (auto n = prim.attributes.find("NORMAL"); n != prim.attributes.end()) N = readVec3(n->second, "NORMAL");
+        std::vector<float2> UV;
+        if (auto t = prim.attributes.find("TEXCOORD_0"); t != prim.attributes.end()) UV = readUv(t->second);
+        std::vector<uint32_t> I;
+        if (prim.indices >= 0) {
+            I = readIndices(prim.indices);
+        } else {
+            I.resize(P.size());
+            for (size_t i = 0; i < I.size(); ++i) I[i] = uint32_t(i);
+        }
+        if (I.size() % 3 != 0) fail(where, ": mesh ", meshIndex, " has an index count not divisible by 3");
+        for (uint32_t i : I)
+            if (i >= P.size()) fail(where, ": mesh ", meshIndex, " has index ", i, " past its ", P.size(), " vertices");
+
+        // Transform to world space; normals by the inverse transpose; mirror transforms flip the winding.
+        const float4x4 normalM = M.inverse().transposed();
+        const bool flip = dot(cross(M.transformVector({1, 0, 0}), M.transformVector({0, 1, 0})), M.transformVector({0, 0, 1})) < 0;
+        const uint32_t base = uint32_t(out.vertices.size());
+        for (size_t i = 0; i < P.size(); ++i) {
+            Vertex v;
+            v.position = M.transformPoint(P[i]);
+            if (i < N.size()) {
+                float3 n = normalM.transformVector(N[i]);
+                v.normal = length(n) > 0 ? normalize(n) : float3{0, 1, 0};
+            }
+            if (i < UV.size()) v.u = UV[i].x, v.v = UV[i].y;
+            out.vertices.push_back(v);
+        }
+        const uint32_t material =
+            prim.material >= 0 && size_t(prim.material) < model.materials.size() ? uint32_t(prim.material)
+                                                                                 : uint32_t(model.materials.size());
+        for (size_t t = 0; t < I.size(); t += 3) {
+            uint32_t a = base + I[t], b = base + I[t + 1], c = base + I[t + 2];
+            if (flip) std::swap(b, c);
+            out.indices.insert(out.indices.end(), {a, b, c});
+            out.materialIds.push_back(material);
+            if (N.empty()) {
+                // No normals in the file: use the face normal on each corner (last writer wins on shared vertices).
+                float3 n = cross(out.vertices[b].position - out.vertices[a].position,
+                                 out.vertices[c].position - out.vertices[a].position);
+                if (length(n) > 0) n = normalize(n);
+                out.vertices[a].normal = out.vertices[b].normal = out.vertices[c].normal = n;
+            }
+        }
+    }
+
+    void visit(int nodeIndex, const float4x4& parent, int depth) {
+        if (nodeIndex < 0 || size_t(nodeIndex) >= model.nodes.size()) fail(where, ": node ", nodeIndex, " does not exist");
+        if (depth > 256) fail(where, ": node hierarchy deeper than 256 levels (a cycle?)");
+        const tinygltf::Node& node = model.nodes[size_t(nodeIndex)];
+        const float4x4 M = parent * nodeMatrix(node);
+        if (node.mesh >= 0) {
+            if (size_t(node.mesh) >= model.meshes.size()) fail(where, ": node ", nodeIndex, " refers to a missing mesh");
+            for (const tinygltf::Primitive& prim : model.meshes[size_t(node.mesh)].primitives)
+                addPrimitive(prim, M, size_t(node.mesh));
+        }
+        for (int child : node.children) visit(child, M, depth + 1);
+    }
+};
+
+}  // namespace
+
+TriangleMesh loadGltf(const fs::path& path, const float4x4& transform, const std::string& context) {
+    const std::string pre = context.empty() ? "" : context + ": ";
+    const std::string where = pre + "glTF '" + path.string() + "'";
+    if (!fs::exists(path)) fail(where, ": file not found");
+    std::string ext = path.extension().string();
+    std::transform(ext.begin(), ext.end(), ext.begin(), ::tolower);
+    if (ext != ".gltf" && ext != ".glb") fail(where, ": expected a .gltf or .glb file");
+    if (ext == ".gltf") checkExternalBuffers(path, pre);
+
+    tinygltf::TinyGLTF gltf;
+    gltf.SetImageLoader(&skipImage, nullptr);
+    tinygltf::Model model;
+    std::string err, warn;
+    const bool ok = ext == ".glb" ? gltf.LoadBinaryFromFile(&model, &err, &warn, path.string())
+                                  : gltf.LoadASCIIFromFile(&model, &err, &warn, path.string());
+    if (!ok) {
+        while (!err.empty() && err.back() == '\n') err.pop_back();
+        fail(where, ": cannot load (", err.empty() ? "unknown error" : err, ")");
+    }
+
+    // Required extensions change how the data must be read: refuse those this loader does not implement.
+    for (const std::string& e : model.extensionsRequired) {
+        const auto& supported = supportedGltfExtensions();
+        if (std::find(supported.begin(), supported.end(), e) == supported.end()) {
+            std::string list;
+            for (const auto& s : supported) list += (list.empty() ? "" : ", ") + s;
+            fail(where, ": requires extension '", e, "', which this loader does not support (supported: ", list, ")");
+        }
+    }
+
+    Loader loader{model, where, {}};
+    loader.readMaterials();
+    if (!model.scenes.empty()) {
+        const size_t s = model.defaultScene >= 0 && size_t(model.defaultScene) < model.scenes.size() ? size_t(model.defaultScene) : 0;
+        for (int n : model.scenes[s].nodes) loader.visit(n, transform, 0);
+    } else {
+        // No scene: every node that is nobody's child is a root.
+        std::vector<bool> isChild(model.nodes.size(), false);
+        for (const auto& n : model.nodes)
+            for (int c : n.children)
+                if (c >= 0 && size_t(c) < isChild.size()) isChild[size_t(c)] = true;
+        for (size_t n = 0; n < model.nodes.size(); ++n)
+            if (!isChild[n]) loader.visit(int(n), transform, 0);
+    }
+    if (loader.out.triangleCount() == 0) log::warn(where, ": no triangles");
+    return std::move(loader.out);
+}
+
+}  // namespace ghost

@@ -1,0 +1,217 @@
+// The editor end to end, under a virtual display it starts itself (xvfb-run): it renders frames at 320x240 with
+// validation on, switches graph, saves screenshots before and after, and exits 0 with no validation message.
+// The screenshots must be non-blank and differ; a second run without panels (--no-ui) shows that the panels are
+// drawn over the rendered image (same image where there is no panel, different where there is), that pause
+// freezes the image, and that a window resize rebuilds the swapchain (the last screenshot has the new size). The
+// profile capture written at exit holds the selected graph's GPU pass times.
+#include <gtest/gtest.h>
+#include <png.h>
+
+#include <nlohmann/json.hpp>
+
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include <sys/wait.h>
+#include <unistd.h>
+
+namespace fs = std::filesystem;
+
+namespace {
+
+struct Png {
+    uint32_t width = 0, height = 0;
+    std::vector<uint8_t> rgba;
+    const uint8_t* at(uint32_t x, uint32_t y) const { return &rgba[(size_t(y) * width + x) * 4]; }
+};
+
+Png readPng(const fs::path& path) {
+    Png out;
+    png_image image{};
+    image.version = PNG_IMAGE_VERSION;
+    if (!png_image_begin_read_from_file(&image, path.c_str())) {
+        ADD_FAILURE() << "cannot read " << path << ": " << image.message;
+        return out;
+    }
+    image.format = PNG_FORMAT_RGBA;
+    out.width = image.width;
+    out.height = image.height;
+    out.rgba.resize(PNG_IMAGE_SIZE(image));
+    if (!png_image_finish_read(&image, nullptr, out.rgba.data(), 0, nullptr)) {
+        ADD_FAILURE() << "cannot decode " << path << ": " << image.message;
+        out = {};
+    }
+    return out;
+}
+
+// Standard deviation of the luminance: 0 for a blank (single-colour) image.
+double luminanceStdDev(const Png& p) {
+    double sum = 0, sum2 = 0;
+    const size_t n = size_t(p.width) * p.height;
+    for (size_t i = 0; i < n; ++i) {
+        const uint8_t* c = &p.rgba[i * 4];
+        const double y = 0.2126 * c[0] + 0.7152 * c[1] + 0.0722 * c[2];
+        sum += y;
+        sum2 += y * y;
+    }
+    const double mean = sum / double(n);
+    return std::sqrt(std::max(0.0, sum2 / double(n) - mean * mean));
+}
+
+// Fraction of pixels in [x0,x1) x [y0,y1) whose RGB differ by more than `tolerance` in any channel.
+double differingFraction(const Png& a, const Png& b, uint32_t x0, uint32_t y0, uint32_t x1, uint32_t y1,
+                         int tolerance = 2) {
+    size_t differ = 0, total = 0;
+    for (uint32_t y = y0; y < y1; ++y)
+        for (uint32_t x = x0; x < x1; ++x, ++total) {
+            const uint8_t *p = a.at(x, y), *q = b.at(x, y);
+            for (int c = 0; c < 3; ++c)
+                if (std::abs(int(p[c]) - int(q[c])) > tolerance) {
+                    differ++;
+                    break;
+                }
+        }
+    return total ? double(differ) / double(total) : 0.0;
+}
+
+std::string readFile(const fs::path& p) {
+    std::ifstream f(p);
+    std::stringstream s;
+    s << f.rdbuf();
+    return s.str();
+}
+
+bool haveXvfbRun() {
+    return std::system("command -v xvfb-run > /dev/null 2>&1") == 0;
+}
+
+// Runs the editor under xvfb-run with `args`; returns its exit status, output in `log`.
+int runEditor(const fs::path& dir, const std::string& args, const std::string& logName, std::string& log) {
+    const fs::path logPath = dir / logName;
+    const std::string cmd = "cd '" + dir.string() + "' && timeout 180 xvfb-run -a -s '-screen 0 1280x800x24' '" +
+                            std::string(GHOST_EDITOR_BIN) + "' " + args + " > '" + logPath.string() + "' 2>&1";
+    const int status = std::system(cmd.c_str());
+    log = readFile(logPath);
+    return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+class EditorXvfb : public ::testing::Test {
+protected:
+    void SetUp() override {
+        if (!haveXvfbRun())
+            GTEST_SKIP() << "xvfb-run is not installed (on Debian: apt-get install xvfb xauth); the editor test "
+                            "needs a virtual display";
+        dir = fs::temp_directory_path() / ("ghost_editor_test_" + std::to_string(::getpid()));
+        fs::remove_all(dir);
+        fs::create_directories(dir);
+    }
+    void TearDown() override {
+        if (dir.empty()) return;
+        if (HasFailure())
+            std::printf("editor test files kept in %s\n", dir.c_str());
+        else
+            fs::remove_all(dir);
+    }
+    fs::path dir;
+};
+
+void expectCleanRun(int status, const std::string& log) {
+    EXPECT_EQ(status, 0) << log;
+    EXPECT_NE(log.find("ghost-editor: validation messages: 0"), std::string::npos) << log;
+    EXPECT_EQ(log.find("[vulkan validation]"), std::string::npos) << log;
+}
+
+}  // namespace
+
+TEST_F(EditorXvfb, SwitchesGraphAndDrawsPanels) {
+    // Run 1: panels on; switch graph at frame 3; screenshots of frame 2 (before) and 4 (after).
+    std::string log;
+    int status = runEditor(dir,
+                           "--validation --res 320x240 --no-vsync --switch-graph test-pattern-cool --at-frame 3 "
+                           "--screenshot-at 2:before.png --screenshot-at 4:after.png --frames 8 "
+                           "--profile profile.json",
+                           "ui.log", log);
+    expectCleanRun(status, log);
+    EXPECT_NE(log.find("graph: test-pattern-cool (frame 3)"), std::string::npos) << log;
+    ASSERT_TRUE(fs::exists(dir / "before.png") && fs::exists(dir / "after.png")) << log;
+
+    // The profiler got the new graph's pass times from the GPU timer (frames 3..7) and the editor's own scopes.
+    ASSERT_TRUE(fs::exists(dir / "profile.json")) << log;
+    const auto profile = nlohmann::json::parse(readFile(dir / "profile.json"));
+    const auto& events = profile.at("events");
+    for (const char* e : {"/frame/test-pattern-cool/TestPattern/gpu_time", "/frame/editor/present/gpu_time"}) {
+        ASSERT_TRUE(events.contains(e)) << e << " missing from\n" << profile.dump(1);
+        EXPECT_EQ(events.at(e).at("records").size(), 5u) << e;
+    }
+    EXPECT_FALSE(events.contains("/frame/test-pattern/TestPattern/gpu_time")) << "events survived the switch";
+
+    // Run 2: no panels; the same frame 2 (rendering is a function of the frame number), then a resize.
+    std::string logNoUi;
+    status = runEditor(dir,
+                       "--validation --res 320x240 --no-vsync --no-ui --screenshot-at 1:frame1-noui.png "
+                       "--screenshot-at 2:before-noui.png --pause-at 3 --screenshot-at 4:paused-noui.png "
+                       "--resize-at 5:400x300 --screenshot-at 6:resized.png --exit",
+                       "noui.log", logNoUi);
+    expectCleanRun(status, logNoUi);
+    for (const char* f : {"frame1-noui.png", "before-noui.png", "paused-noui.png", "resized.png"})
+        ASSERT_TRUE(fs::exists(dir / f)) << f << " missing\n" << logNoUi;
+
+    const Png before = readPng(dir / "before.png"), after = readPng(dir / "after.png");
+    const Png plain = readPng(dir / "before-noui.png"), resized = readPng(dir / "resized.png");
+    ASSERT_EQ(before.width, 320u);
+    ASSERT_EQ(before.height, 240u);
+    ASSERT_EQ(after.width, 320u);
+    ASSERT_EQ(plain.width, 320u);
+    ASSERT_EQ(plain.height, 240u);
+
+    // Non-blank, and the switch changed the picture.
+    EXPECT_GT(luminanceStdDev(before), 10.0);
+    EXPECT_GT(luminanceStdDev(after), 10.0);
+    EXPECT_GT(luminanceStdDev(plain), 10.0);
+    const double switched = differingFraction(before, after, 0, 0, 320, 240);
+    EXPECT_GT(switched, 0.5) << "graph switch changed only " << switched * 100 << "% of the pixels";
+
+    // Panels: the status line (top-left) covers the image in the UI run; in a 320x240 window the panels start
+    // collapsed, so below their title bars (y >= 100) the rendered image shows unchanged; overall, panels cover
+    // part of the window but not all of it.
+    const double status_ = differingFraction(before, plain, 8, 8, 160, 20);
+    EXPECT_GT(status_, 0.3) << "status line region differs from the plain image in only " << status_ * 100 << "%";
+    const double below = differingFraction(before, plain, 0, 100, 320, 240);
+    EXPECT_LT(below, 0.01) << "the image below the panels differs from the plain one in " << below * 100 << "%";
+    const double overall = differingFraction(before, plain, 0, 0, 320, 240);
+    EXPECT_GT(overall, 0.1);
+    EXPECT_LT(overall, 0.9);
+
+    // Animation runs frame to frame; paused before frame 3, frame 4 still shows frame 2.
+    const Png frame1 = readPng(dir / "frame1-noui.png"), paused = readPng(dir / "paused-noui.png");
+    ASSERT_EQ(paused.width, 320u);
+    EXPECT_GT(differingFraction(frame1, plain, 0, 0, 320, 240), 0.01) << "the test pattern does not animate";
+    EXPECT_EQ(differingFraction(paused, plain, 0, 0, 320, 240, 0), 0.0) << "pause did not freeze the image";
+
+    // Resize: the swapchain was rebuilt at the new window size, and the renderer re-sized its output.
+    EXPECT_EQ(resized.width, 400u);
+    EXPECT_EQ(resized.height, 300u);
+    EXPECT_GT(luminanceStdDev(resized), 10.0);
+    EXPECT_NE(logNoUi.find("resize: 400x300"), std::string::npos) << logNoUi;
+}
+
+TEST_F(EditorXvfb, UnknownGraphFails) {
+    std::string log;
+    const int status = runEditor(dir, "--switch-graph no-such-graph --at-frame 1 --exit", "bad.log", log);
+    EXPECT_NE(status, 0) << log;
+    EXPECT_NE(log.find("unknown graph 'no-such-graph' (graphs: test-pattern, test-pattern-cool)"), std::string::npos)
+        << log;
+}
+
+TEST_F(EditorXvfb, BadFlagFails) {
+    std::string log;
+    const int status = runEditor(dir, "--screenshot-at nope", "flag.log", log);
+    EXPECT_NE(status, 0) << log;
+    EXPECT_NE(log.find("--screenshot-at"), std::string::npos) << log;
+}

@@ -1,0 +1,115 @@
+// VdbErrorTest: bad VDB input fails with messages a user can act on; double and half storage load.
+#include <gtest/gtest.h>
+#include <openvdb/openvdb.h>
+
+#include <fstream>
+
+#include "TestUtil.h"
+#include "core/File.h"
+#include "scene/VdbFile.h"
+
+using namespace ghost;
+using namespace ghost::test;
+namespace fs = std::filesystem;
+
+TEST(VdbErrors, MissingFile) {
+    EXPECT_EQ(errorOf([] { loadVdbGrids("/nonexistent/cloud.vdb", {"density"}); }),
+              "VDB '/nonexistent/cloud.vdb': file not found");
+    VdbLoadOptions o;
+    o.context = "scene 's.json': volumes[0] 'cloud'";
+    EXPECT_EQ(errorOf([&] { loadVdbGrids("/nonexistent/cloud.vdb", {"density"}, o); }),
+              "scene 's.json': volumes[0] 'cloud': VDB '/nonexistent/cloud.vdb': file not found");
+}
+
+TEST(VdbErrors, NotAVdbFile) {
+    fs::path p = tempDir("vdb") / "text.vdb";
+    writeTextFile(p, "this is not a VDB file, just text that is long enough to fill a header\n");
+    std::string e = errorOf([&] { loadVdbGrids(p, {"density"}); });
+    EXPECT_CONTAINS(e, "VDB '" + p.string() + "': not a readable OpenVDB file");
+    EXPECT_CONTAINS(errorOf([&] { readVdbFileInfo(p); }), "not a readable OpenVDB file");
+}
+
+TEST(VdbErrors, TruncatedFile) {
+    std::vector<uint8_t> bytes = readBinaryFile(sharedAsset("vdb/vpt_dragon_fog.vdb"));
+    for (double fraction : {0.5, 0.02}) {
+        fs::path p = tempDir("vdb") / ("truncated_" + std::to_string(int(fraction * 100)) + ".vdb");
+        writeBinaryFileAtomic(p, bytes.data(), size_t(double(bytes.size()) * fraction));
+        std::string e = errorOf([&] { loadVdbGrids(p, {"density"}); });
+        SCOPED_TRACE(e);
+        EXPECT_CONTAINS(e, p.string());
+        EXPECT_TRUE(e.find("truncated or corrupt") != std::string::npos || e.find("not a readable OpenVDB file") != std::string::npos);
+    }
+}
+
+TEST(VdbErrors, MissingGridListsTheGridsThatAre) {
+    fs::path cloud = sharedAsset("vdb/wdas_cloud_sixteenth.vdb");
+    EXPECT_EQ(errorOf([&] { loadVdbGrids(cloud, {"smoke"}); }),
+              "grid 'smoke' not found in '" + cloud.string() + "' (grids: density)");
+    fs::path fire = sharedAsset("vdb/embergen_fire_a_50.vdb");
+    EXPECT_CONTAINS(errorOf([&] { loadVdbGrids(fire, {"density"}); }), "(grids: flames, temperature)");
+}
+
+namespace {
+fs::path writeMixedFile() {
+    openvdb::initialize();
+    fs::path p = tempDir("vdb") / "mixed.vdb";
+    auto vel = openvdb::Vec3SGrid::create();
+    vel->setName("velocity");
+    vel->tree().setValue(openvdb::Coord(1, 2, 3), openvdb::Vec3s(1, 0, 0));
+    auto dbl = openvdb::DoubleGrid::create(0.0);
+    dbl->setName("density");
+    dbl->tree().setValue(openvdb::Coord(4, 5, 6), 0.25);
+    dbl->tree().setValue(openvdb::Coord(4, 5, 7), 0.75);
+    dbl->setTransform(openvdb::math::Transform::createLinearTransform(0.5));
+    auto half = openvdb::FloatGrid::create(0.f);
+    half->setName("halfDensity");
+    half->tree().setValue(openvdb::Coord(0, 0, 0), 0.5f);
+    half->setSaveFloatAsHalf(true);
+    openvdb::io::File(p.string()).write({vel, dbl, half});
+    return p;
+}
+}  // namespace
+
+TEST(VdbErrors, VectorGridWhereAScalarIsExpected) {
+    fs::path p = writeMixedFile();
+    EXPECT_EQ(errorOf([&] { loadVdbGrids(p, {"velocity"}); }),
+              "grid 'velocity' in '" + p.string() + "' holds vec3s values; expected a scalar grid (float or half)");
+    VdbFileInfo info = readVdbFileInfo(p);
+    ASSERT_EQ(info.grids.size(), 3u);
+    for (const VdbGridInfo& g : info.grids) {
+        EXPECT_EQ(g.scalar, g.name != "velocity");
+        if (g.name == "velocity") {
+            EXPECT_EQ(g.valueType, "vec3s");
+        }
+        if (g.name == "density") {
+            EXPECT_EQ(g.valueType, "double");
+        }
+        if (g.name == "halfDensity") {
+            EXPECT_TRUE(g.savedAsHalf);
+        }
+    }
+}
+
+TEST(VdbErrors, DoubleAndHalfGridsLoadAsFloat) {
+    fs::path p = writeMixedFile();
+    VdbLoadOptions o;
+    o.majorantGrid = "density";
+    VdbLoadResult r = loadVdbGrids(p, {"density", "halfDensity"}, o);
+    ASSERT_EQ(r.grids.size(), 2u);
+    EXPECT_EQ(r.grids[0].value({4, 5, 6}), 0.25f);
+    EXPECT_EQ(r.grids[0].value({4, 5, 7}), 0.75f);
+    EXPECT_EQ(r.grids[0].activeVoxelCount(), 2u);
+    EXPECT_NEAR(r.grids[0].indexToWorld().m[0][0], 0.5f, 1e-6f);
+    EXPECT_EQ(r.grids[1].value({0, 0, 0}), 0.5f);  // 0.5 is exact in half
+    ASSERT_TRUE(r.majorant.has_value());
+    EXPECT_EQ(r.majorant->maxValue(), 0.75f);
+    EXPECT_EQ(r.majorant->lookup({4.f, 5.f, 6.5f}), 0.75f);
+}
+
+TEST(VdbErrors, GridOverTheStorageBufferLimitIsRefused) {
+    VdbLoadOptions o;
+    o.maxGridBytes = uint64_t(1) << 20;
+    std::string e = errorOf([&] { loadVdbGrids(sharedAsset("vdb/wdas_cloud_sixteenth.vdb"), {"density"}, o); });
+    EXPECT_CONTAINS(e, "grid 'density' in '");
+    EXPECT_CONTAINS(e, "over the device's storage-buffer limit of 1 MiB (maxStorageBufferRange)");
+}
