@@ -49,6 +49,12 @@ ShaderVars::Var ShaderVars::operator[](const std::string& name) {
     fail("program '", mPipeline->name(), "': no variable '", name, "' (variables: ", refl.bindingNames(), ")");
 }
 
+bool ShaderVars::has(const std::string& name) const {
+    const auto& refl = mPipeline->reflection();
+    if (refl.find(name)) return true;
+    return refl.pushConstants && (name == refl.pushConstantName || name == refl.pushConstants->typeName);
+}
+
 void ShaderVars::checkComplete() const {
     const auto& refl = mPipeline->reflection();
     for (size_t i = 0; i < refl.bindings.size(); ++i) {

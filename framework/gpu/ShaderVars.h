@@ -67,6 +67,9 @@ public:
     };
 
     Var operator[](const std::string& name);
+    // Whether the program declares a variable (binding or push-constant block) of that name; lets shared code
+    // (e.g. the scene) bind only what a kernel uses.
+    bool has(const std::string& name) const;
 
     const ComputePipeline& pipeline() const { return *mPipeline; }
     const std::shared_ptr<ComputePipeline>& pipelinePtr() const { return mPipeline; }
