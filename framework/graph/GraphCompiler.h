@@ -13,7 +13,7 @@ namespace ghost::graph {
 
 struct CompileOptions {
     uint32_t width = 64, height = 64;
-    scene::Scene* scene = nullptr;
+    Scene* scene = nullptr;
     const PassRegistry* registry = nullptr;  // nullptr = PassRegistry::global()
 };
 

@@ -20,7 +20,7 @@ void GraphRunner::setResolution(uint32_t width, uint32_t height) {
     mHeight = height;
 }
 
-void GraphRunner::setScene(scene::Scene* scene) {
+void GraphRunner::setScene(Scene* scene) {
     if (scene == mScene) return;
     mScene = scene;
     mSceneChanged = true;

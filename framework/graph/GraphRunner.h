@@ -20,7 +20,7 @@ public:
     ~GraphRunner();
 
     void setResolution(uint32_t width, uint32_t height);
-    void setScene(scene::Scene* scene);
+    void setScene(Scene* scene);
     void setSeed(uint32_t seed) { mSeed = seed; }
     void setTime(double seconds) { mTime = seconds; }
     // The next frame starts with invalid history (accumulation restarts).
@@ -55,7 +55,7 @@ private:
     std::unique_ptr<ExecutionPlan> mPlan;
     std::unique_ptr<gpu::CommandList> mLists[2];
     uint32_t mWidth = 64, mHeight = 64;
-    scene::Scene* mScene = nullptr;
+    Scene* mScene = nullptr;
     bool mSceneChanged = false;
     uint32_t mSeed = 0;
     double mTime = 0;

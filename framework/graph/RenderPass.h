@@ -13,7 +13,7 @@
 #include "gpu/Gpu.h"
 #include "graph/RenderPassReflection.h"
 
-namespace ghost::scene {
+namespace ghost {
 class Scene;
 }
 
@@ -32,7 +32,7 @@ struct RenderContext {
     uint64_t globalFrame = 0; // frames rendered by the runner, across recompiles
     uint32_t seed = 0;        // the run's seed (ghost-render --seed); passes mix it into their random streams
     double time = 0.0;        // scene time in seconds
-    scene::Scene* scene = nullptr;
+    Scene* scene = nullptr;
 };
 
 // The resources of one pass for one frame, by field name.
@@ -79,7 +79,7 @@ public:
     virtual void execute(RenderContext& ctx, const RenderData& data) = 0;
     // Returns true when a property changed (the graph then resets accumulation and history).
     virtual bool renderUI(Ui&) { return false; }
-    virtual void setScene(scene::Scene*) {}
+    virtual void setScene(Scene*) {}
     virtual Properties properties() const = 0;
     // Passes with side effects (e.g. writing files) are never culled.
     virtual bool hasSideEffects() const { return false; }
