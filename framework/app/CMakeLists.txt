@@ -12,13 +12,12 @@ add_executable(ghost-render render/GhostRender.cpp)
 target_link_libraries(ghost-render PRIVATE ghost_passes ghost_graph ghost_warnings)
 target_compile_definitions(ghost-render PRIVATE GHOST_GIT_COMMIT="${GHOST_GIT_COMMIT}")
 
-# The editor. Its window-free parts (options, camera, GPU scope timer, test-pattern renderer) are a library the
+# The editor. Its window-free parts (options, camera, GPU scope timer) are a library the
 # tests use; the program itself needs GLFW and Dear ImGui (ghost_present, built with GHOST_BUILD_EDITOR).
 add_library(ghost_editor_core STATIC
   editor/CameraController.cpp
   editor/EditorOptions.cpp
   editor/ScopeTimer.cpp
-  editor/TestPatternRenderer.cpp
 )
 target_include_directories(ghost_editor_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(ghost_editor_core PUBLIC ghost_gpu PRIVATE ghost_warnings)
@@ -27,7 +26,8 @@ if(GHOST_BUILD_EDITOR)
     editor/GhostEditor.cpp
     editor/Editor.cpp
     editor/EditorPanels.cpp
+    editor/GraphRenderer.cpp
     editor/ImGuiUi.cpp
   )
-  target_link_libraries(ghost-editor PRIVATE ghost_editor_core ghost_present ghost_warnings)
+  target_link_libraries(ghost-editor PRIVATE ghost_editor_core ghost_present ghost_passes ghost_graph ghost_warnings)
 endif()

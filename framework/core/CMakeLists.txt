@@ -2,6 +2,7 @@ add_library(ghost_core STATIC
   Cli.cpp
   Error.cpp
   File.cpp
+  FileWatcher.cpp
   Image.cpp
   Log.cpp
   Profiler.cpp

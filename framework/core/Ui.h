@@ -16,6 +16,14 @@ public:
     virtual bool combo(const std::string& label, std::string& value, const std::vector<std::string>& options) = 0;
     virtual bool color(const std::string& label, float rgb[3]) = 0;
     virtual void text(const std::string& text) = 0;
+    // Text that must stand out (a failed shader compile, with file and line).
+    virtual void errorText(const std::string& text) { this->text(text); }
+    // A section title (a pass's name above its properties).
+    virtual void heading(const std::string& title) { text(title); }
+    virtual bool button(const std::string& label) {
+        (void)label;
+        return false;
+    }
 };
 
 }  // namespace ghost

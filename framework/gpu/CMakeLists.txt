@@ -14,6 +14,13 @@ target_link_libraries(ghost_gpu
   PUBLIC ghost_core Vulkan::Vulkan
   PRIVATE ghost_warnings OpenEXR::OpenEXR glslang::glslang glslang::SPIRV glslang::glslang-default-resource-limits SPIRV-Tools-opt
           SPIRV-Tools-static Threads::Threads)
+# NanoVDB's GLSL header (nanovdb/PNanoVDB.h, from Debian's libopenvdb-dev) becomes a default shader search path.
+find_path(GHOST_NANOVDB_INCLUDE_DIR NAMES nanovdb/PNanoVDB.h DOC "folder holding nanovdb/PNanoVDB.h (for shaders)")
+if(GHOST_NANOVDB_INCLUDE_DIR)
+  target_compile_definitions(ghost_gpu PRIVATE GHOST_SHADER_EXTRA_INCLUDE_DIR="${GHOST_NANOVDB_INCLUDE_DIR}")
+else()
+  message(WARNING "nanovdb/PNanoVDB.h not found: shaders that read volumes will not compile")
+endif()
 
 # Presentation and Dear ImGui (the editor): a separate library so ghost_gpu itself needs no window system.
 if(GHOST_BUILD_EDITOR)

@@ -168,6 +168,14 @@ struct Reader {
 
 }  // namespace
 
+std::vector<fs::path> ShaderCompiler::defaultSearchPaths() {
+    std::vector<fs::path> paths{fs::path(GHOST_SOURCE_DIR) / "shaders"};
+#ifdef GHOST_SHADER_EXTRA_INCLUDE_DIR
+    paths.emplace_back(GHOST_SHADER_EXTRA_INCLUDE_DIR);
+#endif
+    return paths;
+}
+
 ShaderCompiler::ShaderCompiler(fs::path cacheDir, std::vector<fs::path> searchPaths)
     : mCacheDir(std::move(cacheDir)), mSearchPaths(std::move(searchPaths)) {}
 

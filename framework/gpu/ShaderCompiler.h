@@ -66,10 +66,12 @@ struct ShaderCompilerStats {
 
 class ShaderCompiler {
 public:
-    // cacheDir "" disables the disk cache. Default search path: <source>/shaders.
+    // <source>/shaders, then the folder that holds nanovdb/PNanoVDB.h when the build found one (CMake's
+    // GHOST_NANOVDB_INCLUDE_DIR), so shaders/volume/NanoVDB.glsl can include NanoVDB's GLSL header.
+    static std::vector<std::filesystem::path> defaultSearchPaths();
+    // cacheDir "" disables the disk cache.
     explicit ShaderCompiler(std::filesystem::path cacheDir = GHOST_SHADER_CACHE_DIR,
-                            std::vector<std::filesystem::path> searchPaths = {std::filesystem::path(GHOST_SOURCE_DIR) /
-                                                                              "shaders"});
+                            std::vector<std::filesystem::path> searchPaths = defaultSearchPaths());
     CompiledShader compile(const ShaderSource& source);
 
     const ShaderCompilerStats& stats() const { return mStats; }

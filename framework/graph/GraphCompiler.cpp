@@ -345,3 +345,29 @@ std::unique_ptr<ExecutionPlan> compileGraph(RenderGraph& graph, gpu::DevicePtr d
 }
 
 }  // namespace ghost::graph
+
+namespace ghost::graph {
+
+std::string reloadPasses(RenderGraph& graph, gpu::DevicePtr device, const PassRegistry* registry) {
+    const PassRegistry& reg = registry ? *registry : PassRegistry::global();
+    std::string errors;
+    bool any = false;
+    for (auto& node : graph.passes()) {
+        if (!node.instance) continue;
+        const PassInfo* info = reg.find(node.type);
+        if (!info) continue;
+        try {
+            Properties props = graph.currentProperties(node);
+            auto fresh = info->factory(device, props);
+            fresh->setName(node.name);
+            node.instance = std::move(fresh);
+            any = true;
+        } catch (const Error& e) {
+            errors += (errors.empty() ? "" : "\n") + std::string("pass '") + node.name + "': " + e.what();
+        }
+    }
+    if (any) graph.touch();  // recompile: reflection and resources may have changed
+    return errors;
+}
+
+}  // namespace ghost::graph

@@ -20,3 +20,13 @@ struct CompileOptions {
 std::unique_ptr<ExecutionPlan> compileGraph(RenderGraph& graph, gpu::DevicePtr device, const CompileOptions& options);
 
 }  // namespace ghost::graph
+
+namespace ghost::graph {
+
+// Hot reload: rebuilds every pass instance from its current properties, which recompiles its kernels (unchanged
+// files are cache hits). A pass whose rebuild fails keeps its old instance, so the last good program keeps
+// running; the failures are returned ("pass 'X': shader '...' failed to compile: file:line: message"), empty when
+// all succeeded. The caller must make sure the GPU no longer uses the old instances (device idle).
+std::string reloadPasses(RenderGraph& graph, gpu::DevicePtr device, const PassRegistry* registry = nullptr);
+
+}  // namespace ghost::graph

@@ -38,6 +38,7 @@ bool GraphRunner::stale() const {
 ExecutionPlan& GraphRunner::compile() {
     // In-flight frames may still use the old plan's resources.
     for (auto& l : mLists) l->wait();
+    if (mExternalLists) mDevice->waitIdle();
     if (mPlan && mProfiler) mPlan->collectTimings(*mProfiler, true);
     mPlan.reset();
     CompileOptions opts;
@@ -57,14 +58,7 @@ void GraphRunner::renderFrame() {
     gpu::CommandList& cmd = *mLists[mGlobalFrame % 2];
     cmd.reset();  // waits for the frame that used this list two frames ago
     auto t1 = Clock::now();
-    RenderContext ctx;
-    ctx.device = mDevice;
-    ctx.cmd = &cmd;
-    ctx.globalFrame = mGlobalFrame;
-    ctx.seed = mSeed;
-    ctx.time = mTime;
-    ctx.scene = mScene;
-    mPlan->execute(ctx, mProfiler);
+    record(cmd);
     auto t2 = Clock::now();
     mDevice->submit(cmd);
     auto t3 = Clock::now();
@@ -73,14 +67,35 @@ void GraphRunner::renderFrame() {
     ++mGlobalFrame;
 }
 
+void GraphRunner::record(gpu::CommandList& cmd) {
+    RenderContext ctx;
+    ctx.device = mDevice;
+    ctx.cmd = &cmd;
+    ctx.globalFrame = mGlobalFrame;
+    ctx.seed = mSeed;
+    ctx.time = mTime;
+    ctx.scene = mScene;
+    mPlan->execute(ctx, mProfiler);
+}
+
+void GraphRunner::recordFrame(gpu::CommandList& cmd) {
+    mExternalLists = true;
+    if (stale()) compile();
+    record(cmd);
+    if (mProfiler) mPlan->collectTimings(*mProfiler, false);
+    ++mGlobalFrame;
+}
+
 void GraphRunner::finish() {
     for (auto& l : mLists) l->wait();
+    if (mExternalLists) mDevice->waitIdle();
     if (mPlan && mProfiler) mPlan->collectTimings(*mProfiler, true);
 }
 
 Image GraphRunner::readOutput(const std::string& name) {
     if (!mPlan) compile();
     for (auto& l : mLists) l->wait();
+    if (mExternalLists) mDevice->waitIdle();
     return gpu::readTextureImage(*mDevice, *mPlan->outputTexture(name));
 }
 

@@ -28,6 +28,9 @@ public:
 
     // Compiles if needed (throws ghost::Error on a bad graph), records and submits one frame.
     void renderFrame();
+    // The same into a command list the caller submits (the editor's frame). A recompile then waits for the
+    // device, since the caller's earlier frames may still use the old plan's resources.
+    void recordFrame(gpu::CommandList& cmd);
     // Waits for the GPU and moves every pending GPU timing into the profiler.
     void finish();
     // Recompile now (e.g. to report errors early); returns the plan.
@@ -49,6 +52,7 @@ public:
 
 private:
     bool stale() const;
+    void record(gpu::CommandList& cmd);
     gpu::DevicePtr mDevice;
     RenderGraph& mGraph;
     Profiler* mProfiler;
@@ -61,6 +65,7 @@ private:
     double mTime = 0;
     uint64_t mGlobalFrame = 0;
     FrameCpuTimes mLastTimes;
+    bool mExternalLists = false;
 };
 
 }  // namespace ghost::graph

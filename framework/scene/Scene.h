@@ -19,6 +19,8 @@
 
 namespace ghost {
 
+class SceneGpu;
+
 struct SceneLoadOptions {
     SceneFileOptions file;
     VolumeLoadOptions volume;
@@ -50,6 +52,11 @@ public:
     SceneChanges update(double time, uint32_t frameIndex);
     double loadSeconds() const { return mLoadSeconds; }
 
+    // The scene's GPU side (scene/SceneGpu.h) once SceneGpu::attach has uploaded it; passes reach it through
+    // the Scene* the render graph gives them. Null for a CPU-only scene.
+    SceneGpu* gpu() const { return mGpu.get(); }
+    void setGpu(std::shared_ptr<SceneGpu> gpu) { mGpu = std::move(gpu); }
+
 private:
     SceneDesc mDesc;
     Camera mCamera;
@@ -60,6 +67,7 @@ private:
     std::optional<EnvMap> mEnvironment;
     Bounds3f mBounds;
     double mLoadSeconds = 0;
+    std::shared_ptr<SceneGpu> mGpu;
 };
 
 }  // namespace ghost

@@ -101,6 +101,10 @@ int runEditor(const fs::path& dir, const std::string& args, const std::string& l
     return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
 }
 
+// The two scene-free graphs the test switches between.
+const std::string kGraphs = std::string("--graph ") + GHOST_SOURCE_DIR + "/graphs/test_pattern.json --graph " +
+                            GHOST_SOURCE_DIR + "/graphs/test_pattern_sharp.json ";
+
 class EditorXvfb : public ::testing::Test {
 protected:
     void SetUp() override {
@@ -133,28 +137,28 @@ TEST_F(EditorXvfb, SwitchesGraphAndDrawsPanels) {
     // Run 1: panels on; switch graph at frame 3; screenshots of frame 2 (before) and 4 (after).
     std::string log;
     int status = runEditor(dir,
-                           "--validation --res 320x240 --no-vsync --switch-graph test-pattern-cool --at-frame 3 "
+                           kGraphs + "--validation --res 320x240 --no-vsync --switch-graph test_pattern_sharp --at-frame 3 "
                            "--screenshot-at 2:before.png --screenshot-at 4:after.png --frames 8 "
                            "--profile profile.json",
                            "ui.log", log);
     expectCleanRun(status, log);
-    EXPECT_NE(log.find("graph: test-pattern-cool (frame 3)"), std::string::npos) << log;
+    EXPECT_NE(log.find("graph: test_pattern_sharp (frame 3)"), std::string::npos) << log;
     ASSERT_TRUE(fs::exists(dir / "before.png") && fs::exists(dir / "after.png")) << log;
 
     // The profiler got the new graph's pass times from the GPU timer (frames 3..7) and the editor's own scopes.
     ASSERT_TRUE(fs::exists(dir / "profile.json")) << log;
     const auto profile = nlohmann::json::parse(readFile(dir / "profile.json"));
     const auto& events = profile.at("events");
-    for (const char* e : {"/frame/test-pattern-cool/TestPattern/gpu_time", "/frame/editor/present/gpu_time"}) {
+    for (const char* e : {"/frame/test_pattern_sharp/Pattern/gpu_time", "/frame/editor/present/gpu_time"}) {
         ASSERT_TRUE(events.contains(e)) << e << " missing from\n" << profile.dump(1);
         EXPECT_EQ(events.at(e).at("records").size(), 5u) << e;
     }
-    EXPECT_FALSE(events.contains("/frame/test-pattern/TestPattern/gpu_time")) << "events survived the switch";
+    EXPECT_FALSE(events.contains("/frame/test_pattern/Pattern/gpu_time")) << "events survived the switch";
 
     // Run 2: no panels; the same frame 2 (rendering is a function of the frame number), then a resize.
     std::string logNoUi;
     status = runEditor(dir,
-                       "--validation --res 320x240 --no-vsync --no-ui --screenshot-at 1:frame1-noui.png "
+                       kGraphs + "--validation --res 320x240 --no-vsync --no-ui --screenshot-at 1:frame1-noui.png "
                        "--screenshot-at 2:before-noui.png --pause-at 3 --screenshot-at 4:paused-noui.png "
                        "--resize-at 5:400x300 --screenshot-at 6:resized.png --exit",
                        "noui.log", logNoUi);
@@ -191,7 +195,7 @@ TEST_F(EditorXvfb, SwitchesGraphAndDrawsPanels) {
     // Animation runs frame to frame; paused before frame 3, frame 4 still shows frame 2.
     const Png frame1 = readPng(dir / "frame1-noui.png"), paused = readPng(dir / "paused-noui.png");
     ASSERT_EQ(paused.width, 320u);
-    EXPECT_GT(differingFraction(frame1, plain, 0, 0, 320, 240), 0.01) << "the test pattern does not animate";
+    EXPECT_GT(differingFraction(frame1, plain, 0, 0, 320, 240), 0.002) << "the test pattern does not animate";  // the disc moves a pixel a frame
     EXPECT_EQ(differingFraction(paused, plain, 0, 0, 320, 240, 0), 0.0) << "pause did not freeze the image";
 
     // Resize: the swapchain was rebuilt at the new window size, and the renderer re-sized its output.
@@ -203,9 +207,9 @@ TEST_F(EditorXvfb, SwitchesGraphAndDrawsPanels) {
 
 TEST_F(EditorXvfb, UnknownGraphFails) {
     std::string log;
-    const int status = runEditor(dir, "--switch-graph no-such-graph --at-frame 1 --exit", "bad.log", log);
+    const int status = runEditor(dir, kGraphs + "--switch-graph no-such-graph --at-frame 1 --exit", "bad.log", log);
     EXPECT_NE(status, 0) << log;
-    EXPECT_NE(log.find("unknown graph 'no-such-graph' (graphs: test-pattern, test-pattern-cool)"), std::string::npos)
+    EXPECT_NE(log.find("unknown graph 'no-such-graph' (graphs: test_pattern, test_pattern_sharp)"), std::string::npos)
         << log;
 }
 
@@ -214,4 +218,19 @@ TEST_F(EditorXvfb, BadFlagFails) {
     const int status = runEditor(dir, "--screenshot-at nope", "flag.log", log);
     EXPECT_NE(status, 0) << log;
     EXPECT_NE(log.find("--screenshot-at"), std::string::npos) << log;
+}
+
+TEST_F(EditorXvfb, ReloadsShadersAndSavesTheGraphAndItsOutputs) {
+    std::string log;
+    const int status = runEditor(dir,
+                                 kGraphs + "--validation --res 160x120 --no-vsync --reload-at 2 --frames 4 "
+                                           "--save-graph saved.json --save-outputs outputs",
+                                 "save.log", log);
+    expectCleanRun(status, log);
+    EXPECT_NE(log.find("shaders reloaded"), std::string::npos) << log;
+    // The saved graph is the file it came from, byte for byte (properties mirror the passes exactly).
+    ASSERT_TRUE(fs::exists(dir / "saved.json")) << log;
+    EXPECT_EQ(readFile(dir / "saved.json"), readFile(std::string(GHOST_SOURCE_DIR) + "/graphs/test_pattern.json"));
+    EXPECT_TRUE(fs::exists(dir / "outputs/Blur.output.exr")) << log;
+    EXPECT_TRUE(fs::exists(dir / "outputs/Pattern.output.exr")) << log;
 }

@@ -73,6 +73,35 @@ private:
     gpu::ComputePipelinePtr mKernel;
 };
 
+// Runs the kernel file named by its "kernel" property (a path), which writes "output" (rgba32f).
+class KernelProbe : public graph::RenderPass {
+public:
+    KernelProbe(gpu::DevicePtr device, const Properties& props) : RenderPass(std::move(device)) {
+        mKernelPath = props.get<std::string>("kernel", "");
+        mKernel = gpu::ComputePipeline::create(mDevice, {mKernelPath});
+    }
+    std::string type() const override { return "KernelProbe"; }
+    graph::RenderPassReflection reflect(const graph::CompileData&) const override {
+        graph::RenderPassReflection r;
+        r.addOutput("output", "what the kernel writes").texture2D().format(gpu::Format::RGBA32Float);
+        return r;
+    }
+    void execute(graph::RenderContext& ctx, const graph::RenderData& data) override {
+        gpu::ShaderVars v(mKernel);
+        v["gOutput"] = data.texture("output");
+        ctx.cmd->dispatchThreads(v, data.outputWidth(), data.outputHeight());
+    }
+    Properties properties() const override {
+        Properties p;
+        p.set("kernel", mKernelPath);
+        return p;
+    }
+
+private:
+    std::string mKernelPath;
+    gpu::ComputePipelinePtr mKernel;
+};
+
 }  // namespace
 
 std::vector<std::string>& probeLog() {
@@ -83,6 +112,7 @@ std::vector<std::string>& probeLog() {
 void registerTestPasses(graph::PassRegistry& r) {
     r.add<Probe>("Probe", "test pass with fields from its properties");
     r.add<HistoryProbe>("HistoryProbe", "test pass counting frames through a history field");
+    r.add<KernelProbe>("KernelProbe", "test pass running the kernel file its properties name");
 }
 
 }  // namespace ghost::test

@@ -128,6 +128,7 @@ size_t Editor::indexOf(const std::string& name) const {
 // Makes a renderer the selected one: a fresh timer scope set and profile, the renderer told to reset.
 void Editor::select(size_t index) {
     if (index == mActive) return;
+    if (mActive != kNone) mSlots[mActive].renderer->finish();  // its late timings land before the clear
     mTimer->reset();
     mProfiler.clear();
     Slot& slot = mSlots[index];
@@ -185,6 +186,7 @@ void Editor::readInput(float dt) {
         if (keyPressed(GLFW_KEY_F12))
             mPendingScreenshots.push_back(
                 (fs::path(mOptions.screenshotDir) / ("ghost-editor-" + std::to_string(mFrame) + ".png")).string());
+        if (keyPressed(GLFW_KEY_F5)) mSlots[mActive].renderer->reload();
         if (keyPressed(GLFW_KEY_ESCAPE)) glfwSetWindowShouldClose(mWindow, GLFW_TRUE);
     }
     if (mCamera.update(in, dt)) mCameraChanged = true;
@@ -226,6 +228,8 @@ void Editor::renderFrame() {
     if (mImGui) mImGui->newFrame();
     readInput(dt);
     Slot& slot = mSlots[mActive];
+    for (uint64_t k : mOptions.reloads)
+        if (k == mFrame) slot.renderer->reload();
     const uint32_t w = mPresenter->width(), h = mPresenter->height();
     if (slot.width != w || slot.height != h) {
         mDevice->waitIdle();  // renderers may free what earlier frames still use
@@ -302,6 +306,11 @@ int Editor::run() {
     }
     mDevice->waitIdle();
     mTimer->flush();
+    if (mActive != kNone) mSlots[mActive].renderer->finish();
+    if (mActive != kNone) {
+        if (!mOptions.saveGraphPath.empty()) mSlots[mActive].renderer->saveGraph(mOptions.saveGraphPath);
+        if (!mOptions.saveOutputsDir.empty()) mSlots[mActive].renderer->saveOutputs(mOptions.saveOutputsDir);
+    }
     if (!mOptions.profilePath.empty()) {
         mProfiler.setMetadata("resolution",
                               std::to_string(mPresenter->width()) + "x" + std::to_string(mPresenter->height()));

@@ -28,22 +28,25 @@ std::optional<uint64_t> EditorOptions::lastFrame() const {
     for (const auto& s : switches) last = std::max(last, s.frame);
     for (const auto& s : screenshots) last = std::max(last, s.frame);
     for (const auto& r : resizes) last = std::max(last, r.frame);
+    for (uint64_t k : reloads) last = std::max(last, k);
     if (pauseAt) last = std::max(last, *pauseAt);
     return last;
 }
 
 std::optional<EditorOptions> parseEditorOptions(int argc, const char* const* argv) {
     EditorOptions o;
-    std::vector<std::string> switchGraphs, atFrames, screenshotsAt, resizesAt;
+    std::vector<std::string> switchGraphs, atFrames, screenshotsAt, resizesAt, reloadsAt;
     uint64_t pauseAt = 0;
     Cli cli("ghost-editor",
             "The interactive editor: shows the selected graph's output with ImGui panels (graph selector, profiler,\n"
             "camera, status). Mouse: left-drag orbits, right-drag looks, wheel dollies; W/A/S/D/Q/E fly (Shift: "
             "faster);\nP pauses, N steps one frame, F12 saves a screenshot, Esc quits.\n"
             "Frames count from 0 in presentation order. Automation example:\n"
-            "  ghost-editor --res 320x240 --switch-graph test-pattern-cool --at-frame 3 \\\n"
+            "  ghost-editor --res 320x240 --switch-graph test_pattern_sharp --at-frame 3 \\\n"
             "               --screenshot-at 2:before.png --screenshot-at 4:after.png --exit");
-    cli.option("--device", o.device, "NAME", "pick the device whose name contains NAME (or GHOST_DEVICE)")
+    cli.option("--graph", o.graphFiles, "FILE", "a graph file to offer (repeatable; default: every file in graphs/)")
+        .option("--scene", o.sceneFile, "FILE", "scene file (JSON)")
+        .option("--device", o.device, "NAME", "pick the device whose name contains NAME (or GHOST_DEVICE)")
         .flag("--validation", o.validation,
               "enable the Vulkan validation layers; any message makes the exit status non-zero")
         .option("--res", o.resolution, "WxH", "window size (default 1280x720)")
@@ -60,6 +63,9 @@ std::optional<EditorOptions> parseEditorOptions(int argc, const char* const* arg
         .option("--resize-at", resizesAt, "K:WxH", "resize the window before frame K; repeatable")
         .option("--pause-at", pauseAt, "K", "pause before frame K (P resumes)")
         .flag("--exit", o.exitWhenDone, "exit after the last scheduled switch, screenshot or resize")
+        .option("--reload-at", reloadsAt, "K", "reload shaders before frame K, as F5 does; repeatable")
+        .option("--save-graph", o.saveGraphPath, "FILE", "at exit, save the selected graph as JSON")
+        .option("--save-outputs", o.saveOutputsDir, "DIR", "at exit, save the selected graph's marked outputs as EXR")
         .option("--profile", o.profilePath, "FILE",
                 "at exit, write the timings since the last graph switch as a capture (Falcor's JSON layout)");
     if (!cli.parse(argc, argv)) return std::nullopt;
@@ -82,6 +88,13 @@ std::optional<EditorOptions> parseEditorOptions(int argc, const char* const* arg
     for (const auto& s : screenshotsAt) {
         auto [frame, path] = parseFramePrefixed("--screenshot-at", s, "FILE");
         o.screenshots.push_back({frame, path});
+    }
+    for (const auto& t : reloadsAt) {
+        uint64_t frame = 0;
+        auto [ptr, ec] = std::from_chars(t.data(), t.data() + t.size(), frame);
+        if (t.empty() || ec != std::errc() || ptr != t.data() + t.size())
+            fail("option --reload-at: expected a frame number, got '", t, "'");
+        o.reloads.push_back(frame);
     }
     for (const auto& r : resizesAt) {
         auto [frame, size] = parseFramePrefixed("--resize-at", r, "WxH");

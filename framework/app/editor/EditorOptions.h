@@ -9,6 +9,9 @@
 //   --pause-at K                      pause before frame K (frame K shows frame K-1's image again)
 //   --exit                            exit after the last scheduled action (switch, screenshot, resize)
 //   --profile FILE                    at exit, write the profiler's capture (the selected graph's events)
+//   --reload-at K                     reload shaders before frame K (as F5 does)
+//   --save-graph FILE                 at exit, save the selected graph as JSON
+//   --save-outputs DIR                at exit, save the selected graph's marked outputs as EXR
 #pragma once
 
 #include <cstdint>
@@ -51,6 +54,10 @@ struct EditorOptions {
     std::optional<uint64_t> pauseAt;
     std::string finalScreenshot;
     std::string profilePath;  // --profile: a capture of the last graph's timings (Falcor's layout) at exit
+    std::vector<std::string> graphFiles;  // --graph (repeatable); empty: every file in graphs/
+    std::string sceneFile;
+    std::vector<uint64_t> reloads;  // --reload-at
+    std::string saveGraphPath, saveOutputsDir;
 
     // The last frame to present, when the run is scripted to end; nullopt: run until the window closes.
     std::optional<uint64_t> lastFrame() const;

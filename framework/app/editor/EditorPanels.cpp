@@ -69,6 +69,13 @@ void Editor::drawStatus() {
             ImGui::SetTooltip("%s\nframe: presented (rendered by this graph)\npresent mode %s",
                               mDevice->info().summary().c_str(), mPresenter->presentModeName());
         if (!mLastMessage.empty()) ImGui::TextUnformatted(mLastMessage.c_str());
+        const std::string error = mSlots[mActive].renderer->lastError();
+        if (!error.empty()) {
+            // The first line (e.g. "pass 'X': shader 'Y' failed to compile:") and the first diagnostic.
+            ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(1.f, 0.35f, 0.3f, 1.f));
+            ImGui::TextUnformatted(error.substr(0, error.find('\n', error.find('\n') + 1)).c_str());
+            ImGui::PopStyleColor();
+        }
     }
     ImGui::End();
 }

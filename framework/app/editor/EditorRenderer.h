@@ -1,5 +1,5 @@
-// EditorRenderer: what the editor shows. Each registered renderer is one entry of the graph selector (a compiled
-// render graph once framework/graph lands; a procedural test pattern until then). The editor owns the window,
+// EditorRenderer: what the editor shows. Each registered renderer is one entry of the graph selector
+// (GraphRenderer: a render graph file). The editor owns the window,
 // the swapchain and the UI; a renderer records its frame into the editor's command list and returns the texture
 // to display.
 //
@@ -19,6 +19,8 @@
 #include <cstdint>
 #include <memory>
 #include <string>
+
+#include "core/Error.h"
 
 namespace ghost {
 class Profiler;
@@ -67,6 +69,15 @@ public:
     // sRGB-encoded), RGBA8Unorm (preferred) or RGBA32Float; the editor scales it to fit the window.
     virtual std::shared_ptr<gpu::Texture> render(gpu::CommandList& cmd, const FrameContext& ctx) = 0;
     virtual void renderUI(Ui& ui) { (void)ui; }
+    // Waits for its frames and moves their pending GPU timings into the profiler (before a switch away, at exit).
+    virtual void finish() {}
+    // Recompile the renderer's shaders (F5), keeping the last good programs when a compile fails.
+    virtual void reload() {}
+    // The last compile or reload error ("" when none), for the status line.
+    virtual std::string lastError() const { return {}; }
+    // Save the graph (JSON) and every marked output (EXR); renderers without a graph refuse.
+    virtual void saveGraph(const std::string& path) { fail("'", name(), "' has no graph to save to '", path, "'"); }
+    virtual void saveOutputs(const std::string& dir) { fail("'", name(), "' has no outputs to save to '", dir, "'"); }
 };
 
 }  // namespace ghost::editor

@@ -1,25 +1,42 @@
-// ghost-editor: the interactive editor (see Editor.h). Registers the graphs it can show and runs the window.
-// Until framework/graph lands, the graphs are two procedural test patterns (TestPatternRenderer).
+// ghost-editor: the interactive editor (see Editor.h). Every graph file given with --graph (default: all of
+// graphs/) is one entry of the graph selector; each compiles the first time it is selected.
+#include <algorithm>
 #include <cstdio>
+#include <filesystem>
 
+#include "PassLibrary.h"
 #include "core/Error.h"
 #include "core/Log.h"
 #include "editor/Editor.h"
-#include "editor/TestPatternRenderer.h"
+#include "editor/GraphRenderer.h"
+#include "graph/GraphFile.h"
 
 using namespace ghost;
 using namespace ghost::editor;
+namespace fs = std::filesystem;
 
 namespace {
 
-std::vector<RendererEntry> availableRenderers() {
+std::vector<std::string> defaultGraphFiles() {
+    std::vector<std::string> files;
+    for (const auto& e : fs::directory_iterator(fs::path(GHOST_SOURCE_DIR) / "graphs"))
+        if (e.path().extension() == ".json") files.push_back(e.path().string());
+    std::sort(files.begin(), files.end());
+    return files;
+}
+
+std::vector<RendererEntry> graphEntries(const std::vector<std::string>& files) {
     std::vector<RendererEntry> entries;
-    entries.push_back({"test-pattern", "procedural test pattern: warm palette, checkerboard", [](gpu::DevicePtr d) {
-                           return std::make_unique<TestPatternRenderer>(std::move(d), "test-pattern", 0);
-                       }});
-    entries.push_back({"test-pattern-cool", "procedural test pattern: cool palette, rings", [](gpu::DevicePtr d) {
-                           return std::make_unique<TestPatternRenderer>(std::move(d), "test-pattern-cool", 1);
-                       }});
+    for (const auto& file : files) {
+        // Load now so a bad file fails at start with its message; the copy in the factory is the one shown.
+        auto graph = std::make_shared<graph::RenderGraph>(graph::loadGraph(file));
+        for (const auto& e : entries)
+            if (e.name == graph->name())
+                fail("graph '", file, "': another graph file is also named '", graph->name(), "'");
+        entries.push_back({graph->name(), graph->description(), [graph](gpu::DevicePtr d) {
+                               return std::make_unique<GraphRenderer>(std::move(d), std::move(*graph));
+                           }});
+    }
     return entries;
 }
 
@@ -29,7 +46,10 @@ int main(int argc, char** argv) {
     try {
         auto options = parseEditorOptions(argc, argv);
         if (!options) return 0;
-        auto renderers = availableRenderers();
+        passes::registerBuiltinPasses();
+        auto files = options->graphFiles.empty() ? defaultGraphFiles() : options->graphFiles;
+        if (files.empty()) fail("ghost-editor: no graph files (give --graph FILE)");
+        auto renderers = graphEntries(files);
         if (options->listGraphs) {
             for (const auto& r : renderers) std::printf("%-20s %s\n", r.name.c_str(), r.description.c_str());
             return 0;

@@ -42,4 +42,17 @@ void ImGuiUi::text(const std::string& text) {
     ImGui::TextUnformatted(text.c_str());
 }
 
+void ImGuiUi::errorText(const std::string& text) {
+    ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(1.f, 0.35f, 0.3f, 1.f));
+    ImGui::TextWrapped("%s", text.c_str());
+    ImGui::PopStyleColor();
+}
+
+void ImGuiUi::heading(const std::string& title) {
+    ImGui::Separator();
+    ImGui::TextUnformatted(title.c_str());
+}
+
+bool ImGuiUi::button(const std::string& label) { return ImGui::Button(label.c_str()); }
+
 }  // namespace ghost::editor

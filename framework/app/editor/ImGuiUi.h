@@ -13,6 +13,9 @@ public:
     bool combo(const std::string& label, std::string& value, const std::vector<std::string>& options) override;
     bool color(const std::string& label, float rgb[3]) override;
     void text(const std::string& text) override;
+    void errorText(const std::string& text) override;
+    void heading(const std::string& title) override;
+    bool button(const std::string& label) override;
 };
 
 }  // namespace ghost::editor
