@@ -47,3 +47,10 @@ add_custom_command(
   COMMENT "Generating procedural scene assets in ${GHOST_GENERATED_DIR}"
   VERBATIM)
 add_custom_target(ghost-scene-assets ALL DEPENDS ${GHOST_GENERATED_STAMP})
+
+# ghost_scene_gpu: the scene on the GPU (SceneGpu: uploads, per-frame updates, binding by name into set 1 of
+# shaders/scene/SceneBindings.glsl). Separate from ghost_scene so the CPU library and its tests need no Vulkan.
+if(TARGET ghost_gpu)
+  add_library(ghost_scene_gpu STATIC SceneGpu.cpp)
+  target_link_libraries(ghost_scene_gpu PUBLIC ghost_scene ghost_gpu PRIVATE ghost_warnings)
+endif()
