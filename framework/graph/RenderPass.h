@@ -81,6 +81,9 @@ public:
     virtual bool renderUI(Ui&) { return false; }
     virtual void setScene(Scene*) {}
     virtual Properties properties() const = 0;
+    // Scalars the pass measured on the last frame (e.g. ErrorMeasure's MAPE), by name; may wait for the GPU.
+    // ghost-render prints them and writes them to the profile's metadata as "<Pass>.<name>".
+    virtual std::map<std::string, double> metrics() { return {}; }
     // Passes with side effects (e.g. writing files) are never culled.
     virtual bool hasSideEffects() const { return false; }
 

@@ -11,10 +11,7 @@ layout(push_constant) uniform Push {
     uint channels;        // 1: replicate red
 } pc;
 
-vec3 linearToSrgb(vec3 x) {
-    x = clamp(x, 0.0, 1.0);
-    return mix(12.92 * x, 1.055 * pow(x, vec3(1.0 / 2.4)) - 0.055, greaterThan(x, vec3(0.0031308)));
-}
+#include "color.glsl"
 
 void main() {
     ivec2 p = ivec2(gl_GlobalInvocationID.xy);

@@ -104,6 +104,15 @@ int run(const Options& o) {
     if (tty) std::fprintf(stderr, "\n");
     std::fprintf(stderr, "done: %u frames in %.1f ms (%.2f ms/frame)\n", o.frames, totalMs, totalMs / o.frames);
 
+    // Measurements (e.g. ErrorMeasure's MAPE) of the last frame.
+    nlohmann::json metrics = nlohmann::json::object();
+    for (const auto& pp : runner.plan()->passes())
+        for (const auto& [key, value] : pp.pass->metrics()) {
+            metrics[pp.name + "." + key] = value;
+            std::printf("%s.%s = %.6g\n", pp.name.c_str(), key.c_str(), value);
+        }
+    if (!metrics.empty()) profiler.setMetadata("metrics", metrics);
+
     ensureDirectory(o.outDir);
     const auto& outputs = runner.plan()->outputs();
     for (size_t i = 0; i < outputs.size(); ++i) {

@@ -1,0 +1,61 @@
+#include "ToneMapper.h"
+
+#include <cmath>
+
+namespace ghost::passes {
+
+namespace {
+const char* kInput = "input";
+const char* kOutput = "output";
+const char* kExposure = "exposure";
+const char* kOperator = "operator";
+const char* kSrgb = "srgb";
+const std::vector<std::string> kOperators = {"linear", "reinhard", "aces"};
+}  // namespace
+
+ToneMapper::ToneMapper(gpu::DevicePtr device, const Properties& props) : RenderPass(std::move(device)) {
+    mExposure = props.get<float>(kExposure, mExposure);
+    mOperator = props.get<std::string>(kOperator, mOperator);
+    mSrgb = props.get<bool>(kSrgb, mSrgb);
+    if (std::find(kOperators.begin(), kOperators.end(), mOperator) == kOperators.end())
+        fail("property '", kOperator, "': expected linear, reinhard or aces, got \"", mOperator, "\"");
+    mKernel = createKernel("ToneMapper.comp");
+    mSampler = mDevice->createSampler({gpu::Filter::Nearest});
+}
+
+graph::RenderPassReflection ToneMapper::reflect(const graph::CompileData&) const {
+    graph::RenderPassReflection r;
+    r.addInput(kInput, "linear radiance").texture2D();
+    r.addOutput(kOutput, "display image (sRGB-encoded, 8 bits)").texture2D().format(gpu::Format::RGBA8Unorm);
+    return r;
+}
+
+void ToneMapper::execute(graph::RenderContext& ctx, const graph::RenderData& data) {
+    gpu::ShaderVars vars(mKernel);
+    vars["gInput"] = data.texture(kInput);
+    vars["gInput"] = mSampler;
+    vars["gOutput"] = data.texture(kOutput);
+    uint32_t size[2] = {data.outputWidth(), data.outputHeight()};
+    vars["pc"]["size"] = size;
+    vars["pc"]["scale"] = std::exp2(mExposure);
+    vars["pc"]["op"] = uint32_t(std::find(kOperators.begin(), kOperators.end(), mOperator) - kOperators.begin());
+    vars["pc"]["srgb"] = mSrgb ? 1u : 0u;
+    ctx.cmd->dispatchThreads(vars, data.outputWidth(), data.outputHeight());
+}
+
+bool ToneMapper::renderUI(Ui& ui) {
+    bool changed = ui.sliderFloat(kExposure, mExposure, -10.f, 10.f);
+    changed |= ui.combo(kOperator, mOperator, kOperators);
+    changed |= ui.checkbox(kSrgb, mSrgb);
+    return changed;
+}
+
+Properties ToneMapper::properties() const {
+    Properties p;
+    p.set(kExposure, mExposure);
+    p.set(kOperator, mOperator);
+    p.set(kSrgb, mSrgb);
+    return p;
+}
+
+}  // namespace ghost::passes

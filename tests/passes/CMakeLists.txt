@@ -1,0 +1,3 @@
+add_executable(test_passes PassTests.cpp)
+target_link_libraries(test_passes PRIVATE ghost_test_support ghost_passes ghost_graph ghost_warnings GTest::gtest_main)
+gtest_discover_tests(test_passes DISCOVERY_TIMEOUT 60 PROPERTIES LABELS gpu)
