@@ -2,4 +2,4 @@
 file(GLOB GHOST_PASS_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*/*.cpp)
 add_library(ghost_passes STATIC PassLibrary.cpp ${GHOST_PASS_SOURCES})
 target_include_directories(ghost_passes PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(ghost_passes PUBLIC ghost_graph PRIVATE ghost_warnings)
+target_link_libraries(ghost_passes PUBLIC ghost_graph ghost_scene_gpu PRIVATE ghost_warnings)  # SceneDebug binds the scene

@@ -3,6 +3,7 @@
 #include "Accumulate/Accumulate.h"
 #include "Blur/Blur.h"
 #include "ErrorMeasure/ErrorMeasure.h"
+#include "SceneDebug/SceneDebug.h"
 #include "TestPattern/TestPattern.h"
 #include "ToneMapper/ToneMapper.h"
 
@@ -11,6 +12,7 @@ namespace ghost::passes {
 void registerBuiltinPasses(graph::PassRegistry& r) {
     r.add<TestPattern>("TestPattern", "procedural test image (ramps, checkerboard, moving disc); no scene needed");
     r.add<Blur>("Blur", "Gaussian blur of a 2D texture");
+    r.add<SceneDebug>("SceneDebug", "quick look at a scene: BVH surfaces, ray-marched volumes, environment");
     r.add<Accumulate>("Accumulate", "running mean over frames; resets with the graph's history");
     r.add<ToneMapper>("ToneMapper", "exposure, tone curve (linear, Reinhard, ACES) and sRGB to an 8-bit display image");
     r.add<ErrorMeasure>("ErrorMeasure", "per-pixel error against a reference, and MAPE / relative MSE");
