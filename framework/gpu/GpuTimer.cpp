@@ -123,33 +123,23 @@ bool GpuTimer::read(Slot& slot, bool wait, FrameTimes& out) {
     return true;
 }
 
-std::vector<GpuTimer::FrameTimes> GpuTimer::collect() {
+std::vector<GpuTimer::FrameTimes> GpuTimer::drain(bool wait) {
     std::vector<FrameTimes> out = std::move(mReady);
     mReady.clear();
-    // Oldest first; stop at the first incomplete frame so results stay in order.
+    // Oldest first; without waiting, stop at the first incomplete frame so results stay in order.
     const uint64_t oldest = mFrame > mLatency ? mFrame - mLatency : 0;
     for (uint64_t f = oldest; f < mFrame; ++f) {
         Slot& slot = mSlots[slotIndex(f)];
         if (!slot.pending || slot.frame != f) continue;
-        if (!slot.ended) break;
+        if (!wait && !slot.ended) break;
         FrameTimes t;
-        if (!read(slot, false, t)) break;
-        out.push_back(std::move(t));
+        if (read(slot, wait, t)) out.push_back(std::move(t));
+        else if (!wait) break;
     }
     return out;
 }
 
-std::vector<GpuTimer::FrameTimes> GpuTimer::flush() {
-    std::vector<FrameTimes> out = std::move(mReady);
-    mReady.clear();
-    const uint64_t oldest = mFrame > mLatency ? mFrame - mLatency : 0;
-    for (uint64_t f = oldest; f < mFrame; ++f) {
-        Slot& slot = mSlots[slotIndex(f)];
-        if (!slot.pending || slot.frame != f) continue;
-        FrameTimes t;
-        if (read(slot, true, t)) out.push_back(std::move(t));
-    }
-    return out;
-}
+std::vector<GpuTimer::FrameTimes> GpuTimer::collect() { return drain(false); }
+std::vector<GpuTimer::FrameTimes> GpuTimer::flush() { return drain(true); }
 
 }  // namespace ghost::gpu

@@ -62,6 +62,7 @@ private:
         std::vector<bool> recorded;  // per scope: both timestamps written
     };
     bool read(Slot& slot, bool wait, FrameTimes& out);
+    std::vector<FrameTimes> drain(bool wait);
     uint32_t slotIndex(uint64_t frame) const { return uint32_t(frame % mLatency); }
 
     std::shared_ptr<Device> mDevice;

@@ -44,4 +44,21 @@ gpu::ComputePipelinePtr RenderPass::createKernel(const std::string& file, std::v
     return gpu::ComputePipeline::create(mDevice, {path, std::move(defines), {}, true}, type() + "/" + file);
 }
 
+void RenderPass::bindSampled(gpu::ShaderVars& vars, const std::string& name, const gpu::TexturePtr& texture) const {
+    if (!mNearest) mNearest = mDevice->createSampler({gpu::Filter::Nearest});
+    vars[name] = texture;
+    vars[name] = mNearest;
+}
+
+void RenderPass::dispatchOverOutput(RenderContext& ctx, const RenderData& data, gpu::ShaderVars& vars) const {
+    if (vars.has("pc")) {
+        const auto* block = &*vars.pipeline().reflection().pushConstants;
+        if (block->find("size")) {
+            uint32_t size[2] = {data.outputWidth(), data.outputHeight()};
+            vars["pc"]["size"] = size;
+        }
+    }
+    ctx.cmd->dispatchThreads(vars, data.outputWidth(), data.outputHeight());
+}
+
 }  // namespace ghost::graph

@@ -93,9 +93,17 @@ public:
 protected:
     // A kernel beside the pass: passes/<type()>/<file>; its folder and shaders/ are on the include path.
     gpu::ComputePipelinePtr createKernel(const std::string& file, std::vector<gpu::ShaderDefine> defines = {}) const;
+    // Binds a texture to a sampler2D/sampler3D variable with the pass's nearest-filter sampler (for texelFetch).
+    void bindSampled(gpu::ShaderVars& vars, const std::string& name, const gpu::TexturePtr& texture) const;
+    // Sets the push constant "pc.size" (uvec2) to the output resolution when the kernel declares it, and dispatches
+    // one thread per output pixel.
+    void dispatchOverOutput(RenderContext& ctx, const RenderData& data, gpu::ShaderVars& vars) const;
 
     gpu::DevicePtr mDevice;
     std::string mName;
+
+private:
+    mutable gpu::SamplerPtr mNearest;
 };
 
 }  // namespace ghost::graph

@@ -20,7 +20,6 @@ Accumulate::Accumulate(gpu::DevicePtr device, const Properties& props) : RenderP
         fail("property '", kMode, "': expected infinite, fixed or off, got \"", mMode, "\"");
     if (mFrames == 0) fail("property '", kFrames, "': expected a positive integer, got 0");
     mKernel = createKernel("Accumulate.comp");
-    mSampler = mDevice->createSampler({gpu::Filter::Nearest});
     mDiscarded = mDevice->createBuffer({4, gpu::MemoryType::DeviceLocal, "Accumulate.discarded"});
     mDiscardedReadback = mDevice->createBuffer({4, gpu::MemoryType::Readback, "Accumulate.discarded.readback"});
     std::memset(mDiscardedReadback->mapped(), 0, 4);
@@ -49,17 +48,14 @@ void Accumulate::execute(graph::RenderContext& ctx, const graph::RenderData& dat
     const bool adds = weight > 0.f;
 
     gpu::ShaderVars vars(mKernel);
-    vars["gInput"] = data.texture(kInput);
-    vars["gInput"] = mSampler;
+    bindSampled(vars, "gInput", data.texture(kInput));
     vars["gPrevious"] = data.historyTexture(kAccumulated);
     vars["gCurrent"] = data.texture(kAccumulated);
     vars["gOutput"] = data.texture(kOutput);
     vars["Discarded"] = mDiscarded;
-    uint32_t size[2] = {data.outputWidth(), data.outputHeight()};
-    vars["pc"]["size"] = size;
     vars["pc"]["weight"] = weight;
     vars["pc"]["first"] = (mCount == 0 || mMode == "off") ? 1u : 0u;
-    ctx.cmd->dispatchThreads(vars, data.outputWidth(), data.outputHeight());
+    dispatchOverOutput(ctx, data, vars);
     ctx.cmd->copyBuffer(*mDiscarded, *mDiscardedReadback, 4);
     ctx.cmd->hostReadBarrier(*mDiscardedReadback);
     mTracker = ctx.cmd->tracker();

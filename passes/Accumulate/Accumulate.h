@@ -31,7 +31,6 @@ private:
     uint32_t mFrames = 64;
     uint32_t mCount = 0;
     gpu::ComputePipelinePtr mKernel;
-    gpu::SamplerPtr mSampler;
     gpu::BufferPtr mDiscarded;          // device counter, one uint
     gpu::BufferPtr mDiscardedReadback;  // copied each frame
     std::shared_ptr<gpu::SubmissionTracker> mTracker;

@@ -15,7 +15,6 @@ Blur::Blur(gpu::DevicePtr device, const Properties& props) : RenderPass(std::mov
     if (mRadius > 32) fail("property '", kRadius, "': expected at most 32, got ", mRadius);
     if (!(mSigma > 0.f)) fail("property '", kSigma, "': expected a positive number, got ", mSigma);
     mKernel = createKernel("Blur.comp");
-    mSampler = mDevice->createSampler({gpu::Filter::Nearest});
 }
 
 graph::RenderPassReflection Blur::reflect(const graph::CompileData&) const {
@@ -27,14 +26,11 @@ graph::RenderPassReflection Blur::reflect(const graph::CompileData&) const {
 
 void Blur::execute(graph::RenderContext& ctx, const graph::RenderData& data) {
     gpu::ShaderVars vars(mKernel);
-    vars["gInput"] = data.texture(kInput);
-    vars["gInput"] = mSampler;
+    bindSampled(vars, "gInput", data.texture(kInput));
     vars["gOutput"] = data.texture(kOutput);
-    uint32_t size[2] = {data.outputWidth(), data.outputHeight()};
-    vars["pc"]["size"] = size;
     vars["pc"]["radius"] = mRadius;
     vars["pc"]["sigma"] = mSigma;
-    ctx.cmd->dispatchThreads(vars, data.outputWidth(), data.outputHeight());
+    dispatchOverOutput(ctx, data, vars);
 }
 
 bool Blur::renderUI(Ui& ui) {

@@ -24,7 +24,6 @@ private:
     uint32_t mRadius = 2;
     float mSigma = 1.5f;
     gpu::ComputePipelinePtr mKernel;
-    gpu::SamplerPtr mSampler;
 };
 
 }  // namespace ghost::passes

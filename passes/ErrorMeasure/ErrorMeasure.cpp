@@ -28,7 +28,6 @@ ErrorMeasure::ErrorMeasure(gpu::DevicePtr device, const Properties& props) : Ren
         mDevice->upload(*mReferenceTexture, ref.rgba.data(), ref.rgba.size() * sizeof(float));
     }
     mKernel = createKernel("ErrorMeasure.comp");
-    mSampler = mDevice->createSampler({gpu::Filter::Nearest});
 }
 
 graph::RenderPassReflection ErrorMeasure::reflect(const graph::CompileData&) const {
@@ -54,15 +53,11 @@ void ErrorMeasure::execute(graph::RenderContext& ctx, const graph::RenderData& d
         mPartialsReadback = mDevice->createBuffer({uint64_t(groups) * 16, gpu::MemoryType::Readback, "ErrorMeasure.readback"});
     }
     gpu::ShaderVars vars(mKernel);
-    vars["gInput"] = data.texture(kInput);
-    vars["gInput"] = mSampler;
-    vars["gReference"] = reference;
-    vars["gReference"] = mSampler;
+    bindSampled(vars, "gInput", data.texture(kInput));
+    bindSampled(vars, "gReference", reference);
     vars["gError"] = data.texture(kError);
     vars["Partials"] = mPartials;
-    uint32_t size[2] = {w, h};
-    vars["pc"]["size"] = size;
-    ctx.cmd->dispatchThreads(vars, w, h);
+    dispatchOverOutput(ctx, data, vars);
     ctx.cmd->copyBuffer(*mPartials, *mPartialsReadback, uint64_t(groups) * 16);
     ctx.cmd->hostReadBarrier(*mPartialsReadback);
     mTracker = ctx.cmd->tracker();

@@ -39,7 +39,6 @@ private:
     std::string mReferenceFile;
     gpu::TexturePtr mReferenceTexture;
     gpu::ComputePipelinePtr mKernel;
-    gpu::SamplerPtr mSampler;
     gpu::BufferPtr mPartials, mPartialsReadback;
     uint32_t mGroups = 0;
     std::shared_ptr<gpu::SubmissionTracker> mTracker;

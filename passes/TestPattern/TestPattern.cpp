@@ -26,13 +26,11 @@ graph::RenderPassReflection TestPattern::reflect(const graph::CompileData&) cons
 void TestPattern::execute(graph::RenderContext& ctx, const graph::RenderData& data) {
     gpu::ShaderVars vars(mKernel);
     vars["gOutput"] = data.texture(kOutput);
-    uint32_t size[2] = {data.outputWidth(), data.outputHeight()};
-    vars["pc"]["size"] = size;
     vars["pc"]["frame"] = uint32_t(ctx.frame);
     vars["pc"]["checkerSize"] = mCheckerSize;
     vars["pc"]["speed"] = mSpeed;
     vars["pc"]["brightness"] = mBrightness;
-    ctx.cmd->dispatchThreads(vars, data.outputWidth(), data.outputHeight());
+    dispatchOverOutput(ctx, data, vars);
 }
 
 bool TestPattern::renderUI(Ui& ui) {

@@ -20,7 +20,6 @@ ToneMapper::ToneMapper(gpu::DevicePtr device, const Properties& props) : RenderP
     if (std::find(kOperators.begin(), kOperators.end(), mOperator) == kOperators.end())
         fail("property '", kOperator, "': expected linear, reinhard or aces, got \"", mOperator, "\"");
     mKernel = createKernel("ToneMapper.comp");
-    mSampler = mDevice->createSampler({gpu::Filter::Nearest});
 }
 
 graph::RenderPassReflection ToneMapper::reflect(const graph::CompileData&) const {
@@ -32,15 +31,12 @@ graph::RenderPassReflection ToneMapper::reflect(const graph::CompileData&) const
 
 void ToneMapper::execute(graph::RenderContext& ctx, const graph::RenderData& data) {
     gpu::ShaderVars vars(mKernel);
-    vars["gInput"] = data.texture(kInput);
-    vars["gInput"] = mSampler;
+    bindSampled(vars, "gInput", data.texture(kInput));
     vars["gOutput"] = data.texture(kOutput);
-    uint32_t size[2] = {data.outputWidth(), data.outputHeight()};
-    vars["pc"]["size"] = size;
     vars["pc"]["scale"] = std::exp2(mExposure);
     vars["pc"]["op"] = uint32_t(std::find(kOperators.begin(), kOperators.end(), mOperator) - kOperators.begin());
     vars["pc"]["srgb"] = mSrgb ? 1u : 0u;
-    ctx.cmd->dispatchThreads(vars, data.outputWidth(), data.outputHeight());
+    dispatchOverOutput(ctx, data, vars);
 }
 
 bool ToneMapper::renderUI(Ui& ui) {

@@ -25,7 +25,6 @@ private:
     std::string mOperator = "aces";
     bool mSrgb = true;
     gpu::ComputePipelinePtr mKernel;
-    gpu::SamplerPtr mSampler;
 };
 
 }  // namespace ghost::passes

@@ -1,0 +1,37 @@
+// SceneDebug: a quick, deterministic picture of a scene, to check that it loads and uploads as intended. Primary
+// rays through the BVH shade surfaces by albedo under a headlight plus a sky term (emissive materials glow); each
+// volume is ray marched at fixed steps inside its bounds (trilinear density, emission, and a flat white light
+// plus the environment's mean radiance for the scattered part), composited over the environment map.
+//
+// Inputs:     none (needs a scene uploaded with SceneGpu::attach: ghost-render --scene FILE)
+// Outputs:    color    rgba32f, output resolution, linear radiance
+// Properties: exposure     (float, 1.0)  multiplies the output
+//             steps        (uint, 64)    ray-march steps per volume (1..1024)
+//             volumeLight  (float, 0.5)  flat white light added to the environment's mean for volumes
+//             surfaceLight (float, 1.0)  strength of the headlight and sky term on surfaces
+#pragma once
+
+#include "graph/RenderPass.h"
+
+namespace ghost::passes {
+
+class SceneDebug : public graph::RenderPass {
+public:
+    SceneDebug(gpu::DevicePtr device, const Properties& props);
+    std::string type() const override { return "SceneDebug"; }
+    graph::RenderPassReflection reflect(const graph::CompileData& data) const override;
+    void execute(graph::RenderContext& ctx, const graph::RenderData& data) override;
+    void setScene(Scene* scene) override { mScene = scene; }
+    bool renderUI(Ui& ui) override;
+    Properties properties() const override;
+
+private:
+    float mExposure = 1.f;
+    uint32_t mSteps = 64;
+    float mVolumeLight = 0.5f;
+    float mSurfaceLight = 1.f;
+    Scene* mScene = nullptr;
+    gpu::ComputePipelinePtr mKernel;
+};
+
+}  // namespace ghost::passes
