@@ -15,3 +15,10 @@ if(TARGET ghost_scene)
   target_link_libraries(ghost-bench-scene PRIVATE ghost_scene ghost_core ghost_warnings)
   add_dependencies(ghost-bench-scene ghost-scene-assets)
 endif()
+
+# Scenes on the GPU: upload time per asset, GPU closest-hit rays per second through the BVH.
+if(TARGET ghost_scene_gpu)
+  add_executable(ghost-bench-scene-gpu SceneGpuBench.cpp)
+  target_link_libraries(ghost-bench-scene-gpu PRIVATE ghost_scene_gpu ghost_warnings)
+  add_dependencies(ghost-bench-scene-gpu ghost-scene-assets)
+endif()

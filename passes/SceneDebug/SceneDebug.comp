@@ -1,6 +1,7 @@
 #version 460
 // SceneDebug kernel: BVH primary hit shaded by albedo (headlight + sky term, plus emission), volumes ray marched
-// front to back at fixed steps (skipping cells whose majorant is 0), over the environment.
+// front to back at fixed steps (skipping cells whose majorant is 0) with a short shadow march toward a fixed
+// light from above, over the environment.
 #include "camera.glsl"
 #include "envmap.glsl"
 #include "scene/Surface.glsl"
@@ -8,6 +9,9 @@
 
 layout(local_size_x = 8, local_size_y = 8) in;
 layout(set = 0, binding = 0, rgba32f) uniform writeonly image2D gOutput;
+const vec3 kLightDir = vec3(0.27, 0.93, 0.24);  // normalized (0.3, 1, 0.25): the debug light, from above
+const uint kShadowSteps = 6u;
+
 layout(push_constant) uniform Push { uvec2 size; float exposure; uint steps; float volumeLight; float surfaceLight; } pc;
 
 void main() {
@@ -33,7 +37,6 @@ void main() {
     // Volumes: each over its own interval, composited front to back through one transmittance.
     vec3 L = vec3(0.0);
     float T = 1.0;
-    vec3 light = gScene.envAverage + vec3(pc.volumeLight);
     for (uint v = 0u; v < gScene.volumeCount; ++v) {
         SceneVolume vol = sceneVolume(v);
         float t0, t1;
@@ -41,14 +44,19 @@ void main() {
         clipped.tMax = tSurface;
         if (!volumeClipRay(vol, clipped, t0, t1)) continue;
         float dt = (t1 - t0) / float(pc.steps);
+        float shadowStep = length(vol.params.boundsMax - vol.params.boundsMin) / float(4u * kShadowSteps);
         for (uint k = 0u; k < pc.steps && T > 1e-3; ++k) {
             vec3 x = ray.o + (t0 + (float(k) + 0.5) * dt) * ray.d;
             if (majorantAt(v, x) <= 0.0) continue;  // empty cell: nothing to look up
             float sigma_t = volumeSigmaT(vol, x);
             if (!(sigma_t > 0.0)) continue;
-            // Source per unit extinction: scattered flat light plus emission (sigma_a Le / sigma_t).
+            // Source per unit extinction: scattered light (a fixed white light from above, self-shadowed by a
+            // short march, plus a little of the environment's mean) and emission (sigma_a Le / sigma_t).
+            float tau = 0.0;
+            for (uint j = 1u; j <= kShadowSteps; ++j) tau += volumeSigmaT(vol, x + (float(j) * shadowStep) * kLightDir);
             vec3 albedo = vol.params.albedo;
-            vec3 source = albedo * light + (1.0 - albedo) * volumeEmission(vol, x);
+            vec3 source = albedo * (0.3 * gScene.envAverage + vec3(pc.volumeLight * exp(-tau * shadowStep))) +
+                          (1.0 - albedo) * volumeEmission(vol, x);
             float Ts = exp(-sigma_t * dt);
             L += T * (1.0 - Ts) * source;
             T *= Ts;

@@ -1,13 +1,14 @@
 // SceneDebug: a quick, deterministic picture of a scene, to check that it loads and uploads as intended. Primary
 // rays through the BVH shade surfaces by albedo under a headlight plus a sky term (emissive materials glow); each
-// volume is ray marched at fixed steps inside its bounds (trilinear density, emission, and a flat white light
-// plus the environment's mean radiance for the scattered part), composited over the environment map.
+// volume is ray marched at fixed steps inside its bounds (trilinear density and emission; the scattered part is a
+// white light from above, self-shadowed by a 6-step march, plus 0.3 x the environment's mean radiance),
+// composited over the environment map. Not physically based: a recognizable picture, cheaply.
 //
 // Inputs:     none (needs a scene uploaded with SceneGpu::attach: ghost-render --scene FILE)
 // Outputs:    color    rgba32f, output resolution, linear radiance
 // Properties: exposure     (float, 1.0)  multiplies the output
 //             steps        (uint, 64)    ray-march steps per volume (1..1024)
-//             volumeLight  (float, 0.5)  flat white light added to the environment's mean for volumes
+//             volumeLight  (float, 1.0)  radiance of the white light from above that volumes scatter
 //             surfaceLight (float, 1.0)  strength of the headlight and sky term on surfaces
 #pragma once
 
@@ -28,7 +29,7 @@ public:
 private:
     float mExposure = 1.f;
     uint32_t mSteps = 64;
-    float mVolumeLight = 0.5f;
+    float mVolumeLight = 1.f;
     float mSurfaceLight = 1.f;
     Scene* mScene = nullptr;
     gpu::ComputePipelinePtr mKernel;

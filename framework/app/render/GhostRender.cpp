@@ -14,6 +14,8 @@
 #include "core/Profiler.h"
 #include "graph/GraphFile.h"
 #include "graph/GraphRunner.h"
+#include "scene/Scene.h"
+#include "scene/SceneGpu.h"
 #include "PassLibrary.h"
 
 using namespace ghost;
@@ -24,8 +26,9 @@ namespace {
 struct Options {
     std::string graphFile, sceneFile, outDir = "out", profileFile, traceFile, deviceName;
     uint32_t frames = 1, spp = 0, seed = 0, warmup = 0;
+    float fps = 24.f;
     Resolution res{256, 256};
-    bool validation = false, listPasses = false, dumpPlan = false, warmupGiven = false;
+    bool validation = false, listPasses = false, dumpPlan = false, warmupGiven = false, resGiven = false;
 };
 
 // --spp N sets the "spp" property of every pass that has one.
@@ -59,7 +62,7 @@ int run(const Options& o) {
     }
     if (o.graphFile.empty()) fail("ghost-render: --graph FILE is required (see --help)");
     if (o.frames == 0) fail("option --frames: expected a positive integer, got 0");
-    if (!o.sceneFile.empty()) fail("option --scene '", o.sceneFile, "': scene loading is not in this build yet");
+    if (!(o.fps > 0.f)) fail("option --fps: expected a positive number, got ", o.fps);
     graph::RenderGraph graph = graph::loadGraph(o.graphFile);
     if (o.spp) applySpp(graph, o.spp);
 
@@ -68,6 +71,20 @@ int run(const Options& o) {
     desc.validation = o.validation;
     auto device = gpu::Device::create(desc);
 
+    // The scene: loaded (sequences wait for each frame, so renders are repeatable), uploaded, its resolution the
+    // default. Loader errors name the file and the entry and end the program with exit code 1.
+    std::unique_ptr<Scene> scene;
+    Resolution res = o.res;
+    if (!o.sceneFile.empty()) {
+        SceneLoadOptions lo;
+        lo.volume.waitForFrames = true;
+        lo.volume.maxGridBytes = device->info().maxStorageBufferRange;
+        scene = Scene::load(o.sceneFile, lo);
+        if (!o.resGiven) res = {scene->desc().render.width, scene->desc().render.height};
+        scene->camera().setResolution(res.width, res.height);
+        SceneGpu::attach(device, *scene);
+    }
+
     Profiler profiler;
     const uint32_t warmup = o.warmupGiven ? o.warmup : (o.frames > 4 ? 2 : 0);
     profiler.setWarmupFrames(warmup);
@@ -75,24 +92,30 @@ int run(const Options& o) {
     profiler.setMetadata("graph", graph.name());
     profiler.setMetadata("graph_file", o.graphFile);
     profiler.setMetadata("scene", o.sceneFile);
-    profiler.setMetadata("resolution", {o.res.width, o.res.height});
+    profiler.setMetadata("resolution", {res.width, res.height});
     profiler.setMetadata("device", device->info().name);
     profiler.setMetadata("driver", device->info().driverName + " " + device->info().driverInfo);
     profiler.setMetadata("seed", o.seed);
     profiler.setMetadata("commit", GHOST_GIT_COMMIT);
 
     graph::GraphRunner runner(device, graph, &profiler);
-    runner.setResolution(o.res.width, o.res.height);
+    runner.setResolution(res.width, res.height);
+    if (scene) runner.setScene(scene.get());
     runner.setSeed(o.seed);
     auto& plan = runner.compile();
     if (o.dumpPlan) std::fputs(plan.describe().c_str(), stdout);
-    std::fprintf(stderr, "rendering '%s' at %ux%u, %u frame%s, %zu passes\n", graph.name().c_str(), o.res.width,
-                 o.res.height, o.frames, o.frames == 1 ? "" : "s", plan.passes().size());
+    std::fprintf(stderr, "rendering '%s' at %ux%u, %u frame%s, %zu passes\n", graph.name().c_str(), res.width,
+                 res.height, o.frames, o.frames == 1 ? "" : "s", plan.passes().size());
 
     const bool tty = ::isatty(STDERR_FILENO);
     auto start = std::chrono::steady_clock::now();
     for (uint32_t f = 0; f < o.frames; ++f) {
         auto t0 = std::chrono::steady_clock::now();
+        if (scene) {
+            const double time = double(f) / double(o.fps);
+            scene->gpu()->update(scene->update(time, f));
+            runner.setTime(time);
+        }
         runner.renderFrame();
         double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
         const bool milestone = o.frames <= 20 || (f + 1) % std::max(1u, o.frames / 10) == 0 || f + 1 == o.frames;
@@ -159,7 +182,8 @@ int main(int argc, char** argv) {
             .option("--scene", o.sceneFile, "FILE", "scene file (JSON)")
             .option("--frames", o.frames, "N", "frames to render (default 1)")
             .option("--spp", o.spp, "N", "samples per pixel: sets the 'spp' property of every pass that has one")
-            .option("--res", o.res, "WxH", "output resolution (default 256x256)")
+            .option("--res", o.res, "WxH", "output resolution (default: the scene's render.resolution, else 256x256)")
+            .option("--fps", o.fps, "N", "frames per second of scene time: frame f renders time f / fps (default 24)")
             .option("--seed", o.seed, "N", "random seed; the same seed and device give the same images")
             .option("--out", o.outDir, "DIR", "where outputs go (default out/)")
             .option("--profile", o.profileFile, "FILE", "write a profile capture (Falcor's JSON layout)")
@@ -171,6 +195,7 @@ int main(int argc, char** argv) {
             .flag("--dump-plan", o.dumpPlan, "print the compiled execution plan");
         if (!cli.parse(argc, argv)) return 0;
         o.warmupGiven = cli.given("--warmup");
+        o.resGiven = cli.given("--res");
         return run(o);
     } catch (const Error& e) {
         std::fprintf(stderr, "ghost-render: %s\n", e.what());

@@ -1,0 +1,76 @@
+// Volume: the media of the scene in world space: extinction sigma_t = densityScale * density (trilinear),
+// albedo, Henyey-Greenstein g, and emission Le (emission grid times emissionColor, or blackbody radiance of the
+// temperature grid, times emissionScale; scenes/README.md). World positions go to each grid's index space through
+// the volume's transform. Volume indices must be dynamically uniform (loop over gScene.volumeCount).
+#ifndef GHOST_VOLUME_GLSL
+#define GHOST_VOLUME_GLSL
+
+#include "math.glsl"
+#include "ray.glsl"
+#include "volume/NanoVDB.glsl"
+
+SceneVolume sceneVolume(uint v) { return gSceneVolumes.volumes[v]; }
+
+vec3 volumeWorldToIndex(SceneVolume vol, vec3 worldPos) { return (vol.params.worldToIndex * vec4(worldPos, 1.0)).xyz; }
+
+// A ray in the density grid's index space with the same parameter t (the direction is not renormalized).
+Ray volumeRayToIndex(SceneVolume vol, Ray ray) {
+    Ray r = ray;
+    r.o = (vol.params.worldToIndex * vec4(ray.o, 1.0)).xyz;
+    r.d = mat3(vol.params.worldToIndex) * ray.d;
+    return r;
+}
+
+// Grid value of the density grid at a world position (0 without a density grid).
+float volumeDensity(SceneVolume vol, vec3 worldPos, bool trilinear) {
+    if (vol.densityGrid == kNoGrid) return 0.0;
+    NanoAccessor a = nanoAccessor(vol.densityGrid);
+    vec3 p = volumeWorldToIndex(vol, worldPos);
+    return trilinear ? nanoSampleTrilinear(a, p) : nanoSampleNearest(a, p);
+}
+
+// Extinction per world unit (trilinear density).
+float volumeSigmaT(SceneVolume vol, vec3 worldPos) { return vol.params.densityScale * volumeDensity(vol, worldPos, true); }
+
+// Blackbody radiance from the scene's table (framework/scene/Blackbody.h), linear between entries, clamped.
+vec3 blackbodyRadiance(float kelvin) {
+    if (!(kelvin >= 400.0) || gScene.blackbodyCount < 2u) return vec3(0.0);
+    float x = clamp(kelvin / gScene.blackbodyMaxKelvin, 0.0, 1.0) * float(gScene.blackbodyCount - 1u);
+    uint i = min(uint(x), gScene.blackbodyCount - 2u);
+    float f = x - float(i);
+    return mix(gSceneBlackbody.entries[i].rgb, gSceneBlackbody.entries[i + 1u].rgb, f);
+}
+
+// Emitted radiance Le at a world position (trilinear grids).
+vec3 volumeEmission(SceneVolume vol, vec3 worldPos) {
+    uint flags = vol.params.flags;
+    if ((flags & (kVolumeHasEmission | kVolumeHasTemperature)) == 0u) return vec3(0.0);
+    vec3 p = (vol.emissionWorldToIndex * vec4(worldPos, 1.0)).xyz;
+    float e = 1.0;
+    if (vol.emissionGrid != kNoGrid) {
+        NanoAccessor a = nanoAccessor(vol.emissionGrid);
+        e = nanoSampleTrilinear(a, p);
+    }
+    vec3 color = vol.params.emissionColor;
+    if (vol.temperatureGrid != kNoGrid) {
+        NanoAccessor a = nanoAccessor(vol.temperatureGrid);
+        float kelvin = vol.params.temperatureOffset + vol.params.temperatureScale * nanoSampleTrilinear(a, p);
+        color = blackbodyRadiance(kelvin);
+    }
+    return vol.params.emissionScale * e * color;
+}
+
+// The ray interval inside the volume's world bounds, clipped to [ray.tMin, ray.tMax]; false when it misses.
+bool volumeClipRay(SceneVolume vol, Ray ray, out float t0, out float t1) {
+    vec3 invD = 1.0 / ray.d;
+    vec3 ta = (vol.params.boundsMin - ray.o) * invD, tb = (vol.params.boundsMax - ray.o) * invD;
+    vec3 tn = min(ta, tb), tf = max(ta, tb);
+    t0 = ray.tMin, t1 = ray.tMax;
+    for (int a = 0; a < 3; ++a) {
+        t0 = tn[a] > t0 ? tn[a] : t0;  // NaN-safe, as the BVH slab test
+        t1 = tf[a] < t1 ? tf[a] : t1;
+    }
+    return t0 < t1;
+}
+
+#endif
