@@ -29,5 +29,5 @@ if(GHOST_BUILD_EDITOR)
     editor/GraphRenderer.cpp
     editor/ImGuiUi.cpp
   )
-  target_link_libraries(ghost-editor PRIVATE ghost_editor_core ghost_present ghost_passes ghost_graph ghost_warnings)
+  target_link_libraries(ghost-editor PRIVATE ghost_editor_core ghost_present ghost_passes ghost_graph ghost_scene_gpu ghost_warnings)
 endif()

@@ -72,7 +72,7 @@ void Camera::setResolution(uint32_t width, uint32_t height) {
 
 void Camera::update(double time, uint32_t frameIndex, bool jitter) {
     const float4x4 previous = viewProj();
-    mState = stateAt(time);
+    mState = mOverride ? *mOverride : stateAt(time);
     mFrameIndex = frameIndex;
     mJitter = jitter ? haltonJitter(frameIndex) : float2{};
     computeMatrices();

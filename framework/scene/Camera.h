@@ -7,6 +7,8 @@
 // GPU layout (std430): CameraGpuData, matrices column-major (as GLSL mat4 expects).
 #pragma once
 
+#include <optional>
+
 #include "scene/BVH.h"
 #include "scene/Math.h"
 #include "scene/SceneFile.h"
@@ -43,6 +45,9 @@ public:
 
     bool animated() const { return mDesc.keyframes.size() > 1; }
     CameraState stateAt(double time) const;
+    // A user-controlled camera (the editor's) replaces the keyframes until cleared.
+    void setOverride(std::optional<CameraState> state) { mOverride = std::move(state); }
+    const std::optional<CameraState>& cameraOverride() const { return mOverride; }
     // Moves the current matrices to "previous" and computes those of `time`; frame 0 has previous = current.
     void update(double time, uint32_t frameIndex, bool jitter = true);
     void setResolution(uint32_t width, uint32_t height);
@@ -71,6 +76,7 @@ private:
     float2 mJitter;
     uint32_t mFrameIndex = 0;
     bool mHasPrevious = false;
+    std::optional<CameraState> mOverride;
 };
 
 }  // namespace ghost

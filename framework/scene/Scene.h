@@ -29,6 +29,7 @@ struct SceneLoadOptions {
 
 struct SceneChanges {
     bool camera = false;
+    bool volumeParams = false;  // a volume's material was edited (re-upload the volume records, not the grids)
     std::vector<uint32_t> volumes;  // indices of volumes whose frame changed (re-upload grids and majorant)
 };
 

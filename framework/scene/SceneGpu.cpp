@@ -285,7 +285,7 @@ void SceneGpu::uploadVolumes(bool initial, const std::vector<uint32_t>& changed)
 void SceneGpu::update(const SceneChanges& changes) {
     mParams.camera = mScene->camera().gpuData();  // cheap; set even when only the frame index moved
     mParams.frame = mParams.camera.frameIndex;
-    if (!changes.volumes.empty()) uploadVolumes(false, changes.volumes);
+    if (!changes.volumes.empty() || changes.volumeParams) uploadVolumes(false, changes.volumes);
 }
 
 gpu::BufferPtr SceneGpu::buffer(const std::string& n) const {

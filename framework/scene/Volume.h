@@ -71,6 +71,9 @@ public:
     Volume& operator=(Volume&&) noexcept;
 
     const VolumeDesc& desc() const { return mDesc; }
+    // For interactive edits of the material (densityScale, albedo, anisotropy, emissionScale); report them with
+    // SceneChanges::volumeParams so the GPU copy is refreshed.
+    VolumeDesc& editableDesc() { return mDesc; }
     bool animated() const { return mDesc.isSequence && mDesc.frameCount() > 1; }
     // The frame number the clock asks for at `time` seconds (loops or holds the last frame).
     int frameAt(double time) const;

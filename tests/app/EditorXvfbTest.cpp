@@ -234,3 +234,16 @@ TEST_F(EditorXvfb, ReloadsShadersAndSavesTheGraphAndItsOutputs) {
     EXPECT_TRUE(fs::exists(dir / "outputs/Blur.output.exr")) << log;
     EXPECT_TRUE(fs::exists(dir / "outputs/Pattern.output.exr")) << log;
 }
+
+TEST_F(EditorXvfb, ShowsTheDefaultSceneThroughASceneGraph) {
+    std::string log;
+    const std::string graph = std::string("--graph ") + GHOST_SOURCE_DIR + "/graphs/scene_debug.json ";
+    const int status = runEditor(dir, graph + "--validation --res 160x120 --no-vsync --no-ui --frames 3 --screenshot scene.png",
+                                 "scene.log", log);
+    expectCleanRun(status, log);
+    EXPECT_NE(log.find("scene: "), std::string::npos) << log;
+    ASSERT_TRUE(fs::exists(dir / "scene.png")) << log;
+    const Png shot = readPng(dir / "scene.png");
+    EXPECT_EQ(shot.width, 160u);
+    EXPECT_GT(luminanceStdDev(shot), 10.0) << "the scene rendered flat";
+}

@@ -14,6 +14,8 @@
 #include "editor/ScopeTimer.h"
 #include "gpu/ImGuiRenderer.h"
 #include "gpu/Presenter.h"
+#include "scene/Scene.h"
+#include "scene/SceneGpu.h"
 
 namespace ghost::editor {
 
@@ -67,6 +69,7 @@ Editor::Editor(const EditorOptions& options, std::vector<RendererEntry> renderer
     createDeviceAndPresenter();
     if (!mOptions.noUi) mImGui = std::make_unique<gpu::ImGuiRenderer>(mDevice, *mPresenter, mWindow);
     mTimer = std::make_unique<ScopeTimer>(mDevice, mProfiler);
+    loadScene();
     mCamera.set(mDefaultCamera);
     mProfiler.setMetadata("device", mDevice->info().name);
     mProfiler.setRetainedFrames(4096);  // an interactive session runs for hours
@@ -105,10 +108,51 @@ void Editor::createDeviceAndPresenter() {
     fail("no Vulkan device can present to the window: ", firstError);
 }
 
+void Editor::loadScene() {
+    if (mOptions.sceneFile.empty()) return;
+    SceneLoadOptions lo;
+    lo.volume.maxGridBytes = mDevice->info().maxStorageBufferRange;
+    mScene = Scene::load(mOptions.sceneFile, lo);
+    mScene->camera().setResolution(mPresenter->width(), mPresenter->height());
+    SceneGpu::attach(mDevice, *mScene);
+    // The interactive camera starts where the scene's camera is at time 0.
+    const ghost::CameraState c = mScene->camera().stateAt(0.0);
+    mDefaultCamera.position = {c.position.x, c.position.y, c.position.z};
+    mDefaultCamera.target = {c.target.x, c.target.y, c.target.z};
+    mDefaultCamera.up = {c.up.x, c.up.y, c.up.z};
+    mDefaultCamera.fovYDegrees = c.fovY;
+    mUseSceneCamera = mScene->camera().animated();
+    mProfiler.setMetadata("scene", mOptions.sceneFile);
+    log::info("scene: ", mOptions.sceneFile, " (", mScene->volumes().size(), " volumes, ",
+              mScene->mesh().indices.size() / 3, " triangles, ", mScene->lights().size(), " lights)");
+}
+
+bool Editor::updateScene(double time) {
+    if (!mScene) return false;
+    Camera& camera = mScene->camera();
+    camera.setResolution(mPresenter->width(), mPresenter->height());
+    if (mUseSceneCamera) {
+        camera.setOverride(std::nullopt);
+    } else {
+        const CameraState& c = mCamera.camera();
+        camera.setOverride(ghost::CameraState{{c.position[0], c.position[1], c.position[2]},
+                                              {c.target[0], c.target[1], c.target[2]},
+                                              {c.up[0], c.up[1], c.up[2]},
+                                              c.fovYDegrees});
+    }
+    SceneChanges changes = mScene->update(time, uint32_t(mRendererFrame));
+    changes.volumeParams = mSceneEdited;
+    mScene->gpu()->update(changes);
+    const bool changed = !changes.volumes.empty() || mSceneEdited || (mUseSceneCamera && camera.animated());
+    mSceneEdited = false;
+    return changed;
+}
+
 Editor::~Editor() {
     if (mDevice) mDevice->waitIdle();
     mDisplay.reset();
     for (auto& s : mSlots) s.renderer.reset();
+    mScene.reset();
     mTimer.reset();
     mImGui.reset();
     mPresenter.reset();
@@ -133,7 +177,7 @@ void Editor::select(size_t index) {
     mProfiler.clear();
     Slot& slot = mSlots[index];
     if (!slot.renderer) {
-        slot.renderer = slot.entry.create(mDevice);
+        slot.renderer = slot.entry.create(mDevice, mScene.get());
         if (!slot.renderer) fail("graph '", slot.entry.name, "': its factory returned nothing");
     }
     slot.renderer->activate();
@@ -249,6 +293,7 @@ void Editor::renderFrame() {
         ctx.timeSeconds = double(mAnimationFrames) * kAnimationStep;
         ctx.camera = mCamera.camera();
         ctx.cameraChanged = mCameraChanged;
+        ctx.sceneChanged = updateScene(ctx.timeSeconds);
         ctx.timer = mTimer.get();
         ctx.profiler = &mProfiler;
         mTimer->setPrefix("/frame/" + slot.entry.name + "/");

@@ -23,6 +23,10 @@
 
 struct GLFWwindow;
 
+namespace ghost {
+class Scene;
+}
+
 namespace ghost::gpu {
 class Presenter;
 class ImGuiRenderer;
@@ -35,7 +39,8 @@ class ScopeTimer;
 struct RendererEntry {
     std::string name;
     std::string description;
-    std::function<std::unique_ptr<EditorRenderer>(gpu::DevicePtr)> create;
+    // The scene is shared by every renderer (null when the editor runs without one).
+    std::function<std::unique_ptr<EditorRenderer>(gpu::DevicePtr, Scene*)> create;
 };
 
 class Editor {
@@ -61,6 +66,9 @@ private:
     };
 
     void createDeviceAndPresenter();
+    void loadScene();
+    // Moves the scene to this frame's time and camera; true when what it shows changed (volume frame, edits).
+    bool updateScene(double time);
     void select(size_t index);
     size_t indexOf(const std::string& name) const;  // throws listing the names
     void applySchedule();
@@ -74,6 +82,7 @@ private:
     void drawGraphPanel();
     void drawProfilerPanel();
     void drawCameraPanel();
+    void drawScenePanel();
 
     EditorOptions mOptions;
     std::vector<Slot> mSlots;
@@ -86,6 +95,9 @@ private:
     std::unique_ptr<ScopeTimer> mTimer;
     CameraController mCamera;
     CameraState mDefaultCamera;
+    std::unique_ptr<Scene> mScene;
+    bool mSceneEdited = false;     // a material was edited in the Scene panel
+    bool mUseSceneCamera = false;  // follow the scene's keyframes instead of the interactive camera
 
     uint64_t mFrame = 0;            // frames presented (what the schedule counts)
     uint64_t mRendererFrame = 0;    // frames the selected renderer rendered since it was selected

@@ -45,7 +45,8 @@ std::optional<EditorOptions> parseEditorOptions(int argc, const char* const* arg
             "  ghost-editor --res 320x240 --switch-graph test_pattern_sharp --at-frame 3 \\\n"
             "               --screenshot-at 2:before.png --screenshot-at 4:after.png --exit");
     cli.option("--graph", o.graphFiles, "FILE", "a graph file to offer (repeatable; default: every file in graphs/)")
-        .option("--scene", o.sceneFile, "FILE", "scene file (JSON)")
+        .option("--scene", o.sceneFile, "FILE", "scene file (JSON); default scenes/default.json")
+        .flag("--no-scene", o.noScene, "run without a scene (graphs that need one then report it)")
         .option("--device", o.device, "NAME", "pick the device whose name contains NAME (or GHOST_DEVICE)")
         .flag("--validation", o.validation,
               "enable the Vulkan validation layers; any message makes the exit status non-zero")

@@ -55,7 +55,8 @@ struct EditorOptions {
     std::string finalScreenshot;
     std::string profilePath;  // --profile: a capture of the last graph's timings (Falcor's layout) at exit
     std::vector<std::string> graphFiles;  // --graph (repeatable); empty: every file in graphs/
-    std::string sceneFile;
+    std::string sceneFile;  // --scene; default scenes/default.json unless --no-scene
+    bool noScene = false;
     std::vector<uint64_t> reloads;  // --reload-at
     std::string saveGraphPath, saveOutputsDir;
 

@@ -11,6 +11,7 @@
 #include "editor/ImGuiUi.h"
 #include "editor/ScopeTimer.h"
 #include "gpu/Presenter.h"
+#include "scene/Scene.h"
 
 namespace ghost::editor {
 
@@ -49,6 +50,7 @@ void Editor::drawPanels() {
     drawGraphPanel();
     drawProfilerPanel();
     drawCameraPanel();
+    drawScenePanel();
 }
 
 void Editor::drawStatus() {
@@ -168,6 +170,38 @@ void Editor::drawCameraPanel() {
             mCameraChanged = true;
         }
         ImGui::TextDisabled("left-drag orbit, right-drag look, wheel dolly, WASD/QE fly");
+    }
+    ImGui::End();
+}
+
+// Scene: what is loaded, whether the camera follows the scene's keyframes, and each volume's material.
+void Editor::drawScenePanel() {
+    if (!mScene) return;
+    const PanelLayout layout = panelLayout(mPresenter->width());
+    ImGui::SetNextWindowPos(ImVec2(4, layout.top + (layout.collapsed ? 48.f : 390.f)), ImGuiCond_FirstUseEver);
+    ImGui::SetNextWindowSize(ImVec2(layout.width, 260), ImGuiCond_FirstUseEver);
+    ImGui::SetNextWindowCollapsed(true, ImGuiCond_FirstUseEver);
+    if (ImGui::Begin("Scene")) {
+        ImGui::TextWrapped("%s", mOptions.sceneFile.c_str());
+        ImGui::Text("%zu volumes, %zu triangles, %zu lights", mScene->volumes().size(),
+                    mScene->mesh().indices.size() / 3, mScene->lights().size());
+        if (mScene->camera().animated() && ImGui::Checkbox("camera follows the scene's keyframes", &mUseSceneCamera))
+            mCameraChanged = true;
+        for (size_t i = 0; i < mScene->volumes().size(); ++i) {
+            VolumeDesc& d = mScene->volumes()[i].editableDesc();
+            ImGui::PushID(int(i));
+            ImGui::Separator();
+            ImGui::Text("%s%s", d.name.c_str(), mScene->volumes()[i].animated() ? " (animated)" : "");
+            bool edited = false;
+            edited |= ImGui::SliderFloat("density scale", &d.densityScale, 0.01f, 1000.f, "%.3f",
+                                         ImGuiSliderFlags_Logarithmic);
+            edited |= ImGui::ColorEdit3("albedo", &d.albedo.x);
+            edited |= ImGui::SliderFloat("anisotropy g", &d.anisotropy, -0.99f, 0.99f, "%.2f");
+            edited |= ImGui::SliderFloat("emission scale", &d.emissionScale, 0.f, 100.f, "%.3f",
+                                         ImGuiSliderFlags_Logarithmic);
+            if (edited) mSceneEdited = true;
+            ImGui::PopID();
+        }
     }
     ImGui::End();
 }

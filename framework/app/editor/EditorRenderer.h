@@ -50,6 +50,7 @@ struct FrameContext {
     double timeSeconds = 0.0;  // animation time: advances 1/60 s per rendered frame, so runs are reproducible
     CameraState camera;
     bool cameraChanged = false;  // since the previous rendered frame (accumulation restarts)
+    bool sceneChanged = false;   // a volume's frame or material changed (accumulation restarts)
     // GPU scopes by name: timer.begin(cmd, "Pass") ... timer.end(cmd, "Pass") become the profiler event
     // "/frame/<renderer name>/Pass/gpu_time", shown in the profiler panel.
     ScopeTimer* timer = nullptr;

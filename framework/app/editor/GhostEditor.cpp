@@ -33,8 +33,8 @@ std::vector<RendererEntry> graphEntries(const std::vector<std::string>& files) {
         for (const auto& e : entries)
             if (e.name == graph->name())
                 fail("graph '", file, "': another graph file is also named '", graph->name(), "'");
-        entries.push_back({graph->name(), graph->description(), [graph](gpu::DevicePtr d) {
-                               return std::make_unique<GraphRenderer>(std::move(d), std::move(*graph));
+        entries.push_back({graph->name(), graph->description(), [graph](gpu::DevicePtr d, Scene* scene) {
+                               return std::make_unique<GraphRenderer>(std::move(d), std::move(*graph), scene);
                            }});
     }
     return entries;
@@ -50,6 +50,10 @@ int main(int argc, char** argv) {
         auto files = options->graphFiles.empty() ? defaultGraphFiles() : options->graphFiles;
         if (files.empty()) fail("ghost-editor: no graph files (give --graph FILE)");
         auto renderers = graphEntries(files);
+        if (options->sceneFile.empty() && !options->noScene) {
+            const fs::path def = fs::path(GHOST_SOURCE_DIR) / "scenes/default.json";
+            if (fs::exists(def)) options->sceneFile = def.string();
+        }
         if (options->listGraphs) {
             for (const auto& r : renderers) std::printf("%-20s %s\n", r.name.c_str(), r.description.c_str());
             return 0;

@@ -89,7 +89,7 @@ std::shared_ptr<gpu::Texture> GraphRenderer::render(gpu::CommandList& cmd, const
         if (!mError.empty()) log::error(mGraph.label(), ": reload kept the last good programs:\n", mError);
         else log::info(mGraph.label(), ": shaders reloaded");
     }
-    if (ctx.cameraChanged && ctx.frameIndex > 0) mRunner->resetHistory();
+    if ((ctx.cameraChanged || ctx.sceneChanged) && ctx.frameIndex > 0) mRunner->resetHistory();
     mRunner->setTime(ctx.timeSeconds);
     try {
         mRunner->recordFrame(cmd);
