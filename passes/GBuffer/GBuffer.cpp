@@ -1,0 +1,56 @@
+#include "GBuffer.h"
+
+#include "scene/SceneGpu.h"
+
+namespace ghost::passes {
+
+namespace {
+const char* kPosW = "posW";
+const char* kNormalW = "normW";
+const char* kFaceNormalW = "faceNormalW";
+const char* kViewW = "viewW";
+const char* kMaterialId = "materialId";
+const char* kMotion = "motion";
+const char* kJitter = "jitter";
+}  // namespace
+
+GBuffer::GBuffer(gpu::DevicePtr device, const Properties& props) : RenderPass(std::move(device)) {
+    mJitter = props.get<bool>(kJitter, mJitter);
+    mKernel = createKernel("GBuffer.comp");
+}
+
+graph::RenderPassReflection GBuffer::reflect(const graph::CompileData&) const {
+    graph::RenderPassReflection r;
+    r.addOutput(kPosW, "world position, w = hit distance (-1: miss)").texture2D().format(gpu::Format::RGBA32Float);
+    r.addOutput(kNormalW, "shading normal").texture2D().format(gpu::Format::RGBA32Float);
+    r.addOutput(kFaceNormalW, "geometric normal").texture2D().format(gpu::Format::RGBA32Float);
+    r.addOutput(kViewW, "direction toward the camera").texture2D().format(gpu::Format::RGBA32Float);
+    r.addOutput(kMaterialId, "material index, 0xffffffff on a miss").texture2D().format(gpu::Format::R32Uint);
+    r.addOutput(kMotion, "previous minus current pixel position").texture2D().format(gpu::Format::RG32Float);
+    return r;
+}
+
+void GBuffer::execute(graph::RenderContext& ctx, const graph::RenderData& data) {
+    if (!mScene || !mScene->gpu())
+        fail("pass '", name(), "' (GBuffer) needs a scene on the GPU: run with --scene FILE");
+    gpu::ShaderVars vars(mKernel);
+    mScene->gpu()->bind(vars);
+    vars["gPosW"] = data.texture(kPosW);
+    vars["gNormalW"] = data.texture(kNormalW);
+    vars["gFaceNormalW"] = data.texture(kFaceNormalW);
+    vars["gViewW"] = data.texture(kViewW);
+    vars["gMaterialId"] = data.texture(kMaterialId);
+    vars["gMotion"] = data.texture(kMotion);
+    vars["pc"]["jitter"] = mJitter ? 1u : 0u;
+    dispatchOverOutput(ctx, data, vars);
+}
+
+bool GBuffer::renderUI(Ui& ui) { return ui.checkbox(kJitter, mJitter); }
+
+Properties GBuffer::properties() const {
+    Properties p;
+    p.set(kJitter, mJitter);
+    return p;
+}
+
+}  // namespace ghost::passes

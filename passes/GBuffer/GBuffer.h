@@ -1,0 +1,36 @@
+// GBuffer: primary visibility through the scene's BVH, for the passes that shade or reuse per pixel (ReSTIR's
+// temporal reprojection needs the motion vectors). Misses (the ray escapes past every surface) have w = -1 in
+// posW and material 0xffffffff; volumes are not part of the G-buffer (they are sampled along the ray).
+//
+// Inputs:     none (needs a scene uploaded with SceneGpu::attach)
+// Outputs:    posW         rgba32f   world position; w = distance along the primary ray, -1 on a miss
+//             normW        rgba32f   shading normal (xyz), facing the camera
+//             faceNormalW  rgba32f   geometric normal (xyz), facing the camera
+//             viewW        rgba32f   unit direction from the point toward the camera (xyz; the ray's reverse)
+//             materialId   r32ui     material index, 0xffffffff on a miss
+//             motion       rg32f     previous pixel position minus this one, in pixels (misses: the direction
+//                                    reprojected at infinity)
+// Properties: jitter (bool, false)  offset primary rays by the camera's sub-pixel jitter (Halton 2,3)
+#pragma once
+
+#include "graph/RenderPass.h"
+
+namespace ghost::passes {
+
+class GBuffer : public graph::RenderPass {
+public:
+    GBuffer(gpu::DevicePtr device, const Properties& props);
+    std::string type() const override { return "GBuffer"; }
+    graph::RenderPassReflection reflect(const graph::CompileData& data) const override;
+    void execute(graph::RenderContext& ctx, const graph::RenderData& data) override;
+    void setScene(Scene* scene) override { mScene = scene; }
+    bool renderUI(Ui& ui) override;
+    Properties properties() const override;
+
+private:
+    bool mJitter = false;
+    Scene* mScene = nullptr;
+    gpu::ComputePipelinePtr mKernel;
+};
+
+}  // namespace ghost::passes
