@@ -22,3 +22,10 @@ if(TARGET ghost_scene_gpu)
   target_link_libraries(ghost-bench-scene-gpu PRIVATE ghost_scene_gpu ghost_warnings)
   add_dependencies(ghost-bench-scene-gpu ghost-scene-assets)
 endif()
+
+# Null-Scattering path tracer: ms per frame and paths per second per shipped scene at 256x256; cloud 128^3 vs 512^3.
+if(TARGET ghost_passes AND TARGET ghost_scene_gpu)
+  add_executable(ghost-bench-pathtracer PathTracerBench.cpp)
+  target_link_libraries(ghost-bench-pathtracer PRIVATE ghost_passes ghost_scene_gpu ghost_warnings)
+  add_dependencies(ghost-bench-pathtracer ghost-scene-assets)
+endif()

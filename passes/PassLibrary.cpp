@@ -3,6 +3,8 @@
 #include "Accumulate/Accumulate.h"
 #include "Blur/Blur.h"
 #include "ErrorMeasure/ErrorMeasure.h"
+#include "GBuffer/GBuffer.h"
+#include "PathTracer/PathTracer.h"
 #include "SceneDebug/SceneDebug.h"
 #include "TestPattern/TestPattern.h"
 #include "ToneMapper/ToneMapper.h"
@@ -15,6 +17,8 @@ void registerBuiltinPasses(graph::PassRegistry& r) {
     r.add<SceneDebug>("SceneDebug", "quick look at a scene: BVH surfaces, ray-marched volumes, environment");
     r.add<Accumulate>("Accumulate", "running mean over frames; resets with the graph's history");
     r.add<ToneMapper>("ToneMapper", "exposure, tone curve (linear, Reinhard, ACES) and sRGB to an 8-bit display image");
+    r.add<GBuffer>("GBuffer", "primary surfaces through the BVH: position, normals, material id, view direction, motion");
+    r.add<PathTracer>("PathTracer", "null-scattering volumetric path tracer (delta/ratio tracking, NEE/phase MIS): the reference");
     r.add<ErrorMeasure>("ErrorMeasure", "per-pixel error against a reference, and MAPE / relative MSE");
 }
 

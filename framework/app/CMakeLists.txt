@@ -31,3 +31,22 @@ if(GHOST_BUILD_EDITOR)
   )
   target_link_libraries(ghost-editor PRIVATE ghost_editor_core ghost_present ghost_passes ghost_graph ghost_scene_gpu ghost_warnings)
 endif()
+
+# `make render-references` (not in CI): converged references of every shipped scene with graphs/reference.json,
+# written to <build>/references/<scene>/ (EXR per output, PNG preview, profile). Long on lavapipe.
+set(GHOST_REFERENCE_FRAMES 64 CACHE STRING "Frames accumulated by render-references")
+set(GHOST_REFERENCE_RES 256x256 CACHE STRING "Resolution of render-references")
+file(GLOB GHOST_SHIPPED_SCENES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/scenes/*.json)
+set(GHOST_REFERENCE_COMMANDS)
+foreach(scene_file ${GHOST_SHIPPED_SCENES})
+  get_filename_component(scene_name ${scene_file} NAME_WE)
+  list(APPEND GHOST_REFERENCE_COMMANDS
+       COMMAND $<TARGET_FILE:ghost-render> --scene ${scene_file} --graph ${CMAKE_SOURCE_DIR}/graphs/reference.json
+               --frames ${GHOST_REFERENCE_FRAMES} --res ${GHOST_REFERENCE_RES}
+               --out ${CMAKE_BINARY_DIR}/references/${scene_name}
+               --profile ${CMAKE_BINARY_DIR}/references/${scene_name}/profile.json)
+endforeach()
+add_custom_target(render-references ${GHOST_REFERENCE_COMMANDS}
+                  DEPENDS ghost-render ghost-scene-assets
+                  COMMENT "Rendering references of every shipped scene into ${CMAKE_BINARY_DIR}/references"
+                  VERBATIM)

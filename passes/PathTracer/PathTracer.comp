@@ -1,14 +1,17 @@
 #version 460
 // PathTracer kernel: null-scattering volumetric path tracing (ALGORITHMS.md section 2; pbrt-v4 VolPathIntegrator
-// with grey extinction, so r_u and r_l are scalars). One thread per pixel, `spp` paths each; writes the mean
-// radiance of its paths. Non-finite path contributions are dropped and counted in gStats.
+// with grey extinction, so r_u and r_l are scalars). One thread per pixel and one path per dispatch: the host
+// dispatches `spp` times (pc.sampleIndex), the first writes path / spp, the others add theirs. One path per
+// invocation because lavapipe (gallivm) silently ends a top-level loop after 65535 iterations of everything
+// nested in it: a per-pixel sample loop around the tracking loops would cut paths short and bias the mean.
+// Non-finite path contributions are dropped and counted in gStats.
 #include "camera.glsl"
 #include "directLighting.glsl"
 #include "pathStreams.glsl"
 #include "scene/Surface.glsl"
 
 layout(local_size_x = 8, local_size_y = 8) in;
-layout(set = 0, binding = 0, rgba32f) uniform writeonly image2D gOutput;
+layout(set = 0, binding = 0, rgba32f) uniform image2D gOutput;
 // [0] discarded (non-finite) paths, [1] majorant violations, [2] paths traced, [3] tentative collisions (low 32
 // bits, camera/scatter segments and shadow rays).
 layout(set = 0, binding = 1, std430) buffer Stats { uint counters[4]; } gStats;
@@ -17,9 +20,11 @@ layout(push_constant) uniform Push {
     uint frame;
     uint seed;
     uint spp;
+    uint sampleIndex;  // this dispatch's path index in [0, spp)
     uint maxBounces;
     uint misMode;      // kMisNee, kMisPhase, kMisBoth
     uint quadLights;   // light-list entries to scan for quad lights
+    uint regular;      // 1: regular tracking (voxel DDA, nearest density) instead of delta / ratio tracking
 } pc;
 
 // The state of one path (Mitsuba style: the loop body updates it).
@@ -50,7 +55,7 @@ bool scatterAt(inout PathState s, ScatterVertex v, Rng path, uint segment, inout
     if (s.depth++ >= pc.maxBounces) return false;
     Rng vrng = vertexStream(path, segment);
     uint shadowCollisions;
-    s.L += s.beta * sampleDirectLight(v, pc.misMode, pc.quadLights, vrng, shadowStream(path, segment), shadowCollisions);
+    s.L += s.beta * sampleDirectLight(v, pc.misMode, pc.quadLights, pc.regular != 0u, vrng, shadowStream(path, segment), shadowCollisions);
     s.collisions += shadowCollisions;
     vec3 wi, weight;
     float pdf;
@@ -82,10 +87,11 @@ vec3 tracePath(uvec2 pixel, uint sampleIndex, inout PathState s) {
         bool onQuad = !isinf(tQuad);
         if (onQuad) toHit.tMax = tQuad, onSurface = false;
 
-        // Delta tracking through the medium: emission at tentative collisions, then absorb / scatter / pass.
+        // Delta (or regular) tracking through the medium: emission at tentative collisions, then absorb / scatter /
+        // pass.
         if (gScene.volumeCount > 0u) {
             Rng srng = segmentStream(path, segment);
-            DeltaTrackResult d = deltaTrack(0u, toHit, srng);
+            DeltaTrackResult d = pc.regular != 0u ? regularTrack(0u, toHit, srng) : deltaTrack(0u, toHit, srng);
             s.collisions += d.collisions;
             s.violations += d.majorantViolations;
             if (s.depth < pc.maxBounces) s.L += s.beta * d.emission / s.r_u;
@@ -140,21 +146,19 @@ vec3 tracePath(uvec2 pixel, uint sampleIndex, inout PathState s) {
 void main() {
     uvec2 p = gl_GlobalInvocationID.xy;
     if (any(greaterThanEqual(p, pc.size))) return;
-    vec3 sum = vec3(0.0);
-    uint discarded = 0u, violations = 0u, collisions = 0u;
-    for (uint i = 0u; i < pc.spp; ++i) {
-        PathState s;
-        s.violations = 0u, s.collisions = 0u;
-        vec3 L = tracePath(p, i, s);
-        // Never let NaN or Inf reach an accumulation buffer: drop the path and count it.
-        if (isFiniteVec(L)) sum += L;
-        else discarded++;
-        violations += s.violations;
-        collisions += s.collisions;
+    PathState s;
+    s.violations = 0u, s.collisions = 0u;
+    vec3 L = tracePath(p, pc.sampleIndex, s);
+    // Never let NaN or Inf reach an accumulation buffer: drop the path and count it.
+    bool finite = isFiniteVec(L);
+    if (!finite) {
+        L = vec3(0.0);
+        atomicAdd(gStats.counters[0], 1u);
     }
-    if (discarded > 0u) atomicAdd(gStats.counters[0], discarded);
-    if (violations > 0u) atomicAdd(gStats.counters[1], violations);
-    atomicAdd(gStats.counters[2], pc.spp);
-    atomicAdd(gStats.counters[3], collisions);
-    imageStore(gOutput, ivec2(p), vec4(sum / float(max(pc.spp, 1u)), 1.0));
+    if (s.violations > 0u) atomicAdd(gStats.counters[1], s.violations);
+    atomicAdd(gStats.counters[2], 1u);
+    atomicAdd(gStats.counters[3], s.collisions);
+    vec3 mean = L / float(max(pc.spp, 1u));
+    if (pc.sampleIndex > 0u) mean += imageLoad(gOutput, ivec2(p)).rgb;
+    imageStore(gOutput, ivec2(p), vec4(mean, 1.0));
 }

@@ -1,0 +1,64 @@
+// PathTracer: the Null-Scattering reference (ALGORITHMS.md section 2): pbrt-v4-style volumetric path tracing
+// with grey extinction. Delta tracking over the majorant grid (one exponential optical depth per tentative
+// collision, per-segment random streams), emission at every tentative collision, next-event estimation with
+// ratio-tracked shadow rays and the null-scattering MIS (r_u, r_l) against phase / BSDF sampling,
+// Henyey-Greenstein media, diffuse + GGX metallic/roughness surfaces, quad lights, emissive triangles, point and
+// spot lights and the environment; Russian roulette after the second bounce. A regular-tracking mode (voxel DDA,
+// shaders/volume/RegularTracking.glsl) is there for comparison. Primary rays come from the scene's
+// camera with a random sub-pixel position per path. Shared GLSL: shaders/volume/Tracking.glsl, phase.glsl,
+// bsdf.glsl, scatterVertex.glsl, directLighting.glsl, pathStreams.glsl. Scenes with more than one volume are
+// refused (the tracking of overlapping media is not written yet).
+//
+// Inputs:     none (needs a scene on the GPU: ghost-render --scene FILE)
+// Outputs:    color    rgba32f, output resolution: this frame's mean radiance over `spp` paths per pixel
+// Properties: spp        (uint, 1)          paths per pixel per frame
+//             maxBounces (uint, the scene's render.maxBounces, else 8)  scattering vertices per path; absent
+//                                            from properties() unless set
+//             mis        (string, "mis")    nee | phase | mis: which strategies reach emitters
+//             tracking   (string, "delta")  delta: delta tracking, ratio-tracked shadow rays (null scattering);
+//                                            regular: the Baseline's voxel DDA over the nearest-lookup density
+//                                            (exact optical depths; cost grows with resolution), for comparison
+// Random streams: hash(pixel, frame, path, segment, RenderContext::seed) with the plan's frame index.
+// Metrics: discardedPaths (non-finite, dropped), majorantViolations (sigma_t > mu_bar seen), paths, and
+//          collisionsPerPath, all since the last compile.
+#pragma once
+
+#include <optional>
+
+#include "graph/RenderPass.h"
+
+namespace ghost::passes {
+
+class PathTracer : public graph::RenderPass {
+public:
+    PathTracer(gpu::DevicePtr device, const Properties& props);
+    std::string type() const override { return "PathTracer"; }
+    graph::RenderPassReflection reflect(const graph::CompileData& data) const override;
+    void compile(const graph::CompileData& data) override;
+    void execute(graph::RenderContext& ctx, const graph::RenderData& data) override;
+    void setScene(Scene* scene) override { mScene = scene; }
+    bool renderUI(Ui& ui) override;
+    Properties properties() const override;
+    std::map<std::string, double> metrics() override;
+
+    // Counters since the last compile (waits for the frame that wrote them).
+    struct Stats {
+        uint64_t discardedPaths = 0, majorantViolations = 0, paths = 0, collisions = 0;
+    };
+    Stats stats() const;
+    uint32_t maxBounces() const;
+
+private:
+    uint32_t mSpp = 1;
+    std::optional<uint32_t> mMaxBounces;
+    std::string mMis = "mis";
+    std::string mTracking = "delta";
+    Scene* mScene = nullptr;
+    bool mResetStats = true;
+    gpu::ComputePipelinePtr mKernel;
+    gpu::BufferPtr mStats, mStatsReadback;
+    std::shared_ptr<gpu::SubmissionTracker> mTracker;
+    uint64_t mReadbackSubmission = 0;
+};
+
+}  // namespace ghost::passes

@@ -1,0 +1,117 @@
+// directLighting: next-event estimation at a scattering vertex with ratio-tracked shadow rays, and the pdf a
+// unidirectional path needs when it reaches an emitter, both under the null-scattering MIS of ALGORITHMS.md
+// section 2 (pbrt-v4 VolPathIntegrator with grey extinction):
+//   NEE:     L += beta * f * T_ratio * Le / (p_l + p_scatter(wi) * P_null)     (P_null = prod sigma_n / mu_bar)
+//   emitter: L += beta * Le / (r_u + r_l * p_l),  r_l = r_u / p_scatter * prod mu_bar / sigma_n (tracked nulls)
+// Quad lights are not in the BVH: they are opaque one- or two-sided sheets found by quadLightsIntersect (the
+// first `quadLights` entries of the light list are scanned; scene-file lights come first), so a path ends on
+// them and they shadow other lights, as area lights on shapes do in pbrt. The medium is volume 0 of the scene.
+#ifndef GHOST_DIRECT_LIGHTING_GLSL
+#define GHOST_DIRECT_LIGHTING_GLSL
+
+#include "bvh.glsl"
+#include "envmap.glsl"
+#include "lights.glsl"
+#include "scatterVertex.glsl"
+#include "volume/RegularTracking.glsl"
+#include "volume/Tracking.glsl"
+
+// Which strategies reach emitters (light list entries; volume emission is always counted at collisions).
+const uint kMisNee = 0u;    // next-event estimation only (emitter hits after a scatter add nothing)
+const uint kMisPhase = 1u;  // phase/BSDF sampling only (NEE only for delta lights, which sampling cannot hit)
+const uint kMisBoth = 2u;   // both, weighted by the null-scattering balance heuristic
+
+// t of the ray's crossing of quad light l in (tMin, tMax), or +inf.
+float quadLightIntersect(PackedLight l, Ray ray) {
+    vec3 n = cross(l.e1, l.e2);
+    float denom = dot(n, ray.d);
+    if (denom == 0.0) return kInf;
+    float t = dot(n, l.position - ray.o) / denom;
+    if (!(t > ray.tMin && t < ray.tMax)) return kInf;
+    vec3 p = ray.o + t * ray.d - l.position;
+    float nn = dot(n, n);
+    float a = dot(cross(p, l.e2), n) / nn, b = dot(cross(l.e1, p), n) / nn;
+    return (a >= 0.0 && a <= 1.0 && b >= 0.0 && b <= 1.0) ? t : kInf;
+}
+
+// The nearest quad light on the ray among the first `quadLights` lights; returns its t (+inf: none).
+float quadLightsIntersect(Ray ray, uint quadLights, out uint light) {
+    light = 0xffffffffu;
+    float tBest = kInf;
+    for (uint i = 0u; i < min(quadLights, gScene.lightCount); ++i) {
+        PackedLight l = gSceneLights.lights[i];
+        if (l.type != kLightQuad) continue;
+        Ray r = ray;
+        r.tMax = min(ray.tMax, tBest);
+        float t = quadLightIntersect(l, r);
+        if (t < tBest) tBest = t, light = i;
+    }
+    return tBest;
+}
+
+// Solid-angle pdf with which NEE from `ref` would have chosen light `li` at point p (normal n) or, for the
+// environment, direction d: the light's pmf times its pdf. 0 for a light NEE cannot sample.
+float lightChoicePdf(uint li, vec3 ref, vec3 p, vec3 n, vec3 d) {
+    if (li >= gScene.lightCount) return 0.0;
+    if (li == gScene.environmentLight) return lightPmf(li) * envPdf(d);
+    return lightPmf(li) * lightPdf(gSceneLights.lights[li], ref, p, n);
+}
+
+// MIS weight of a unidirectional path reaching emitter li (p_l from lightChoicePdf) with the path's r_u, r_l
+// (r_l = r_u / p_scatter * nulls since the last scattering vertex); `direct`: no scattering vertex yet.
+float emitterHitWeight(uint mode, bool direct, float p_l, float r_u, float r_l) {
+    if (direct || mode == kMisPhase || !(p_l > 0.0)) return 1.0 / r_u;
+    if (mode == kMisNee) return 0.0;
+    return 1.0 / (r_u + r_l * p_l);
+}
+
+// Next-event estimation at v: one light by power, one point on it, a shadow ray (BVH, quad lights, ratio-tracked
+// medium: ratio tracking, or with `regular` the exact transmittance of the voxel DDA, which is then also the
+// phase strategy's pdf of passing). Draws 3 numbers of the vertex stream and the shadow stream's. Returns
+// f * T * Le * MIS / p (times beta by the caller). `collisions` counts the shadow ray's tentative collisions
+// (voxel steps with `regular`).
+vec3 sampleDirectLight(ScatterVertex v, uint mode, uint quadLights, bool regular, inout Rng vertexRng, Rng shadowRng,
+                       out uint collisions) {
+    collisions = 0u;
+    float uLight = rngNext(vertexRng);
+    vec2 u = rngNext2(vertexRng);
+    if (gScene.lightCount == 0u) return vec3(0.0);
+    float pmf;
+    uint li = sampleLightIndex(uLight, pmf);
+    vec3 wi, Le;
+    float pdf, dist = kInf;
+    bool delta = false;
+    if (li == gScene.environmentLight) {
+        wi = envSample(u, Le, pdf);
+    } else {
+        LightSample s = sampleLight(gSceneLights.lights[li], v.x, u);
+        wi = s.wi, Le = s.L, pdf = s.pdf, dist = s.distance, delta = s.delta;
+    }
+    if (!delta && mode == kMisPhase) return vec3(0.0);
+    if (!(pdf > 0.0) || !(pmf > 0.0) || Le == vec3(0.0)) return vec3(0.0);
+    vec3 f = scatterEval(v, wi);
+    if (f == vec3(0.0)) return vec3(0.0);
+
+    // Visibility: surfaces and quad lights strictly before the light point.
+    Ray shadow = makeRay(scatterRayOrigin(v, wi), wi, 0.0, isinf(dist) ? kInf : dist * (1.0 - 1e-4));
+    uint blocker;
+    if (bvhAnyHit(shadow) || !isinf(quadLightsIntersect(shadow, quadLights, blocker))) return vec3(0.0);
+
+    // Transmittance by ratio tracking; P_null is the phase strategy's probability of passing the same nulls.
+    float T = 1.0, P_null = 1.0;
+    if (gScene.volumeCount > 0u && regular) {
+        T = regularTransmittance(0u, shadow, collisions);
+        P_null = T;
+    } else if (gScene.volumeCount > 0u) {
+        RatioTrackResult rt = ratioTrack(0u, shadow, shadowRng);
+        T = rt.T, P_null = rt.P_null, collisions = rt.collisions;
+    }
+    if (!(T > 0.0)) return vec3(0.0);
+
+    if (delta) return f * T * Le / pmf;
+    float p_l = pmf * pdf;
+    if (mode == kMisNee) return f * T * Le / p_l;
+    return f * T * Le / (p_l + scatterPdf(v, wi) * P_null);
+}
+
+#endif

@@ -1,0 +1,22 @@
+// pathStreams: which random stream each decision of a null-scattering path draws from (ALGORITHMS.md section 1,
+// "Random numbers"). A path is (pixel, frame, sample index, run seed); its segment s (the flight from vertex s to
+// vertex s + 1, s = 0 from the camera) tracks with its own stream, the decisions at the vertex that ends it
+// (light choice and point, the next direction, Russian roulette) use another, and its shadow ray a third. A
+// different number of null collisions in one segment therefore never shifts the draws of any other decision.
+#ifndef GHOST_PATH_STREAMS_GLSL
+#define GHOST_PATH_STREAMS_GLSL
+
+#include "rng.glsl"
+
+const uint kCameraStream = 0xfffffff0u;  // the sub-pixel position of the camera ray
+
+Rng pathStream(uvec2 pixel, uint frame, uint sampleIndex, uint seed) { return rngCreate(pixel, frame, sampleIndex, 0u, seed); }
+Rng cameraStream(Rng path) { return rngSegment(path, kCameraStream); }
+// Tentative collisions of segment s: two draws each (tau, event).
+Rng segmentStream(Rng path, uint s) { return rngSegment(path, 3u * s); }
+// The vertex ending segment s: light index, light point (2), direction (2, or 3 for a BSDF), roulette.
+Rng vertexStream(Rng path, uint s) { return rngSegment(path, 3u * s + 1u); }
+// The shadow ray of that vertex (ratio tracking: one draw per tentative collision, plus roulette draws).
+Rng shadowStream(Rng path, uint s) { return rngSegment(path, 3u * s + 2u); }
+
+#endif

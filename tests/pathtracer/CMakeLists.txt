@@ -1,0 +1,15 @@
+# test_pathtracer: the Null-Scattering path tracer (passes/PathTracer) and the tracking library it uses, proven
+# against analytic and numerically integrated answers on small procedural scenes (VDB grids and glTF written into a
+# temporary folder), plus a no-NaN sweep over the shipped scenes. Fixed seeds; each test states its tolerance.
+find_package(OpenVDB REQUIRED)
+add_executable(test_pathtracer
+  GBufferTest.cpp
+  PathTracerTest.cpp
+  PathTracerScenes.cpp
+  ${CMAKE_SOURCE_DIR}/scenes/generator/GltfWriter.cpp
+)
+target_include_directories(test_pathtracer PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_SOURCE_DIR}/scenes/generator)
+target_link_libraries(test_pathtracer PRIVATE ghost_test_support ghost_passes ghost_scene_gpu ghost_warnings
+  OpenVDB::openvdb GTest::gtest_main)
+add_dependencies(test_pathtracer ghost-scene-assets)
+gtest_discover_tests(test_pathtracer DISCOVERY_TIMEOUT 60 PROPERTIES LABELS gpu)

@@ -1,0 +1,74 @@
+// GBufferTest: the GBuffer pass against the CPU: on a floor quad seen from above at an angle, every pixel's
+// position, hit distance, normals, material id and view direction match the CPU camera ray's intersection with the
+// plane; pixels above the horizon are misses; a static camera has zero motion.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstring>
+
+#include "GltfWriter.h"
+#include "GpuTestEnv.h"
+#include "PassLibrary.h"
+#include "PathTracerScenes.h"
+#include "graph/GraphRunner.h"
+#include "scene/SceneGpu.h"
+
+using namespace ghost;
+using namespace ghost::test;
+namespace fs = std::filesystem;
+
+class GBufferTest : public GpuTest {};
+
+TEST_F(GBufferTest, PrimaryHitsMatchTheCpuCameraAndPlane) {
+    gen::GltfWriter gltf;
+    gltf.addMaterial("unused", {0.5f, 0.5f, 0.5f}, 1.f);
+    int grey = gltf.addMaterial("floor", {0.8f, 0.8f, 0.8f}, 0.5f);
+    gltf.addQuad({0.f, 0.f, 0.f}, {4.f, 0.f, 0.f}, {0.f, 0.f, -4.f}, grey);  // y = 0, facing +Y
+    const fs::path mesh = testFolder() / "gbuffer_floor.gltf";
+    gltf.writeGltf(mesh);
+    auto scene = loadGpuScene(writeScene("gbuffer.json", "{\"camera\": {\"position\": [0, 1, 2], \"target\": [0, 0.6, 0], \"fovY\": 60},\n"
+                                                         "\"meshes\": [{\"file\": \"" + mesh.string() + "\"}],\n"
+                                                         "\"render\": {\"resolution\": [24, 16]}}\n"),
+                              24, 16);
+    passes::registerBuiltinPasses();
+    graph::RenderGraph g("gbuffer_test");
+    g.addPass("G", "GBuffer", {});
+    for (const char* f : {"G.posW", "G.normW", "G.faceNormalW", "G.viewW", "G.materialId", "G.motion"}) g.markOutput(f);
+    graph::GraphRunner runner(device, g);
+    runner.setResolution(24, 16);
+    runner.setScene(scene.get());
+    for (uint32_t f = 0; f < 2; ++f) {
+        scene->gpu()->update(scene->update(0.0, f));
+        runner.renderFrame();
+    }
+    Image pos = runner.readOutput("G.posW"), n = runner.readOutput("G.normW"), view = runner.readOutput("G.viewW");
+    Image mat = runner.readOutput("G.materialId"), motion = runner.readOutput("G.motion");
+    int hits = 0, misses = 0;
+    for (uint32_t y = 0; y < 16; ++y)
+        for (uint32_t x = 0; x < 24; ++x) {
+            const Ray r = scene->camera().primaryRay(float(x) + 0.5f, float(y) + 0.5f);
+            const float t = r.d.y < 0.f ? -r.o.y / r.d.y : -1.f;
+            const float3 p = r.o + r.d * t;
+            const bool onFloor = t > 0.f && std::abs(p.x) < 1.95f && std::abs(p.z) < 1.95f;
+            const bool offFloor = t < 0.f || std::abs(p.x) > 2.05f || std::abs(p.z) > 2.05f;
+            SCOPED_TRACE("pixel " + std::to_string(x) + ", " + std::to_string(y));
+            EXPECT_NEAR(view.pixel(x, y)[1], -r.d.y, 1e-5f);
+            EXPECT_NEAR(motion.pixel(x, y)[0], 0.f, 1e-3f);  // float projection error only
+            EXPECT_NEAR(motion.pixel(x, y)[1], 0.f, 1e-3f);
+            if (onFloor) {
+                ++hits;
+                EXPECT_NEAR(pos.pixel(x, y)[0], p.x, 1e-4f);
+                EXPECT_NEAR(pos.pixel(x, y)[2], p.z, 1e-4f);
+                EXPECT_NEAR(pos.pixel(x, y)[1], 0.f, 1e-5f);
+                EXPECT_NEAR(pos.pixel(x, y)[3], t, 1e-4f * t);
+                EXPECT_NEAR(n.pixel(x, y)[1], 1.f, 1e-5f);
+                EXPECT_EQ(mat.pixel(x, y)[0], float(scene->mesh().materialIds.front()));  // read back as float(uint)
+            } else if (offFloor) {
+                ++misses;
+                EXPECT_EQ(pos.pixel(x, y)[3], -1.f);
+                EXPECT_EQ(mat.pixel(x, y)[0], float(0xffffffffu));
+            }
+        }
+    EXPECT_GT(hits, 100);
+    EXPECT_GT(misses, 20);
+}

@@ -1,0 +1,148 @@
+// PathTracerScenes: procedural test assets, PathTracer renders and the CPU reference integrals (see the header).
+#include "PathTracerScenes.h"
+
+#include <openvdb/openvdb.h>
+
+#include "GpuTestEnv.h"
+#include "PassLibrary.h"
+#include "PathTracer/PathTracer.h"
+#include "core/File.h"
+#include "graph/GraphRunner.h"
+#include "scene/SceneGpu.h"
+
+namespace ghost::test {
+
+namespace fs = std::filesystem;
+
+fs::path testFolder() {
+    static fs::path dir = tempDir("pathtracer");
+    return dir;
+}
+
+fs::path writeVdb(const std::string& file, const std::vector<std::string>& grids, int n, const GridFn& fn) {
+    openvdb::initialize();
+    openvdb::GridPtrVec out;
+    for (const std::string& name : grids) {
+        auto grid = openvdb::FloatGrid::create(0.f);
+        grid->setName(name);
+        grid->setGridClass(openvdb::GRID_FOG_VOLUME);
+        auto acc = grid->getAccessor();
+        for (int k = 0; k < n; ++k)
+            for (int j = 0; j < n; ++j)
+                for (int i = 0; i < n; ++i)
+                    if (float v = fn(name, i, j, k); v != 0.f) acc.setValue(openvdb::Coord(i, j, k), v);
+        out.push_back(grid);
+    }
+    fs::path p = testFolder() / file;
+    openvdb::io::File f(p.string());
+    f.write(out);
+    f.close();
+    return p;
+}
+
+fs::path writeScene(const std::string& file, const std::string& json) {
+    fs::path p = testFolder() / file;
+    writeTextFile(p, json);
+    return p;
+}
+
+std::unique_ptr<Scene> loadGpuScene(const fs::path& file, uint32_t width, uint32_t height) {
+    SceneLoadOptions o;
+    o.volume.waitForFrames = true;
+    o.volume.maxGridBytes = gpuDevice()->info().maxStorageBufferRange;
+    auto scene = Scene::load(file, o);
+    scene->camera().setResolution(width, height);
+    SceneGpu::attach(gpuDevice(), *scene);
+    return scene;
+}
+
+RenderResult renderPathTracer(Scene& scene, const Properties& props, uint32_t frames, uint32_t seed) {
+    passes::registerBuiltinPasses();
+    graph::RenderGraph g("pathtracer_test");
+    g.addPass("PT", "PathTracer", props);
+    g.markOutput("PT.color");
+    graph::GraphRunner runner(gpuDevice(), g);
+    const uint32_t w = uint32_t(scene.camera().gpuData().resolution.x), h = uint32_t(scene.camera().gpuData().resolution.y);
+    runner.setResolution(w, h);
+    runner.setScene(&scene);
+    runner.setSeed(seed);
+    RenderResult r;
+    for (uint32_t f = 0; f < frames; ++f) {
+        scene.gpu()->update(scene.update(0.0, f));
+        runner.renderFrame();
+        r.frames.push_back(runner.readOutput("PT.color"));
+    }
+    auto m = g.passInstance("PT")->metrics();
+    r.discardedPaths = m["discardedPaths"];
+    r.majorantViolations = m["majorantViolations"];
+    return r;
+}
+
+RayIntegral integrateRay(const Scene& scene, const Ray& ray, int steps, bool nearest) {
+    RayIntegral r;
+    if (scene.volumes().empty()) return r;
+    const Volume& vol = scene.volumes()[0];
+    const VolumeFrame& f = vol.frame();
+    const VolumeGpuParams p = vol.gpuParams();
+    // Clip to the world box outside which lookups are the background.
+    const Bounds3f b = f.worldBounds;
+    double t0 = ray.tMin, t1 = ray.tMax;
+    for (int a = 0; a < 3; ++a) {
+        const double o = (&ray.o.x)[a], d = (&ray.d.x)[a];
+        const double lo = (&b.pMin.x)[a], hi = (&b.pMax.x)[a];
+        if (d == 0.0) {
+            if (o < lo || o > hi) return r;
+            continue;
+        }
+        double ta = (lo - o) / d, tb = (hi - o) / d;
+        if (ta > tb) std::swap(ta, tb);
+        t0 = std::max(t0, ta), t1 = std::min(t1, tb);
+    }
+    if (!(t0 < t1)) return r;
+    const double dt = (t1 - t0) / steps;
+    double tau = 0;
+    for (int s = 0; s < steps; ++s) {
+        const double t = t0 + (s + 0.5) * dt;
+        const float3 x{float(ray.o.x + t * ray.d.x), float(ray.o.y + t * ray.d.y), float(ray.o.z + t * ray.d.z)};
+        auto at = [&](const NanoGrid& g) {
+            float4 i = g.worldToIndex() * float4{x.x, x.y, x.z, 1.f};
+            if (nearest)
+                return double(g.value({int(std::floor(i.x + 0.5f)), int(std::floor(i.y + 0.5f)), int(std::floor(i.z + 0.5f))}));
+            return double(g.sampleTrilinear({i.x, i.y, i.z}));
+        };
+        const double sigma_t = f.density ? p.densityScale * at(*f.density) : 0.0;
+        const double Tmid = std::exp(-(tau + 0.5 * sigma_t * dt));
+        if (f.emission) {
+            const double e = p.emissionScale * at(*f.emission);
+            const double c[3] = {p.emissionColor.x, p.emissionColor.y, p.emissionColor.z};
+            const double albedo[3] = {p.albedo.x, p.albedo.y, p.albedo.z};
+            for (int ch = 0; ch < 3; ++ch) r.emission[ch] += (1.0 - albedo[ch]) * sigma_t * e * c[ch] * Tmid * dt;
+        }
+        tau += sigma_t * dt;
+    }
+    r.T = std::exp(-tau);
+    return r;
+}
+
+double pixelFootprintMean(const Scene& scene, uint32_t x, uint32_t y, int k, const std::function<double(const Ray&)>& f) {
+    double sum = 0;
+    for (int j = 0; j < k; ++j)
+        for (int i = 0; i < k; ++i)
+            sum += f(scene.camera().primaryRay(float(x) + (float(i) + 0.5f) / float(k), float(y) + (float(j) + 0.5f) / float(k)));
+    return sum / double(k * k);
+}
+
+SampleStats sampleStats(const std::vector<double>& v) {
+    SampleStats s;
+    s.n = v.size();
+    if (v.empty()) return s;
+    double sum = 0;
+    for (double x : v) sum += x;
+    s.mean = sum / double(v.size());
+    double ss = 0;
+    for (double x : v) ss += (x - s.mean) * (x - s.mean);
+    s.stdError = v.size() > 1 ? std::sqrt(ss / double(v.size() - 1) / double(v.size())) : 0.0;
+    return s;
+}
+
+}  // namespace ghost::test
