@@ -42,7 +42,7 @@ foreach(scene_file ${GHOST_SHIPPED_SCENES})
   get_filename_component(scene_name ${scene_file} NAME_WE)
   list(APPEND GHOST_REFERENCE_COMMANDS
        COMMAND $<TARGET_FILE:ghost-render> --scene ${scene_file} --graph ${CMAKE_SOURCE_DIR}/graphs/reference.json
-               --frames ${GHOST_REFERENCE_FRAMES} --res ${GHOST_REFERENCE_RES}
+               --frames ${GHOST_REFERENCE_FRAMES} --res ${GHOST_REFERENCE_RES} --time 0
                --out ${CMAKE_BINARY_DIR}/references/${scene_name}
                --profile ${CMAKE_BINARY_DIR}/references/${scene_name}/profile.json)
 endforeach()

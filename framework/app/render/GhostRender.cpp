@@ -27,8 +27,9 @@ struct Options {
     std::string graphFile, sceneFile, outDir = "out", profileFile, traceFile, deviceName;
     uint32_t frames = 1, spp = 0, seed = 0, warmup = 0;
     float fps = 24.f;
+    float time = -1.f;  // --time: one fixed instant for every frame
     Resolution res{256, 256};
-    bool validation = false, listPasses = false, dumpPlan = false, warmupGiven = false, resGiven = false;
+    bool validation = false, listPasses = false, dumpPlan = false, warmupGiven = false, resGiven = false, timeGiven = false;
 };
 
 // --spp N sets the "spp" property of every pass that has one.
@@ -63,6 +64,7 @@ int run(const Options& o) {
     if (o.graphFile.empty()) fail("ghost-render: --graph FILE is required (see --help)");
     if (o.frames == 0) fail("option --frames: expected a positive integer, got 0");
     if (!(o.fps > 0.f)) fail("option --fps: expected a positive number, got ", o.fps);
+    if (o.timeGiven && !(o.time >= 0.f)) fail("option --time: expected a non-negative number of seconds, got ", o.time);
     graph::RenderGraph graph = graph::loadGraph(o.graphFile);
     if (o.spp) applySpp(graph, o.spp);
 
@@ -112,7 +114,9 @@ int run(const Options& o) {
     for (uint32_t f = 0; f < o.frames; ++f) {
         auto t0 = std::chrono::steady_clock::now();
         if (scene) {
-            const double time = double(f) / double(o.fps);
+            // Accumulating passes average over every frame they see: an animated scene accumulates across its
+            // motion unless --time fixes the instant.
+            const double time = o.timeGiven ? double(o.time) : double(f) / double(o.fps);
             scene->gpu()->update(scene->update(time, f));
             runner.setTime(time);
         }
@@ -184,6 +188,7 @@ int main(int argc, char** argv) {
             .option("--spp", o.spp, "N", "samples per pixel: sets the 'spp' property of every pass that has one")
             .option("--res", o.res, "WxH", "output resolution (default: the scene's render.resolution, else 256x256)")
             .option("--fps", o.fps, "N", "frames per second of scene time: frame f renders time f / fps (default 24)")
+            .option("--time", o.time, "SECONDS", "render every frame at this scene time (references of animated scenes)")
             .option("--seed", o.seed, "N", "random seed; the same seed and device give the same images")
             .option("--out", o.outDir, "DIR", "where outputs go (default out/)")
             .option("--profile", o.profileFile, "FILE", "write a profile capture (Falcor's JSON layout)")
@@ -195,6 +200,7 @@ int main(int argc, char** argv) {
             .flag("--dump-plan", o.dumpPlan, "print the compiled execution plan");
         if (!cli.parse(argc, argv)) return 0;
         o.warmupGiven = cli.given("--warmup");
+        o.timeGiven = cli.given("--time");
         o.resGiven = cli.given("--res");
         return run(o);
     } catch (const Error& e) {
