@@ -123,13 +123,13 @@ bool Cli::given(const std::string& name) const {
 std::string Cli::usage() const {
     std::ostringstream os;
     os << "usage: " << mProgram << " [options]\n" << mDescription << "\n\noptions:\n";
-    for (const auto& o : mOpts) {
-        std::string left = "  " + o.name + (o.metavar.empty() ? "" : " " + o.metavar);
+    auto line = [&os](const std::string& left, const std::string& help) {
         os << left;
         for (size_t n = left.size(); n < 28; ++n) os << ' ';
-        os << ' ' << o.help << '\n';
-    }
-    os << "  --help                       print this help\n";
+        os << ' ' << help << '\n';
+    };
+    for (const auto& o : mOpts) line("  " + o.name + (o.metavar.empty() ? "" : " " + o.metavar), o.help);
+    line("  --help", "print this help");
     return os.str();
 }
 
