@@ -428,24 +428,24 @@ void CommandList::copyBufferToTexture(Buffer& src, Texture& dst) {
     vkCmdCopyBufferToImage(mCmd, src.vkBuffer(), dst.vkImage(), VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, 1, &region);
 }
 
-void CommandList::clearTexture(Texture& texture, std::array<float, 4> value) {
+void CommandList::clearColor(Texture& texture, const VkClearColorValue& value) {
     ensureRecording();
     track(texture, kTransfer, VK_ACCESS_2_TRANSFER_WRITE_BIT, true, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL);
     flushBarriers();
+    VkImageSubresourceRange range{VK_IMAGE_ASPECT_COLOR_BIT, 0, 1, 0, 1};
+    vkCmdClearColorImage(mCmd, texture.vkImage(), VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, &value, 1, &range);
+}
+
+void CommandList::clearTexture(Texture& texture, std::array<float, 4> value) {
     VkClearColorValue c;
     std::memcpy(c.float32, value.data(), sizeof(c.float32));
-    VkImageSubresourceRange range{VK_IMAGE_ASPECT_COLOR_BIT, 0, 1, 0, 1};
-    vkCmdClearColorImage(mCmd, texture.vkImage(), VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, &c, 1, &range);
+    clearColor(texture, c);
 }
 
 void CommandList::clearTextureUint(Texture& texture, std::array<uint32_t, 4> value) {
-    ensureRecording();
-    track(texture, kTransfer, VK_ACCESS_2_TRANSFER_WRITE_BIT, true, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL);
-    flushBarriers();
     VkClearColorValue c;
     std::memcpy(c.uint32, value.data(), sizeof(c.uint32));
-    VkImageSubresourceRange range{VK_IMAGE_ASPECT_COLOR_BIT, 0, 1, 0, 1};
-    vkCmdClearColorImage(mCmd, texture.vkImage(), VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, &c, 1, &range);
+    clearColor(texture, c);
 }
 
 void CommandList::fillBuffer(Buffer& buffer, uint32_t value, uint64_t offset, uint64_t size) {

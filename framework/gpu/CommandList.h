@@ -97,6 +97,7 @@ private:
     // Returns (buffer, offset) of `size` bytes of host-visible memory that lives until completion.
     std::pair<Buffer*, uint64_t> allocateUniform(const void* data, uint64_t size);
     VkDescriptorSet allocateSet(VkDescriptorSetLayout layout);
+    void clearColor(Texture& texture, const VkClearColorValue& value);
     void ensureRecording();
     // Computes the barrier a new access needs; returns false when none is needed.
     bool plan(Resource& r, VkPipelineStageFlags2 stage, VkAccessFlags2 access, bool write, VkImageLayout layout,

@@ -8,6 +8,7 @@
 #include <set>
 
 #include "GpuTestEnv.h"
+#include "RunProgram.h"
 #include "core/File.h"
 #include "core/Image.h"
 
@@ -16,20 +17,7 @@ namespace fs = std::filesystem;
 
 namespace {
 
-struct Result {
-    int code;
-    std::string output;
-};
-
-Result run(const std::string& args) {
-    std::string cmd = std::string(GHOST_RENDER_BIN) + " " + args + " 2>&1";
-    FILE* pipe = popen(cmd.c_str(), "r");
-    std::string out;
-    char buf[4096];
-    while (size_t n = fread(buf, 1, sizeof(buf), pipe)) out.append(buf, n);
-    int status = pclose(pipe);
-    return {WEXITSTATUS(status), out};
-}
+test::ProgramResult run(const std::string& args) { return test::runProgram(GHOST_RENDER_BIN, args); }
 
 std::string source(const std::string& relative) { return std::string(GHOST_SOURCE_DIR) + "/" + relative; }
 
