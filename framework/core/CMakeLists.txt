@@ -4,6 +4,7 @@ add_library(ghost_core STATIC
   File.cpp
   FileWatcher.cpp
   Image.cpp
+  JsonReader.cpp
   Log.cpp
   Profiler.cpp
   Properties.cpp

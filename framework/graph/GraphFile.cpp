@@ -1,81 +1,47 @@
 #include "graph/GraphFile.h"
 
 #include "core/File.h"
+#include "core/JsonReader.h"
 
 namespace ghost::graph {
 
 namespace fs = std::filesystem;
 using nlohmann::json;
 
-namespace {
-
-void rejectUnknownKeys(const json& obj, std::initializer_list<const char*> known, const std::string& where) {
-    for (auto it = obj.begin(); it != obj.end(); ++it) {
-        bool ok = false;
-        for (const char* k : known) ok |= it.key() == k;
-        if (!ok) {
-            std::string list;
-            for (const char* k : known) list += (list.empty() ? "" : ", ") + std::string(k);
-            fail(where, ": unknown key '", it.key(), "' (expected: ", list, ")");
-        }
-    }
-}
-
-const json& member(const json& obj, const char* key, const std::string& where) {
-    auto it = obj.find(key);
-    if (it == obj.end()) fail(where, ": missing key '", key, "'");
-    return *it;
-}
-
-std::string stringAt(const json& obj, const char* key, const std::string& where) {
-    const json& v = member(obj, key, where);
-    if (!v.is_string()) fail(where, ".", key, ": expected a string, got ", v.dump());
-    return v.get<std::string>();
-}
-
-}  // namespace
-
 RenderGraph graphFromJson(const json& j, const std::string& file) {
     const std::string where = "graph '" + file + "'";
     if (!j.is_object()) fail(where, ": expected a JSON object at the top level");
-    rejectUnknownKeys(j, {"name", "description", "passes", "edges", "outputs"}, where);
-    RenderGraph g(stringAt(j, "name", where));
+    JsonReader r(j, where, "");
+    RenderGraph g(r.requireString("name"));
     g.setSourceFile(file);
-    if (j.contains("description")) g.setDescription(stringAt(j, "description", where));
+    g.setDescription(r.getString("description", ""));
 
-    const json& passes = member(j, "passes", where);
-    if (!passes.is_array()) fail(where, ": 'passes' must be an array");
-    for (size_t i = 0; i < passes.size(); ++i) {
-        const std::string at = where + ": passes[" + std::to_string(i) + "]";
-        const json& p = passes[i];
-        if (!p.is_object()) fail(at, ": expected an object with name, type and properties");
-        rejectUnknownKeys(p, {"name", "type", "properties"}, at);
-        Properties props;
-        if (p.contains("properties")) {
-            if (!p["properties"].is_object()) fail(at, ".properties: expected an object");
-            props = Properties(p["properties"]);
-        }
-        g.addPass(stringAt(p, "name", at), stringAt(p, "type", at), std::move(props));
+    const json* passes = r.array("passes");
+    if (!passes) r.failAt("passes", "missing (expected an array of {name, type, properties})");
+    for (size_t i = 0; i < passes->size(); ++i) {
+        JsonReader p = r.element("passes", i);
+        const std::string name = p.requireString("name"), type = p.requireString("type");
+        const json* props = p.raw("properties");
+        if (props && !props->is_object()) p.failAt("properties", "expected an object");
+        p.finish();
+        g.addPass(name, type, props ? Properties(*props) : Properties());
     }
-    if (j.contains("edges")) {
-        const json& edges = j["edges"];
-        if (!edges.is_array()) fail(where, ": 'edges' must be an array");
-        for (size_t i = 0; i < edges.size(); ++i) {
-            const std::string at = where + ": edges[" + std::to_string(i) + "]";
-            if (!edges[i].is_object()) fail(at, ": expected {\"from\": ..., \"to\": ...}");
-            rejectUnknownKeys(edges[i], {"from", "to"}, at);
-            g.addEdge(stringAt(edges[i], "from", at), stringAt(edges[i], "to", at));
+    if (const json* edges = r.array("edges")) {
+        for (size_t i = 0; i < edges->size(); ++i) {
+            JsonReader e = r.element("edges", i);
+            const std::string from = e.requireString("from"), to = e.requireString("to");
+            e.finish();
+            g.addEdge(from, to);
         }
     }
-    if (j.contains("outputs")) {
-        const json& outs = j["outputs"];
-        if (!outs.is_array()) fail(where, ": 'outputs' must be an array of \"Pass.field\" strings");
-        for (size_t i = 0; i < outs.size(); ++i) {
-            if (!outs[i].is_string())
-                fail(where, ": outputs[", i, "]: expected a \"Pass.field\" string, got ", outs[i].dump());
-            g.markOutput(outs[i].get<std::string>());
+    if (const json* outs = r.array("outputs")) {
+        for (size_t i = 0; i < outs->size(); ++i) {
+            if (!(*outs)[i].is_string())
+                r.failAt("outputs[" + std::to_string(i) + "]", "expected a \"Pass.field\" string, got " + (*outs)[i].dump());
+            g.markOutput((*outs)[i].get<std::string>());
         }
     }
+    r.finish();
     return g;
 }
 

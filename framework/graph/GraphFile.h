@@ -6,7 +6,7 @@
 //     "edges": [{"from": "GBuffer.posW", "to": "PT.posW"}, {"from": "A", "to": "B"}],
 //     "outputs": ["ToneMapper.output", ...]            // the first one is the display output
 //   }
-// Unknown keys and values of the wrong type are errors naming the file and the key. save() writes the same
+// Unknown keys and values of the wrong type are errors naming the file and the key path (core/JsonReader). save() writes the same
 // layout (two-space indent, keys sorted), so load -> save reproduces a file written by save exactly.
 #pragma once
 

@@ -7,7 +7,6 @@ add_library(ghost_scene STATIC
   BVH.cpp
   Camera.cpp
   EnvMap.cpp
-  JsonReader.cpp
   Lights.cpp
   MajorantGrid.cpp
   Mesh.cpp

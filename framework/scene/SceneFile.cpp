@@ -8,7 +8,7 @@
 
 #include "core/Error.h"
 #include "core/File.h"
-#include "scene/JsonReader.h"
+#include "core/JsonReader.h"
 
 namespace ghost {
 
@@ -171,18 +171,18 @@ struct Parser {
         std::string type = r.requireString("type");
         if (type == "quad") {
             l.type = LightType::Quad;
-            l.position = r.requireFloat3("position");
-            l.u = r.requireFloat3("u");
-            l.v = r.requireFloat3("v");
+            l.position = r.requireFloat3<float3>("position");
+            l.u = r.requireFloat3<float3>("u");
+            l.v = r.requireFloat3<float3>("v");
             r.check(length(cross(l.u, l.v)) > 0, "v", "edge vectors u and v that span a non-zero area");
             l.twoSided = r.getBool("twoSided", false);
-            l.emission = r.requireFloat3("radiance");
+            l.emission = r.requireFloat3<float3>("radiance");
         } else if (type == "point" || type == "spot") {
             l.type = type == "point" ? LightType::Point : LightType::Spot;
-            l.position = r.requireFloat3("position");
-            l.emission = r.requireFloat3("intensity");
+            l.position = r.requireFloat3<float3>("position");
+            l.emission = r.requireFloat3<float3>("intensity");
             if (l.type == LightType::Spot) {
-                l.direction = r.requireFloat3("direction");
+                l.direction = r.requireFloat3<float3>("direction");
                 r.check(length(l.direction) > 0, "direction", "a non-zero direction");
                 l.direction = normalize(l.direction);
                 l.coneAngle = r.getFloat("coneAngle", l.coneAngle);
@@ -214,7 +214,7 @@ struct Parser {
             e.rotateDegrees = r.getFloat("rotateDegrees", e.rotateDegrees);
         } else {
             e.kind = EnvironmentDesc::Kind::Color;
-            e.color = r.requireFloat3("color");
+            e.color = r.requireFloat3<float3>("color");
             r.check(e.color.x >= 0 && e.color.y >= 0 && e.color.z >= 0, "color", "three numbers >= 0");
         }
         r.finish();

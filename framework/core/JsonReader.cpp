@@ -1,5 +1,5 @@
 // JsonReader: checked reads of a JSON object with key-path error messages.
-#include "scene/JsonReader.h"
+#include "core/JsonReader.h"
 
 #include <cmath>
 
@@ -74,18 +74,14 @@ std::string JsonReader::requireString(const std::string& key) {
     return getString(key, "");
 }
 
-float3 JsonReader::getFloat3(const std::string& key, float3 fallback) {
+bool JsonReader::readFloat3(const std::string& key, float out[3]) {
     const nlohmann::json* v = find(key);
-    if (!v) return fallback;
+    if (!v) return false;
     bool ok = v->is_array() && v->size() == 3;
     for (size_t i = 0; ok && i < 3; ++i) ok = (*v)[i].is_number() && std::isfinite((*v)[i].get<double>());
     check(ok, key, "an array of 3 numbers");
-    return {(*v)[0].get<float>(), (*v)[1].get<float>(), (*v)[2].get<float>()};
-}
-
-float3 JsonReader::requireFloat3(const std::string& key) {
-    if (!has(key)) failAt(key, "missing (expected an array of 3 numbers)");
-    return getFloat3(key, {});
+    for (int i = 0; i < 3; ++i) out[i] = (*v)[i].get<float>();
+    return true;
 }
 
 JsonReader JsonReader::object(const std::string& key) {

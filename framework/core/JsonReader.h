@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-#include "scene/Math.h"
+#include "core/Error.h"
 
 namespace ghost {
 
@@ -29,8 +29,20 @@ public:
     bool getBool(const std::string& key, bool fallback);
     std::string getString(const std::string& key, const std::string& fallback);
     std::string requireString(const std::string& key);
-    float3 getFloat3(const std::string& key, float3 fallback);
-    float3 requireFloat3(const std::string& key);
+    // An array of 3 numbers, as any type built by V3{x, y, z} (the scene's float3, std::array<float, 3>).
+    template <typename V3>
+    V3 getFloat3(const std::string& key, V3 fallback) {
+        float v[3];
+        if (!readFloat3(key, v)) return fallback;
+        return V3{v[0], v[1], v[2]};
+    }
+    template <typename V3>
+    V3 requireFloat3(const std::string& key) {
+        if (!has(key)) failAt(key, "missing (expected an array of 3 numbers)");
+        return getFloat3<V3>(key, V3{});
+    }
+    // Reads an array of 3 numbers into out; false when the key is absent; fails on a bad value.
+    bool readFloat3(const std::string& key, float out[3]);
     // A child object or array element reader (the child is required to be an object).
     JsonReader object(const std::string& key);
     // The elements of an array (empty when the key is absent); fails when the value is not an array.
