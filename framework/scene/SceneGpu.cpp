@@ -317,4 +317,10 @@ void SceneGpu::bind(gpu::ShaderVars& vars) const {
     }
 }
 
+SceneGpu& requireSceneGpu(const Scene* scene, const std::string& pass, const std::string& type) {
+    if (!scene || !scene->gpu())
+        fail("pass '", pass, "' (", type, ") needs a scene on the GPU: run ghost-render with --scene FILE");
+    return *scene->gpu();
+}
+
 }  // namespace ghost

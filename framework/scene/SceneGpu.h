@@ -115,4 +115,7 @@ private:
     std::vector<Slots> mSlots;
 };
 
+// The GPU scene a pass renders, or an error naming the pass: "pass 'PT' (PathTracer) needs a scene on the GPU".
+SceneGpu& requireSceneGpu(const Scene* scene, const std::string& pass, const std::string& type);
+
 }  // namespace ghost

@@ -31,10 +31,9 @@ graph::RenderPassReflection GBuffer::reflect(const graph::CompileData&) const {
 }
 
 void GBuffer::execute(graph::RenderContext& ctx, const graph::RenderData& data) {
-    if (!mScene || !mScene->gpu())
-        fail("pass '", name(), "' (GBuffer) needs a scene on the GPU: run with --scene FILE");
+    SceneGpu& sceneGpu = requireSceneGpu(mScene, name(), type());
     gpu::ShaderVars vars(mKernel);
-    mScene->gpu()->bind(vars);
+    sceneGpu.bind(vars);
     vars["gPosW"] = data.texture(kPosW);
     vars["gNormalW"] = data.texture(kNormalW);
     vars["gFaceNormalW"] = data.texture(kFaceNormalW);

@@ -57,8 +57,7 @@ uint32_t PathTracer::maxBounces() const {
 }
 
 void PathTracer::execute(graph::RenderContext& ctx, const graph::RenderData& data) {
-    if (!mScene || !mScene->gpu())
-        fail("pass '", name(), "' (PathTracer) needs a scene on the GPU: run ghost-render with --scene FILE");
+    SceneGpu& sceneGpu = requireSceneGpu(mScene, name(), type());
     if (mScene->volumes().size() > 1)
         fail("pass '", name(), "' (PathTracer): scene '", mScene->desc().sourceFile.string(), "' has ",
              mScene->volumes().size(), " volumes; the path tracer tracks one medium (volume 0) so far");
@@ -75,7 +74,7 @@ void PathTracer::execute(graph::RenderContext& ctx, const graph::RenderData& dat
     // One path per pixel per dispatch (see PathTracer.comp: lavapipe's loop limit).
     for (uint32_t s = 0; s < mSpp; ++s) {
         gpu::ShaderVars vars(mKernel);
-        mScene->gpu()->bind(vars);
+        sceneGpu.bind(vars);
         vars["gOutput"] = data.texture(kColor);
         vars["Stats"] = mStats;
         vars["pc"]["frame"] = uint32_t(ctx.frame);

@@ -31,18 +31,15 @@ graph::RenderPassReflection SceneDebug::reflect(const graph::CompileData&) const
 }
 
 void SceneDebug::execute(graph::RenderContext& ctx, const graph::RenderData& data) {
-    if (!mScene || !mScene->gpu())
-        fail("pass '", name(), "' (SceneDebug) needs a scene on the GPU: run ghost-render with --scene FILE");
+    SceneGpu& sceneGpu = requireSceneGpu(mScene, name(), type());
     gpu::ShaderVars vars(mKernel);
-    mScene->gpu()->bind(vars);
+    sceneGpu.bind(vars);
     vars["gOutput"] = data.texture(kColor);
-    uint32_t size[2] = {data.outputWidth(), data.outputHeight()};
-    vars["pc"]["size"] = size;
     vars["pc"]["exposure"] = mExposure;
     vars["pc"]["steps"] = mSteps;
     vars["pc"]["volumeLight"] = mVolumeLight;
     vars["pc"]["surfaceLight"] = mSurfaceLight;
-    ctx.cmd->dispatchThreads(vars, data.outputWidth(), data.outputHeight());
+    dispatchOverOutput(ctx, data, vars);
 }
 
 bool SceneDebug::renderUI(Ui& ui) {
