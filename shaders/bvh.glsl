@@ -4,6 +4,7 @@
 #ifndef GHOST_BVH_GLSL
 #define GHOST_BVH_GLSL
 
+#include "limits.glsl"
 #include "ray.glsl"
 #include "scene/SceneBindings.glsl"
 
@@ -80,6 +81,8 @@ bool bvhClosestHit(Ray ray, out TriangleHit hit) {
         if (!isinf(tc)) stack[sp++] = c;
         if (!isinf(ta)) stack[sp++] = a;
     }
+    // Nodes left on the stack: the driver ended the traversal (limits.glsl), and a nearer hit may be missing.
+    if (sp > 0) noteCut(kCutLoop);
     return hit.triangle != 0xffffffffu;
 }
 
@@ -105,6 +108,7 @@ bool bvhAnyHit(Ray ray) {
         stack[sp++] = node.leftOrFirst + 1u;
         stack[sp++] = node.leftOrFirst;
     }
+    if (sp > 0) noteCut(kCutLoop);  // as in bvhClosestHit
     return false;
 }
 

@@ -13,6 +13,14 @@ Ray cameraRay(CameraGpuData cam, vec2 pixel) {
     return makeRay(cam.position, normalize(d), 0.0, 1.0 / 0.0);
 }
 
+// The ray through continuous pixel coordinates with the previous frame's camera (ReSTIR's temporal MIS).
+Ray cameraRayPrevious(CameraGpuData cam, vec2 pixel) {
+    vec2 ndc = 2.0 * pixel / cam.resolution - 1.0;
+    vec3 d = cam.prevForward + cam.prevRight * (ndc.x * cam.prevTanHalfFovY * cam.prevAspect) -
+             cam.prevUp * (ndc.y * cam.prevTanHalfFovY);
+    return makeRay(cam.prevPosition, normalize(d), 0.0, 1.0 / 0.0);
+}
+
 // The primary ray through the centre of a pixel, optionally offset by this frame's sub-pixel jitter.
 Ray cameraPrimaryRay(CameraGpuData cam, uvec2 pixel, bool jitter) {
     return cameraRay(cam, vec2(pixel) + 0.5 + (jitter ? cam.jitter : vec2(0.0)));

@@ -4,8 +4,8 @@
 //   NEE:     L += beta * f * T_ratio * Le / (p_l + p_scatter(wi) * P_null)     (P_null = prod sigma_n / mu_bar)
 //   emitter: L += beta * Le / (r_u + r_l * p_l),  r_l = r_u / p_scatter * prod mu_bar / sigma_n (tracked nulls)
 // Quad lights are not in the BVH: they are opaque one- or two-sided sheets found by quadLightsIntersect (the
-// first `quadLights` entries of the light list are scanned; scene-file lights come first), so a path ends on
-// them and they shadow other lights, as area lights on shapes do in pbrt. The medium is volume 0 of the scene.
+// first gScene.quadLightCount entries of the light list are scanned; scene-file lights come first), so a path
+// ends on them and they shadow other lights, as area lights on shapes do in pbrt. The medium is volume 0.
 #ifndef GHOST_DIRECT_LIGHTING_GLSL
 #define GHOST_DIRECT_LIGHTING_GLSL
 
@@ -34,11 +34,11 @@ float quadLightIntersect(PackedLight l, Ray ray) {
     return (a >= 0.0 && a <= 1.0 && b >= 0.0 && b <= 1.0) ? t : kInf;
 }
 
-// The nearest quad light on the ray among the first `quadLights` lights; returns its t (+inf: none).
-float quadLightsIntersect(Ray ray, uint quadLights, out uint light) {
+// The nearest quad light on the ray; returns its t (+inf: none).
+float quadLightsIntersect(Ray ray, out uint light) {
     light = 0xffffffffu;
     float tBest = kInf;
-    for (uint i = 0u; i < min(quadLights, gScene.lightCount); ++i) {
+    for (uint i = 0u; i < min(gScene.quadLightCount, gScene.lightCount); ++i) {
         PackedLight l = gSceneLights.lights[i];
         if (l.type != kLightQuad) continue;
         Ray r = ray;
@@ -65,53 +65,67 @@ float emitterHitWeight(uint mode, bool direct, float p_l, float r_u, float r_l) 
     return 1.0 / (r_u + r_l * p_l);
 }
 
+// The light sample next-event estimation drew at a vertex and what it gave (a resampler keeps it).
+struct NeeSample {
+    vec3 contribution;  // f * T * Le * misWeight / p (the caller multiplies by beta); 0 when the sample failed
+    uint light;         // light index; 0xffffffff when there are no lights
+    vec3 wi;            // unit direction from the vertex to the light point
+    float distance;     // to the light point (+inf: the environment)
+    vec3 p;             // the light point (the environment: wi)
+    float pdf;          // solid-angle density of the light strategy, pmf * pdf (delta lights: the pmf)
+    vec3 Le;            // radiance arriving along -wi (point / spot: intensity / distance^2)
+    float T;            // the shadow ray's transmittance estimate (0: blocked)
+    float misWeight;    // p_l / (p_l + p_scatter * P_null); 1 for delta lights and NEE-only
+    bool delta;
+    uint collisions;    // the shadow ray's tentative collisions (voxel steps with regular tracking)
+};
+
 // Next-event estimation at v: one light by power, one point on it, a shadow ray (BVH, quad lights, ratio-tracked
 // medium: ratio tracking, or with `regular` the exact transmittance of the voxel DDA, which is then also the
-// phase strategy's pdf of passing). Draws 3 numbers of the vertex stream and the shadow stream's. Returns
-// f * T * Le * MIS / p (times beta by the caller). `collisions` counts the shadow ray's tentative collisions
-// (voxel steps with `regular`).
-vec3 sampleDirectLight(ScatterVertex v, uint mode, uint quadLights, bool regular, inout Rng vertexRng, Rng shadowRng,
-                       out uint collisions) {
-    collisions = 0u;
+// phase strategy's pdf of passing). Draws 3 numbers of the vertex stream and the shadow stream's.
+NeeSample sampleDirectLight(ScatterVertex v, uint mode, bool regular, inout Rng vertexRng, Rng shadowRng) {
+    NeeSample n;
+    n.contribution = vec3(0.0), n.light = 0xffffffffu, n.wi = vec3(0.0), n.distance = kInf, n.p = vec3(0.0);
+    n.pdf = 0.0, n.Le = vec3(0.0), n.T = 0.0, n.misWeight = 0.0, n.delta = false, n.collisions = 0u;
     float uLight = rngNext(vertexRng);
     vec2 u = rngNext2(vertexRng);
-    if (gScene.lightCount == 0u) return vec3(0.0);
+    if (gScene.lightCount == 0u) return n;
     float pmf;
-    uint li = sampleLightIndex(uLight, pmf);
-    vec3 wi, Le;
-    float pdf, dist = kInf;
-    bool delta = false;
-    if (li == gScene.environmentLight) {
-        wi = envSample(u, Le, pdf);
+    n.light = sampleLightIndex(uLight, pmf);
+    float pdf;
+    if (n.light == gScene.environmentLight) {
+        n.wi = envSample(u, n.Le, pdf);
+        n.p = n.wi;
     } else {
-        LightSample s = sampleLight(gSceneLights.lights[li], v.x, u);
-        wi = s.wi, Le = s.L, pdf = s.pdf, dist = s.distance, delta = s.delta;
+        LightSample s = sampleLight(gSceneLights.lights[n.light], v.x, u);
+        n.wi = s.wi, n.Le = s.L, pdf = s.pdf, n.distance = s.distance, n.delta = s.delta, n.p = s.p;
     }
-    if (!delta && mode == kMisPhase) return vec3(0.0);
-    if (!(pdf > 0.0) || !(pmf > 0.0) || Le == vec3(0.0)) return vec3(0.0);
-    vec3 f = scatterEval(v, wi);
-    if (f == vec3(0.0)) return vec3(0.0);
+    n.pdf = n.delta ? pmf : pmf * pdf;
+    if (!n.delta && mode == kMisPhase) return n;
+    if (!(pdf > 0.0) || !(pmf > 0.0) || n.Le == vec3(0.0)) return n;
+    vec3 f = scatterEval(v, n.wi);
+    if (f == vec3(0.0)) return n;
 
     // Visibility: surfaces and quad lights strictly before the light point.
-    Ray shadow = makeRay(scatterRayOrigin(v, wi), wi, 0.0, isinf(dist) ? kInf : dist * (1.0 - 1e-4));
+    Ray shadow = makeRay(scatterRayOrigin(v, n.wi), n.wi, 0.0, isinf(n.distance) ? kInf : n.distance * (1.0 - 1e-4));
     uint blocker;
-    if (bvhAnyHit(shadow) || !isinf(quadLightsIntersect(shadow, quadLights, blocker))) return vec3(0.0);
+    if (bvhAnyHit(shadow) || !isinf(quadLightsIntersect(shadow, blocker))) return n;
 
     // Transmittance by ratio tracking; P_null is the phase strategy's probability of passing the same nulls.
-    float T = 1.0, P_null = 1.0;
+    float P_null = 1.0;
+    n.T = 1.0;
     if (gScene.volumeCount > 0u && regular) {
-        T = regularTransmittance(0u, shadow, collisions);
-        P_null = T;
+        n.T = regularTransmittance(0u, shadow, n.collisions);
+        P_null = n.T;
     } else if (gScene.volumeCount > 0u) {
         RatioTrackResult rt = ratioTrack(0u, shadow, shadowRng);
-        T = rt.T, P_null = rt.P_null, collisions = rt.collisions;
+        n.T = rt.T, P_null = rt.P_null, n.collisions = rt.collisions;
     }
-    if (!(T > 0.0)) return vec3(0.0);
+    if (!(n.T > 0.0)) return n;
 
-    if (delta) return f * T * Le / pmf;
-    float p_l = pmf * pdf;
-    if (mode == kMisNee) return f * T * Le / p_l;
-    return f * T * Le / (p_l + scatterPdf(v, wi) * P_null);
+    n.misWeight = (n.delta || mode == kMisNee) ? 1.0 : n.pdf / (n.pdf + scatterPdf(v, n.wi) * P_null);
+    n.contribution = f * n.T * n.Le * n.misWeight / n.pdf;
+    return n;
 }
 
 #endif

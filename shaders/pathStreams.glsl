@@ -10,7 +10,18 @@
 
 const uint kCameraStream = 0xfffffff0u;  // the sub-pixel position of the camera ray
 
-Rng pathStream(uvec2 pixel, uint frame, uint sampleIndex, uint seed) { return rngCreate(pixel, frame, sampleIndex, 0u, seed); }
+// Salts: each pass that draws paths mixes its own constant into its streams, so two passes of one graph never draw
+// correlated numbers. 0 is the PathTracer's (its images are what the reference renders hold).
+const uint kSaltPathTracer = 0u;
+const uint kSaltReSTIRInitial = 0x52535452u;   // the ReSTIR Initial pass's candidate paths
+const uint kSaltReSTIRReuse = 0x52455553u;     // the random decisions of temporal and spatial reuse (not paths)
+
+Rng pathStreamSalted(uvec2 pixel, uint frame, uint sampleIndex, uint seed, uint salt) {
+    return rngCreate(pixel, frame, sampleIndex, salt, seed);
+}
+Rng pathStream(uvec2 pixel, uint frame, uint sampleIndex, uint seed) {
+    return pathStreamSalted(pixel, frame, sampleIndex, seed, kSaltPathTracer);
+}
 Rng cameraStream(Rng path) { return rngSegment(path, kCameraStream); }
 // Tentative collisions of segment s: two draws each (tau, event).
 Rng segmentStream(Rng path, uint s) { return rngSegment(path, 3u * s); }

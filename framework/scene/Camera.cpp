@@ -44,6 +44,7 @@ Camera::Camera(const CameraDesc& desc, uint32_t width, uint32_t height) : mDesc(
     mState = stateAt(0.0);
     computeMatrices();
     mPrevViewProj = viewProj();
+    mPrevBasis = basis();
 }
 
 CameraState Camera::stateAt(double time) const {
@@ -72,11 +73,13 @@ void Camera::setResolution(uint32_t width, uint32_t height) {
 
 void Camera::update(double time, uint32_t frameIndex, bool jitter) {
     const float4x4 previous = viewProj();
+    const Basis previousBasis = basis();
     mState = mOverride ? *mOverride : stateAt(time);
     mFrameIndex = frameIndex;
     mJitter = jitter ? haltonJitter(frameIndex) : float2{};
     computeMatrices();
     mPrevViewProj = mHasPrevious ? previous : viewProj();
+    mPrevBasis = mHasPrevious ? previousBasis : basis();
     mHasPrevious = true;
 }
 
@@ -116,6 +119,11 @@ Ray Camera::primaryRay(float px, float py) const {
     return ray;
 }
 
+Camera::Basis Camera::basis() const {
+    const CameraGpuData d = gpuData();
+    return {d.position, d.right, d.up, d.forward, d.tanHalfFovY, d.aspect};
+}
+
 CameraGpuData Camera::gpuData() const {
     CameraGpuData d;
     d.view = mView.transposed();
@@ -132,6 +140,9 @@ CameraGpuData Camera::gpuData() const {
     d.frameIndex = mFrameIndex;
     d.jitter = mJitter;
     d.resolution = {float(mWidth), float(mHeight)};
+    d.prevPosition = mPrevBasis.position, d.prevTanHalfFovY = mPrevBasis.tanHalfFovY;
+    d.prevRight = mPrevBasis.right, d.prevAspect = mPrevBasis.aspect;
+    d.prevUp = mPrevBasis.up, d.prevForward = mPrevBasis.forward;
     return d;
 }
 

@@ -32,8 +32,18 @@ struct alignas(16) CameraGpuData {
     float pad = 0;
     float2 jitter;      // pixels, in [-0.5, 0.5]
     float2 resolution;  // pixels
+    // The previous frame's camera (as `position` .. `forward` above; equal to them on the first frame): rays of
+    // the previous domain for ReSTIR's temporal MIS.
+    float3 prevPosition;
+    float prevTanHalfFovY = 0;
+    float3 prevRight;
+    float prevAspect = 1;
+    float3 prevUp;
+    float pad1 = 0;
+    float3 prevForward;
+    float pad2 = 0;
 };
-static_assert(sizeof(CameraGpuData) == 5 * 64 + 4 * 16 + 16, "std430 layout");
+static_assert(sizeof(CameraGpuData) == 5 * 64 + 4 * 16 + 16 + 4 * 16, "std430 layout");
 
 // Halton (2, 3) point `index` (1-based internally) shifted to [-0.5, 0.5]^2.
 float2 haltonJitter(uint32_t frameIndex);
@@ -73,6 +83,12 @@ private:
     uint32_t mWidth = 1, mHeight = 1;
     CameraState mState;
     float4x4 mView, mProj, mPrevViewProj;
+    // The previous frame's position and axes, as CameraGpuData holds them.
+    struct Basis {
+        float3 position, right, up, forward;
+        float tanHalfFovY = 0, aspect = 1;
+    } mPrevBasis;
+    Basis basis() const;
     float2 mJitter;
     uint32_t mFrameIndex = 0;
     bool mHasPrevious = false;

@@ -173,6 +173,9 @@ void SceneGpu::uploadStatic() {
 
     // Constants that do not change per frame.
     mParams.lightCount = uint32_t(s.lights().size());
+    mParams.quadLightCount = 0;
+    for (uint32_t i = 0; i < mParams.lightCount; ++i)
+        if (s.lights().lights()[i].type == uint32_t(PackedLightType::Quad)) mParams.quadLightCount = i + 1;
     mParams.triangleCount = uint32_t(s.mesh().triangleCount());
     mParams.environmentLight = s.lights().environmentIndex();
     mParams.volumeCount = uint32_t(s.volumes().size());

@@ -39,7 +39,7 @@ struct alignas(16) SceneVolumeGpu {
 };
 static_assert(sizeof(SceneVolumeGpu) == 224, "std430 layout");
 
-// The uniform block member gScene (std140, 496 bytes): shaders/scene/SceneTypes.glsl SceneParams.
+// The uniform block member gScene (std140, 576 bytes): shaders/scene/SceneTypes.glsl SceneParams.
 struct alignas(16) SceneGpuParams {
     CameraGpuData camera;
     EnvMapGpuParams env;
@@ -50,8 +50,11 @@ struct alignas(16) SceneGpuParams {
     uint32_t blackbodyCount = kSceneBlackbodyEntries;
     float3 envAverage;
     uint32_t frame = 0;
+    // Quad lights come first in the light list (scene-file lights before emissive triangles): the entries
+    // [0, quadLightCount) hold every quad, so intersection tests scan only those.
+    uint32_t quadLightCount = 0, pad0 = 0, pad1 = 0, pad2 = 0;
 };
-static_assert(sizeof(SceneGpuParams) == 496, "std140 layout");
+static_assert(sizeof(SceneGpuParams) == 576, "std140 layout");
 
 // Time and size of one upload, for load reports and the benchmark.
 struct SceneUploadRecord {

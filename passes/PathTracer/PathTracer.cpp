@@ -17,7 +17,12 @@ const char* kMis = "mis";
 const char* kTracking = "tracking";
 const std::vector<std::string> kMisModes = {"nee", "phase", "mis"};  // order = kMisNee, kMisPhase, kMisBoth
 const std::vector<std::string> kTrackings = {"delta", "regular"};
-constexpr uint32_t kStatsCount = 4;
+// Stats words (PathTracer.comp): discarded, violations, paths, collisions (2 words), then one per cut reason.
+constexpr uint32_t kCutReasons = 5;
+constexpr uint32_t kStatsCount = 5 + kCutReasons;
+// Metric names of the cut reasons, in the order of shaders/limits.glsl's bits.
+const char* kCutNames[kCutReasons] = {"cutMajorantWalk", "cutTentativeCollisions", "cutPathSegments", "cutRegularSteps",
+                                      "cutByDriverLoopLimit"};
 constexpr uint32_t kMaxSpp = 4096, kMaxBouncesLimit = 1024;
 
 uint32_t indexOf(const std::vector<std::string>& v, const std::string& s) {
@@ -61,12 +66,6 @@ void PathTracer::execute(graph::RenderContext& ctx, const graph::RenderData& dat
     if (mScene->volumes().size() > 1)
         fail("pass '", name(), "' (PathTracer): scene '", mScene->desc().sourceFile.string(), "' has ",
              mScene->volumes().size(), " volumes; the path tracer tracks one medium (volume 0) so far");
-    // Quad lights come first in the light list (scene-file lights before emissive triangles): scan up to the last.
-    uint32_t quadLights = 0;
-    const auto& lights = mScene->lights().lights();
-    for (uint32_t i = 0; i < lights.size(); ++i)
-        if (lights[i].type == uint32_t(PackedLightType::Quad)) quadLights = i + 1;
-
     if (mResetStats) {
         ctx.cmd->fillBuffer(*mStats, 0);
         mResetStats = false;
@@ -83,7 +82,6 @@ void PathTracer::execute(graph::RenderContext& ctx, const graph::RenderData& dat
         vars["pc"]["sampleIndex"] = s;
         vars["pc"]["maxBounces"] = maxBounces();
         vars["pc"]["misMode"] = indexOf(kMisModes, mMis);
-        vars["pc"]["quadLights"] = quadLights;
         vars["pc"]["regular"] = mTracking == "regular" ? 1u : 0u;
         dispatchOverOutput(ctx, data, vars);
     }
@@ -97,15 +95,20 @@ PathTracer::Stats PathTracer::stats() const {
     if (mTracker) mTracker->wait(std::min(mReadbackSubmission, mTracker->submitted));
     uint32_t v[kStatsCount] = {};
     std::memcpy(v, mStatsReadback->mapped(), sizeof(v));
-    return {v[0], v[1], v[2], v[3]};
+    Stats s{v[0], v[1], v[2], uint64_t(v[3]) | (uint64_t(v[4]) << 32), {}};
+    for (uint32_t b = 0; b < kCutReasons; ++b) s.cutPaths[b] = v[5 + b];
+    return s;
 }
 
 std::map<std::string, double> PathTracer::metrics() {
     Stats s = stats();
-    return {{"discardedPaths", double(s.discardedPaths)},
-            {"majorantViolations", double(s.majorantViolations)},
-            {"paths", double(s.paths)},
-            {"collisionsPerPath", s.paths ? double(s.collisions) / double(s.paths) : 0.0}};
+    std::map<std::string, double> m = {{"discardedPaths", double(s.discardedPaths)},
+                                       {"majorantViolations", double(s.majorantViolations)},
+                                       {"paths", double(s.paths)},
+                                       {"collisionsPerPath", s.paths ? double(s.collisions) / double(s.paths) : 0.0},
+                                       {"truncatedPaths", double(s.truncatedPaths())}};
+    for (uint32_t b = 0; b < kCutReasons; ++b) m[kCutNames[b]] = double(s.cutPaths[b]);
+    return m;
 }
 
 bool PathTracer::renderUI(Ui& ui) {
@@ -118,7 +121,8 @@ bool PathTracer::renderUI(Ui& ui) {
     changed |= ui.combo(kTracking, mTracking, kTrackings);
     Stats s = stats();
     ui.text("paths " + std::to_string(s.paths) + ", discarded " + std::to_string(s.discardedPaths) +
-            ", majorant violations " + std::to_string(s.majorantViolations));
+            ", majorant violations " + std::to_string(s.majorantViolations) + ", truncated " +
+            std::to_string(s.truncatedPaths()));
     return changed;
 }
 

@@ -5,9 +5,9 @@
 // Henyey-Greenstein media, diffuse + GGX metallic/roughness surfaces, quad lights, emissive triangles, point and
 // spot lights and the environment; Russian roulette after the second bounce. A regular-tracking mode (voxel DDA,
 // shaders/volume/RegularTracking.glsl) is there for comparison. Primary rays come from the scene's
-// camera with a random sub-pixel position per path. Shared GLSL: shaders/volume/Tracking.glsl, phase.glsl,
-// bsdf.glsl, scatterVertex.glsl, directLighting.glsl, pathStreams.glsl. Scenes with more than one volume are
-// refused (the tracking of overlapping media is not written yet).
+// camera with a random sub-pixel position per path. The path itself is the shared sampler
+// shaders/path/NullScatteringPath.glsl (the ReSTIR passes draw and replay the same paths); the kernel sums its
+// events. Scenes with more than one volume are refused (the tracking of overlapping media is not written yet).
 //
 // Inputs:     none (needs a scene on the GPU: ghost-render --scene FILE)
 // Outputs:    color    rgba32f, output resolution: this frame's mean radiance over `spp` paths per pixel
@@ -19,8 +19,9 @@
 //                                            regular: the Baseline's voxel DDA over the nearest-lookup density
 //                                            (exact optical depths; cost grows with resolution), for comparison
 // Random streams: hash(pixel, frame, path, segment, RenderContext::seed) with the plan's frame index.
-// Metrics: discardedPaths (non-finite, dropped), majorantViolations (sigma_t > mu_bar seen), paths, and
-//          collisionsPerPath, all since the last compile.
+// Metrics: discardedPaths (non-finite, dropped), majorantViolations (sigma_t > mu_bar seen), paths,
+//          collisionsPerPath, truncatedPaths and per reason cutMajorantWalk, cutTentativeCollisions,
+//          cutPathSegments, cutRegularSteps, cutByDriverLoopLimit (shaders/limits.glsl), all since the last compile.
 #pragma once
 
 #include <optional>
@@ -44,6 +45,13 @@ public:
     // Counters since the last compile (waits for the frame that wrote them).
     struct Stats {
         uint64_t discardedPaths = 0, majorantViolations = 0, paths = 0, collisions = 0;
+        // Paths cut short, per reason of shaders/limits.glsl (a path may count under several).
+        uint64_t cutPaths[5] = {};
+        uint64_t truncatedPaths() const {
+            uint64_t n = 0;
+            for (uint64_t c : cutPaths) n += c;
+            return n;
+        }
     };
     Stats stats() const;
     uint32_t maxBounces() const;

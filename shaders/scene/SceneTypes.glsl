@@ -3,7 +3,7 @@
 #ifndef GHOST_SCENE_TYPES_GLSL
 #define GHOST_SCENE_TYPES_GLSL
 
-// Camera.h: CameraGpuData (matrices column-major). 400 bytes in std140 and std430.
+// Camera.h: CameraGpuData (matrices column-major). 464 bytes in std140 and std430.
 struct CameraGpuData {
     mat4 view, proj, viewProj, invViewProj, prevViewProj;
     vec3 position; float tanHalfFovY;
@@ -12,6 +12,10 @@ struct CameraGpuData {
     vec3 forward; float pad;
     vec2 jitter;      // pixels, in [-0.5, 0.5]
     vec2 resolution;  // pixels
+    vec3 prevPosition; float prevTanHalfFovY;  // the previous frame's camera (equal to the above on frame 0)
+    vec3 prevRight; float prevAspect;
+    vec3 prevUp; float pad1;
+    vec3 prevForward; float pad2;
 };
 
 // EnvMap.h: EnvMapGpuParams. 32 bytes.
@@ -23,7 +27,7 @@ struct EnvMapGpuParams {
     uint isConstant;
 };
 
-// SceneGpu.h: SceneGpuParams (std140 uniform block member gScene). 496 bytes.
+// SceneGpu.h: SceneGpuParams (std140 uniform block member gScene). 576 bytes.
 struct SceneParams {
     CameraGpuData camera;
     EnvMapGpuParams env;
@@ -31,6 +35,7 @@ struct SceneParams {
     vec3 boundsMin; float blackbodyMaxKelvin;                       // scene bounds (meshes and volumes)
     vec3 boundsMax; uint blackbodyCount;                            // blackbody table: entries at max * i / (count - 1)
     vec3 envAverage; uint frame;                                    // mean environment radiance; Scene::update's frame
+    uint quadLightCount, pad0, pad1, pad2;                          // light-list entries [0, count) hold every quad
 };
 
 // BVH.h: BVHNode (32 bytes), BVHTriangle (48 bytes).

@@ -11,7 +11,11 @@
 #ifndef GHOST_MAJORANT_DDA_GLSL
 #define GHOST_MAJORANT_DDA_GLSL
 
+#include "limits.glsl"
 #include "volume/Volume.glsl"
+
+// Cells one majorantAdvance may cross for one tentative collision (a guard; kCutMajorantWalk when reached).
+const int kMaxMajorantSteps = 1 << 16;
 
 struct MajorantDDA {
     uint base;          // word offset of the MajorantGridHeader in gSceneMajorants
@@ -97,7 +101,8 @@ bool majorantNextSegment(inout MajorantDDA it, out float t0, out float t1, out f
 // Returns false when the ray leaves the grid or passes tMax first (tau then holds what was left).
 bool majorantAdvance(inout MajorantDDA it, inout float tau, out float t, out float mu_bar) {
     t = it.t, mu_bar = 0.0;
-    for (int guard = 0; it.running && guard < 1 << 16; ++guard) {
+    int guard = 0;
+    for (; it.running && guard < kMaxMajorantSteps; ++guard) {
         float mu = it.densityScale * majorantCell(it.base, it.dims, it.cell);
         int a = it.tNext.x < it.tNext.y ? (it.tNext.x < it.tNext.z ? 0 : 2) : (it.tNext.y < it.tNext.z ? 1 : 2);
         float tExit = max(min(it.tNext[a], it.tEnd), it.t);
@@ -112,6 +117,8 @@ bool majorantAdvance(inout MajorantDDA it, inout float tau, out float t, out flo
         tau -= mu * dt;
         majorantStep(it);
     }
+    // Still running: the guard or the driver ended the walk (limits.glsl); report it as leaving the grid.
+    if (it.running) noteLoopCut(uint(guard), uint(kMaxMajorantSteps), kCutMajorantWalk);
     t = it.t;
     return false;
 }

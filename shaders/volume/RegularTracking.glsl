@@ -9,7 +9,8 @@
 
 #include "volume/Tracking.glsl"
 
-// Voxel steps one walk may take (lavapipe ends a top-level loop after 65535 nested iterations: keep walks short).
+// Voxel steps one walk may take (a guard; kCutRegular when reached. lavapipe ends a top-level loop after 65535
+// nested iterations, limits.glsl: keep walks short).
 const uint kMaxRegularSteps = 1u << 14;
 
 struct RegularWalk {
@@ -61,15 +62,19 @@ bool regularNextVoxel(inout RegularWalk w, out float t0, out float t1, out float
 // expectation is the emission integral). r_l_scale = 1 / T of the flight when it escapes (the phase strategy's
 // pdf of passing is T itself). `collisions` counts voxel steps.
 DeltaTrackResult regularTrack(uint v, Ray ray, inout Rng rng) {
-    DeltaTrackResult r;
-    r.event = kTrackEscaped, r.t = ray.tMax, r.scatterWeight = vec3(1.0), r.emission = vec3(0.0);
-    r.r_l_scale = 1.0, r.collisions = 0u, r.majorantViolations = 0u;
+    DeltaTrackResult r = deltaTrackResultInit(ray.tMax);
     float tau = -log(1.0 - rngNext(rng)), sum = 0.0;
     RegularWalk w;
     if (!regularWalkBegin(v, ray, w)) return r;
     SceneVolume vol = sceneVolume(v);
     float t0, t1, sigma_t;
-    for (uint i = 0u; i < kMaxRegularSteps && regularNextVoxel(w, t0, t1, sigma_t); ++i) {
+    uint i = 0u;
+    for (; i < kMaxRegularSteps; ++i) {
+        if (!regularNextVoxel(w, t0, t1, sigma_t)) {
+            // Escaped: the phase strategy's pdf of passing is T = exp(-sum) itself.
+            r.r_l_scale = exp(sum), r.P_null = exp(-sum);
+            return r;
+        }
         r.collisions++;
         float dtau = sigma_t * (t1 - t0);
         if (sum + dtau <= tau) {
@@ -83,6 +88,7 @@ DeltaTrackResult regularTrack(uint v, Ray ray, inout Rng rng) {
             r.emission = (1.0 - albedo) * volumeEmission(vol, ray.o + t * ray.d);
         float pScatter = (albedo.x + albedo.y + albedo.z) / 3.0;
         r.t = t;
+        r.mu_bar = sigma_t;
         if (rngNext(rng) < pScatter) {
             r.event = kTrackScattered;
             r.scatterWeight = albedo / pScatter;
@@ -91,7 +97,8 @@ DeltaTrackResult regularTrack(uint v, Ray ray, inout Rng rng) {
         }
         return r;
     }
-    r.r_l_scale = exp(sum);
+    noteLoopCut(i, kMaxRegularSteps, kCutRegular);
+    r.r_l_scale = exp(sum), r.P_null = exp(-sum);
     return r;
 }
 
@@ -101,10 +108,13 @@ float regularTransmittance(uint v, Ray ray, out uint steps) {
     RegularWalk w;
     if (!regularWalkBegin(v, ray, w)) return 1.0;
     float sum = 0.0, t0, t1, sigma_t;
-    for (uint i = 0u; i < kMaxRegularSteps && regularNextVoxel(w, t0, t1, sigma_t); ++i) {
+    uint i = 0u;
+    for (; i < kMaxRegularSteps; ++i) {
+        if (!regularNextVoxel(w, t0, t1, sigma_t)) return exp(-sum);
         steps++;
         sum += sigma_t * (t1 - t0);
     }
+    noteLoopCut(i, kMaxRegularSteps, kCutRegular);
     return exp(-sum);
 }
 

@@ -11,15 +11,88 @@
 #ifndef GHOST_TRACKING_GLSL
 #define GHOST_TRACKING_GLSL
 
+#include "limits.glsl"
 #include "rng.glsl"
 #include "volume/MajorantDDA.glsl"
 
-// Tentative collisions one segment may take (a guard against a stuck walk; never reached in practice).
+// Tentative collisions one segment may take (a guard against a stuck walk; kCutTentative when reached).
 const uint kMaxTentativeCollisions = 1u << 20;
 
 const uint kTrackEscaped = 0u;    // passed ray.tMax (or left the volume's majorant grid) without a real event
 const uint kTrackAbsorbed = 1u;
 const uint kTrackScattered = 2u;
+const uint kTrackNull = 3u;       // (one tentative collision) a null collision: the walk goes on
+
+// The medium at a tentative collision: sigma_t and the RGB albedo.
+float trackSigmaT(SceneVolume vol, vec3 x) { return volumeSigmaT(vol, x); }
+
+// P_null = sigma_n / mu_bar = 1 - sigma_t / mu_bar at a tentative collision, kept above 1e-7 so that the light
+// strategy's ratio mu_bar / sigma_n stays finite (the same clamp everywhere a null probability is formed).
+float nullProbability(float sigma_t, float mu_bar) { return max(1.0 - sigma_t / mu_bar, 1e-7); }
+
+// ---- Delta tracking, one tentative collision at a time (the path sampler reports each collision's emission).
+
+// A delta-tracking walk of one segment in progress.
+struct DeltaTracker {
+    MajorantDDA it;
+    Ray ray;
+    SceneVolume vol;
+    bool emissive;
+    uint collisions;          // tentative collisions so far
+};
+
+// One tentative collision: where, the medium there, its emission term and the event chosen.
+struct TentativeCollision {
+    float t, mu_bar, sigma_t;
+    vec3 x;
+    uint event;               // kTrackAbsorbed, kTrackScattered or kTrackNull
+    vec3 emission;            // sigma_a / mu_bar * Le(x) (0 unless the volume emits)
+    vec3 scatterWeight;       // at a scatter: sigma_s / avg(sigma_s) (1 for a grey albedo)
+    float P_null;             // nullProbability(sigma_t, mu_bar)
+    bool violation;           // sigma_t > mu_bar: the majorant is too small here (silent bias; counted)
+};
+
+DeltaTracker deltaTrackBegin(uint v, Ray ray) {
+    DeltaTracker d;
+    d.vol = sceneVolume(v);
+    d.ray = ray;
+    d.emissive = (d.vol.params.flags & (kVolumeHasEmission | kVolumeHasTemperature)) != 0u;
+    d.it = majorantDDABegin(v, ray);
+    d.collisions = 0u;
+    return d;
+}
+
+// The next tentative collision of the walk, with two draws of rng (tau, then the event uniform). False when the
+// segment passes ray.tMax or leaves the grid first (the flight escapes).
+bool deltaTrackNext(inout DeltaTracker d, inout Rng rng, out TentativeCollision c) {
+    // Sample the next tentative collision: one optical depth, marched across majorant cells.
+    float tau = -log(1.0 - rngNext(rng));
+    c.event = kTrackNull, c.emission = vec3(0.0), c.scatterWeight = vec3(1.0), c.sigma_t = 0.0, c.P_null = 1.0;
+    c.violation = false, c.x = vec3(0.0);
+    if (!majorantAdvance(d.it, tau, c.t, c.mu_bar)) return false;
+    d.collisions++;
+    c.x = d.ray.o + c.t * d.ray.d;
+    c.sigma_t = trackSigmaT(d.vol, c.x);
+    c.violation = c.sigma_t > c.mu_bar * 1.0001;
+    vec3 albedo = d.vol.params.albedo;
+    vec3 sigma_a = (1.0 - albedo) * c.sigma_t, sigma_s = albedo * c.sigma_t;
+
+    // Emission at the tentative collision.
+    if (d.emissive) c.emission = sigma_a / c.mu_bar * volumeEmission(d.vol, c.x);
+
+    // Choose absorption, real scattering or a null collision with one uniform.
+    float e = rngNext(rng);
+    float pAbsorb = (sigma_a.x + sigma_a.y + sigma_a.z) / (3.0 * c.mu_bar);
+    float pScatter = (sigma_s.x + sigma_s.y + sigma_s.z) / (3.0 * c.mu_bar);
+    c.P_null = nullProbability(c.sigma_t, c.mu_bar);
+    if (e < pAbsorb) {
+        c.event = kTrackAbsorbed;
+    } else if (e < pAbsorb + pScatter) {
+        c.event = kTrackScattered;
+        c.scatterWeight = sigma_s / (pScatter * c.mu_bar);
+    }
+    return true;
+}
 
 // What delta tracking of one segment found.
 struct DeltaTrackResult {
@@ -30,53 +103,50 @@ struct DeltaTrackResult {
     float r_l_scale;         // product over null collisions of mu_bar / sigma_n (the light strategy's pdf ratio)
     uint collisions;         // tentative collisions (real and null)
     uint majorantViolations; // tentative collisions with sigma_t > mu_bar (a majorant too small: silent bias)
+    uint nulls;              // null collisions before the real one (or before the end)
+    float P_null;            // product of their null probabilities sigma_n / mu_bar (= 1 / r_l_scale)
+    float mu_bar;            // the majorant at the real collision (0 when escaped)
 };
 
-// The medium at a tentative collision: sigma_t and the RGB albedo.
-float trackSigmaT(SceneVolume vol, vec3 x) { return volumeSigmaT(vol, x); }
+DeltaTrackResult deltaTrackResultInit(float tMax) {
+    DeltaTrackResult r;
+    r.event = kTrackEscaped, r.t = tMax, r.scatterWeight = vec3(1.0), r.emission = vec3(0.0);
+    r.r_l_scale = 1.0, r.collisions = 0u, r.majorantViolations = 0u, r.nulls = 0u, r.P_null = 1.0, r.mu_bar = 0.0;
+    return r;
+}
+
+// Folds one tentative collision into a segment's result; true when it ended the flight.
+bool deltaTrackAdd(inout DeltaTrackResult r, TentativeCollision c) {
+    r.collisions++;
+    if (c.violation) r.majorantViolations++;
+    r.emission += c.emission;
+    if (c.event != kTrackNull) {
+        r.event = c.event, r.t = c.t, r.mu_bar = c.mu_bar;
+        if (c.event == kTrackScattered) r.scatterWeight = c.scatterWeight;
+        return true;
+    }
+    // Null collision: continue; the light strategy would have had to pass it as a null too.
+    r.nulls++;
+    r.P_null *= c.P_null;
+    r.r_l_scale /= c.P_null;
+    return false;
+}
 
 // Delta tracking of volume v over [ray.tMin, ray.tMax] (ray.d unit). Emission is estimated at every tentative
 // collision (pbrt-v4's scheme): unbiased for the emission integral and far less noisy than at absorptions only.
 DeltaTrackResult deltaTrack(uint v, Ray ray, inout Rng rng) {
-    DeltaTrackResult r;
-    r.event = kTrackEscaped, r.t = ray.tMax, r.scatterWeight = vec3(1.0), r.emission = vec3(0.0);
-    r.r_l_scale = 1.0, r.collisions = 0u, r.majorantViolations = 0u;
-    SceneVolume vol = sceneVolume(v);
-    bool emissive = (vol.params.flags & (kVolumeHasEmission | kVolumeHasTemperature)) != 0u;
-    vec3 albedo = vol.params.albedo;
-    MajorantDDA it = majorantDDABegin(v, ray);
-    for (uint guard = 0u; guard < kMaxTentativeCollisions; ++guard) {
-        // Sample the next tentative collision: one optical depth, marched across majorant cells.
-        float tau = -log(1.0 - rngNext(rng)), t, mu_bar;
-        if (!majorantAdvance(it, tau, t, mu_bar)) return r;
-        r.collisions++;
-        vec3 x = ray.o + t * ray.d;
-        float sigma_t = trackSigmaT(vol, x);
-        if (sigma_t > mu_bar * 1.0001) r.majorantViolations++;
-        vec3 sigma_a = (1.0 - albedo) * sigma_t, sigma_s = albedo * sigma_t;
-
-        // Add emission at the tentative collision.
-        if (emissive) r.emission += sigma_a / mu_bar * volumeEmission(vol, x);
-
-        // Choose absorption, real scattering or a null collision with one uniform.
-        float e = rngNext(rng);
-        float pAbsorb = (sigma_a.x + sigma_a.y + sigma_a.z) / (3.0 * mu_bar);
-        float pScatter = (sigma_s.x + sigma_s.y + sigma_s.z) / (3.0 * mu_bar);
-        if (e < pAbsorb) {
-            r.event = kTrackAbsorbed, r.t = t;
-            return r;
-        }
-        if (e < pAbsorb + pScatter) {
-            r.event = kTrackScattered, r.t = t;
-            r.scatterWeight = sigma_s / (pScatter * mu_bar);
-            return r;
-        }
-        // Null collision: continue; the light strategy would have had to pass it as a null too.
-        float sigma_n = max(mu_bar - sigma_t, 1e-7 * mu_bar);
-        r.r_l_scale *= mu_bar / sigma_n;
+    DeltaTrackResult r = deltaTrackResultInit(ray.tMax);
+    DeltaTracker d = deltaTrackBegin(v, ray);
+    uint i = 0u;
+    for (; i < kMaxTentativeCollisions; ++i) {
+        TentativeCollision c;
+        if (!deltaTrackNext(d, rng, c) || deltaTrackAdd(r, c)) return r;
     }
+    noteLoopCut(i, kMaxTentativeCollisions, kCutTentative);
     return r;
 }
+
+// ---- Ratio tracking.
 
 // What ratio tracking of one segment found.
 struct RatioTrackResult {
@@ -93,9 +163,14 @@ RatioTrackResult ratioTrack(uint v, Ray ray, inout Rng rng) {
     SceneVolume vol = sceneVolume(v);
     MajorantDDA it = majorantDDABegin(v, ray);
     // One exit at the end (no return inside the loop: keeps the inlined code simple for every compiler).
-    for (uint guard = 0u; guard < kMaxTentativeCollisions && r.T > 0.0; ++guard) {
+    bool done = false;
+    uint i = 0u;
+    for (; i < kMaxTentativeCollisions; ++i) {
         float tau = -log(1.0 - rngNext(rng)), t, mu_bar;
-        if (!majorantAdvance(it, tau, t, mu_bar)) break;
+        if (!(r.T > 0.0) || !majorantAdvance(it, tau, t, mu_bar)) {
+            done = true;
+            break;
+        }
         r.collisions++;
         float sigma_t = trackSigmaT(vol, ray.o + t * ray.d);
         float P_n = max(1.0 - sigma_t / mu_bar, 0.0);
@@ -104,6 +179,7 @@ RatioTrackResult ratioTrack(uint v, Ray ray, inout Rng rng) {
         // Russian roulette on a small transmittance.
         if (r.T > 0.0 && r.T < 0.05) r.T = rngNext(rng) < 0.75 ? 0.0 : r.T / 0.25;
     }
+    if (!done) noteLoopCut(i, kMaxTentativeCollisions, kCutTentative);
     if (!(r.T > 0.0)) r.T = 0.0;
     return r;
 }
@@ -113,12 +189,81 @@ float ratioTrackTransmittance(uint v, Ray ray, inout Rng rng) {
     SceneVolume vol = sceneVolume(v);
     MajorantDDA it = majorantDDABegin(v, ray);
     float T = 1.0;
-    for (uint guard = 0u; guard < kMaxTentativeCollisions; ++guard) {
+    uint i = 0u;
+    for (; i < kMaxTentativeCollisions; ++i) {
         float tau = -log(1.0 - rngNext(rng)), t, mu_bar;
         if (!majorantAdvance(it, tau, t, mu_bar) || !(T > 0.0)) return T;
         T *= max(1.0 - trackSigmaT(vol, ray.o + t * ray.d) / mu_bar, 0.0);
     }
+    noteLoopCut(i, kMaxTentativeCollisions, kCutTentative);
     return T;
+}
+
+// ---- Tracking along a segment of known length with a given sequence of optical depths (the ghost shift).
+
+// A sequence of exponential optical depths read from a stored stream the way delta tracking draws them: element
+// i is -log(1 - draw 2i) (the tau of tentative collision i; the odd draws are event uniforms). When `mergedAt` is
+// set, element mergedAt is `mergedTau` instead and every later element i reads draw 2(i + 1): the base segment's
+// real-collision depth tau_n has been merged into the first ghost depth (ALGORITHMS.md section 4, paper eq. 2:
+// tau_tilde = tau_n + tau_{n+1}), so the sequence no longer mentions the real collision.
+const uint kNoMerge = 0xffffffffu;
+struct DepthSequence {
+    Rng stream;
+    uint mergedAt;
+    float mergedTau;
+    uint next;        // index of the next element
+};
+
+DepthSequence depthSequence(Rng stream, uint mergedAt, float mergedTau) {
+    DepthSequence s;
+    s.stream = stream, s.mergedAt = mergedAt, s.mergedTau = mergedTau, s.next = 0u;
+    return s;
+}
+
+// Element i of the sequence (random access: the stream is counter based).
+float depthSequenceAt(DepthSequence s, uint i) {
+    if (i == s.mergedAt) return s.mergedTau;
+    uint draw = 2u * (s.mergedAt != kNoMerge && i > s.mergedAt ? i + 1u : i);
+    Rng r = s.stream;
+    rngSkipTo(r, draw);
+    return -log(1.0 - rngNext(r));
+}
+
+float depthSequenceNext(inout DepthSequence s) { return depthSequenceAt(s, s.next++); }
+
+// What tracking toward a known end point with forced nulls found.
+struct ForcedNullResult {
+    uint nulls;          // elements consumed before the end: each is a null collision, forced null (never real)
+    float P_null;        // product of their null probabilities: the ratio-tracking estimate of T to the end
+    uint crossing;       // index of the element whose depth crosses the end point
+    float tauToEnd;      // the part of that element up to the end (majorant units)
+    float tauPastEnd;    // the rest of it past the end
+    float mu_bar;        // the majorant at the end point (0 outside the grid)
+};
+
+// Tracks volume v from ray.tMin to the end point ray.o + ray.tMax * ray.d consuming the sequence's depths while
+// their running sum stays below the majorant optical depth to the end: every tentative collision before the end
+// is a null (as in ratio tracking). The crossing element is split at the end point (inverse of eq. 2).
+ForcedNullResult forcedNullTrack(uint v, Ray ray, inout DepthSequence seq) {
+    ForcedNullResult r;
+    r.nulls = 0u, r.P_null = 1.0, r.tauToEnd = 0.0, r.tauPastEnd = 0.0, r.crossing = seq.next;
+    r.mu_bar = majorantAt(v, ray.o + ray.tMax * ray.d);
+    SceneVolume vol = sceneVolume(v);
+    MajorantDDA it = majorantDDABegin(v, ray);
+    uint i = 0u;
+    for (; i < kMaxTentativeCollisions; ++i) {
+        r.crossing = seq.next;
+        float tau0 = depthSequenceNext(seq), tau = tau0, t, mu_bar;
+        if (!majorantAdvance(it, tau, t, mu_bar)) {
+            // Past the end: tau holds what is left of this element beyond it.
+            r.tauPastEnd = tau, r.tauToEnd = tau0 - tau;
+            return r;
+        }
+        r.nulls++;
+        r.P_null *= nullProbability(trackSigmaT(vol, ray.o + t * ray.d), mu_bar);
+    }
+    noteLoopCut(i, kMaxTentativeCollisions, kCutTentative);
+    return r;
 }
 
 #endif

@@ -1,6 +1,7 @@
 // PathTracerScenes: procedural test assets, PathTracer renders and the CPU reference integrals (see the header).
 #include "PathTracerScenes.h"
 
+#include <gtest/gtest.h>
 #include <openvdb/openvdb.h>
 
 #include "GpuTestEnv.h"
@@ -56,26 +57,55 @@ std::unique_ptr<Scene> loadGpuScene(const fs::path& file, uint32_t width, uint32
     return scene;
 }
 
-RenderResult renderPathTracer(Scene& scene, const Properties& props, uint32_t frames, uint32_t seed) {
-    passes::registerBuiltinPasses();
-    graph::RenderGraph g("pathtracer_test");
-    g.addPass("PT", "PathTracer", props);
-    g.markOutput("PT.color");
+GraphRender renderGraph(Scene& scene, graph::RenderGraph& g, const std::string& output, uint32_t frames, uint32_t seed) {
     graph::GraphRunner runner(gpuDevice(), g);
     const uint32_t w = uint32_t(scene.camera().gpuData().resolution.x), h = uint32_t(scene.camera().gpuData().resolution.y);
     runner.setResolution(w, h);
     runner.setScene(&scene);
     runner.setSeed(seed);
-    RenderResult r;
+    GraphRender r;
     for (uint32_t f = 0; f < frames; ++f) {
         scene.gpu()->update(scene.update(0.0, f));
         runner.renderFrame();
-        r.frames.push_back(runner.readOutput("PT.color"));
+        r.frames.push_back(runner.readOutput(output));
     }
-    auto m = g.passInstance("PT")->metrics();
-    r.discardedPaths = m["discardedPaths"];
-    r.majorantViolations = m["majorantViolations"];
+    for (const auto& pp : runner.plan()->passes())
+        for (const auto& [key, value] : pp.pass->metrics()) r.metrics[pp.name + "." + key] = value;
     return r;
+}
+
+RenderResult renderPathTracer(Scene& scene, const Properties& props, uint32_t frames, uint32_t seed) {
+    passes::registerBuiltinPasses();
+    graph::RenderGraph g("pathtracer_test");
+    g.addPass("PT", "PathTracer", props);
+    g.markOutput("PT.color");
+    GraphRender gr = renderGraph(scene, g, "PT.color", frames, seed);
+    RenderResult r;
+    r.frames = std::move(gr.frames);
+    r.discardedPaths = gr.metrics["PT.discardedPaths"];
+    r.majorantViolations = gr.metrics["PT.majorantViolations"];
+    r.truncatedPaths = gr.metrics["PT.truncatedPaths"];
+    return r;
+}
+
+void forEachShippedScene(uint32_t width, uint32_t height, const std::function<void(Scene&)>& fn) {
+    for (const auto& entry : fs::directory_iterator(fs::path(GHOST_SOURCE_DIR) / "scenes")) {
+        if (entry.path().extension() != ".json") continue;
+        SCOPED_TRACE(entry.path().filename().string());
+        auto scene = loadGpuScene(entry.path(), width, height);
+        if (scene->volumes().size() > 1) continue;  // refused by the passes (one medium so far)
+        fn(*scene);
+    }
+}
+
+void expectFiniteAndLit(const std::vector<Image>& frames) {
+    double sum = 0;
+    for (const Image& img : frames)
+        for (float v : img.rgba) {
+            ASSERT_TRUE(std::isfinite(v));
+            sum += v;
+        }
+    EXPECT_GT(sum, 0.0) << "an all-black image";
 }
 
 RayIntegral integrateRay(const Scene& scene, const Ray& ray, int steps, bool nearest) {

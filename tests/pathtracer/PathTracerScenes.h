@@ -7,12 +7,14 @@
 #include <cmath>
 #include <filesystem>
 #include <functional>
+#include <map>
 #include <memory>
 #include <string>
 #include <vector>
 
 #include "core/Image.h"
 #include "core/Properties.h"
+#include "graph/RenderGraph.h"
 #include "scene/Scene.h"
 
 namespace ghost::test {
@@ -35,8 +37,23 @@ std::unique_ptr<Scene> loadGpuScene(const std::filesystem::path& file, uint32_t 
 struct RenderResult {
     std::vector<Image> frames;
     double discardedPaths = 0, majorantViolations = 0;
+    double truncatedPaths = 0;  // paths a safety limit or the driver's loop limit cut short (shaders/limits.glsl)
 };
 RenderResult renderPathTracer(Scene& scene, const Properties& props, uint32_t frames, uint32_t seed = 1);
+
+// Renders `frames` frames of any graph (static scene time 0) and returns every frame of `output` and the metrics
+// of every pass after the last frame, as "<Pass>.<metric>".
+struct GraphRender {
+    std::vector<Image> frames;
+    std::map<std::string, double> metrics;
+};
+GraphRender renderGraph(Scene& scene, graph::RenderGraph& g, const std::string& output, uint32_t frames, uint32_t seed = 1);
+
+// Calls fn for every shipped scene (scenes/*.json) the path sampler takes (one volume or none), loaded at
+// width x height, with a SCOPED_TRACE naming it.
+void forEachShippedScene(uint32_t width, uint32_t height, const std::function<void(Scene&)>& fn);
+// Every value of every frame is finite, and not all of them are zero.
+void expectFiniteAndLit(const std::vector<Image>& frames);
 
 // Transmittance and emitted radiance along a ray through volume 0 (midpoint rule, `steps` steps), with the
 // trilinear density delta tracking sees, or (`nearest`) the nearest-voxel one regular tracking sees.

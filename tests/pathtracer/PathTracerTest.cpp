@@ -90,6 +90,7 @@ void expectZeroMean(const std::vector<double>& d, double tolerance, const std::s
 void expectClean(const RenderResult& r) {
     EXPECT_EQ(r.discardedPaths, 0.0) << "non-finite paths";
     EXPECT_EQ(r.majorantViolations, 0.0) << "sigma_t > mu_bar at tentative collisions";
+    EXPECT_EQ(r.truncatedPaths, 0.0) << "paths cut short by a safety limit or the driver's loop limit";
 }
 
 // A smooth 64x32 lat-long sky (DESIGN.md mapping): a blue gradient and a broad warm lobe around a low sun, so that
@@ -284,24 +285,15 @@ TEST_F(PathTracerTest, WhiteFurnaceReturnsOneWithAndWithoutASurface) {
     }
 }
 
-// (e) Every shipped scene renders finite values (no NaN or Inf reaches the output, none was dropped) and no
-// tentative collision sees sigma_t above its majorant; 16x16, 2 frames, the scene's own bounce limit.
+// (e) Every shipped scene renders finite values (no NaN or Inf reaches the output, none was dropped), no
+// tentative collision sees sigma_t above its majorant and no path is cut short (every limit of
+// shaders/limits.glsl reads zero); 64x64, 2 frames, the scene's own bounce limit.
 TEST_F(PathTracerTest, ShippedScenesRenderFiniteImages) {
-    for (const auto& entry : fs::directory_iterator(fs::path(GHOST_SOURCE_DIR) / "scenes")) {
-        if (entry.path().extension() != ".json") continue;
-        SCOPED_TRACE(entry.path().filename().string());
-        auto scene = loadGpuScene(entry.path(), kRes, kRes);
-        if (scene->volumes().size() > 1) continue;  // refused by the pass (one medium so far)
-        RenderResult r = renderPathTracer(*scene, ptProps(1, "mis"), 2);
+    forEachShippedScene(64, 64, [](Scene& scene) {
+        RenderResult r = renderPathTracer(scene, ptProps(1, "mis"), 2);
         expectClean(r);
-        double sum = 0;
-        for (const Image& img : r.frames)
-            for (float v : img.rgba) {
-                ASSERT_TRUE(std::isfinite(v));
-                sum += v;
-            }
-        EXPECT_GT(sum, 0.0) << "an all-black image";
-    }
+        expectFiniteAndLit(r.frames);
+    });
 }
 
 // Next-event estimation of the sky needs envSample's pdf to match the directions it draws: the importance-sampled

@@ -8,44 +8,13 @@
 #include <cmath>
 #include <random>
 
+#include "CpuTracking.h"
 #include "SceneGpuTestUtil.h"
 
 using namespace ghost;
 using namespace ghost::test;
 
 namespace {
-
-// Exact integral of densityScale * MajorantGrid::lookup over t in [t0, t1] of a world ray: the majorant is constant
-// between the ray's crossings of the cell planes, so evaluate it at the midpoint of each piece.
-struct CpuMajorant {
-    const MajorantGrid* grid;
-    float4x4 worldToIndex;
-    float densityScale;
-
-    double integral(const Ray& ray, double t0, double t1) const {
-        if (!(t1 > t0)) return 0.0;
-        const MajorantGridHeader& h = grid->header();
-        const float4 o4 = worldToIndex * float4{ray.o.x, ray.o.y, ray.o.z, 1.f};
-        const float4 d4 = worldToIndex * float4{ray.d.x, ray.d.y, ray.d.z, 0.f};
-        const double o[3] = {o4.x, o4.y, o4.z}, d[3] = {d4.x, d4.y, d4.z};
-        std::vector<double> ts{t0, t1};
-        for (int a = 0; a < 3; ++a) {
-            if (d[a] == 0.0) continue;
-            for (uint32_t k = 0; k <= h.dims[a]; ++k) {
-                double t = (double(h.origin[a]) + double(k) * h.brickSize - o[a]) / d[a];
-                if (t > t0 && t < t1) ts.push_back(t);
-            }
-        }
-        std::sort(ts.begin(), ts.end());
-        double sum = 0;
-        for (size_t i = 0; i + 1 < ts.size(); ++i) {
-            const double tm = 0.5 * (ts[i] + ts[i + 1]);
-            const float3 p{float(o[0] + tm * d[0]), float(o[1] + tm * d[1]), float(o[2] + tm * d[2])};
-            sum += double(grid->lookup(p)) * (ts[i + 1] - ts[i]);
-        }
-        return densityScale * sum;
-    }
-};
 
 void expectWalkMatchesIntegral(const std::string& sceneName, uint32_t count, uint32_t seed) {
     SCOPED_TRACE(sceneName);

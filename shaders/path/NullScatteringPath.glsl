@@ -1,0 +1,289 @@
+// NullScatteringPath: the one null-scattering path sampler every method calls (ALGORITHMS.md sections 2 and 4):
+// pbrt-v4's VolPathIntegrator with grey extinction (so r_u and r_l are scalars). Delta tracking over the majorant
+// grid with per-segment streams (pathStreams.glsl), emission at every tentative collision, next-event estimation
+// with ratio-tracked shadow rays under the null-scattering MIS against phase / BSDF sampling, quad lights,
+// emissive triangles and the environment, Russian roulette after the second bounce. A regular-tracking mode
+// (voxel DDA over the nearest-lookup density) is there for comparison.
+//
+// How a caller sees a path. The sampler reports every event to a function the including kernel defines:
+//
+//     bool onPathEvent(PathEvent e);   // return false to end the path there
+//
+// (declared here, defined by the kernel after the #include). Contribution events carry F, the event's RGB
+// contribution already divided by the sampling pdf and weighted by its MIS weight, so the sum of F over a path
+// is the path tracer's estimate; the PathTracer sums them, ReSTIR Initial runs weighted reservoir sampling over
+// them, and a shift replays a stored path from another pixel and stops at the event it needs. kPathVertex events
+// (F = 0) announce each real scattering vertex before it scatters, with the data of the segment that ended
+// there, so a shift can stop at a vertex or check it. A callback was chosen over an event array because a path
+// has no bound on its events (one per emitting tentative collision) and because a replay may stop early.
+//
+// Inputs are arguments only: the path's stream set (Rng path: every decision draws from a stream derived from
+// it, so the same `path` from another pixel's camera ray is a random replay), the start ray, and PathParams.
+// No push constants of any pass are read. Safety limits note their cuts in gWalkCuts (limits.glsl), and so does
+// the driver's loop limit (checked after the nested loops of every segment and shadow ray).
+#ifndef GHOST_NULL_SCATTERING_PATH_GLSL
+#define GHOST_NULL_SCATTERING_PATH_GLSL
+
+#include "camera.glsl"
+#include "directLighting.glsl"
+#include "pathStreams.glsl"
+#include "scene/Surface.glsl"
+
+// Segments one path may take (every segment but the last ends at a scattering vertex, so maxBounces bounds it
+// first; kCutSegments when reached).
+const uint kMaxPathSegments = 4096u;
+
+// How to trace.
+struct PathParams {
+    uint maxBounces;  // real scattering vertices per path (volume or surface)
+    uint misMode;     // kMisNee, kMisPhase or kMisBoth (directLighting.glsl)
+    bool regular;     // regular tracking (voxel DDA, nearest density) instead of delta / ratio tracking
+    bool roulette;    // Russian roulette after the second vertex (off for a shift's replay: the target excludes it)
+};
+
+// Event types.
+const uint kPathVertex = 0u;             // a real scattering vertex, about to scatter (no contribution)
+const uint kPathNee = 1u;                // next-event estimation at a scattering vertex
+const uint kPathCollisionEmission = 2u;  // volume emission at one tentative collision
+const uint kPathEmitterHit = 3u;         // a sampled ray reached a quad light or an emissive triangle
+const uint kPathEnvironment = 4u;        // a sampled ray escaped to the environment
+const uint kPathSurfaceEmission = 5u;    // an emissive surface outside the light list (no strategy to weigh)
+
+struct PathEvent {
+    uint type;
+    uint depth;          // scattering vertices on the path up to the event (0: from the camera, before any)
+    uint segment;        // the segment the event is on (NEE and vertex: the segment that ended at the vertex)
+    uint collision;      // collision emission: tentative collision index in the segment; vertex: the real one's
+    vec3 F;              // RGB contribution: beta * (emitted or NEE term) * MIS / pdf; 0 for kPathVertex
+    vec3 beta;           // path throughput at the event (after the vertex's scatter weight), roulette included
+    float rrWeight;      // the Russian-roulette factor inside beta and F: prod 1 / (1 - q) (1 without roulette)
+    vec3 x;              // vertex / collision / emitter hit point; NEE: the light point (environment: wi)
+    vec3 dIn;            // direction the path arrived along at x (NEE: from the vertex to the light)
+    vec3 prevX;          // the scattering vertex (or camera) the event's segment started from
+    uint light;          // NEE and emitter hits: light index, else 0xffffffff
+    float misWeight;     // the MIS weight inside F (1 where there is no other strategy)
+    float lightPdf;      // NEE: the light strategy's solid-angle pdf; emitter hits: p_l of reaching it by NEE
+    // Segment data (vertex events, and NEE events of that vertex): the flight that ended at the vertex.
+    uint nulls;          // null collisions before the vertex
+    float P_null;        // product of their null probabilities (regular tracking: T)
+    float mu_bar;        // the majorant at the vertex (regular tracking: sigma_t; surfaces: 0)
+    ScatterVertex vertex;  // vertex and NEE events: the scattering vertex
+};
+
+bool onPathEvent(PathEvent e);
+
+// The state of one path (Mitsuba style: the loop body updates it).
+struct PathState {
+    vec3 beta;       // throughput
+    float r_u;       // unidirectional pdf, rescaled (1 with grey extinction)
+    float r_l;       // light-strategy pdf relative to r_u, since the last scattering vertex
+    vec3 prevX;      // last scattering vertex (for the light pdf of an emitter hit)
+    uint depth;      // scattering vertices so far
+    float rrWeight;  // prod 1 / (1 - q) of the roulette survived so far (inside beta)
+};
+
+// What one path cost and saw (the caller adds them to its statistics).
+struct PathCounters {
+    uint collisions;  // tentative collisions of flights and shadow rays (voxel steps with regular tracking)
+    uint violations;  // tentative collisions with sigma_t > mu_bar
+};
+
+// The camera ray through `pixel` with the path's sub-pixel position (the camera stream), for an output of
+// `outputSize` pixels (the camera's resolution may differ: continuous coordinates are scaled).
+Ray pathCameraRay(Rng path, uvec2 pixel, uvec2 outputSize) {
+    Rng cam = cameraStream(path);
+    vec2 film = (vec2(pixel) + rngNext2(cam)) * gScene.camera.resolution / vec2(outputSize);
+    return cameraRay(gScene.camera, film);
+}
+
+PathEvent pathEventInit(uint type, PathState s, uint segment, vec3 x, vec3 dIn) {
+    PathEvent e;
+    e.type = type, e.depth = s.depth, e.segment = segment, e.collision = 0u, e.F = vec3(0.0), e.beta = s.beta;
+    e.rrWeight = s.rrWeight;
+    e.x = x, e.dIn = dIn, e.prevX = s.prevX, e.light = 0xffffffffu, e.misWeight = 1.0, e.lightPdf = 0.0;
+    e.nulls = 0u, e.P_null = 1.0, e.mu_bar = 0.0;
+    e.vertex = mediumVertex(x, dIn, 0.0);
+    return e;
+}
+
+// Russian roulette on max(beta) after the second scattering vertex (never on the first). The draw is taken
+// either way, so a replay without roulette consumes the same numbers.
+bool pathRussianRoulette(inout PathState s, inout Rng vrng, bool enabled) {
+    float u = rngNext(vrng);
+    float m = maxComponent(s.beta / s.r_u);
+    if (!enabled || s.depth < 2u || m >= 1.0) return true;
+    float q = max(0.0, 1.0 - m);
+    if (u < q) return false;
+    s.beta /= 1.0 - q;
+    s.rrWeight /= 1.0 - q;
+    return true;
+}
+
+// Scatters at v, reached on `segment` after the flight `d`: the vertex event, NEE, then the next direction.
+// Returns false when the path ends there (bounce limit, absorbed by the BSDF, roulette, or the caller).
+bool pathScatterAt(inout PathState s, ScatterVertex v, DeltaTrackResult d, Rng path, uint segment, PathParams params,
+                   inout PathCounters counters, inout Ray ray) {
+    if (s.depth >= params.maxBounces) return false;
+    s.depth++;
+    PathEvent ev = pathEventInit(kPathVertex, s, segment, v.x, v.dIn);
+    ev.collision = d.nulls, ev.nulls = d.nulls, ev.P_null = d.P_null, ev.mu_bar = d.mu_bar, ev.vertex = v;
+    if (!onPathEvent(ev)) return false;
+
+    // Sample direct lighting at the vertex.
+    Rng vrng = vertexStream(path, segment);
+    NeeSample nee = sampleDirectLight(v, params.misMode, params.regular, vrng, shadowStream(path, segment));
+    counters.collisions += nee.collisions;
+    checkDriverLoopLimit();  // after the shadow ray's nested loops (limits.glsl)
+    if (nee.contribution != vec3(0.0)) {
+        ev.type = kPathNee, ev.F = s.beta * nee.contribution, ev.x = nee.p, ev.dIn = nee.wi, ev.light = nee.light;
+        ev.misWeight = nee.misWeight, ev.lightPdf = nee.pdf;
+        if (!onPathEvent(ev)) return false;
+    }
+
+    // Sample the next direction from the phase function or BSDF.
+    vec3 wi, weight;
+    float pdf;
+    if (!scatterSample(v, vec3(rngNext(vrng), rngNext2(vrng)), wi, pdf, weight)) return false;
+    s.beta *= weight;
+    s.r_l = s.r_u / pdf;
+    s.prevX = v.x;
+    if (!pathRussianRoulette(s, vrng, params.roulette)) return false;
+    ray = makeRay(scatterRayOrigin(v, wi), wi, 0.0, kInf);
+    return true;
+}
+
+// Delta tracking of one segment with an event per emitting tentative collision. False when the caller ended
+// the path at one of them.
+bool pathTrackSegment(inout PathState s, Ray toHit, Rng path, uint segment, PathParams params, inout PathCounters counters,
+                      out DeltaTrackResult d) {
+    Rng srng = segmentStream(path, segment);
+    if (params.regular) {
+        d = regularTrack(0u, toHit, srng);
+        counters.collisions += d.collisions;
+        if (s.depth < params.maxBounces && d.emission != vec3(0.0)) {
+            PathEvent e = pathEventInit(kPathCollisionEmission, s, segment, toHit.o + d.t * toHit.d, toHit.d);
+            e.F = s.beta * d.emission / s.r_u;
+            return onPathEvent(e);
+        }
+        return true;
+    }
+    d = deltaTrackResultInit(toHit.tMax);
+    DeltaTracker dt = deltaTrackBegin(0u, toHit);
+    uint i = 0u;
+    bool done = false;
+    for (; i < kMaxTentativeCollisions; ++i) {
+        TentativeCollision c;
+        if (!deltaTrackNext(dt, srng, c)) {
+            done = true;
+            break;
+        }
+        // Add emission at the tentative collision.
+        if (s.depth < params.maxBounces && c.emission != vec3(0.0)) {
+            PathEvent e = pathEventInit(kPathCollisionEmission, s, segment, c.x, toHit.d);
+            e.collision = i, e.F = s.beta * c.emission / s.r_u;
+            if (!onPathEvent(e)) {
+                deltaTrackAdd(d, c);
+                counters.collisions += d.collisions, counters.violations += d.majorantViolations;
+                return false;
+            }
+        }
+        if (deltaTrackAdd(d, c)) {
+            done = true;
+            break;
+        }
+    }
+    if (!done) noteLoopCut(i, kMaxTentativeCollisions, kCutTentative);
+    counters.collisions += d.collisions, counters.violations += d.majorantViolations;
+    return true;
+}
+
+// An emitter reached by a sampled ray (quad light, emissive triangle or environment), with the null-scattering
+// MIS weight against NEE. Returns what onPathEvent returned.
+bool pathEmitterHit(PathState s, uint type, uint segment, vec3 x, vec3 d, uint light, vec3 Le, float p_l, PathParams params) {
+    PathEvent e = pathEventInit(type, s, segment, x, d);
+    float w = emitterHitWeight(params.misMode, s.depth == 0u, p_l, s.r_u, s.r_l);
+    e.light = light, e.lightPdf = p_l, e.misWeight = w * s.r_u, e.F = s.beta * Le * w;
+    if (e.F == vec3(0.0)) return true;
+    return onPathEvent(e);
+}
+
+// Traces one path from `ray` (usually pathCameraRay(path, pixel, size)) with the streams of `path`, reporting
+// its events to onPathEvent.
+void traceNullScatteringPath(Rng path, Ray ray, PathParams params, inout PathCounters counters) {
+    PathState s;
+    s.beta = vec3(1.0), s.r_u = 1.0, s.r_l = 1.0, s.prevX = ray.o, s.depth = 0u, s.rrWeight = 1.0;
+    bool ended = false;  // the path ended by its own rules or the caller's (not by a limit)
+    uint segment = 0u;
+    for (; segment < kMaxPathSegments; ++segment) {
+        // Closest surface or quad light: the segment ends there.
+        TriangleHit hit;
+        bool onSurface = bvhClosestHit(ray, hit);
+        Ray toHit = ray;
+        toHit.tMax = onSurface ? hit.t : kInf;
+        uint quad;
+        float tQuad = quadLightsIntersect(toHit, quad);
+        bool onQuad = !isinf(tQuad);
+        if (onQuad) toHit.tMax = tQuad, onSurface = false;
+
+        // Delta (or regular) tracking through the medium: emission at tentative collisions, then absorb / scatter /
+        // pass.
+        DeltaTrackResult d = deltaTrackResultInit(toHit.tMax);
+        if (gScene.volumeCount > 0u) {
+            bool more = pathTrackSegment(s, toHit, path, segment, params, counters, d);
+            checkDriverLoopLimit();  // after this segment's nested loops (limits.glsl)
+            if (!more) { ended = true; break; }
+            if (d.event == kTrackAbsorbed) { ended = true; break; }
+            if (d.event == kTrackScattered) {
+                s.beta *= d.scatterWeight;
+                ScatterVertex v = mediumVertex(ray.o + d.t * ray.d, ray.d, sceneVolume(0u).params.anisotropy);
+                if (!pathScatterAt(s, v, d, path, segment, params, counters, ray)) { ended = true; break; }
+                continue;
+            }
+            s.r_l *= d.r_l_scale;
+        }
+
+        if (gScene.volumeCount == 0u) checkDriverLoopLimit();
+
+        // A quad light: its radiance (with MIS), and the path ends (quads are opaque).
+        if (onQuad) {
+            PackedLight l = gSceneLights.lights[quad];
+            vec3 p = ray.o + tQuad * ray.d, n = normalize(cross(l.e1, l.e2));
+            float p_l = lightChoicePdf(quad, s.prevX, p, n, ray.d);
+            pathEmitterHit(s, kPathEmitterHit, segment, p, ray.d, quad, areaLightRadiance(l, n, -ray.d), p_l, params);
+            ended = true;
+            break;
+        }
+
+        // Escaped: the environment (with MIS).
+        if (!onSurface) {
+            float p_l = lightChoicePdf(gScene.environmentLight, s.prevX, vec3(0.0), vec3(0.0), ray.d);
+            pathEmitterHit(s, kPathEnvironment, segment, ray.d, ray.d, gScene.environmentLight, envEval(ray.d), p_l, params);
+            ended = true;
+            break;
+        }
+
+        // A surface: emission of emissive triangles (with MIS), then scatter by the BSDF.
+        SurfaceHit sh = surfaceAt(ray, hit);
+        Material m = sceneMaterial(sh.material);
+        uint li = triangleLightIndex(sh.triangle);
+        if (li != 0xffffffffu) {
+            PackedLight l = gSceneLights.lights[li];
+            vec3 n = normalize(cross(l.e1, l.e2));
+            float p_l = lightChoicePdf(li, s.prevX, sh.position, n, ray.d);
+            if (!pathEmitterHit(s, kPathEmitterHit, segment, sh.position, ray.d, li, areaLightRadiance(l, n, -ray.d), p_l, params)) {
+                ended = true;
+                break;
+            }
+        } else if (maxComponent(m.emission) > 0.0) {
+            PathEvent e = pathEventInit(kPathSurfaceEmission, s, segment, sh.position, ray.d);
+            e.F = s.beta * m.emission / s.r_u;
+            if (!onPathEvent(e)) { ended = true; break; }
+        }
+        d.mu_bar = 0.0;
+        ScatterVertex v = surfaceVertex(sh.position, ray.d, sh.shadingNormal, sh.geometricNormal, m);
+        if (!pathScatterAt(s, v, d, path, segment, params, counters, ray)) { ended = true; break; }
+    }
+    if (!ended) noteLoopCut(segment, kMaxPathSegments, kCutSegments);
+}
+
+#endif
