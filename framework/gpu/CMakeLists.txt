@@ -3,6 +3,7 @@ add_library(ghost_gpu STATIC
   ComputePipeline.cpp
   Device.cpp
   Formats.cpp
+  GpuReadback.cpp
   GpuTimer.cpp
   ImageReadback.cpp
   Reflection.cpp

@@ -6,6 +6,7 @@
 #include "gpu/ComputePipeline.h"
 #include "gpu/Device.h"
 #include "gpu/Formats.h"
+#include "gpu/GpuReadback.h"
 #include "gpu/GpuTimer.h"
 #include "gpu/ImageReadback.h"
 #include "gpu/Reflection.h"
