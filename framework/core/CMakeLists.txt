@@ -8,6 +8,8 @@ add_library(ghost_core STATIC
   Log.cpp
   Profiler.cpp
   Properties.cpp
+  PropertyList.cpp
+  PropertyOverride.cpp
 )
 target_include_directories(ghost_core PUBLIC ${CMAKE_SOURCE_DIR}/framework)
 target_compile_definitions(ghost_core PUBLIC

@@ -14,12 +14,14 @@ std::vector<std::string> Properties::unreadKeys() const {
     return out;
 }
 
-void Properties::rejectUnread(const std::string& context) const {
+void Properties::rejectUnread(const std::string& context, const std::vector<std::string>& known) const {
     auto unread = unreadKeys();
     if (unread.empty()) return;
-    std::string known;
-    for (const auto& k : mRead) known += (known.empty() ? "" : ", ") + k;
-    fail(context, ": unknown property '", unread.front(), "' (properties: ", known.empty() ? "none" : known, ")");
+    std::string names;
+    if (known.empty())
+        for (const auto& k : mRead) names += (names.empty() ? "" : ", ") + k;
+    for (const auto& k : known) names += (names.empty() ? "" : ", ") + k;
+    fail(context, ": unknown property '", unread.front(), "' (properties: ", names.empty() ? "none" : names, ")");
 }
 
 void Properties::typeError(const std::string& key, const char* expected, const nlohmann::json& v) {

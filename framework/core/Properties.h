@@ -37,8 +37,9 @@ public:
 
     // Keys present but never read with get(); for "unknown property" errors.
     std::vector<std::string> unreadKeys() const;
-    // Throws "<context>: unknown property 'x' (properties: a, b)" if any key was not read.
-    void rejectUnread(const std::string& context) const;
+    // Throws "<context>: unknown property 'x' (properties: a, b)" if any key was not read. The list is `known` (a
+    // pass's declared properties) when given, else the keys that were read.
+    void rejectUnread(const std::string& context, const std::vector<std::string>& known = {}) const;
 
 private:
     template <typename T>

@@ -13,6 +13,17 @@ public:
     virtual bool checkbox(const std::string& label, bool& value) = 0;
     virtual bool sliderFloat(const std::string& label, float& value, float min, float max, bool logarithmic = false) = 0;
     virtual bool sliderInt(const std::string& label, int& value, int min, int max) = 0;
+    // Drag boxes for values without a natural range; min == max means unbounded. By default shown read-only.
+    virtual bool dragFloat(const std::string& label, float& value, float speed, float min = 0.f, float max = 0.f) {
+        (void)speed, (void)min, (void)max;
+        text(label + ": " + std::to_string(value));
+        return false;
+    }
+    virtual bool dragInt(const std::string& label, int& value, float speed, int min = 0, int max = 0) {
+        (void)speed, (void)min, (void)max;
+        text(label + ": " + std::to_string(value));
+        return false;
+    }
     virtual bool combo(const std::string& label, std::string& value, const std::vector<std::string>& options) = 0;
     virtual bool color(const std::string& label, float rgb[3]) = 0;
     virtual void text(const std::string& text) = 0;
