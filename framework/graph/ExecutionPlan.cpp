@@ -28,22 +28,32 @@ std::string ExecutionPlan::eventName(const std::string& graph, const std::string
     return "/frame/" + graph + "/" + pass + "/" + kind;
 }
 
-void ExecutionPlan::clearResources(gpu::CommandList& cmd) {
-    // New resources hold garbage; zero them once so a pass that reads history or an optional input never sees NaN.
+void ExecutionPlan::clear(gpu::CommandList& cmd, PlannedResource& r, int copy) {
+    if (r.textures[copy]) {
+        if (gpu::formatIsFloat(r.format)) cmd.clearTexture(*r.textures[copy], {0, 0, 0, 0});
+        else cmd.clearTextureUint(*r.textures[copy], {0, 0, 0, 0});
+    }
+    if (r.buffers[copy]) cmd.fillBuffer(*r.buffers[copy], 0);
+}
+
+// History pairs swap, so [0] is this frame's copy and [1] last frame's. New resources hold garbage: they are zeroed
+// once, so a pass that reads history or an optional input never sees NaN; after a reset, last frame's copies are
+// zeroed again, so a history input with invalid history reads zeros rather than the frames before the cut.
+void ExecutionPlan::beginFrameResources(gpu::CommandList& cmd) {
     for (auto& r : mResources)
-        for (int i = 0; i < 2; ++i) {
-            if (r.textures[i]) {
-                if (gpu::formatIsFloat(r.format)) cmd.clearTexture(*r.textures[i], {0, 0, 0, 0});
-                else cmd.clearTextureUint(*r.textures[i], {0, 0, 0, 0});
-            }
-            if (r.buffers[i]) cmd.fillBuffer(*r.buffers[i], 0);
+        if (r.history) {
+            std::swap(r.textures[0], r.textures[1]);
+            std::swap(r.buffers[0], r.buffers[1]);
         }
+    for (auto& r : mResources)
+        for (int copy = 0; copy < 2; ++copy)
+            if (!mCleared || (copy == 1 && r.history && !mHistoryValid)) clear(cmd, r, copy);
     mCleared = true;
 }
 
 void ExecutionPlan::execute(RenderContext& ctx, Profiler* profiler) {
     gpu::CommandList& cmd = *ctx.cmd;
-    if (!mCleared) clearResources(cmd);
+    beginFrameResources(cmd);
     ctx.frame = mFrame;
     mTimer->beginFrame(cmd);
     mTimerFrameToGlobal[mTimerFrames % kFrameRing] = ctx.globalFrame;
@@ -54,9 +64,9 @@ void ExecutionPlan::execute(RenderContext& ctx, Profiler* profiler) {
         for (const auto& b : pp.bindings) {
             const auto& r = mResources[b.resource];
             RenderData::Entry e;
-            e.texture = r.textures[0];
-            e.buffer = r.buffers[0];
-            if (r.history) {
+            e.texture = r.textures[b.previousFrame ? 1 : 0];
+            e.buffer = r.buffers[b.previousFrame ? 1 : 0];
+            if (r.history && !b.previousFrame) {
                 e.historyTexture = r.textures[1];
                 e.historyBuffer = r.buffers[1];
             }
@@ -75,11 +85,6 @@ void ExecutionPlan::execute(RenderContext& ctx, Profiler* profiler) {
         }
     }
     mTimer->endFrame(cmd);
-    for (auto& r : mResources)
-        if (r.history) {
-            std::swap(r.textures[0], r.textures[1]);
-            std::swap(r.buffers[0], r.buffers[1]);
-        }
     mHistoryValid = true;
     ++mFrame;
 }
@@ -115,7 +120,7 @@ gpu::TexturePtr ExecutionPlan::outputTexture(const std::string& name) const {
 gpu::TexturePtr ExecutionPlan::fieldTexture(const std::string& name) const {
     for (const auto& pp : mPasses)
         for (const auto& b : pp.bindings)
-            if (pp.name + "." + b.field == name) return mResources[b.resource].textures[0];
+            if (pp.name + "." + b.field == name) return mResources[b.resource].textures[b.previousFrame ? 1 : 0];
     return nullptr;
 }
 
@@ -128,7 +133,7 @@ std::string ExecutionPlan::describe() const {
         os << "  " << i << ". " << pp.name << " (" << pp.type << "), timer slot " << pp.timerScope << "\n";
         for (const auto& b : pp.bindings)
             os << "       " << b.field << (b.reads ? " r" : "") << (b.writes ? " w" : "") << " -> "
-               << mResources[b.resource].name << "\n";
+               << mResources[b.resource].name << (b.previousFrame ? " (last frame's copy)" : "") << "\n";
         for (const auto& h : pp.hazards)
             os << "       barrier: " << hazardName(h.kind) << " on " << mResources[h.resource].name << " after "
                << mPasses[h.earlierPass].name << "\n";
@@ -140,6 +145,8 @@ std::string ExecutionPlan::describe() const {
         os << ", passes " << r.firstUse << ".." << r.lastUse << (r.history ? ", history pair" : "")
            << (r.persistent ? ", persistent" : "") << "\n";
     }
+    for (const auto& h : mHistoryEdges)
+        os << "  history edge " << h.from << " -> " << h.to << " (last frame's copy)\n";
     if (!mCulled.empty()) {
         os << "  culled (no marked output needs them):";
         for (const auto& c : mCulled) os << " " << c;

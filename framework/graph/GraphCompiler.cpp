@@ -35,11 +35,7 @@ private:
             if (mGraph.passes()[i].name == pass) return i;
         return SIZE_MAX;
     }
-    std::string passNames() const {
-        std::string s;
-        for (const auto& n : mGraph.passes()) s += (s.empty() ? "" : ", ") + n.name;
-        return s.empty() ? "none" : s;
-    }
+    std::string passNames() const { return mGraph.passNames(); }
 
     // Stage 1: every node gets an instance from the registry (kept across recompiles).
     void resolveTypes() {
@@ -51,13 +47,16 @@ private:
             try {
                 Properties props = node.properties;
                 node.instance = info->factory(mDevice, props);
-                props.rejectUnread(where(node.name) + " (" + node.type + ")");
+                props.rejectUnread(where(node.name) + " (" + node.type + ")", node.instance->propertyNames());
             } catch (const gpu::ShaderCompileError&) {
                 throw;
             } catch (const Error& e) {
-                const std::string msg = e.what();
-                if (msg.rfind(mGraph.label(), 0) == 0) throw;
-                fail(where(node.name), " (", node.type, "): ", msg);
+                std::string msg = e.what();
+                if (msg.rfind(mGraph.label(), 0) != 0) msg = where(node.name) + " (" + node.type + "): " + msg;
+                if (node.overrides.empty()) throw Error(msg);
+                std::string sets;
+                for (const auto& o : node.overrides) sets += (sets.empty() ? "" : ", ") + o;
+                fail(msg, " (set on the command line: ", sets, ")");
             }
             node.instance->setName(node.name);
         }
@@ -88,7 +87,7 @@ private:
     void validate() {
         std::map<std::string, const Edge*> into;
         for (const auto& e : mGraph.edges()) {
-            const std::string ctx = "edge '" + e.from() + "' -> '" + e.to() + "'";
+            const std::string ctx = e.label();
             if (e.isExecutionOrder()) {
                 for (const auto* p : {&e.fromPass, &e.toPass})
                     if (indexOf(*p) == SIZE_MAX) fail(mGraph.label(), ": ", ctx, ": no pass '", *p, "' (passes: ", passNames(), ")");
@@ -104,6 +103,13 @@ private:
             if (!dst.isInput())
                 fail(where(e.toPass), ": ", ctx, ": '", e.to(), "' is an ", visibilityName(dst.visibility()),
                      "; an edge must end at an input or inout field");
+            // Last frame's copy is read, never written: a history edge joins an output to an input.
+            if (e.history && src.visibility() != Visibility::Output)
+                fail(where(e.fromPass), ": ", ctx, ": '", e.from(), "' is an ", visibilityName(src.visibility()),
+                     "; a history edge must start at an output field");
+            if (e.history && dst.visibility() != Visibility::Input)
+                fail(where(e.toPass), ": ", ctx, ": '", e.to(), "' is an ", visibilityName(dst.visibility()),
+                     "; a history edge must end at an input field");
             if (src.kind() != dst.kind())
                 fail(where(e.toPass), ": ", ctx, ": kind mismatch: '", e.from(), "' is a ", resourceKindName(src.kind()),
                      ", '", e.to(), "' expects a ", resourceKindName(dst.kind()));
@@ -131,9 +137,11 @@ private:
         findCycle();
     }
 
+    // Within-frame dependencies: history edges read last frame's copy, so they neither order passes nor make cycles.
     std::vector<std::vector<size_t>> successors() const {
         std::vector<std::vector<size_t>> succ(mGraph.passes().size());
         for (const auto& e : mGraph.edges()) {
+            if (e.history) continue;
             size_t a = indexOf(e.fromPass), b = indexOf(e.toPass);
             if (std::find(succ[a].begin(), succ[a].end(), b) == succ[a].end()) succ[a].push_back(b);
         }
@@ -166,7 +174,9 @@ private:
             if (state[v] == 0) dfs(v);
     }
 
-    // Stage 4: keep the passes a marked output needs, and passes with side effects (with what they need).
+    // Stage 4: keep the passes a marked output needs, and passes with side effects (with what they need). History
+    // edges count like any edge: a pass that runs keeps the source of its history input running (else that input
+    // would hold a stale copy), while a history edge into a culled pass keeps nothing alive.
     void cull() {
         const size_t n = mGraph.passes().size();
         mNeeded.assign(n, false);
@@ -221,8 +231,15 @@ private:
         GHOST_ASSERT(mOrder.size() == size_t(std::count(mNeeded.begin(), mNeeded.end(), true)), "cycle missed by validate");
     }
 
-    // Stage 6: one resource per produced field; inputs and connected inouts share their producer's.
+    // Stage 6: one resource per produced field; inputs and connected inouts share their producer's. The input of a
+    // history edge binds last frame's copy of its source's resource, which becomes a persistent pair (never
+    // aliased); as the source may come later in the order, those bindings are resolved after every pass.
     void allocate(ExecutionPlan& plan) {
+        struct Deferred {
+            size_t pass, binding;
+            const Edge* edge;
+        };
+        std::vector<Deferred> deferred;
         std::map<std::string, size_t> resourceOf;  // "Pass.field" -> resource index
         auto sourceOf = [&](const std::string& pass, const std::string& field) -> const Edge* {
             for (const auto& e : mGraph.edges())
@@ -245,8 +262,13 @@ private:
                 size_t res = SIZE_MAX;
                 const Edge* src = f.isInput() ? sourceOf(node.name, f.name()) : nullptr;
                 if (src) {
-                    res = resourceOf.at(src->from());
                     cd.connectedInputs[f.name()] = &requireField(src->fromPass, src->fromField, "input");
+                    if (src->history) {
+                        deferred.push_back({plan.mPasses.size(), pp.bindings.size(), src});
+                        pp.bindings.push_back({f.name(), SIZE_MAX, true, false, true});
+                        continue;
+                    }
+                    res = resourceOf.at(src->from());
                 } else if (f.visibility() != Visibility::Input) {
                     PlannedResource r;
                     r.name = key;
@@ -269,6 +291,15 @@ private:
             }
             pp.pass->compile(cd);
             plan.mPasses.push_back(std::move(pp));
+        }
+        for (const auto& d : deferred) {
+            const size_t res = resourceOf.at(d.edge->from());
+            PlannedResource& r = plan.mResources[res];
+            r.history = r.persistent = true;
+            r.firstUse = 0;
+            r.lastUse = plan.mPasses.size();  // read again next frame
+            plan.mPasses[d.pass].bindings[d.binding].resource = res;
+            plan.mHistoryEdges.push_back({d.edge->from(), d.edge->to(), res});
         }
         for (size_t gi = 0; gi < mGraph.passes().size(); ++gi)
             if (!mNeeded[gi]) plan.mCulled.push_back(mGraph.passes()[gi].name);
@@ -308,6 +339,7 @@ private:
             auto& pp = plan.mPasses[pi];
             pp.timerScope = uint32_t(pi);
             for (const auto& b : pp.bindings) {
+                if (b.previousFrame) continue;  // the other copy of the pair: no hazard within the frame
                 if (b.reads && lastWriter[b.resource] != SIZE_MAX)
                     pp.hazards.push_back({b.resource, lastWriter[b.resource], HazardKind::ReadAfterWrite});
                 if (b.writes) {
@@ -318,6 +350,7 @@ private:
                 }
             }
             for (const auto& b : pp.bindings) {
+                if (b.previousFrame) continue;
                 if (b.writes) {
                     lastWriter[b.resource] = pi;
                     readersSinceWrite[b.resource].clear();

@@ -30,8 +30,9 @@ RenderGraph graphFromJson(const json& j, const std::string& file) {
         for (size_t i = 0; i < edges->size(); ++i) {
             JsonReader e = r.element("edges", i);
             const std::string from = e.requireString("from"), to = e.requireString("to");
+            const bool history = e.getBool("history", false);
             e.finish();
-            g.addEdge(from, to);
+            g.addEdge(from, to, history);
         }
     }
     if (const json* outs = r.array("outputs")) {
@@ -65,7 +66,11 @@ json graphToJson(const RenderGraph& g) {
         passes.push_back({{"name", n.name}, {"type", n.type}, {"properties", g.currentProperties(n).json()}});
     j["passes"] = passes;
     json edges = json::array();
-    for (const auto& e : g.edges()) edges.push_back({{"from", e.from()}, {"to", e.to()}});
+    for (const auto& e : g.edges()) {
+        json edge = {{"from", e.from()}, {"to", e.to()}};
+        if (e.history) edge["history"] = true;  // written only when set, so plain edges stay two keys
+        edges.push_back(edge);
+    }
     j["edges"] = edges;
     json outs = json::array();
     for (const auto& o : g.outputs()) outs.push_back(o.str());

@@ -3,7 +3,8 @@
 //     "name": "null_scattering",
 //     "description": "one line for the editor and --list",
 //     "passes": [{"name": "PT", "type": "PathTracer", "properties": {"spp": 1}}, ...],
-//     "edges": [{"from": "GBuffer.posW", "to": "PT.posW"}, {"from": "A", "to": "B"}],
+//     "edges": [{"from": "GBuffer.posW", "to": "PT.posW"}, {"from": "A", "to": "B"},
+//               {"from": "Spatial.reservoirs", "to": "Temporal.prevReservoirs", "history": true}],
 //     "outputs": ["ToneMapper.output", ...]            // the first one is the display output
 //   }
 // Unknown keys and values of the wrong type are errors naming the file and the key path (core/JsonReader). save() writes the same

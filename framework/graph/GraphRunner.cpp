@@ -75,6 +75,8 @@ void GraphRunner::record(gpu::CommandList& cmd) {
     ctx.seed = mSeed;
     ctx.time = mTime;
     ctx.scene = mScene;
+    ctx.restartAccumulation = mRestartAccumulation;
+    mRestartAccumulation = false;
     mPlan->execute(ctx, mProfiler);
 }
 

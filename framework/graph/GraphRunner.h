@@ -23,8 +23,12 @@ public:
     void setScene(Scene* scene);
     void setSeed(uint32_t seed) { mSeed = seed; }
     void setTime(double seconds) { mTime = seconds; }
-    // The next frame starts with invalid history (accumulation restarts).
+    // A discontinuity (camera cut, scene jump, graph switch): the next frame starts with invalid history, so
+    // temporal passes drop last frame's data and accumulation restarts.
     void resetHistory();
+    // Continuous motion (the editor's camera moved, the scene animated): the next frame restarts accumulation
+    // (RenderContext::restartAccumulation) but keeps temporal history, which passes reproject.
+    void restartAccumulation() { mRestartAccumulation = true; }
 
     // Compiles if needed (throws ghost::Error on a bad graph), records and submits one frame.
     void renderFrame();
@@ -64,6 +68,7 @@ private:
     uint32_t mSeed = 0;
     double mTime = 0;
     uint64_t mGlobalFrame = 0;
+    bool mRestartAccumulation = false;
     FrameCpuTimes mLastTimes;
     bool mExternalLists = false;
 };

@@ -32,7 +32,7 @@ void RenderGraph::addPass(const std::string& name, const std::string& type, Prop
     if (!validName(name)) fail(label(), ": pass name '", name, "' must be letters, digits, '_' or '-'");
     if (findPass(name)) fail(label(), ": a pass named '", name, "' already exists");
     if (type.empty()) fail(label(), ": pass '", name, "' has no type");
-    mPasses.push_back({name, type, std::move(properties), nullptr});
+    mPasses.push_back({name, type, std::move(properties), nullptr, {}});
     touch();
 }
 
@@ -45,11 +45,13 @@ void RenderGraph::removePass(const std::string& name) {
     touch();
 }
 
-void RenderGraph::addEdge(const std::string& from, const std::string& to) {
+void RenderGraph::addEdge(const std::string& from, const std::string& to, bool history) {
     Edge e;
     const bool fromField = from.find('.') != std::string::npos, toField = to.find('.') != std::string::npos;
     if (fromField != toField)
         fail(label(), ": edge '", from, "' -> '", to, "' mixes a field and a pass (use A.out -> B.in, or A -> B)");
+    if (history && !fromField)
+        fail(label(), ": history edge '", from, "' -> '", to, "' must join two fields (A.out -> B.in)");
     if (fromField) {
         auto a = parseFieldRef(from, label() + ": edge source");
         auto b = parseFieldRef(to, label() + ": edge destination");
@@ -58,6 +60,7 @@ void RenderGraph::addEdge(const std::string& from, const std::string& to) {
         if (!validName(from) || !validName(to)) fail(label(), ": edge '", from, "' -> '", to, "' has a bad pass name");
         e = {from, "", to, ""};
     }
+    e.history = history;
     if (std::find(mEdges.begin(), mEdges.end(), e) != mEdges.end())
         fail(label(), ": edge '", from, "' -> '", to, "' already exists");
     mEdges.push_back(e);
@@ -92,6 +95,21 @@ void RenderGraph::setPassProperties(const std::string& name, Properties properti
     n->properties = std::move(properties);
     n->instance.reset();
     touch();
+}
+
+void RenderGraph::overrideProperty(const PropertyOverride& o) {
+    PassNode* n = findPass(o.pass);
+    if (!n) fail(o.option, ": ", label(), " has no pass '", o.pass, "' (passes: ", passNames(), ")");
+    Properties p = currentProperties(*n);
+    p.set(o.property, o.value);
+    setPassProperties(o.pass, std::move(p));
+    n->overrides.push_back(o.option);
+}
+
+std::string RenderGraph::passNames() const {
+    std::string s;
+    for (const auto& n : mPasses) s += (s.empty() ? "" : ", ") + n.name;
+    return s.empty() ? "none" : s;
 }
 
 const PassNode* RenderGraph::findPass(const std::string& name) const {

@@ -1,7 +1,9 @@
 // RenderPass: the unit of a render graph, after Falcor's. A pass is constructed from Properties (unknown keys
 // are errors), declares its fields in reflect(), may build pipelines in compile(), records GPU work in
 // execute() reading and writing graph resources by field name through RenderData, edits its properties in
-// renderUI(), and returns them from properties() exactly as a graph file would hold them.
+// renderUI(), and returns them from properties() exactly as a graph file would hold them. A pass declares its
+// properties once in mProperties (core/PropertyList.h), which drives properties(), renderUI() and
+// propertyNames(); passes that keep their own may override the three instead.
 #pragma once
 
 #include <map>
@@ -9,6 +11,7 @@
 #include <string>
 
 #include "core/Properties.h"
+#include "core/PropertyList.h"
 #include "core/Ui.h"
 #include "gpu/Gpu.h"
 #include "graph/RenderPassReflection.h"
@@ -33,6 +36,9 @@ struct RenderContext {
     uint32_t seed = 0;        // the run's seed (ghost-render --seed); passes mix it into their random streams
     double time = 0.0;        // scene time in seconds
     Scene* scene = nullptr;
+    // The view moved continuously since the last frame (the editor's camera, an animated scene): accumulating
+    // passes restart, while temporal history stays valid (passes reproject it). A discontinuity is a reset instead.
+    bool restartAccumulation = false;
 };
 
 // The resources of one pass for one frame, by field name.
@@ -48,10 +54,12 @@ public:
     bool has(const std::string& field) const { return mEntries.count(field) > 0; }
     gpu::TexturePtr texture(const std::string& field) const;
     gpu::BufferPtr buffer(const std::string& field) const;
-    // Last frame's copy of a history field. Only meaningful when historyValid().
+    // Last frame's copy of a history field. Only meaningful when historyValid(). (An input fed by a history edge
+    // needs none of this: texture() / buffer() of it already return the source's last-frame copy.)
     gpu::TexturePtr historyTexture(const std::string& field) const;
     gpu::BufferPtr historyBuffer(const std::string& field) const;
-    // False on the first frame after compile, a resize, a graph switch or an explicit reset.
+    // False on the first frame after a compile, a resize, a graph switch, or a reset (GraphRunner::resetHistory:
+    // a camera or scene cut); last frame's copies then read as zeros.
     bool historyValid() const { return mHistoryValid; }
     uint32_t outputWidth() const { return mWidth; }
     uint32_t outputHeight() const { return mHeight; }
@@ -78,9 +86,11 @@ public:
     virtual void compile(const CompileData&) {}
     virtual void execute(RenderContext& ctx, const RenderData& data) = 0;
     // Returns true when a property changed (the graph then resets accumulation and history).
-    virtual bool renderUI(Ui&) { return false; }
+    virtual bool renderUI(Ui& ui) { return mProperties.renderUI(ui); }
     virtual void setScene(Scene*) {}
-    virtual Properties properties() const = 0;
+    virtual Properties properties() const { return mProperties.write(); }
+    // The properties the pass accepts, for "unknown property" errors and --set; empty: not declared.
+    virtual std::vector<std::string> propertyNames() const { return mProperties.names(); }
     // Scalars the pass measured on the last frame (e.g. ErrorMeasure's MAPE), by name; may wait for the GPU.
     // ghost-render prints them and writes them to the profile's metadata as "<Pass>.<name>".
     virtual std::map<std::string, double> metrics() { return {}; }
@@ -101,6 +111,7 @@ protected:
 
     gpu::DevicePtr mDevice;
     std::string mName;
+    PropertyList mProperties;  // declared and read in the constructor
 
 private:
     mutable gpu::SamplerPtr mNearest;

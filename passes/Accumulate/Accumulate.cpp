@@ -1,7 +1,5 @@
 #include "Accumulate.h"
 
-#include <cstring>
-
 namespace ghost::passes {
 
 namespace {
@@ -13,16 +11,15 @@ const char* kFrames = "frames";
 const std::vector<std::string> kModes = {"infinite", "fixed", "off"};
 }  // namespace
 
-Accumulate::Accumulate(gpu::DevicePtr device, const Properties& props) : RenderPass(std::move(device)) {
-    mMode = props.get<std::string>(kMode, mMode);
-    mFrames = props.get<uint32_t>(kFrames, mFrames);
-    if (std::find(kModes.begin(), kModes.end(), mMode) == kModes.end())
-        fail("property '", kMode, "': expected infinite, fixed or off, got \"", mMode, "\"");
-    if (mFrames == 0) fail("property '", kFrames, "': expected a positive integer, got 0");
+Accumulate::Accumulate(gpu::DevicePtr device, const Properties& props)
+    : RenderPass(std::move(device)), mDiscarded(mDevice, 1, "Accumulate.discarded") {
+    mProperties.add(kMode, mMode, kModes, "infinite: every frame; fixed: stop after `frames`; off: pass through");
+    mProperties.add(kFrames, mFrames, "frame count for mode fixed")
+        .positive()
+        .slider(1, 4096)
+        .visibleIf([this] { return mMode == "fixed"; });
+    mProperties.read(props);
     mKernel = createKernel("Accumulate.comp");
-    mDiscarded = mDevice->createBuffer({4, gpu::MemoryType::DeviceLocal, "Accumulate.discarded"});
-    mDiscardedReadback = mDevice->createBuffer({4, gpu::MemoryType::Readback, "Accumulate.discarded.readback"});
-    std::memset(mDiscardedReadback->mapped(), 0, 4);
 }
 
 graph::RenderPassReflection Accumulate::reflect(const graph::CompileData&) const {
@@ -37,9 +34,9 @@ graph::RenderPassReflection Accumulate::reflect(const graph::CompileData&) const
 }
 
 void Accumulate::execute(graph::RenderContext& ctx, const graph::RenderData& data) {
-    if (!data.historyValid()) {
+    if (!data.historyValid() || ctx.restartAccumulation) {
         mCount = 0;
-        ctx.cmd->fillBuffer(*mDiscarded, 0);
+        ctx.cmd->fillBuffer(*mDiscarded.buffer(), 0);
     }
     // How this frame combines with the mean: weight of the new sample (0 keeps the mean, 1 restarts it).
     float weight = 1.f;
@@ -52,37 +49,23 @@ void Accumulate::execute(graph::RenderContext& ctx, const graph::RenderData& dat
     vars["gPrevious"] = data.historyTexture(kAccumulated);
     vars["gCurrent"] = data.texture(kAccumulated);
     vars["gOutput"] = data.texture(kOutput);
-    vars["Discarded"] = mDiscarded;
+    vars["Discarded"] = mDiscarded.buffer();
     vars["pc"]["weight"] = weight;
     vars["pc"]["first"] = (mCount == 0 || mMode == "off") ? 1u : 0u;
     dispatchOverOutput(ctx, data, vars);
-    ctx.cmd->copyBuffer(*mDiscarded, *mDiscardedReadback, 4);
-    ctx.cmd->hostReadBarrier(*mDiscardedReadback);
-    mTracker = ctx.cmd->tracker();
-    mReadbackSubmission = mTracker->submitted + 1;
+    mDiscarded.record(*ctx.cmd, ctx.globalFrame);
     if (adds && mMode != "off") mCount++;
 }
 
-uint64_t Accumulate::discardedSamples() const {
-    if (mTracker) mTracker->wait(std::min(mReadbackSubmission, mTracker->submitted));
-    uint32_t v = 0;
-    std::memcpy(&v, mDiscardedReadback->mapped(), 4);
-    return v;
+std::map<std::string, double> Accumulate::metrics() {
+    return {{"frames", double(mCount)}, {"discardedSamples", double(discardedSamples())}};
 }
 
 bool Accumulate::renderUI(Ui& ui) {
-    bool changed = ui.combo(kMode, mMode, kModes);
-    int frames = int(mFrames);
-    if (mMode == "fixed" && ui.sliderInt(kFrames, frames, 1, 4096)) mFrames = uint32_t(frames), changed = true;
-    ui.text("accumulated frames: " + std::to_string(mCount));
+    const bool changed = RenderPass::renderUI(ui);
+    ui.text("accumulated frames: " + std::to_string(mCount) + ", discarded samples: " +
+            std::to_string(mDiscarded.latest().values[0]));
     return changed;
-}
-
-Properties Accumulate::properties() const {
-    Properties p;
-    p.set(kMode, mMode);
-    p.set(kFrames, mFrames);
-    return p;
 }
 
 }  // namespace ghost::passes

@@ -10,10 +10,9 @@ const char* kSigma = "sigma";
 }  // namespace
 
 Blur::Blur(gpu::DevicePtr device, const Properties& props) : RenderPass(std::move(device)) {
-    mRadius = props.get<uint32_t>(kRadius, mRadius);
-    mSigma = props.get<float>(kSigma, mSigma);
-    if (mRadius > 32) fail("property '", kRadius, "': expected at most 32, got ", mRadius);
-    if (!(mSigma > 0.f)) fail("property '", kSigma, "': expected a positive number, got ", mSigma);
+    mProperties.add(kRadius, mRadius, "half window size in pixels (0 copies the input)").max(32).slider(0, 32);
+    mProperties.add(kSigma, mSigma, "Gaussian standard deviation in pixels").positive().slider(0.1, 16.0);
+    mProperties.read(props);
     mKernel = createKernel("Blur.comp");
 }
 
@@ -31,21 +30,6 @@ void Blur::execute(graph::RenderContext& ctx, const graph::RenderData& data) {
     vars["pc"]["radius"] = mRadius;
     vars["pc"]["sigma"] = mSigma;
     dispatchOverOutput(ctx, data, vars);
-}
-
-bool Blur::renderUI(Ui& ui) {
-    bool changed = false;
-    int radius = int(mRadius);
-    if (ui.sliderInt(kRadius, radius, 0, 32)) mRadius = uint32_t(radius), changed = true;
-    changed |= ui.sliderFloat(kSigma, mSigma, 0.1f, 16.f);
-    return changed;
-}
-
-Properties Blur::properties() const {
-    Properties p;
-    p.set(kRadius, mRadius);
-    p.set(kSigma, mSigma);
-    return p;
 }
 
 }  // namespace ghost::passes

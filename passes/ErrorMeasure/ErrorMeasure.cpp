@@ -1,6 +1,5 @@
 #include "ErrorMeasure.h"
 
-#include <cstring>
 #include <filesystem>
 
 #include "core/Image.h"
@@ -15,8 +14,10 @@ const char* kReferenceFile = "referenceFile";
 constexpr uint32_t kGroupSize = 8;
 }  // namespace
 
-ErrorMeasure::ErrorMeasure(gpu::DevicePtr device, const Properties& props) : RenderPass(std::move(device)) {
-    mReferenceFile = props.get<std::string>(kReferenceFile, mReferenceFile);
+ErrorMeasure::ErrorMeasure(gpu::DevicePtr device, const Properties& props)
+    : RenderPass(std::move(device)), mPartials(mDevice, 1, "ErrorMeasure.partials") {
+    mProperties.add(kReferenceFile, mReferenceFile, "EXR of the reference (used when 'reference' is unconnected)");
+    mProperties.read(props);
     if (!mReferenceFile.empty()) {
         Image ref = readExr(mReferenceFile);  // errors name the file
         gpu::TextureDesc td;
@@ -47,38 +48,25 @@ void ErrorMeasure::execute(graph::RenderContext& ctx, const graph::RenderData& d
         fail("pass '", name(), "': reference ", mReferenceFile.empty() ? "input" : "'" + mReferenceFile + "'", " is ",
              reference->width(), "x", reference->height(), ", the output is ", w, "x", h);
     const uint32_t groups = ((w + kGroupSize - 1) / kGroupSize) * ((h + kGroupSize - 1) / kGroupSize);
-    if (groups != mGroups) {
-        mGroups = groups;
-        mPartials = mDevice->createBuffer({uint64_t(groups) * 16, gpu::MemoryType::DeviceLocal, "ErrorMeasure.partials"});
-        mPartialsReadback = mDevice->createBuffer({uint64_t(groups) * 16, gpu::MemoryType::Readback, "ErrorMeasure.readback"});
-    }
+    if (groups != mPartials.count()) mPartials.resize(groups);  // a new resolution: the plan was recompiled
     gpu::ShaderVars vars(mKernel);
     bindSampled(vars, "gInput", data.texture(kInput));
     bindSampled(vars, "gReference", reference);
     vars["gError"] = data.texture(kError);
-    vars["Partials"] = mPartials;
+    vars["Partials"] = mPartials.buffer();
     dispatchOverOutput(ctx, data, vars);
-    ctx.cmd->copyBuffer(*mPartials, *mPartialsReadback, uint64_t(groups) * 16);
-    ctx.cmd->hostReadBarrier(*mPartialsReadback);
-    mTracker = ctx.cmd->tracker();
-    mSubmission = mTracker->submitted + 1;
-    mFrame = ctx.globalFrame;
+    mPartials.record(*ctx.cmd, ctx.globalFrame);
     mPixels = double(w) * h;
-    mLast.valid = false;
 }
 
-ErrorMeasure::Metrics ErrorMeasure::lastMetrics() {
-    if (mLast.valid || !mTracker) return mLast;
-    if (mTracker->submitted < mSubmission) return mLast;  // recorded but not submitted yet
-    mTracker->wait(mSubmission);
-    const float* p = static_cast<const float*>(mPartialsReadback->mapped());
+ErrorMeasure::Metrics ErrorMeasure::reduce(const gpu::GpuReadback<Partial>::Snapshot& partials) const {
+    if (!partials.valid) return {};
     double mape = 0, relMse = 0;
-    for (uint32_t g = 0; g < mGroups; ++g) {
-        mape += p[g * 4 + 0];
-        relMse += p[g * 4 + 1];
+    for (const Partial& p : partials.values) {
+        mape += p.mape;
+        relMse += p.relMse;
     }
-    mLast = {mape / (3.0 * mPixels), relMse / (3.0 * mPixels), mFrame, true};
-    return mLast;
+    return {mape / (3.0 * mPixels), relMse / (3.0 * mPixels), partials.tag, true};
 }
 
 std::map<std::string, double> ErrorMeasure::metrics() {
@@ -89,15 +77,9 @@ std::map<std::string, double> ErrorMeasure::metrics() {
 
 bool ErrorMeasure::renderUI(Ui& ui) {
     ui.text("reference: " + (mReferenceFile.empty() ? std::string("graph input") : mReferenceFile));
-    if (mLast.valid)
-        ui.text("MAPE " + std::to_string(mLast.mape) + "  relMSE " + std::to_string(mLast.relMse));
+    const Metrics m = reduce(mPartials.latest());  // never waits: the UI draws every frame
+    if (m.valid) ui.text("MAPE " + std::to_string(m.mape) + "  relMSE " + std::to_string(m.relMse));
     return false;
-}
-
-Properties ErrorMeasure::properties() const {
-    Properties p;
-    p.set(kReferenceFile, mReferenceFile);
-    return p;
 }
 
 }  // namespace ghost::passes

@@ -24,28 +24,28 @@ public:
     graph::RenderPassReflection reflect(const graph::CompileData& data) const override;
     void execute(graph::RenderContext& ctx, const graph::RenderData& data) override;
     bool renderUI(Ui& ui) override;
-    Properties properties() const override;
 
     struct Metrics {
         double mape = 0, relMse = 0;
         uint64_t frame = 0;
         bool valid = false;
     };
-    // The measurements of the last executed frame (waits for it to complete).
-    Metrics lastMetrics();
+    // The measurements of the last submitted frame (waits for it to complete).
+    Metrics lastMetrics() const { return reduce(mPartials.read()); }
     std::map<std::string, double> metrics() override;
 
 private:
+    // Per-workgroup partial sums (MAPE, relMSE, two unused) of one frame.
+    struct Partial {
+        float mape, relMse, unused[2];
+    };
+    Metrics reduce(const gpu::GpuReadback<Partial>::Snapshot& partials) const;
+
     std::string mReferenceFile;
     gpu::TexturePtr mReferenceTexture;
     gpu::ComputePipelinePtr mKernel;
-    gpu::BufferPtr mPartials, mPartialsReadback;
-    uint32_t mGroups = 0;
-    std::shared_ptr<gpu::SubmissionTracker> mTracker;
-    uint64_t mSubmission = 0;
-    uint64_t mFrame = 0;
+    gpu::GpuReadback<Partial> mPartials;
     double mPixels = 0;
-    Metrics mLast;
 };
 
 }  // namespace ghost::passes

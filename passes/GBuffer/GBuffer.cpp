@@ -15,7 +15,8 @@ const char* kJitter = "jitter";
 }  // namespace
 
 GBuffer::GBuffer(gpu::DevicePtr device, const Properties& props) : RenderPass(std::move(device)) {
-    mJitter = props.get<bool>(kJitter, mJitter);
+    mProperties.add(kJitter, mJitter, "offset primary rays by the camera's sub-pixel jitter");
+    mProperties.read(props);
     mKernel = createKernel("GBuffer.comp");
 }
 
@@ -42,14 +43,6 @@ void GBuffer::execute(graph::RenderContext& ctx, const graph::RenderData& data) 
     vars["gMotion"] = data.texture(kMotion);
     vars["pc"]["jitter"] = mJitter ? 1u : 0u;
     dispatchOverOutput(ctx, data, vars);
-}
-
-bool GBuffer::renderUI(Ui& ui) { return ui.checkbox(kJitter, mJitter); }
-
-Properties GBuffer::properties() const {
-    Properties p;
-    p.set(kJitter, mJitter);
-    return p;
 }
 
 }  // namespace ghost::passes

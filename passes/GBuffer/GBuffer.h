@@ -24,8 +24,6 @@ public:
     graph::RenderPassReflection reflect(const graph::CompileData& data) const override;
     void execute(graph::RenderContext& ctx, const graph::RenderData& data) override;
     void setScene(Scene* scene) override { mScene = scene; }
-    bool renderUI(Ui& ui) override;
-    Properties properties() const override;
 
 private:
     bool mJitter = false;

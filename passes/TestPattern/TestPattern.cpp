@@ -10,10 +10,10 @@ const char* kBrightness = "brightness";
 }  // namespace
 
 TestPattern::TestPattern(gpu::DevicePtr device, const Properties& props) : RenderPass(std::move(device)) {
-    mCheckerSize = props.get<uint32_t>(kCheckerSize, mCheckerSize);
-    mSpeed = props.get<float>(kSpeed, mSpeed);
-    mBrightness = props.get<float>(kBrightness, mBrightness);
-    if (mCheckerSize == 0) fail("property '", kCheckerSize, "': expected a positive integer, got 0");
+    mProperties.add(kCheckerSize, mCheckerSize, "checker cell size in pixels").positive().slider(1, 64);
+    mProperties.add(kSpeed, mSpeed, "disc speed in pixels per frame").slider(0.0, 8.0);
+    mProperties.add(kBrightness, mBrightness, "scale of the whole image").slider(0.0, 4.0);
+    mProperties.read(props);
     mKernel = createKernel("TestPattern.comp");
 }
 
@@ -31,23 +31,6 @@ void TestPattern::execute(graph::RenderContext& ctx, const graph::RenderData& da
     vars["pc"]["speed"] = mSpeed;
     vars["pc"]["brightness"] = mBrightness;
     dispatchOverOutput(ctx, data, vars);
-}
-
-bool TestPattern::renderUI(Ui& ui) {
-    bool changed = false;
-    int checker = int(mCheckerSize);
-    if (ui.sliderInt(kCheckerSize, checker, 1, 64)) mCheckerSize = uint32_t(checker), changed = true;
-    changed |= ui.sliderFloat(kSpeed, mSpeed, 0.f, 8.f);
-    changed |= ui.sliderFloat(kBrightness, mBrightness, 0.f, 4.f);
-    return changed;
-}
-
-Properties TestPattern::properties() const {
-    Properties p;
-    p.set(kCheckerSize, mCheckerSize);
-    p.set(kSpeed, mSpeed);
-    p.set(kBrightness, mBrightness);
-    return p;
 }
 
 }  // namespace ghost::passes

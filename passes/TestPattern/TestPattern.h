@@ -17,8 +17,6 @@ public:
     std::string type() const override { return "TestPattern"; }
     graph::RenderPassReflection reflect(const graph::CompileData& data) const override;
     void execute(graph::RenderContext& ctx, const graph::RenderData& data) override;
-    bool renderUI(Ui& ui) override;
-    Properties properties() const override;
 
 private:
     uint32_t mCheckerSize = 8;

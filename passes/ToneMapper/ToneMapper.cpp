@@ -14,11 +14,10 @@ const std::vector<std::string> kOperators = {"linear", "reinhard", "aces"};
 }  // namespace
 
 ToneMapper::ToneMapper(gpu::DevicePtr device, const Properties& props) : RenderPass(std::move(device)) {
-    mExposure = props.get<float>(kExposure, mExposure);
-    mOperator = props.get<std::string>(kOperator, mOperator);
-    mSrgb = props.get<bool>(kSrgb, mSrgb);
-    if (std::find(kOperators.begin(), kOperators.end(), mOperator) == kOperators.end())
-        fail("property '", kOperator, "': expected linear, reinhard or aces, got \"", mOperator, "\"");
+    mProperties.add(kExposure, mExposure, "stops: the input is scaled by 2^exposure").slider(-10.0, 10.0);
+    mProperties.add(kOperator, mOperator, kOperators, "the tone curve");
+    mProperties.add(kSrgb, mSrgb, "apply the sRGB transfer function");
+    mProperties.read(props);
     mKernel = createKernel("ToneMapper.comp");
 }
 
@@ -37,21 +36,6 @@ void ToneMapper::execute(graph::RenderContext& ctx, const graph::RenderData& dat
     vars["pc"]["op"] = uint32_t(std::find(kOperators.begin(), kOperators.end(), mOperator) - kOperators.begin());
     vars["pc"]["srgb"] = mSrgb ? 1u : 0u;
     dispatchOverOutput(ctx, data, vars);
-}
-
-bool ToneMapper::renderUI(Ui& ui) {
-    bool changed = ui.sliderFloat(kExposure, mExposure, -10.f, 10.f);
-    changed |= ui.combo(kOperator, mOperator, kOperators);
-    changed |= ui.checkbox(kSrgb, mSrgb);
-    return changed;
-}
-
-Properties ToneMapper::properties() const {
-    Properties p;
-    p.set(kExposure, mExposure);
-    p.set(kOperator, mOperator);
-    p.set(kSrgb, mSrgb);
-    return p;
 }
 
 }  // namespace ghost::passes

@@ -17,8 +17,6 @@ public:
     std::string type() const override { return "ToneMapper"; }
     graph::RenderPassReflection reflect(const graph::CompileData& data) const override;
     void execute(graph::RenderContext& ctx, const graph::RenderData& data) override;
-    bool renderUI(Ui& ui) override;
-    Properties properties() const override;
 
 private:
     float mExposure = 0.f;

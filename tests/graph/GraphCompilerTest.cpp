@@ -1,58 +1,16 @@
 #include <gtest/gtest.h>
 
-#include "GpuTestEnv.h"
-#include "TestPasses.h"
-#include "graph/GraphCompiler.h"
+#include "GraphTestUtil.h"
 #include "graph/GraphRunner.h"
 
 using namespace ghost;
 using namespace ghost::graph;
-using ghost::test::GpuTest;
+using ghost::test::expectContains;
+using ghost::test::probe;
 
 namespace {
 
-Properties probe(std::vector<std::string> inputs, std::vector<std::string> outputs, std::string format = "rgba32f") {
-    Properties p;
-    p.set("inputs", inputs);
-    p.set("outputs", outputs);
-    p.set("format", format);
-    return p;
-}
-
-class Graph : public GpuTest {
-protected:
-    void SetUp() override {
-        GpuTest::SetUp();
-        test::registerTestPasses(registry);
-        test::probeLog().clear();
-    }
-    std::unique_ptr<ExecutionPlan> compile(RenderGraph& g) {
-        CompileOptions o;
-        o.width = 8;
-        o.height = 8;
-        o.registry = &registry;
-        return compileGraph(g, device, o);
-    }
-    std::string compileError(RenderGraph& g) {
-        try {
-            compile(g);
-        } catch (const Error& e) {
-            return e.what();
-        }
-        ADD_FAILURE() << "expected a compile error";
-        return "";
-    }
-    std::vector<std::string> order(const ExecutionPlan& plan) {
-        std::vector<std::string> names;
-        for (const auto& p : plan.passes()) names.push_back(p.name);
-        return names;
-    }
-    PassRegistry registry;
-};
-
-void expectContains(const std::string& text, std::initializer_list<const char*> parts) {
-    for (const char* p : parts) EXPECT_NE(text.find(p), std::string::npos) << "'" << p << "' not in: " << text;
-}
+class Graph : public test::GraphTest {};
 
 }  // namespace
 

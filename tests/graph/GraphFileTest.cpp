@@ -66,6 +66,33 @@ TEST_F(GraphFileGpu, EveryShippedGraphSavesIdenticallyAfterItsPassesAreBuilt) {
     }
 }
 
+TEST(GraphFile, HistoryEdgesRoundTripExactly) {
+    RenderGraph g("feedback");
+    g.addPass("Temporal", "Probe", {});
+    g.addPass("Spatial", "Probe", {});
+    g.addEdge("Temporal.reservoirs", "Spatial.reservoirs");
+    g.addEdge("Spatial.reservoirs", "Temporal.prevReservoirs", true);
+    g.markOutput("Spatial.reservoirs");
+    const std::string text = graphToText(g);
+    EXPECT_NE(text.find("\"history\": true"), std::string::npos) << text;
+    fs::path p = test::tempDir("graphfile_history") / "feedback.json";
+    writeTextFile(p, text);
+    RenderGraph loaded = loadGraph(p);
+    ASSERT_EQ(loaded.edges().size(), 2u);
+    EXPECT_FALSE(loaded.edges()[0].history);
+    EXPECT_TRUE(loaded.edges()[1].history);
+    EXPECT_EQ(loaded.edges()[1].from(), "Spatial.reservoirs");
+    EXPECT_EQ(loaded.edges()[1].to(), "Temporal.prevReservoirs");
+    EXPECT_EQ(graphToText(loaded), text) << "save(load(file)) differs from the file";
+    // Only history edges carry the key: a plain edge is still {from, to}.
+    auto j = nlohmann::json::parse(text);
+    EXPECT_FALSE(j["edges"][0].contains("history"));
+    // Removing it by its ends, then adding it back as a plain edge, is a different graph.
+    loaded.removeEdge("Spatial.reservoirs", "Temporal.prevReservoirs");
+    loaded.addEdge("Spatial.reservoirs", "Temporal.prevReservoirs");
+    EXPECT_NE(graphToText(loaded), text);
+}
+
 TEST(GraphFile, ErrorsNameTheFileAndTheKey) {
     auto contains = [](const std::string& s, const char* part) {
         EXPECT_NE(s.find(part), std::string::npos) << "'" << part << "' not in: " << s;
@@ -81,6 +108,10 @@ TEST(GraphFile, ErrorsNameTheFileAndTheKey) {
     contains(e, "passes: missing");
     e = loadError(R"({"name": "x", "passes": [], "edges": [{"from": "A.out"}]})");
     contains(e, "edges[0].to: missing");
+    e = loadError(R"({"name": "x", "passes": [], "edges": [{"from": "A.out", "to": "B.in", "history": "yes"}]})");
+    contains(e, "edges[0].history: expected");
+    e = loadError(R"({"name": "x", "passes": [], "edges": [{"from": "A", "to": "B", "history": true}]})");
+    contains(e, "history edge 'A' -> 'B' must join two fields");
     e = loadError(R"({"name": "x", "passes": [], "outputs": [7]})");
     contains(e, "outputs[0]");
     e = loadError(R"({"name": "x", "passes": [)");

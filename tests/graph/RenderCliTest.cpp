@@ -87,3 +87,78 @@ TEST(GhostRender, ListsPassTypes) {
     EXPECT_NE(r.output.find("TestPattern"), std::string::npos) << r.output;
     EXPECT_NE(r.output.find("Blur"), std::string::npos) << r.output;
 }
+
+TEST(GhostRender, SetOverridesPassProperties) {
+    fs::path out = test::tempDir("render_set");
+    // Brightness 0 makes the pattern black, and so its blur; a bare word and JSON both parse.
+    auto r = run("--graph " + graphPath("test_pattern.json") + " --frames 1 --res 16x16 --set Pattern.brightness=0 " +
+                 "--set Blur.radius=1 --out " + out.string());
+    ASSERT_EQ(r.code, 0) << r.output;
+    Image black = readExr(out / "Blur.output.exr");
+    for (size_t i = 0; i < black.rgba.size(); i += 4) ASSERT_EQ(black.rgba[i], 0.f) << "pixel " << i / 4;
+    r = run("--graph " + graphPath("test_pattern.json") + " --frames 1 --res 16x16 --out " + out.string());
+    ASSERT_EQ(r.code, 0) << r.output;
+    EXPECT_GT(readExr(out / "Blur.output.exr").pixel(3, 3)[0], 0.f) << "the default pattern is not black";
+}
+
+TEST(GhostRender, BadSetNamesThePassAndTheProperty) {
+    const std::string base = "--graph " + graphPath("test_pattern.json") + " --frames 1 --res 8x8 --out " +
+                             test::tempDir("render_badset").string() + " ";
+    auto r = run(base + "--set Nope.radius=1");
+    EXPECT_NE(r.code, 0);
+    EXPECT_NE(r.output.find("--set Nope.radius=1"), std::string::npos) << r.output;
+    EXPECT_NE(r.output.find("no pass 'Nope' (passes: Pattern, Blur)"), std::string::npos) << r.output;
+    r = run(base + "--set Blur.radus=1");
+    EXPECT_NE(r.code, 0);
+    EXPECT_NE(r.output.find("pass 'Blur' (Blur): unknown property 'radus' (properties: radius, sigma)"),
+              std::string::npos)
+        << r.output;
+    EXPECT_NE(r.output.find("set on the command line: --set Blur.radus=1"), std::string::npos) << r.output;
+    r = run(base + "--set Blur.radius=99");
+    EXPECT_NE(r.code, 0);
+    EXPECT_NE(r.output.find("pass 'Blur' (Blur): property 'radius': expected at most 32, got 99"), std::string::npos)
+        << r.output;
+    r = run(base + "--set Blur.sigma=wide");
+    EXPECT_NE(r.code, 0);
+    EXPECT_NE(r.output.find("property 'sigma': expected a number, got \"wide\""), std::string::npos) << r.output;
+    r = run(base + "--set Blur.radius");
+    EXPECT_NE(r.code, 0);
+    EXPECT_NE(r.output.find("PASS.PROPERTY=VALUE"), std::string::npos) << r.output;
+}
+
+TEST(GhostRender, DumpPlanShowsHistoryEdges) {
+    // ErrorMeasure against the previous frame of the pattern: a history edge between builtin passes.
+    fs::path dir = test::tempDir("render_history");
+    writeTextFile(dir / "history.json", R"({"name": "hist", "passes": [
+        {"name": "Pattern", "type": "TestPattern", "properties": {}}, {"name": "Error", "type": "ErrorMeasure", "properties": {}}],
+        "edges": [{"from": "Pattern.output", "to": "Error.input"},
+                  {"from": "Pattern.output", "to": "Error.reference", "history": true}],
+        "outputs": ["Error.error"]})");
+    auto r = run("--graph " + (dir / "history.json").string() + " --frames 3 --res 16x16 --dump-plan --out " +
+                 dir.string());
+    ASSERT_EQ(r.code, 0) << r.output;
+    EXPECT_NE(r.output.find("history edge Pattern.output -> Error.reference (last frame's copy)"), std::string::npos)
+        << r.output;
+    EXPECT_NE(r.output.find("reference r -> Pattern.output (last frame's copy)"), std::string::npos) << r.output;
+    // The moving disc differs from the previous frame, so the error against it is not zero.
+    EXPECT_NE(r.output.find("Error.mape = "), std::string::npos) << r.output;
+    EXPECT_EQ(r.output.find("Error.mape = 0\n"), std::string::npos) << r.output;
+}
+
+TEST(GhostRender, AnimatedSceneKeepsHistoryUntilASequenceLoops) {
+    // fog_animated: a camera dolly and an 8-frame fog sequence at 24 fps that loops. Motion keeps history (the
+    // accumulation goes on); the loop back to frame 0 at frame 8 is a cut.
+    fs::path dir = test::tempDir("render_animated");
+    writeTextFile(dir / "acc.json", R"({"name": "acc", "passes": [
+        {"name": "Debug", "type": "SceneDebug", "properties": {"steps": 4}},
+        {"name": "Acc", "type": "Accumulate", "properties": {}}],
+        "edges": [{"from": "Debug.color", "to": "Acc.input"}], "outputs": ["Acc.output"]})");
+    const std::string base = "--scene " + std::string(GHOST_SOURCE_DIR) + "/scenes/fog_animated.json --graph " +
+                             (dir / "acc.json").string() + " --res 16x16 --fps 24 --out " + dir.string();
+    auto r = run(base + " --frames 8");
+    ASSERT_EQ(r.code, 0) << r.output;
+    EXPECT_NE(r.output.find("Acc.frames = 8\n"), std::string::npos) << r.output;
+    r = run(base + " --frames 11");
+    ASSERT_EQ(r.code, 0) << r.output;
+    EXPECT_NE(r.output.find("Acc.frames = 3\n"), std::string::npos) << "frames 8, 9, 10 after the loop\n" << r.output;
+}

@@ -6,6 +6,10 @@ namespace ghost::test {
 
 namespace {
 
+gpu::ComputePipelinePtr testKernel(const gpu::DevicePtr& device, const std::string& file) {
+    return gpu::ComputePipeline::create(device, {std::filesystem::path(GHOST_SOURCE_DIR) / "tests/graph/kernels" / file});
+}
+
 class Probe : public graph::RenderPass {
 public:
     Probe(gpu::DevicePtr device, const Properties& props) : RenderPass(std::move(device)), mProps(props) {
@@ -47,8 +51,7 @@ private:
 class HistoryProbe : public graph::RenderPass {
 public:
     HistoryProbe(gpu::DevicePtr device, const Properties&) : RenderPass(std::move(device)) {
-        mKernel = gpu::ComputePipeline::create(
-            mDevice, {std::filesystem::path(GHOST_SOURCE_DIR) / "tests/graph/kernels/HistoryProbe.comp"});
+        mKernel = testKernel(mDevice, "HistoryProbe.comp");
     }
     std::string type() const override { return "HistoryProbe"; }
     graph::RenderPassReflection reflect(const graph::CompileData&) const override {
@@ -62,14 +65,66 @@ public:
         v["gPrevious"] = data.historyTexture("count");
         v["gCurrent"] = data.texture("count");
         v["gOutput"] = data.texture("output");
-        uint32_t size[2] = {data.outputWidth(), data.outputHeight()};
-        v["pc"]["size"] = size;
         v["pc"]["historyValid"] = data.historyValid() ? 1u : 0u;
-        ctx.cmd->dispatchThreads(v, data.outputWidth(), data.outputHeight());
+        dispatchOverOutput(ctx, data, v);
     }
-    Properties properties() const override { return {}; }
 
 private:
+    gpu::ComputePipelinePtr mKernel;
+};
+
+// The two ends of a feedback loop through a history edge: HistoryRead forwards what its input "prev" (fed by a
+// history edge) held, Ema blends it with a constant.
+class HistoryRead : public graph::RenderPass {
+public:
+    HistoryRead(gpu::DevicePtr device, const Properties&) : RenderPass(std::move(device)) {
+        mKernel = testKernel(mDevice, "HistoryRead.comp");
+    }
+    std::string type() const override { return "HistoryRead"; }
+    graph::RenderPassReflection reflect(const graph::CompileData&) const override {
+        graph::RenderPassReflection r;
+        r.addInput("prev", "last frame's value").texture2D().format(gpu::Format::RGBA32Float);
+        r.addOutput("out", "(valid ? prev : 0, valid, prev, 0)").texture2D().format(gpu::Format::RGBA32Float);
+        return r;
+    }
+    void execute(graph::RenderContext& ctx, const graph::RenderData& data) override {
+        gpu::ShaderVars v(mKernel);
+        v["gPrev"] = data.texture("prev");
+        v["gOut"] = data.texture("out");
+        v["pc"]["historyValid"] = data.historyValid() ? 1u : 0u;
+        dispatchOverOutput(ctx, data, v);
+    }
+
+private:
+    gpu::ComputePipelinePtr mKernel;
+};
+
+class Ema : public graph::RenderPass {
+public:
+    Ema(gpu::DevicePtr device, const Properties& props) : RenderPass(std::move(device)) {
+        mProperties.add("alpha", mAlpha, "weight of x").range(0, 1);
+        mProperties.add("x", mX, "the value averaged");
+        mProperties.read(props);
+        mKernel = testKernel(mDevice, "Ema.comp");
+    }
+    std::string type() const override { return "Ema"; }
+    graph::RenderPassReflection reflect(const graph::CompileData&) const override {
+        graph::RenderPassReflection r;
+        r.addInput("in", "the previous average").texture2D().format(gpu::Format::RGBA32Float);
+        r.addOutput("ema", "(1 - alpha) * in + alpha * x").texture2D().format(gpu::Format::RGBA32Float);
+        return r;
+    }
+    void execute(graph::RenderContext& ctx, const graph::RenderData& data) override {
+        gpu::ShaderVars v(mKernel);
+        v["gPrevious"] = data.texture("in");
+        v["gEma"] = data.texture("ema");
+        v["pc"]["alpha"] = mAlpha;
+        v["pc"]["x"] = mX;
+        dispatchOverOutput(ctx, data, v);
+    }
+
+private:
+    float mAlpha = 0.25f, mX = 1.f;
     gpu::ComputePipelinePtr mKernel;
 };
 
@@ -77,7 +132,8 @@ private:
 class KernelProbe : public graph::RenderPass {
 public:
     KernelProbe(gpu::DevicePtr device, const Properties& props) : RenderPass(std::move(device)) {
-        mKernelPath = props.get<std::string>("kernel", "");
+        mProperties.add("kernel", mKernelPath, "the kernel file");
+        mProperties.read(props);
         mKernel = gpu::ComputePipeline::create(mDevice, {mKernelPath});
     }
     std::string type() const override { return "KernelProbe"; }
@@ -90,11 +146,6 @@ public:
         gpu::ShaderVars v(mKernel);
         v["gOutput"] = data.texture("output");
         ctx.cmd->dispatchThreads(v, data.outputWidth(), data.outputHeight());
-    }
-    Properties properties() const override {
-        Properties p;
-        p.set("kernel", mKernelPath);
-        return p;
     }
 
 private:
@@ -113,6 +164,8 @@ void registerTestPasses(graph::PassRegistry& r) {
     r.add<Probe>("Probe", "test pass with fields from its properties");
     r.add<HistoryProbe>("HistoryProbe", "test pass counting frames through a history field");
     r.add<KernelProbe>("KernelProbe", "test pass running the kernel file its properties name");
+    r.add<HistoryRead>("HistoryRead", "test pass forwarding its history-edge input");
+    r.add<Ema>("Ema", "test pass: exponential moving average of a constant");
 }
 
 }  // namespace ghost::test

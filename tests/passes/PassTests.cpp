@@ -21,9 +21,10 @@ namespace {
 class FrameSource : public RenderPass {
 public:
     FrameSource(gpu::DevicePtr d, const Properties& p) : RenderPass(std::move(d)) {
-        mBase = p.get<float>("base", 0.f);
-        mStep = p.get<float>("step", 1.f);
-        mNanFrame = p.get<uint32_t>("nanFrame", UINT32_MAX);
+        mProperties.add("base", mBase, "value on frame 0");
+        mProperties.add("step", mStep, "added per frame");
+        mProperties.add("nanFrame", mNanFrame, "the frame that writes NaN");
+        mProperties.read(p);
         mKernel = gpu::ComputePipeline::create(mDevice, {fs::path(GHOST_SOURCE_DIR) / "tests/passes/kernels/FrameSource.comp"});
     }
     std::string type() const override { return "FrameSource"; }
@@ -43,17 +44,10 @@ public:
         v["pc"]["nanFrame"] = mNanFrame;
         ctx.cmd->dispatchThreads(v, data.outputWidth(), data.outputHeight());
     }
-    Properties properties() const override {
-        Properties p;
-        p.set("base", mBase);
-        p.set("step", mStep);
-        p.set("nanFrame", mNanFrame);
-        return p;
-    }
 
 private:
-    float mBase, mStep;
-    uint32_t mNanFrame;
+    float mBase = 0.f, mStep = 1.f;
+    uint32_t mNanFrame = UINT32_MAX;
     gpu::ComputePipelinePtr mKernel;
 };
 
@@ -95,6 +89,22 @@ TEST_F(Passes, AccumulateIsTheRunningMeanAndRestartsWithHistory) {
     runner.resetHistory();
     for (int f = 0; f < 3; ++f) runner.renderFrame();
     EXPECT_FLOAT_EQ(runner.readOutput("P.output").pixel(1, 1)[0], 1.f);  // mean of 0..2
+}
+
+TEST_F(Passes, AccumulateRestartsOnMotionWithoutResettingHistory) {
+    RenderGraph g = sourceInto("Accumulate", props({{"step", 1.0}}), {});
+    g.markOutput("P.output");
+    GraphRunner runner(device, g);
+    runner.setResolution(4, 4);
+    for (int f = 0; f < 5; ++f) runner.renderFrame();
+    // Motion restarts the mean, but the plan's history (and so the source's frame index) goes on: 5, 6, 7.
+    runner.restartAccumulation();
+    for (int f = 0; f < 3; ++f) runner.renderFrame();
+    EXPECT_FLOAT_EQ(runner.readOutput("P.output").pixel(2, 2)[0], 6.f);
+    auto* acc = static_cast<passes::Accumulate*>(g.passInstance("P"));
+    EXPECT_EQ(acc->accumulatedFrames(), 3u);
+    EXPECT_EQ(acc->metrics().at("frames"), 3.0);
+    EXPECT_TRUE(runner.plan()->historyValid());
 }
 
 TEST_F(Passes, AccumulateFixedStopsAfterNFramesAndOffPassesThrough) {

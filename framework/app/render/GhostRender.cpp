@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <unistd.h>
 
+#include "app/SceneCut.h"
 #include "core/Cli.h"
 #include "core/Error.h"
 #include "core/File.h"
@@ -25,6 +26,7 @@ namespace {
 
 struct Options {
     std::string graphFile, sceneFile, outDir = "out", profileFile, traceFile, deviceName;
+    std::vector<std::string> sets;  // --set PASS.PROPERTY=VALUE
     uint32_t frames = 1, spp = 0, seed = 0, warmup = 0;
     float fps = 24.f;
     float time = -1.f;  // --time: one fixed instant for every frame
@@ -65,8 +67,11 @@ int run(const Options& o) {
     if (o.frames == 0) fail("option --frames: expected a positive integer, got 0");
     if (!(o.fps > 0.f)) fail("option --fps: expected a positive number, got ", o.fps);
     if (o.timeGiven && !(o.time >= 0.f)) fail("option --time: expected a non-negative number of seconds, got ", o.time);
+    std::vector<PropertyOverride> overrides;
+    for (const auto& s : o.sets) overrides.push_back(parsePropertyOverride(s));
     graph::RenderGraph graph = graph::loadGraph(o.graphFile);
     if (o.spp) applySpp(graph, o.spp);
+    for (const auto& ov : overrides) graph.overrideProperty(ov);  // after --spp: the specific one wins
 
     gpu::DeviceDesc desc;
     desc.nameFilter = o.deviceName;
@@ -111,14 +116,17 @@ int run(const Options& o) {
 
     const bool tty = ::isatty(STDERR_FILENO);
     auto start = std::chrono::steady_clock::now();
+    SceneCutDetector cuts;
     for (uint32_t f = 0; f < o.frames; ++f) {
         auto t0 = std::chrono::steady_clock::now();
         if (scene) {
             // Accumulating passes average over every frame they see: an animated scene accumulates across its
-            // motion unless --time fixes the instant.
+            // motion unless --time fixes the instant, and temporal history follows the motion. Only a cut (a
+            // sequence looping back) resets history, and with it accumulation.
             const double time = o.timeGiven ? double(o.time) : double(f) / double(o.fps);
             scene->gpu()->update(scene->update(time, f));
             runner.setTime(time);
+            if (cuts.update(*scene)) runner.resetHistory();
         }
         runner.renderFrame();
         double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
@@ -186,6 +194,8 @@ int main(int argc, char** argv) {
             .option("--scene", o.sceneFile, "FILE", "scene file (JSON)")
             .option("--frames", o.frames, "N", "frames to render (default 1)")
             .option("--spp", o.spp, "N", "samples per pixel: sets the 'spp' property of every pass that has one")
+            .option("--set", o.sets, "PASS.PROPERTY=VALUE",
+                    "set a pass property (repeatable; VALUE is JSON or a bare word, e.g. --set Blur.radius=4)")
             .option("--res", o.res, "WxH", "output resolution (default: the scene's render.resolution, else 256x256)")
             .option("--fps", o.fps, "N", "frames per second of scene time: frame f renders time f / fps (default 24)")
             .option("--time", o.time, "SECONDS", "render every frame at this scene time (references of animated scenes)")
