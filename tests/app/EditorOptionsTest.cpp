@@ -4,6 +4,7 @@
 
 #include "core/Error.h"
 #include "editor/EditorOptions.h"
+#include "editor/EditorRenderer.h"
 
 using namespace ghost;
 using namespace ghost::editor;
@@ -59,4 +60,34 @@ TEST(EditorOptions, Errors) {
     EXPECT_NE(errorOf({"--frames", "3", "--screenshot-at", "5:a.png"}).find("after the last frame"), std::string::npos);
     EXPECT_NE(errorOf({"--resize-at", "1:0x5", "--exit"}).find("--resize-at"), std::string::npos);
     EXPECT_NE(errorOf({"--bogus"}).find("unknown option '--bogus'"), std::string::npos);
+}
+
+TEST(EditorOptions, SetOverridesInOrder) {
+    auto o = parse({"--set", "PathTracer.mis=nee", "--set", "Temporal.enabled=false", "--set", "ToneMapper.exposure=-1"});
+    ASSERT_TRUE(o);
+    ASSERT_EQ(o->propertySets.size(), 3u);
+    EXPECT_EQ(o->propertySets[0].pass, "PathTracer");
+    EXPECT_EQ(o->propertySets[0].property, "mis");
+    EXPECT_EQ(o->propertySets[0].value, "nee");
+    EXPECT_EQ(o->propertySets[1].value, false);
+    EXPECT_EQ(o->propertySets[2].value, -1);
+    EXPECT_EQ(o->propertySets[2].option, "--set ToneMapper.exposure=-1");
+    EXPECT_NE(errorOf({"--set", "exposure=1"}).find("option --set: expected PASS.PROPERTY=VALUE"), std::string::npos);
+    EXPECT_NE(errorOf({"--set", "A.b=[1"}).find("not valid JSON"), std::string::npos);
+    EXPECT_NE(errorOf({"--set"}).find("--set"), std::string::npos);
+}
+
+TEST(EditorOptions, HistoryChangeTellsMotionFromCuts) {
+    FrameContext ctx;
+    ctx.frameIndex = 3;
+    EXPECT_EQ(historyChange(ctx), HistoryChange::None);
+    ctx.cameraChanged = true;
+    EXPECT_EQ(historyChange(ctx), HistoryChange::RestartAccumulation) << "an orbit keeps temporal history";
+    ctx.cameraChanged = false;
+    ctx.sceneChanged = true;
+    EXPECT_EQ(historyChange(ctx), HistoryChange::RestartAccumulation) << "a sequence playing keeps history";
+    ctx.cut = true;
+    EXPECT_EQ(historyChange(ctx), HistoryChange::Reset);
+    ctx.frameIndex = 0;
+    EXPECT_EQ(historyChange(ctx), HistoryChange::None) << "the first frame after activate() is fresh already";
 }

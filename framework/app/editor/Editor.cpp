@@ -127,8 +127,9 @@ void Editor::loadScene() {
               mScene->mesh().indices.size() / 3, " triangles, ", mScene->lights().size(), " lights)");
 }
 
-bool Editor::updateScene(double time) {
-    if (!mScene) return false;
+void Editor::updateScene(FrameContext& ctx) {
+    if (!mScene) return;
+    const double time = ctx.timeSeconds;
     Camera& camera = mScene->camera();
     camera.setResolution(mPresenter->width(), mPresenter->height());
     if (mUseSceneCamera) {
@@ -143,9 +144,11 @@ bool Editor::updateScene(double time) {
     SceneChanges changes = mScene->update(time, uint32_t(mRendererFrame));
     changes.volumeParams = mSceneEdited;
     mScene->gpu()->update(changes);
-    const bool changed = !changes.volumes.empty() || mSceneEdited || (mUseSceneCamera && camera.animated());
+    ctx.sceneChanged = !changes.volumes.empty();
+    ctx.cameraChanged |= mUseSceneCamera && camera.animated();
+    ctx.cut |= mSceneEdited;
+    ctx.cut |= mSceneCuts.update(*mScene);
     mSceneEdited = false;
-    return changed;
 }
 
 Editor::~Editor() {
@@ -293,7 +296,8 @@ void Editor::renderFrame() {
         ctx.timeSeconds = double(mAnimationFrames) * kAnimationStep;
         ctx.camera = mCamera.camera();
         ctx.cameraChanged = mCameraChanged;
-        ctx.sceneChanged = updateScene(ctx.timeSeconds);
+        ctx.cut = mCameraCut;
+        updateScene(ctx);
         ctx.timer = mTimer.get();
         ctx.profiler = &mProfiler;
         mTimer->setPrefix("/frame/" + slot.entry.name + "/");
@@ -301,7 +305,7 @@ void Editor::renderFrame() {
         if (!mDisplay) fail("graph '", slot.entry.name, "' rendered no display texture");
         mRendererFrame++;
         mRenderedTotal++;
-        mStep = mNeedsRender = mCameraChanged = false;
+        mStep = mNeedsRender = mCameraChanged = mCameraCut = false;
     }
 
     mTimer->setPrefix("/frame/editor/");
@@ -369,6 +373,13 @@ int Editor::run() {
         const uint64_t n = mDevice->validationMessageCount();
         std::printf("ghost-editor: validation messages: %llu\n", static_cast<unsigned long long>(n));
         if (n > 0) return 1;
+    }
+    // A graph that did not compile (a bad --set value, a broken edit) ends the session with an error.
+    const std::string error = mActive == kNone ? "" : mSlots[mActive].renderer->lastError();
+    if (!error.empty()) {
+        std::fprintf(stderr, "ghost-editor: graph '%s' ended with an error: %s\n", mSlots[mActive].entry.name.c_str(),
+                     error.c_str());
+        return 1;
     }
     return 0;
 }

@@ -15,6 +15,7 @@
 #include <string>
 #include <vector>
 
+#include "app/SceneCut.h"
 #include "core/Profiler.h"
 #include "editor/CameraController.h"
 #include "editor/EditorOptions.h"
@@ -52,7 +53,7 @@ public:
     Editor& operator=(const Editor&) = delete;
 
     // Runs until the window closes or the schedule ends. Returns the exit status: non-zero when validation is on
-    // and reported anything.
+    // and reported anything, or when the selected graph ends with an error (it did not compile).
     int run();
 
     const gpu::DevicePtr& device() const { return mDevice; }
@@ -67,8 +68,9 @@ private:
 
     void createDeviceAndPresenter();
     void loadScene();
-    // Moves the scene to this frame's time and camera; true when what it shows changed (volume frame, edits).
-    bool updateScene(double time);
+    // Moves the scene to this frame's time and camera; sets ctx.sceneChanged (a sequence advanced, an animated
+    // camera moved) and ctx.cut (a material edit, a sequence looped back).
+    void updateScene(FrameContext& ctx);
     void select(size_t index);
     size_t indexOf(const std::string& name) const;  // throws listing the names
     void applySchedule();
@@ -107,6 +109,8 @@ private:
     bool mStep = false;
     bool mNeedsRender = true;  // after a switch or resize, render even while paused
     bool mCameraChanged = true;
+    bool mCameraCut = false;  // the camera jumped (Reset, the keyframes toggled): history restarts
+    SceneCutDetector mSceneCuts;
     std::optional<size_t> mPendingSelect;
     std::vector<std::string> mPendingScreenshots;  // UI / F12 requests for the next frame
     std::shared_ptr<gpu::Texture> mDisplay;        // last rendered output (shown again while paused)

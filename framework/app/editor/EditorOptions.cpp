@@ -35,7 +35,7 @@ std::optional<uint64_t> EditorOptions::lastFrame() const {
 
 std::optional<EditorOptions> parseEditorOptions(int argc, const char* const* argv) {
     EditorOptions o;
-    std::vector<std::string> switchGraphs, atFrames, screenshotsAt, resizesAt, reloadsAt;
+    std::vector<std::string> switchGraphs, atFrames, screenshotsAt, resizesAt, reloadsAt, sets;
     uint64_t pauseAt = 0;
     Cli cli("ghost-editor",
             "The interactive editor: shows the selected graph's output with ImGui panels (graph selector, profiler,\n"
@@ -51,6 +51,8 @@ std::optional<EditorOptions> parseEditorOptions(int argc, const char* const* arg
         .flag("--validation", o.validation,
               "enable the Vulkan validation layers; any message makes the exit status non-zero")
         .option("--res", o.resolution, "WxH", "window size (default 1280x720)")
+        .option("--set", sets, "PASS.PROPERTY=VALUE",
+                "set a pass property in every graph with that pass (repeatable; VALUE is JSON or a bare word)")
         .flag("--no-ui", o.noUi, "no ImGui panels: the window shows the rendered image only")
         .flag("--no-vsync", o.noVsync, "present without waiting for vertical sync (mailbox/immediate)")
         .flag("--paused", o.paused, "start paused (the first frame still renders)")
@@ -71,6 +73,7 @@ std::optional<EditorOptions> parseEditorOptions(int argc, const char* const* arg
                 "at exit, write the timings since the last graph switch as a capture (Falcor's JSON layout)");
     if (!cli.parse(argc, argv)) return std::nullopt;
     if (cli.given("--pause-at")) o.pauseAt = pauseAt;
+    for (const auto& s : sets) o.propertySets.push_back(parsePropertyOverride(s));
 
     if (switchGraphs.size() != atFrames.size())
         fail("ghost-editor: each --switch-graph needs one --at-frame (got ", switchGraphs.size(),

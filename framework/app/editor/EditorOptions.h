@@ -12,6 +12,9 @@
 //   --reload-at K                     reload shaders before frame K (as F5 does)
 //   --save-graph FILE                 at exit, save the selected graph as JSON
 //   --save-outputs DIR                at exit, save the selected graph's marked outputs as EXR
+// and for every graph offered:
+//   --set PASS.PROPERTY=VALUE         set a pass property before the passes are built (repeatable; applies to
+//                                     every graph with a pass of that name, and fails when no graph has one)
 #pragma once
 
 #include <cstdint>
@@ -20,6 +23,7 @@
 #include <vector>
 
 #include "core/Cli.h"
+#include "core/PropertyOverride.h"
 
 namespace ghost::editor {
 
@@ -59,6 +63,7 @@ struct EditorOptions {
     bool noScene = false;
     std::vector<uint64_t> reloads;  // --reload-at
     std::string saveGraphPath, saveOutputsDir;
+    std::vector<PropertyOverride> propertySets;  // --set, in the order given
 
     // The last frame to present, when the run is scripted to end; nullopt: run until the window closes.
     std::optional<uint64_t> lastFrame() const;

@@ -163,7 +163,7 @@ void Editor::drawCameraPanel() {
         ImGui::SliderFloat("move speed", &mCamera.moveSpeed, 0.1f, 20.f, "%.2f", ImGuiSliderFlags_Logarithmic);
         if (ImGui::Button("Reset")) {
             cam = mDefaultCamera;
-            changed = true;
+            changed = mCameraCut = true;  // a jump, not a motion: temporal history restarts
         }
         if (changed) {
             mCamera.set(cam);
@@ -186,7 +186,7 @@ void Editor::drawScenePanel() {
         ImGui::Text("%zu volumes, %zu triangles, %zu lights", mScene->volumes().size(),
                     mScene->mesh().indices.size() / 3, mScene->lights().size());
         if (mScene->camera().animated() && ImGui::Checkbox("camera follows the scene's keyframes", &mUseSceneCamera))
-            mCameraChanged = true;
+            mCameraChanged = mCameraCut = true;
         for (size_t i = 0; i < mScene->volumes().size(); ++i) {
             VolumeDesc& d = mScene->volumes()[i].editableDesc();
             ImGui::PushID(int(i));

@@ -49,14 +49,29 @@ struct FrameContext {
     uint64_t editorFrame = 0;  // the editor's frame number (what --at-frame and --screenshot-at count)
     double timeSeconds = 0.0;  // animation time: advances 1/60 s per rendered frame, so runs are reproducible
     CameraState camera;
-    bool cameraChanged = false;  // since the previous rendered frame (accumulation restarts)
-    bool sceneChanged = false;   // a volume's frame or material changed (accumulation restarts)
+    // Since the previous rendered frame. Motion restarts accumulation and keeps temporal history (passes reproject
+    // it); a cut (a camera jump, a material edit, a sequence looping back, the camera source switched) also makes
+    // history invalid. See historyChange().
+    bool cameraChanged = false;  // the camera moved (orbit, fly, an animated camera)
+    bool sceneChanged = false;   // a volume sequence advanced
+    bool cut = false;            // a discontinuity
     // GPU scopes by name: timer.begin(cmd, "Pass") ... timer.end(cmd, "Pass") become the profiler event
     // "/frame/<renderer name>/Pass/gpu_time", shown in the profiler panel.
     ScopeTimer* timer = nullptr;
     // Where per-pass times go (a renderer with its own timing records into it directly, same event names).
     Profiler* profiler = nullptr;
 };
+
+// What a renderer does with its graph's history for a frame: nothing, restart accumulation (continuous motion:
+// GraphRunner::restartAccumulation), or reset history (a cut: GraphRunner::resetHistory). The first frame after
+// activate() is already fresh.
+enum class HistoryChange { None, RestartAccumulation, Reset };
+inline HistoryChange historyChange(const FrameContext& ctx) {
+    if (ctx.frameIndex == 0) return HistoryChange::None;
+    if (ctx.cut) return HistoryChange::Reset;
+    if (ctx.cameraChanged || ctx.sceneChanged) return HistoryChange::RestartAccumulation;
+    return HistoryChange::None;
+}
 
 class EditorRenderer {
 public:

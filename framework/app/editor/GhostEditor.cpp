@@ -25,11 +25,29 @@ std::vector<std::string> defaultGraphFiles() {
     return files;
 }
 
-std::vector<RendererEntry> graphEntries(const std::vector<std::string>& files) {
+// Each --set applies to every graph that has its pass; one that matches no graph is an error listing the passes.
+void applyPropertySets(const std::vector<PropertyOverride>& sets, std::vector<graph::RenderGraph*> graphs) {
+    for (const auto& s : sets) {
+        bool applied = false;
+        std::string passes;
+        for (auto* g : graphs) {
+            if (g->findPass(s.pass)) {
+                g->overrideProperty(s);
+                applied = true;
+            }
+            passes += (passes.empty() ? "" : "; ") + g->label() + ": " + g->passNames();
+        }
+        if (!applied) fail(s.option, ": no graph has a pass '", s.pass, "' (", passes, ")");
+    }
+}
+
+std::vector<RendererEntry> graphEntries(const std::vector<std::string>& files, const std::vector<PropertyOverride>& sets) {
     std::vector<RendererEntry> entries;
+    std::vector<std::shared_ptr<graph::RenderGraph>> graphs;
     for (const auto& file : files) {
         // Load now so a bad file fails at start with its message; the copy in the factory is the one shown.
         auto graph = std::make_shared<graph::RenderGraph>(graph::loadGraph(file));
+        graphs.push_back(graph);
         for (const auto& e : entries)
             if (e.name == graph->name())
                 fail("graph '", file, "': another graph file is also named '", graph->name(), "'");
@@ -37,6 +55,9 @@ std::vector<RendererEntry> graphEntries(const std::vector<std::string>& files) {
                                return std::make_unique<GraphRenderer>(std::move(d), std::move(*graph), scene);
                            }});
     }
+    std::vector<graph::RenderGraph*> raw;
+    for (auto& g : graphs) raw.push_back(g.get());
+    applyPropertySets(sets, raw);
     return entries;
 }
 
@@ -49,7 +70,7 @@ int main(int argc, char** argv) {
         passes::registerBuiltinPasses();
         auto files = options->graphFiles.empty() ? defaultGraphFiles() : options->graphFiles;
         if (files.empty()) fail("ghost-editor: no graph files (give --graph FILE)");
-        auto renderers = graphEntries(files);
+        auto renderers = graphEntries(files, options->propertySets);
         if (options->sceneFile.empty() && !options->noScene) {
             const fs::path def = fs::path(GHOST_SOURCE_DIR) / "scenes/default.json";
             if (fs::exists(def)) options->sceneFile = def.string();

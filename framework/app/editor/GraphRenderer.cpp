@@ -89,7 +89,11 @@ std::shared_ptr<gpu::Texture> GraphRenderer::render(gpu::CommandList& cmd, const
         if (!mError.empty()) log::error(mGraph.label(), ": reload kept the last good programs:\n", mError);
         else log::info(mGraph.label(), ": shaders reloaded");
     }
-    if ((ctx.cameraChanged || ctx.sceneChanged) && ctx.frameIndex > 0) mRunner->resetHistory();
+    switch (historyChange(ctx)) {
+        case HistoryChange::Reset: mRunner->resetHistory(); break;
+        case HistoryChange::RestartAccumulation: mRunner->restartAccumulation(); break;
+        case HistoryChange::None: break;
+    }
     mRunner->setTime(ctx.timeSeconds);
     try {
         mRunner->recordFrame(cmd);
@@ -126,6 +130,10 @@ void GraphRenderer::renderUI(Ui& ui) {
     for (const auto& pp : plan->passes()) {
         ui.heading(pp.name + " (" + pp.type + ")");
         changed |= pp.pass->renderUI(ui);
+    }
+    if (!plan->historyEdges().empty()) {
+        ui.heading("History edges");
+        for (const auto& h : plan->historyEdges()) ui.text(h.from + " -> " + h.to + " (last frame's copy)");
     }
     if (changed) mGraph.touch();  // recompile at the next frame; history and accumulation restart
 }

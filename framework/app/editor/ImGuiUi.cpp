@@ -18,6 +18,14 @@ bool ImGuiUi::sliderInt(const std::string& label, int& value, int min, int max) 
     return ImGui::SliderInt(label.c_str(), &value, min, max);
 }
 
+bool ImGuiUi::dragFloat(const std::string& label, float& value, float speed, float min, float max) {
+    return ImGui::DragFloat(label.c_str(), &value, speed, min, max, "%.4g");
+}
+
+bool ImGuiUi::dragInt(const std::string& label, int& value, float speed, int min, int max) {
+    return ImGui::DragInt(label.c_str(), &value, speed, min, max);
+}
+
 bool ImGuiUi::combo(const std::string& label, std::string& value, const std::vector<std::string>& options) {
     bool changed = false;
     if (ImGui::BeginCombo(label.c_str(), value.c_str())) {

@@ -10,6 +10,8 @@ public:
     bool checkbox(const std::string& label, bool& value) override;
     bool sliderFloat(const std::string& label, float& value, float min, float max, bool logarithmic = false) override;
     bool sliderInt(const std::string& label, int& value, int min, int max) override;
+    bool dragFloat(const std::string& label, float& value, float speed, float min, float max) override;
+    bool dragInt(const std::string& label, int& value, float speed, int min, int max) override;
     bool combo(const std::string& label, std::string& value, const std::vector<std::string>& options) override;
     bool color(const std::string& label, float rgb[3]) override;
     void text(const std::string& text) override;
