@@ -115,8 +115,10 @@ void Property::checkChoice(const std::string& v) const {
 void Property::read(const Properties& props) {
     auto check = [&](const auto& v) {
         using T = std::decay_t<decltype(v)>;
-        if constexpr (std::is_same_v<T, std::string>) checkChoice(v);
-        else if constexpr (!std::is_same_v<T, bool>) checkNumber(double(v), detail::concat(v));
+        if constexpr (std::is_same_v<T, std::string>)
+            checkChoice(v);
+        else if constexpr (!std::is_same_v<T, bool>)
+            checkNumber(double(v), detail::concat(v));
     };
     std::visit(
         [&](auto* target) {
@@ -167,8 +169,8 @@ bool Property::drawNumber(Ui& ui, T& value) const {
     } else {
         int v = int(value);
         const bool changed = slider ? ui.sliderInt(mName, v, int(lo), int(hi))
-                                    : ui.dragInt(mName, v, mDragSpeed > 0.f ? mDragSpeed : 1.f,
-                                                 int(mMin.value_or(0.0)), int(mMax.value_or(0.0)));
+                                    : ui.dragInt(mName, v, mDragSpeed > 0.f ? mDragSpeed : 1.f, int(mMin.value_or(0.0)),
+                                                 int(mMax.value_or(0.0)));
         if (!changed || !inBounds(v) || (std::is_unsigned_v<T> && v < 0)) return false;
         value = T(v);
     }
@@ -205,13 +207,27 @@ Property& PropertyList::add(const std::string& name, Property::Target target, co
     return mProperties.back();
 }
 
-Property& PropertyList::add(const std::string& n, bool& v, const char* d) { return add(n, &v, d); }
-Property& PropertyList::add(const std::string& n, int32_t& v, const char* d) { return add(n, &v, d); }
-Property& PropertyList::add(const std::string& n, uint32_t& v, const char* d) { return add(n, &v, d); }
-Property& PropertyList::add(const std::string& n, float& v, const char* d) { return add(n, &v, d); }
-Property& PropertyList::add(const std::string& n, std::string& v, const char* d) { return add(n, &v, d); }
-Property& PropertyList::add(const std::string& n, std::optional<uint32_t>& v, const char* d) { return add(n, &v, d); }
-Property& PropertyList::add(const std::string& n, std::optional<float>& v, const char* d) { return add(n, &v, d); }
+Property& PropertyList::add(const std::string& n, bool& v, const char* d) {
+    return add(n, &v, d);
+}
+Property& PropertyList::add(const std::string& n, int32_t& v, const char* d) {
+    return add(n, &v, d);
+}
+Property& PropertyList::add(const std::string& n, uint32_t& v, const char* d) {
+    return add(n, &v, d);
+}
+Property& PropertyList::add(const std::string& n, float& v, const char* d) {
+    return add(n, &v, d);
+}
+Property& PropertyList::add(const std::string& n, std::string& v, const char* d) {
+    return add(n, &v, d);
+}
+Property& PropertyList::add(const std::string& n, std::optional<uint32_t>& v, const char* d) {
+    return add(n, &v, d);
+}
+Property& PropertyList::add(const std::string& n, std::optional<float>& v, const char* d) {
+    return add(n, &v, d);
+}
 
 Property& PropertyList::add(const std::string& name, std::string& value, std::vector<std::string> choices,
                             const char* description) {

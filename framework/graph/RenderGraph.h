@@ -27,7 +27,9 @@ struct Edge {
     std::string from() const { return fromField.empty() ? fromPass : fromPass + "." + fromField; }
     std::string to() const { return toField.empty() ? toPass : toPass + "." + toField; }
     // "edge 'A.out' -> 'B.in'" or "history edge 'A.out' -> 'B.in'", for messages.
-    std::string label() const { return std::string(history ? "history " : "") + "edge '" + from() + "' -> '" + to() + "'"; }
+    std::string label() const {
+        return std::string(history ? "history " : "") + "edge '" + from() + "' -> '" + to() + "'";
+    }
     bool operator==(const Edge&) const = default;
 };
 

@@ -63,7 +63,8 @@ TEST(EditorOptions, Errors) {
 }
 
 TEST(EditorOptions, SetOverridesInOrder) {
-    auto o = parse({"--set", "PathTracer.mis=nee", "--set", "Temporal.enabled=false", "--set", "ToneMapper.exposure=-1"});
+    auto o =
+        parse({"--set", "PathTracer.mis=nee", "--set", "Temporal.enabled=false", "--set", "ToneMapper.exposure=-1"});
     ASSERT_TRUE(o);
     ASSERT_EQ(o->propertySets.size(), 3u);
     EXPECT_EQ(o->propertySets[0].pass, "PathTracer");

@@ -237,8 +237,10 @@ TEST_F(EditorXvfb, ReloadsShadersAndSavesTheGraphAndItsOutputs) {
 
 TEST_F(EditorXvfb, SetOverridesPropertiesAndBadOnesFail) {
     std::string log;
-    int status = runEditor(dir, kGraphs + "--res 160x120 --no-vsync --no-ui --frames 2 --set Pattern.checkerSize=4 "
-                                          "--set Blur.radius=3 --save-graph saved.json",
+    int status = runEditor(dir,
+                           kGraphs +
+                               "--res 160x120 --no-vsync --no-ui --frames 2 --set Pattern.checkerSize=4 "
+                               "--set Blur.radius=3 --save-graph saved.json",
                            "set.log", log);
     ASSERT_EQ(status, 0) << log;
     const auto saved = nlohmann::json::parse(readFile(dir / "saved.json"));
@@ -250,11 +252,12 @@ TEST_F(EditorXvfb, SetOverridesPropertiesAndBadOnesFail) {
     EXPECT_NE(log.find("--set Nope.radius=1: no graph has a pass 'Nope'"), std::string::npos) << log;
     EXPECT_NE(log.find("Pattern, Blur"), std::string::npos) << log;
 
-    status = runEditor(dir, kGraphs + "--res 160x120 --no-vsync --no-ui --frames 1 --set Blur.radius=99", "setvalue.log",
-                       log);
+    status = runEditor(dir, kGraphs + "--res 160x120 --no-vsync --no-ui --frames 1 --set Blur.radius=99",
+                       "setvalue.log", log);
     EXPECT_NE(status, 0) << log;
-    EXPECT_NE(log.find("property 'radius': expected at most 32, got 99 (set on the command line: --set Blur.radius=99)"),
-              std::string::npos)
+    EXPECT_NE(
+        log.find("property 'radius': expected at most 32, got 99 (set on the command line: --set Blur.radius=99)"),
+        std::string::npos)
         << log;
 }
 

@@ -39,7 +39,9 @@ struct Settings {
     }
 };
 
-Properties props(const nlohmann::json& j) { return Properties(j); }
+Properties props(const nlohmann::json& j) {
+    return Properties(j);
+}
 
 std::string readError(const nlohmann::json& j) {
     Settings s;
@@ -142,8 +144,9 @@ TEST(PropertyList, UnknownKeysAreRejectedListingTheDeclaredNames) {
         p.rejectUnread("pass 'PT' (PathTracer)", s.list.names());
         FAIL() << "an unknown key must be refused";
     } catch (const Error& e) {
-        EXPECT_EQ(std::string(e.what()), "pass 'PT' (PathTracer): unknown property 'sp' (properties: spp, mis, enabled, "
-                                         "radius, scale, offset, file, maxBounces, mode, frames)");
+        EXPECT_EQ(std::string(e.what()),
+                  "pass 'PT' (PathTracer): unknown property 'sp' (properties: spp, mis, enabled, "
+                  "radius, scale, offset, file, maxBounces, mode, frames)");
     }
 }
 

@@ -92,7 +92,8 @@ TEST_F(HistoryEdge, SourceBecomesAPersistentPairAndThePlanSaysSo) {
     EXPECT_NE(it->textures[0], it->textures[1]);
     const PlannedPass& a = plan->passes()[0];
     ASSERT_EQ(a.name, "A");
-    auto prev = std::find_if(a.bindings.begin(), a.bindings.end(), [](const FieldBinding& b) { return b.field == "prev"; });
+    auto prev =
+        std::find_if(a.bindings.begin(), a.bindings.end(), [](const FieldBinding& b) { return b.field == "prev"; });
     ASSERT_NE(prev, a.bindings.end());
     EXPECT_TRUE(prev->previousFrame);
     EXPECT_EQ(&res[prev->resource], &*it);

@@ -7,7 +7,8 @@ namespace ghost::test {
 namespace {
 
 gpu::ComputePipelinePtr testKernel(const gpu::DevicePtr& device, const std::string& file) {
-    return gpu::ComputePipeline::create(device, {std::filesystem::path(GHOST_SOURCE_DIR) / "tests/graph/kernels" / file});
+    return gpu::ComputePipeline::create(device,
+                                        {std::filesystem::path(GHOST_SOURCE_DIR) / "tests/graph/kernels" / file});
 }
 
 class Probe : public graph::RenderPass {

@@ -41,7 +41,8 @@ void applyPropertySets(const std::vector<PropertyOverride>& sets, std::vector<gr
     }
 }
 
-std::vector<RendererEntry> graphEntries(const std::vector<std::string>& files, const std::vector<PropertyOverride>& sets) {
+std::vector<RendererEntry> graphEntries(const std::vector<std::string>& files,
+                                        const std::vector<PropertyOverride>& sets) {
     std::vector<RendererEntry> entries;
     std::vector<std::shared_ptr<graph::RenderGraph>> graphs;
     for (const auto& file : files) {
