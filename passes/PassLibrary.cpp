@@ -4,6 +4,10 @@
 #include "Blur/Blur.h"
 #include "ErrorMeasure/ErrorMeasure.h"
 #include "GBuffer/GBuffer.h"
+#include "GhostReSTIR/GhostReSTIRInitial.h"
+#include "GhostReSTIR/GhostReSTIRShade.h"
+#include "GhostReSTIR/GhostReSTIRSpatial.h"
+#include "GhostReSTIR/GhostReSTIRTemporal.h"
 #include "PathTracer/PathTracer.h"
 #include "SceneDebug/SceneDebug.h"
 #include "TestPattern/TestPattern.h"
@@ -19,6 +23,10 @@ void registerBuiltinPasses(graph::PassRegistry& r) {
     r.add<ToneMapper>("ToneMapper", "exposure, tone curve (linear, Reinhard, ACES) and sRGB to an 8-bit display image");
     r.add<GBuffer>("GBuffer", "primary surfaces through the BVH: position, normals, material id, view direction, motion");
     r.add<PathTracer>("PathTracer", "null-scattering volumetric path tracer (delta/ratio tracking, NEE/phase MIS): the reference");
+    r.add<GhostReSTIRInitial>("GhostReSTIR-Initial", "Ghost ReSTIR candidates: one null-scattering path per pixel, its events resampled");
+    r.add<GhostReSTIRTemporal>("GhostReSTIR-Temporal", "Ghost ReSTIR temporal reuse (random replay in null-scattering PSS)");
+    r.add<GhostReSTIRSpatial>("GhostReSTIR-Spatial", "Ghost ReSTIR spatial reuse, pairwise MIS with the canonical sample");
+    r.add<GhostReSTIRShade>("GhostReSTIR-Shade", "Ghost ReSTIR final shading F * W, and reservoir debug images");
     r.add<ErrorMeasure>("ErrorMeasure", "per-pixel error against a reference, and MAPE / relative MSE");
 }
 

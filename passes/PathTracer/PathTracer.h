@@ -26,6 +26,7 @@
 
 #include <optional>
 
+#include "gpu/GpuReadback.h"
 #include "graph/RenderPass.h"
 
 namespace ghost::passes {
@@ -39,14 +40,13 @@ public:
     void execute(graph::RenderContext& ctx, const graph::RenderData& data) override;
     void setScene(Scene* scene) override { mScene = scene; }
     bool renderUI(Ui& ui) override;
-    Properties properties() const override;
     std::map<std::string, double> metrics() override;
 
     // Counters since the last compile (waits for the frame that wrote them).
     struct Stats {
         uint64_t discardedPaths = 0, majorantViolations = 0, paths = 0, collisions = 0;
         // Paths cut short, per reason of shaders/limits.glsl (a path may count under several).
-        uint64_t cutPaths[5] = {};
+        uint64_t cutPaths[5] = {};  // kCutReasons (passes/WalkCuts.h)
         uint64_t truncatedPaths() const {
             uint64_t n = 0;
             for (uint64_t c : cutPaths) n += c;
@@ -64,9 +64,8 @@ private:
     Scene* mScene = nullptr;
     bool mResetStats = true;
     gpu::ComputePipelinePtr mKernel;
-    gpu::BufferPtr mStats, mStatsReadback;
-    std::shared_ptr<gpu::SubmissionTracker> mTracker;
-    uint64_t mReadbackSubmission = 0;
+    gpu::GpuReadback<uint32_t> mStats;  // PathTracer.comp's counters
+    static Stats statsOf(const std::vector<uint32_t>& words);
 };
 
 }  // namespace ghost::passes

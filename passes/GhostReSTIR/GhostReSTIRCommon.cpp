@@ -1,0 +1,35 @@
+#include "GhostReSTIRCommon.h"
+
+#include <filesystem>
+
+#include "core/Error.h"
+#include "scene/Scene.h"
+#include "scene/SceneGpu.h"
+
+namespace ghost::passes::restir {
+
+gpu::ComputePipelinePtr createGhostKernel(const gpu::DevicePtr& device, const std::string& file) {
+    namespace fs = std::filesystem;
+    return gpu::ComputePipeline::create(device, {fs::path(GHOST_SOURCE_DIR) / "passes/GhostReSTIR" / file, {}, {}, true},
+                                        "GhostReSTIR/" + file);
+}
+
+SceneGpu& requireGhostScene(Scene* scene, const std::string& pass, const std::string& type) {
+    SceneGpu& gpu = requireSceneGpu(scene, pass, type);
+    if (scene->volumes().size() > 1)
+        fail("pass '", pass, "' (", type, "): scene '", scene->desc().sourceFile.string(), "' has ", scene->volumes().size(),
+             " volumes; the path sampler tracks one medium (volume 0) so far");
+    return gpu;
+}
+
+SceneGpu& GhostPass::beginFrame(graph::RenderContext& ctx, bool* restarted) {
+    SceneGpu& gpu = requireGhostScene(mScene, name(), type());
+    if (restarted) *restarted = mResetStats;
+    if (mResetStats) {
+        ctx.cmd->fillBuffer(*mStats.buffer(), 0);
+        mResetStats = false;
+    }
+    return gpu;
+}
+
+}  // namespace ghost::passes::restir

@@ -1,0 +1,56 @@
+// GhostReSTIRCommon: what the four Ghost ReSTIR passes share: the reservoir's size (its layout is documented in
+// shaders/restir/GhostReservoir.glsl), their kernels (passes/GhostReSTIR/*.comp) and the scene check. Their cut
+// counters become metrics through passes/WalkCuts.h.
+#pragma once
+
+#include <map>
+#include <string>
+#include <vector>
+
+#include "WalkCuts.h"
+#include "gpu/GpuReadback.h"
+#include "graph/RenderPass.h"
+
+namespace ghost {
+class SceneGpu;
+}
+
+namespace ghost::passes::restir {
+
+constexpr uint32_t kReservoirBytes = 64;  // GhostReservoir, std430
+
+// A kernel of passes/GhostReSTIR/.
+gpu::ComputePipelinePtr createGhostKernel(const gpu::DevicePtr& device, const std::string& file);
+
+// The scene on the GPU, or an error naming the pass; scenes with more than one volume are refused (the path
+// sampler tracks volume 0).
+SceneGpu& requireGhostScene(Scene* scene, const std::string& pass, const std::string& type);
+
+// A 64-bit counter the kernels keep as two words (low, high).
+inline double counter64(const uint32_t* words) { return double(uint64_t(words[0]) | (uint64_t(words[1]) << 32)); }
+
+// What every Ghost ReSTIR pass has: the scene, its main kernel, and counters its kernels add to since the last
+// compile (read back without stalling a frame).
+class GhostPass : public graph::RenderPass {
+public:
+    GhostPass(gpu::DevicePtr device, const std::string& type, uint32_t counters)
+        : RenderPass(std::move(device)), mStats(mDevice, counters, type + ".stats") {}
+    void compile(const graph::CompileData&) override { mResetStats = true; }
+    void setScene(Scene* scene) override { mScene = scene; }
+
+protected:
+    // The scene on the GPU (requireGhostScene), with the counters zeroed on the first frame after a compile
+    // (`restarted` then says so, for counters of the pass's own).
+    SceneGpu& beginFrame(graph::RenderContext& ctx, bool* restarted = nullptr);
+    // The last completed counters when `wait` is false (the UI), else the newest submitted ones (metrics).
+    const std::vector<uint32_t>& counters(bool wait) const { return wait ? mStats.read().values : mStats.latest().values; }
+
+    Scene* mScene = nullptr;
+    gpu::ComputePipelinePtr mKernel;
+    gpu::GpuReadback<uint32_t> mStats;
+
+private:
+    bool mResetStats = true;
+};
+
+}  // namespace ghost::passes::restir

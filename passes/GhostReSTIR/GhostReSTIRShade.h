@@ -1,0 +1,36 @@
+// GhostReSTIR-Shade: the pixel estimate F(Y) * W of each reservoir (ALGORITHMS.md section 4: Ghost ReSTIR needs
+// no re-tracing with another transmittance), and debug images of the reservoirs. With verifyTarget on, each
+// pixel's sample is also replayed in the pixel's own domain and its target compared with the stored one (the
+// consistency check of ALGORITHMS.md section 6; it costs one path per pixel).
+//
+// Inputs:     reservoirs        buffer (GhostReSTIR-Spatial.reused, -Temporal or -Initial)
+// Outputs:    color             rgba32f, F * W
+//             debugM            rgba32f, the reservoir's confidence M (grey)
+//             debugW            rgba32f, its contribution weight W
+//             debugPathLength   rgba32f, the sample's path length (scattering vertices)
+//             debugShiftFailed  rgba32f, 1 where the last temporal shift into the pixel failed
+// Properties: verifyTarget (bool, false)
+// Metrics: nonFiniteEstimates, storedTargetMismatches (p_hat != luminance(F) as stored), and with verifyTarget
+//          verifiedSamples and targetMismatches (replayed p_hat differs from the stored one by more than 1e-3).
+#pragma once
+
+#include "GhostReSTIRCommon.h"
+
+namespace ghost::passes {
+
+class GhostReSTIRShade : public restir::GhostPass {
+public:
+    GhostReSTIRShade(gpu::DevicePtr device, const Properties& props);
+    std::string type() const override { return "GhostReSTIR-Shade"; }
+    graph::RenderPassReflection reflect(const graph::CompileData& data) const override;
+    void execute(graph::RenderContext& ctx, const graph::RenderData& data) override;
+    bool renderUI(Ui& ui) override;
+    std::map<std::string, double> metrics() override;
+
+private:
+    bool mVerify = false;
+    gpu::ComputePipelinePtr mVerifyKernel;
+    gpu::GpuReadback<uint32_t> mChecks;
+};
+
+}  // namespace ghost::passes

@@ -1,0 +1,84 @@
+#include "GhostReSTIRSpatial.h"
+
+#include "scene/Scene.h"
+#include "scene/SceneGpu.h"
+
+namespace ghost::passes {
+
+namespace {
+const char* kReservoirs = "reservoirs";
+const char* kPosW = "posW";
+const char* kReused = "reused";
+const char* kState = "state";
+const char* kFirstRound = "firstRound";
+constexpr uint32_t kStatsCount = 4 + kCutReasons;
+}  // namespace
+
+GhostReSTIRSpatial::GhostReSTIRSpatial(gpu::DevicePtr device, const Properties& props)
+    : GhostPass(std::move(device), "GhostReSTIR-Spatial", kStatsCount) {
+    mProperties.add("enabled", mEnabled, "resample from neighbouring pixels");
+    mProperties.add("neighbours", mNeighbours, "neighbours per pixel and round").range(1, 8);
+    mProperties.add("radius", mRadius, "neighbourhood radius in pixels").range(1.f, 256.f).slider(1.f, 64.f);
+    mProperties.add("rounds", mRounds, "rounds of spatial reuse").range(1, 2);
+    mProperties.read(props);
+    mKernel = restir::createGhostKernel(mDevice, "Spatial.comp");
+}
+
+graph::RenderPassReflection GhostReSTIRSpatial::reflect(const graph::CompileData&) const {
+    graph::RenderPassReflection r;
+    r.addInput(kReservoirs, "the reservoirs to reuse").buffer(restir::kReservoirBytes);
+    r.addInput(kPosW, "G-buffer world positions (w < 0: no surface)").texture2D();
+    r.addOutput(kReused, "the resampled reservoirs").buffer(restir::kReservoirBytes);
+    r.addInternal(kState, "per pixel: resampling weight sum, canonical MIS weight, M").buffer(16);
+    r.addInternal(kFirstRound, "the first round's output when there are two").buffer(restir::kReservoirBytes);
+    return r;
+}
+
+void GhostReSTIRSpatial::execute(graph::RenderContext& ctx, const graph::RenderData& data) {
+    SceneGpu& sceneGpu = beginFrame(ctx);
+    const gpu::BufferPtr& input = data.buffer(kReservoirs);
+    const gpu::BufferPtr& output = data.buffer(kReused);
+    if (!mEnabled) {
+        ctx.cmd->copyBuffer(*input, *output, input->size());
+        return;
+    }
+    for (uint32_t round = 0; round < mRounds; ++round) {
+        const gpu::BufferPtr& in = round == 0 ? input : data.buffer(kFirstRound);
+        const gpu::BufferPtr& out = round + 1 == mRounds ? output : data.buffer(kFirstRound);
+        for (uint32_t phase = 0; phase <= mNeighbours; ++phase) {
+            gpu::ShaderVars vars(mKernel);
+            sceneGpu.bind(vars);
+            vars["Input"] = in;
+            vars["Output"] = out;
+            vars["State"] = data.buffer(kState);
+            bindSampled(vars, "gPosW", data.texture(kPosW));
+            vars["Stats"] = mStats.buffer();
+            vars["pc"]["frame"] = uint32_t(ctx.frame);
+            vars["pc"]["seed"] = ctx.seed;
+            vars["pc"]["neighbours"] = mNeighbours;
+            vars["pc"]["radius"] = mRadius;
+            vars["pc"]["round"] = round;
+            vars["pc"]["phase"] = phase;
+            dispatchOverOutput(ctx, data, vars);
+        }
+    }
+    mStats.record(*ctx.cmd, ctx.globalFrame);
+}
+
+std::map<std::string, double> GhostReSTIRSpatial::metrics() {
+    const auto& v = counters(true);
+    std::map<std::string, double> m = {{"neighbourShifts", double(v[0])},
+                                       {"failedShifts", double(v[1])},
+                                       {"replayCollisions", restir::counter64(&v[2])}};
+    addCutMetrics(m, "Replays", &v[4]);
+    return m;
+}
+
+bool GhostReSTIRSpatial::renderUI(Ui& ui) {
+    const bool changed = RenderPass::renderUI(ui);
+    const auto& v = counters(false);
+    ui.text("neighbour shifts " + std::to_string(v[0]) + ", failed " + std::to_string(v[1]));
+    return changed;
+}
+
+}  // namespace ghost::passes

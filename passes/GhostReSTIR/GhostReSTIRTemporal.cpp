@@ -1,0 +1,67 @@
+#include "GhostReSTIRTemporal.h"
+
+#include "scene/Scene.h"
+#include "scene/SceneGpu.h"
+
+namespace ghost::passes {
+
+namespace {
+const char* kReservoirs = "reservoirs";
+const char* kPrevReservoirs = "prevReservoirs";
+const char* kMotion = "motion";
+constexpr uint32_t kStatsCount = 4 + kCutReasons;
+}  // namespace
+
+GhostReSTIRTemporal::GhostReSTIRTemporal(gpu::DevicePtr device, const Properties& props)
+    : GhostPass(std::move(device), "GhostReSTIR-Temporal", kStatsCount) {
+    mProperties.add("enabled", mEnabled, "reuse last frame's reservoirs");
+    mProperties.add("maxHistory", mMaxHistory, "previous M capped at maxHistory x current M").positive().slider(1.f, 100.f, true);
+    mProperties.read(props);
+    mKernel = restir::createGhostKernel(mDevice, "Temporal.comp");
+}
+
+graph::RenderPassReflection GhostReSTIRTemporal::reflect(const graph::CompileData&) const {
+    graph::RenderPassReflection r;
+    r.addInOut(kReservoirs, "this frame's reservoirs, combined with last frame's in place").buffer(restir::kReservoirBytes);
+    r.addInput(kPrevReservoirs, "last frame's final reservoirs (history edge)").buffer(restir::kReservoirBytes);
+    r.addInput(kMotion, "motion vectors: previous pixel minus this one").texture2D();
+    return r;
+}
+
+void GhostReSTIRTemporal::execute(graph::RenderContext& ctx, const graph::RenderData& data) {
+    SceneGpu& sceneGpu = beginFrame(ctx);
+    if (!mEnabled) return;  // the reservoirs pass through untouched
+    bool animated = false;
+    for (const Volume& v : mScene->volumes()) animated |= v.animated();
+    gpu::ShaderVars vars(mKernel);
+    sceneGpu.bind(vars);
+    vars["Current"] = data.buffer(kReservoirs);
+    vars["Previous"] = data.buffer(kPrevReservoirs);
+    bindSampled(vars, "gMotion", data.texture(kMotion));
+    vars["Stats"] = mStats.buffer();
+    vars["pc"]["frame"] = uint32_t(ctx.frame);
+    vars["pc"]["seed"] = ctx.seed;
+    vars["pc"]["historyValid"] = (mEnabled && data.historyValid()) ? 1u : 0u;
+    vars["pc"]["reevaluatePrevious"] = animated ? 1u : 0u;
+    vars["pc"]["maxHistory"] = mMaxHistory;
+    dispatchOverOutput(ctx, data, vars);
+    mStats.record(*ctx.cmd, ctx.globalFrame);
+}
+
+std::map<std::string, double> GhostReSTIRTemporal::metrics() {
+    const auto& v = counters(true);
+    std::map<std::string, double> m = {{"temporalSamples", double(v[0])},
+                                       {"failedShifts", double(v[1])},
+                                       {"replayCollisions", restir::counter64(&v[2])}};
+    addCutMetrics(m, "Replays", &v[4]);
+    return m;
+}
+
+bool GhostReSTIRTemporal::renderUI(Ui& ui) {
+    const bool changed = RenderPass::renderUI(ui);
+    const auto& v = counters(false);
+    ui.text("previous samples " + std::to_string(v[0]) + ", failed shifts " + std::to_string(v[1]));
+    return changed;
+}
+
+}  // namespace ghost::passes

@@ -1,0 +1,36 @@
+// GhostReSTIR-Temporal: temporal reuse of Ghost ReSTIR (ALGORITHMS.md section 4). Each pixel's reservoir is
+// combined with last frame's reservoir of the pixel it reprojects to (the G-buffer's motion vectors), shifted here
+// by random replay in null-scattering primary sample space (Jacobian 1), with the generalized balance heuristic
+// over {current, previous} and the previous confidence capped at maxHistory x the current one. Last frame's
+// reservoirs come through a history edge (the Spatial pass's output, or this pass's own); no density or mip of
+// the previous frame is kept: the previous domain's target is evaluated by replay under last frame's camera and
+// this frame's volume (kernel Temporal.comp says why that keeps the weights a partition of unity).
+//
+// InOut:      reservoirs      buffer, this frame's reservoirs (GhostReSTIR-Initial), combined in place
+// Inputs:     prevReservoirs  buffer, last frame's final reservoirs (a history edge)
+//             motion          rg32f, the G-buffer's motion vectors (GBuffer.motion)
+// Properties: enabled    (bool, true)    off: this frame's reservoirs pass through
+//             maxHistory (float, 20)     previous M capped at maxHistory x current M
+// Metrics: temporalSamples (pixels with a previous sample), failedShifts, replayCollisions, truncatedReplays and
+//          per reason cut* (shaders/limits.glsl), since the last compile.
+#pragma once
+
+#include "GhostReSTIRCommon.h"
+
+namespace ghost::passes {
+
+class GhostReSTIRTemporal : public restir::GhostPass {
+public:
+    GhostReSTIRTemporal(gpu::DevicePtr device, const Properties& props);
+    std::string type() const override { return "GhostReSTIR-Temporal"; }
+    graph::RenderPassReflection reflect(const graph::CompileData& data) const override;
+    void execute(graph::RenderContext& ctx, const graph::RenderData& data) override;
+    bool renderUI(Ui& ui) override;
+    std::map<std::string, double> metrics() override;
+
+private:
+    bool mEnabled = true;
+    float mMaxHistory = 20.f;
+};
+
+}  // namespace ghost::passes

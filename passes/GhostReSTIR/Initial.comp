@@ -1,0 +1,79 @@
+#version 460
+// GhostReSTIR-Initial kernel: one null-scattering path per pixel from the shared sampler; every contribution event
+// is a candidate in primary sample space with RIS weight w = luminance(F) (F with the roulette factor: the PSS
+// source pdf of the event is the roulette's survival probability, so w = p_hat / p_source), kept by weighted
+// reservoir sampling. The reservoir stores F without the roulette factor and W = w_sum / p_hat(Y) (M = 1).
+#include "path/NullScatteringPath.glsl"
+#include "restir/GhostReservoir.glsl"
+
+layout(local_size_x = 8, local_size_y = 8) in;
+layout(set = 0, binding = 0, std430) writeonly buffer Reservoirs { GhostReservoir r[]; } gReservoirs;
+// [0] paths, [1] discarded (non-finite) candidates, [2] majorant violations, [3] [4] tentative collisions (64-bit),
+// [5 + b] paths cut by limits.glsl reason bit b.
+layout(set = 0, binding = 1, std430) buffer Stats { uint counters[5 + kCutCount]; } gStats;
+layout(push_constant) uniform Push {
+    uvec2 size;
+    uint frame;
+    uint seed;
+    uint maxBounces;
+    uint misMode;
+} pc;
+
+ReservoirStream gStream = ReservoirStream(0.0, 0.0);
+Rng gChoice;
+GhostReservoir gR;
+uint gDiscarded = 0u;
+
+bool onPathEvent(PathEvent e) {
+    if (e.type == kPathVertex) return true;
+    if (!isFiniteVec(e.F)) {
+        gDiscarded++;
+        return true;
+    }
+    float w = ghostTargetPdf(e.F);
+    if (streamCandidate(gStream, w, rngNext(gChoice))) {
+        gR.F = e.F / e.rrWeight;
+        gR.event = packReservoirEvent(e.type, e.segment, e.depth, kReservoirValid);
+        gR.collision = e.type == kPathCollisionEmission ? e.collision : 0u;
+        gR.x = e.x;
+    }
+    return true;
+}
+
+void addCount64(uint lo, uint value) {
+    if (value == 0u) return;
+    uint before = atomicAdd(gStats.counters[lo], value);
+    if (before + value < before) atomicAdd(gStats.counters[lo + 1u], 1u);
+}
+
+void main() {
+    uvec2 p = gl_GlobalInvocationID.xy;
+    if (any(greaterThanEqual(p, pc.size))) return;
+    Rng path = pathStreamSalted(p, pc.frame, 0u, pc.seed, kSaltReSTIRInitial);
+    gChoice = rngSegment(pathStreamSalted(p, pc.frame, 0u, pc.seed, kSaltReSTIRReuse), 0u);
+    gR = emptyReservoir();
+    gR.pathKey = path.key;
+    gR.settings = packReservoirSettings(pc.maxBounces, pc.misMode);
+    PathParams params;
+    params.maxBounces = pc.maxBounces, params.misMode = pc.misMode, params.regular = false, params.roulette = true;
+    PathCounters counters = PathCounters(0u, 0u);
+    traceNullScatteringPath(path, pathCameraRay(path, p, pc.size), params, counters);
+
+    gR.M = 1.0;
+    gR.pHat = ghostTargetPdf(gR.F);
+    if (gStream.wSum > 0.0 && gR.pHat > 0.0 && isFiniteVec(gR.F)) {
+        gR.W = gStream.wSum / gR.pHat;
+    } else {
+        // No contribution: an empty sample that still counts as one candidate.
+        gR.F = vec3(0.0), gR.W = 0.0, gR.pHat = 0.0;
+        gR.event = packReservoirEvent(0u, 0u, 0u, 0u);
+    }
+    gReservoirs.r[p.y * pc.size.x + p.x] = gR;
+
+    atomicAdd(gStats.counters[0], 1u);
+    if (gDiscarded > 0u) atomicAdd(gStats.counters[1], gDiscarded);
+    if (counters.violations > 0u) atomicAdd(gStats.counters[2], counters.violations);
+    addCount64(3u, counters.collisions);
+    for (uint b = 0u; b < kCutCount; ++b)
+        if ((gWalkCuts & (1u << b)) != 0u) atomicAdd(gStats.counters[5u + b], 1u);
+}

@@ -1,0 +1,134 @@
+#version 460
+// GhostReSTIR-Spatial kernel: one round of spatial reuse, pairwise MIS with the canonical sample (the pixel's own
+// reservoir) over k neighbours within a radius, each shifted here by random replay (restir/GhostShift.glsl,
+// Jacobian 1). Pair j weighs the canonical (confidence M_c / k) against neighbour j (M_j) with the balance
+// heuristic, and the pairs themselves by their confidence pi_j = (M_c / k + M_j) / (M_c + sum M_j):
+//   m_j(x_j) = pi_j M_j p_j(y_j) / (M_j p_j(y_j) + M_c / k p_c(x_j))                      (x_j = y_j replayed here)
+//   m_c(y_c) = sum_j pi_j (M_c / k) p_c(y_c) / (M_j p_j(y_c') + M_c / k p_c(y_c))          (y_c' = y_c replayed at j)
+// so that the weights of every sample sum to one. Resampling weights w = m p_c W; W_out = sum w / p_c(Y); M_out =
+// M_c + sum M_j. A neighbour outside the image or on a background pixel (no surface and no volume on its camera
+// ray) is no technique (M_j = 0); background pixels keep their own sample.
+// The host dispatches pc.phase = 0 .. k - 1 (neighbour j: two replays) and then pc.phase = k (the canonical and
+// the final weight), so no dispatch nests more than two paths inside one top-level loop (limits.glsl).
+// The running state per pixel is the output reservoir (the candidate chosen so far) and gState.
+#include "restir/GhostShift.glsl"
+#include "restir/ResamplingMis.glsl"
+
+layout(local_size_x = 8, local_size_y = 8) in;
+layout(set = 0, binding = 0, std430) readonly buffer Input { GhostReservoir r[]; } gInput;
+layout(set = 0, binding = 1, std430) buffer Output { GhostReservoir r[]; } gOutput;
+// Per pixel: x = sum of resampling weights so far, y = the canonical's MIS weight so far, z = M so far.
+layout(set = 0, binding = 2, std430) buffer State { vec4 s[]; } gState;
+layout(set = 0, binding = 3) uniform sampler2D gPosW;
+// [0] neighbour shifts tried, [1] of them failed, [2] [3] collisions (64-bit), [4 + b] replays cut (limits.glsl).
+layout(set = 0, binding = 4, std430) buffer Stats { uint counters[4 + kCutCount]; } gStats;
+layout(push_constant) uniform Push {
+    uvec2 size;
+    uint frame;
+    uint seed;
+    uint neighbours;  // k
+    float radius;     // pixels
+    uint round;
+    uint phase;       // 0 .. k - 1: neighbour `phase`; k: the canonical and the final weight
+} pc;
+
+// No surface under the pixel and no volume on its camera ray: nothing to reuse.
+bool isBackground(uvec2 pixel) {
+    if (texelFetch(gPosW, ivec2(pixel), 0).w >= 0.0) return false;
+    Ray ray = cameraRay(gScene.camera, (vec2(pixel) + 0.5) * gScene.camera.resolution / vec2(pc.size));
+    float t0, t1;
+    for (uint v = 0u; v < gScene.volumeCount; ++v)
+        if (volumeClipRay(sceneVolume(v), ray, t0, t1)) return false;
+    return true;
+}
+
+// Neighbour j of pixel p this frame and round (uniform on the disk of radius pc.radius, never p itself), and its
+// confidence (0: no technique).
+uvec2 neighbourPixel(uvec2 p, uint j, out float M_j) {
+    Rng r = rngSegment(pathStreamSalted(p, pc.frame, 2u + pc.round, pc.seed, kSaltReSTIRReuse), 1u + j);
+    vec2 u = rngNext2(r);
+    float radius = max(1.0, pc.radius * sqrt(u.x)), phi = 2.0 * kPi * u.y;
+    ivec2 n = ivec2(floor(vec2(p) + 0.5 + radius * vec2(cos(phi), sin(phi))));
+    M_j = 0.0;
+    if (any(lessThan(n, ivec2(0))) || any(greaterThanEqual(n, ivec2(pc.size))) || all(equal(uvec2(n), p))) return p;
+    if (isBackground(uvec2(n))) return p;
+    M_j = gInput.r[uint(n.y) * pc.size.x + uint(n.x)].M;
+    return uvec2(n);
+}
+
+void main() {
+    uvec2 p = gl_GlobalInvocationID.xy;
+    if (any(greaterThanEqual(p, pc.size))) return;
+    uint index = p.y * pc.size.x + p.x;
+    GhostReservoir c = gInput.r[index];
+    if (isBackground(p)) {
+        if (pc.phase == pc.neighbours) gOutput.r[index] = c;
+        return;
+    }
+    // Confidences of every technique (each dispatch recomputes the same neighbours).
+    float Ms[8];
+    uvec2 ns[8];
+    float M_sum = c.M;
+    for (uint j = 0u; j < pc.neighbours; ++j) {
+        ns[j] = neighbourPixel(p, j, Ms[j]);
+        M_sum += Ms[j];
+    }
+    vec4 state = pc.phase == 0u ? vec4(0.0, 0.0, c.M, 0.0) : gState.s[index];
+    Rng choice = rngSegment(pathStreamSalted(p, pc.frame, 2u + pc.round, pc.seed, kSaltReSTIRReuse), 100u + pc.phase);
+    ReservoirStream s = ReservoirStream(state.x, 0.0);
+    PathCounters counters = PathCounters(0u, 0u);
+
+    if (pc.phase < pc.neighbours) {
+        uint j = pc.phase;
+        float M_j = Ms[j];
+        if (M_j > 0.0) {
+            GhostReservoir nb = gInput.r[ns[j].y * pc.size.x + ns[j].x];
+            // Replays: 0 the neighbour's sample here; 1 the canonical sample at the neighbour.
+            vec3 F_xj = vec3(0.0), x_j = vec3(0.0);
+            float pj_yc = 0.0;
+            [[dont_unroll]] for (uint job = 0u; job < 2u; ++job) {
+                bool neighbourJob = job == 0u;
+                if (!(neighbourJob ? reservoirValid(nb) : reservoirValid(c))) continue;
+                vec3 x;
+                vec3 F = ghostReplay(neighbourJob ? nb : c, neighbourJob ? p : ns[j], pc.size, false, counters, x);
+                if (neighbourJob) F_xj = F, x_j = x;
+                else pj_yc = ghostTargetPdf(F);
+            }
+            float pc_xj = ghostTargetPdf(F_xj);
+            float m_j = reservoirValid(nb) ? pairwiseNeighbourWeight(c.M, pc.neighbours, M_j, M_sum, nb.pHat, pc_xj) : 0.0;
+            if (streamCandidate(s, m_j * pc_xj * nb.W, rngNext(choice))) {
+                GhostReservoir chosen = nb;
+                chosen.F = F_xj, chosen.x = x_j;
+                gOutput.r[index] = chosen;
+            }
+            state.y += pairwiseCanonicalTerm(c.M, pc.neighbours, M_j, M_sum, c.pHat, pj_yc);
+            state.z += M_j;
+            if (reservoirValid(nb)) {
+                atomicAdd(gStats.counters[0], 1u);
+                if (!(pc_xj > 0.0)) atomicAdd(gStats.counters[1], 1u);
+            }
+        } else {
+            // Not a technique: its pair's share goes to the canonical.
+            state.y += pairwiseCanonicalTerm(c.M, pc.neighbours, 0.0, M_sum, c.pHat, 0.0);
+        }
+        state.x = s.wSum;
+        gState.s[index] = state;
+    } else {
+        // The canonical sample, then the final weight.
+        GhostReservoir out_ = gOutput.r[index];
+        if (state.x == 0.0) out_ = c;  // no neighbour chosen yet (or none)
+        if (streamCandidate(s, state.y * c.pHat * c.W, rngNext(choice))) out_ = c;
+        out_.M = state.z;
+        out_.pHat = ghostTargetPdf(out_.F);
+        out_.W = out_.pHat > 0.0 ? s.wSum / out_.pHat : 0.0;
+        if (!(out_.W > 0.0) || !isFiniteVec(out_.F)) {
+            out_.W = 0.0, out_.F = vec3(0.0), out_.pHat = 0.0;
+            setReservoirFlag(out_, kReservoirValid, false);
+        }
+        gOutput.r[index] = out_;
+    }
+    uint before = atomicAdd(gStats.counters[2], counters.collisions);
+    if (before + counters.collisions < before) atomicAdd(gStats.counters[3], 1u);
+    for (uint b = 0u; b < kCutCount; ++b)
+        if ((gWalkCuts & (1u << b)) != 0u) atomicAdd(gStats.counters[4u + b], 1u);
+}

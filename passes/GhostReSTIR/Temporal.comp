@@ -1,0 +1,91 @@
+#version 460
+// GhostReSTIR-Temporal kernel: combines this frame's reservoir of each pixel with last frame's reservoir of the
+// pixel it reprojects to (the G-buffer's motion vector), shifted into this pixel's domain by random replay
+// (restir/GhostShift.glsl; Jacobian 1). Generalized balance heuristic over {current, previous} with confidences
+// M_c and M_p = min(M_prev, cap * M_c):
+//   m_c(y_c) = M_c p_c(y_c) / (M_c p_c(y_c) + M_p p_p(y_c)),  m_p(x_p) = M_p p_p(y_p) / (M_c p_c(x_p) + M_p p_p(y_p))
+// with x_p the previous sample replayed here under this frame's camera. The previous domain's target p_p is
+// evaluated by replay from the previous pixel under last frame's camera and this frame's volume (ALGORITHMS.md
+// section 4, [open]: no history of the density is kept; both weights use the same p_p, so they sum to one and the
+// estimate stays unbiased). For a static volume p_p(y_p) is the stored target; pc.reevaluatePrevious replays it.
+// The replays run one per iteration of a [[dont_unroll]] loop: one copy of the path code in the kernel.
+#include "restir/GhostShift.glsl"
+#include "restir/ResamplingMis.glsl"
+
+layout(local_size_x = 8, local_size_y = 8) in;
+// This frame's reservoirs, combined in place (each thread reads and writes its own pixel only).
+layout(set = 0, binding = 0, std430) buffer Current { GhostReservoir r[]; } gCurrent;
+layout(set = 0, binding = 1, std430) readonly buffer Previous { GhostReservoir r[]; } gPrevious;
+layout(set = 0, binding = 3) uniform sampler2D gMotion;
+// [0] pixels with a previous sample, [1] shifts of the previous sample that failed, [2] [3] collisions (64-bit),
+// [4 + b] replays cut by limits.glsl reason bit b.
+layout(set = 0, binding = 4, std430) buffer Stats { uint counters[4 + kCutCount]; } gStats;
+layout(push_constant) uniform Push {
+    uvec2 size;
+    uint frame;
+    uint seed;
+    uint historyValid;
+    uint reevaluatePrevious;  // 1: replay p_p(y_p) (the volume changes between frames)
+    float maxHistory;         // previous M capped at maxHistory * M_c
+} pc;
+
+void main() {
+    uvec2 p = gl_GlobalInvocationID.xy;
+    if (any(greaterThanEqual(p, pc.size))) return;
+    uint index = p.y * pc.size.x + p.x;
+    GhostReservoir c = gCurrent.r[index];
+    vec2 prevPos = vec2(p) + 0.5 + texelFetch(gMotion, ivec2(p), 0).xy;
+    ivec2 q = ivec2(floor(prevPos));
+    if (pc.historyValid == 0u || any(lessThan(q, ivec2(0))) || any(greaterThanEqual(q, ivec2(pc.size)))) {
+        return;
+    }
+    GhostReservoir prev = gPrevious.r[uint(q.y) * pc.size.x + uint(q.x)];
+    float M_c = c.M, M_p = min(prev.M, pc.maxHistory * c.M);
+    PathCounters counters = PathCounters(0u, 0u);
+
+    // Replays: 0 the previous sample here (x_p); 1 the current sample at the previous pixel, last frame's camera;
+    // 2 the previous sample at its own pixel, last frame's camera (only when the volume changed).
+    vec3 F_xp = vec3(0.0), xAt = vec3(0.0), x0 = vec3(0.0);
+    float pp_yc = 0.0, pp_yp = prev.pHat;
+    bool prevValid = reservoirValid(prev), curValid = reservoirValid(c);
+    uint jobs = pc.reevaluatePrevious != 0u ? 3u : 2u;
+    [[dont_unroll]] for (uint job = 0u; job < jobs; ++job) {
+        bool usePrev = job != 1u;
+        if (!(usePrev ? prevValid : curValid)) continue;
+        vec3 x;
+        vec3 F = ghostReplay(usePrev ? prev : c, job == 0u ? p : uvec2(q), pc.size, job != 0u, counters, x);
+        if (job == 0u) F_xp = F, x0 = x;
+        else if (job == 1u) pp_yc = ghostTargetPdf(F);
+        else pp_yp = ghostTargetPdf(F);
+    }
+    float pc_xp = ghostTargetPdf(F_xp);
+
+    // Resampling weights and the choice.
+    Rng choice = rngSegment(pathStreamSalted(p, pc.frame, 1u, pc.seed, kSaltReSTIRReuse), 0u);
+    float m_c = balanceWeight2(M_c, c.pHat, M_p, pp_yc);
+    float m_p = prevValid ? balanceWeight2(M_p, pp_yp, M_c, pc_xp) : 0.0;
+    ReservoirStream s = ReservoirStream(0.0, 0.0);
+    GhostReservoir out_ = c;
+    streamCandidate(s, m_c * c.pHat * c.W, rngNext(choice));
+    if (streamCandidate(s, m_p * pc_xp * prev.W, rngNext(choice))) {
+        out_ = prev;
+        out_.F = F_xp, out_.x = x0;
+    }
+    out_.M = M_c + M_p;
+    out_.pHat = ghostTargetPdf(out_.F);
+    out_.W = out_.pHat > 0.0 ? s.wSum / out_.pHat : 0.0;
+    if (!(out_.W > 0.0) || !isFiniteVec(out_.F)) {
+        out_.W = 0.0, out_.F = vec3(0.0), out_.pHat = 0.0;
+        setReservoirFlag(out_, kReservoirValid, false);
+    }
+    bool failed = prevValid && !(pc_xp > 0.0);
+    setReservoirFlag(out_, kReservoirShiftFailed, failed);
+    gCurrent.r[index] = out_;
+
+    if (prevValid) atomicAdd(gStats.counters[0], 1u);
+    if (failed) atomicAdd(gStats.counters[1], 1u);
+    uint before = atomicAdd(gStats.counters[2], counters.collisions);
+    if (before + counters.collisions < before) atomicAdd(gStats.counters[3], 1u);
+    for (uint b = 0u; b < kCutCount; ++b)
+        if ((gWalkCuts & (1u << b)) != 0u) atomicAdd(gStats.counters[4u + b], 1u);
+}

@@ -1,0 +1,198 @@
+// GhostReSTIRTest: Ghost ReSTIR (passes/GhostReSTIR) is right (ALGORITHMS.md section 6):
+// - unbiased: the image mean of spatial-only reuse, and of temporal + spatial reuse on a static scene, equals the
+//   Null-Scattering PathTracer's mean on a heterogeneous anisotropic medium under a quad light and under a sky;
+// - a partition of unity: the resampling MIS weights (shaders/restir/ResamplingMis.glsl) of all techniques sum to
+//   one for every sample some technique can produce (random confidences and targets, zeros included);
+// - consistent: the target stored by every stage equals the target replayed at shading (Shade's verifyTarget), on
+//   every shipped scene, with no non-finite estimate and no path or replay cut short.
+// Statistics: spatial-only frames are independent, so the per-frame image means give the standard error; with
+// temporal reuse frames are correlated, so independent runs (different seeds) give it. Each check is |difference|
+// < 4 combined standard errors (about 99.99% two-sided for normal means) plus 1e-3 absolute. Seeds are fixed.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstring>
+
+#include "GpuTestEnv.h"
+#include "PassLibrary.h"
+#include "PathTracerScenes.h"
+#include "scene/SceneGpu.h"
+
+using namespace ghost;
+using namespace ghost::test;
+namespace fs = std::filesystem;
+
+namespace {
+
+constexpr uint32_t kRes = 16;
+
+fs::path restirBlob() {
+    static fs::path p = writeVdb("restir_blob.vdb", {"density"}, 16, [](const std::string&, int i, int j, int k) {
+        return 0.5f + 0.45f * std::sin(0.7f * float(i)) * std::cos(0.5f * float(j)) * std::sin(0.9f * float(k) + 0.3f);
+    });
+    return p;
+}
+
+std::string restirScene(const std::string& lighting) {
+    return "{\"camera\": {\"position\": [0.0, 0.3, 2.6], \"target\": [0.0, 0.0, 0.0], \"fovY\": 28},\n"
+           "\"volumes\": [{\"name\": \"blob\", \"file\": \"" + restirBlob().string() +
+           "\", \"transform\": {\"scale\": 0.0625, \"translate\": [-0.46875, -0.46875, -0.46875]}, \"densityScale\": 4.0, "
+           "\"albedo\": [0.9, 0.7, 0.5], \"anisotropy\": 0.6}],\n" + lighting +
+           ",\n\"render\": {\"resolution\": [16, 16], \"maxBounces\": 3}\n}\n";
+}
+
+const char* kQuadLight =
+    R"("lights": [{"type": "quad", "position": [0.0, 0.75, 0.0], "u": [0.5, 0.0, 0.0], "v": [0.0, 0.0, 0.5], "radiance": [12, 12, 12]}])";
+
+// The Ghost ReSTIR graph of graphs/ghost_restir.json without accumulation (output: Shade.color).
+graph::RenderGraph ghostGraph(bool temporal, bool spatial, bool verify) {
+    passes::registerBuiltinPasses();
+    graph::RenderGraph g("ghost_restir_test");
+    g.addPass("GBuffer", "GBuffer", Properties());
+    g.addPass("Initial", "GhostReSTIR-Initial", Properties());
+    Properties sp;
+    sp.set("neighbours", 3u);
+    sp.set("radius", 5.0f);
+    sp.set("enabled", spatial);
+    g.addPass("Spatial", "GhostReSTIR-Spatial", sp);
+    Properties sh;
+    sh.set("verifyTarget", verify);
+    g.addPass("Shade", "GhostReSTIR-Shade", sh);
+    g.addEdge("GBuffer.posW", "Spatial.posW");
+    if (temporal) {
+        g.addPass("Temporal", "GhostReSTIR-Temporal", Properties());
+        g.addEdge("GBuffer.motion", "Temporal.motion");
+        g.addEdge("Initial.reservoirs", "Temporal.reservoirs");
+        g.addEdge("Temporal.reservoirs", "Spatial.reservoirs");
+        g.addEdge("Spatial.reused", "Temporal.prevReservoirs", true);
+    } else {
+        g.addEdge("Initial.reservoirs", "Spatial.reservoirs");
+    }
+    g.addEdge("Spatial.reused", "Shade.reservoirs");
+    g.markOutput("Shade.color");
+    return g;
+}
+
+double imageMean(const Image& img) {
+    double s = 0;
+    for (uint32_t y = 0; y < img.height; ++y)
+        for (uint32_t x = 0; x < img.width; ++x) {
+            const float* p = img.pixel(x, y);
+            s += (double(p[0]) + double(p[1]) + double(p[2])) / 3.0;
+        }
+    return s / double(img.width * img.height);
+}
+
+void expectClean(const GraphRender& r) {
+    for (const auto& [key, value] : r.metrics) {
+        const bool counter = key.find("truncated") != std::string::npos || key.find("cut") != std::string::npos ||
+                             key.find("discarded") != std::string::npos || key.find("Mismatches") != std::string::npos ||
+                             key.find("nonFinite") != std::string::npos || key.find("majorantViolations") != std::string::npos;
+        if (counter) {
+            EXPECT_EQ(value, 0.0) << key;
+        }
+    }
+}
+
+void expectSameMean(const SampleStats& a, const SampleStats& b, const std::string& what) {
+    const double se = std::sqrt(a.stdError * a.stdError + b.stdError * b.stdError);
+    EXPECT_LT(std::abs(a.mean - b.mean), 4.0 * se + 1e-3)
+        << what << ": ReSTIR " << a.mean << " +- " << a.stdError << ", PathTracer " << b.mean << " +- " << b.stdError;
+    std::printf("[ stats    ] %s: ReSTIR %.5f +- %.5f (n %zu), PathTracer %.5f +- %.5f (n %zu), z = %.2f\n", what.c_str(),
+                a.mean, a.stdError, a.n, b.mean, b.stdError, b.n, (a.mean - b.mean) / se);
+}
+
+SampleStats pathTracerMean(Scene& scene, uint32_t frames) {
+    Properties p;
+    p.set("spp", 8u);
+    RenderResult pt = renderPathTracer(scene, p, frames, 91);
+    EXPECT_EQ(pt.truncatedPaths, 0.0);
+    std::vector<double> means;
+    for (const Image& img : pt.frames) means.push_back(imageMean(img));
+    return sampleStats(means);
+}
+
+class GhostReSTIRTest : public GpuTest {};
+
+}  // namespace
+
+// The pairwise (spatial) and two-technique balance (temporal) weights sum to one, to float precision.
+TEST_F(GhostReSTIRTest, ResamplingWeightsAreAPartitionOfUnity) {
+    const uint32_t count = 65536;
+    auto kernel = gpu::ComputePipeline::create(
+        device, {fs::path(GHOST_SOURCE_DIR) / "tests/pathtracer/kernels/MisPartition.comp", {}, {}, true}, "MisPartition");
+    auto out = device->createBuffer({count * 8, gpu::MemoryType::DeviceLocal, "sums"});
+    gpu::ShaderVars vars(kernel);
+    vars["Out"] = out;
+    vars["pc"]["count"] = count;
+    auto cmd = device->createCommandList("mis partition");
+    cmd->dispatchThreads(vars, count);
+    device->submitAndWait(*cmd);
+    std::vector<float> sums(2 * count);
+    std::memcpy(sums.data(), device->readback(*out).data(), sums.size() * 4);
+    int checked[2] = {0, 0};
+    double worst[2] = {0, 0};
+    for (uint32_t i = 0; i < count; ++i)
+        for (int t = 0; t < 2; ++t) {
+            const float s = sums[2 * i + t];
+            if (s < 0) continue;
+            ++checked[t];
+            worst[t] = std::max(worst[t], std::abs(double(s) - 1.0));
+        }
+    std::printf("[ stats    ] pairwise: %d samples, max |sum - 1| %.2e; balance: %d samples, max %.2e\n", checked[0], worst[0],
+                checked[1], worst[1]);
+    EXPECT_GT(checked[0], int(count / 2));
+    EXPECT_GT(checked[1], int(count / 2));
+    EXPECT_LT(worst[0], 1e-5);
+    EXPECT_LT(worst[1], 1e-5);
+}
+
+// Spatial reuse only: every frame is an independent estimate of the image.
+TEST_F(GhostReSTIRTest, SpatialReuseIsUnbiased) {
+    struct Case {
+        const char* name;
+        std::string lighting;
+    } cases[] = {{"quad light", kQuadLight}, {"sky", R"("environment": {"color": [0.6, 0.7, 1.0]})"}};
+    for (const Case& c : cases) {
+        SCOPED_TRACE(c.name);
+        auto scene = loadGpuScene(writeScene(std::string("restir_spatial_") + c.name[0] + ".json", restirScene(c.lighting)), kRes, kRes);
+        graph::RenderGraph g = ghostGraph(false, true, false);
+        GraphRender r = renderGraph(*scene, g, "Shade.color", 48, 5);
+        expectClean(r);
+        EXPECT_GT(r.metrics["Spatial.neighbourShifts"], 0.0);
+        std::vector<double> means;
+        for (const Image& img : r.frames) means.push_back(imageMean(img));
+        expectSameMean(sampleStats(means), pathTracerMean(*scene, 24), std::string("spatial reuse, ") + c.name);
+    }
+}
+
+// Temporal + spatial reuse on a static scene: independent runs (seeds) of 6 frames; the statistic of a run is
+// the mean of its last 4 frames (the first two build up history).
+TEST_F(GhostReSTIRTest, TemporalAndSpatialReuseIsUnbiasedOnAStaticScene) {
+    auto scene = loadGpuScene(writeScene("restir_temporal.json", restirScene(kQuadLight)), kRes, kRes);
+    std::vector<double> runs;
+    double temporalSamples = 0;
+    for (uint32_t seed = 0; seed < 16; ++seed) {
+        graph::RenderGraph g = ghostGraph(true, true, false);
+        GraphRender r = renderGraph(*scene, g, "Shade.color", 6, 100 + seed);
+        expectClean(r);
+        temporalSamples += r.metrics["Temporal.temporalSamples"];
+        double s = 0;
+        for (size_t f = 2; f < r.frames.size(); ++f) s += imageMean(r.frames[f]);
+        runs.push_back(s / double(r.frames.size() - 2));
+    }
+    EXPECT_GT(temporalSamples, 0.0) << "temporal reuse never found a previous sample";
+    expectSameMean(sampleStats(runs), pathTracerMean(*scene, 24), "temporal + spatial reuse");
+}
+
+// The target each stage stored is the one a replay at shading finds, on every shipped scene (32x32, 3 frames, the
+// full graph with verifyTarget); no estimate is non-finite and nothing is cut short.
+TEST_F(GhostReSTIRTest, StoredTargetsMatchReplayOnShippedScenes) {
+    forEachShippedScene(32, 32, [](Scene& scene) {
+        graph::RenderGraph g = ghostGraph(true, true, true);
+        GraphRender r = renderGraph(scene, g, "Shade.color", 3, 7);
+        expectClean(r);
+        EXPECT_GT(r.metrics["Shade.verifiedSamples"], 0.0);
+        expectFiniteAndLit(r.frames);
+    });
+}
