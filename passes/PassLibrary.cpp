@@ -4,6 +4,7 @@
 #include "Blur/Blur.h"
 #include "ErrorMeasure/ErrorMeasure.h"
 #include "GBuffer/GBuffer.h"
+#include "ImageSource/ImageSource.h"
 #include "PathTracer/PathTracer.h"
 #include "SceneDebug/SceneDebug.h"
 #include "TestPattern/TestPattern.h"
@@ -19,6 +20,7 @@ void registerBuiltinPasses(graph::PassRegistry& r) {
     r.add<ToneMapper>("ToneMapper", "exposure, tone curve (linear, Reinhard, ACES) and sRGB to an 8-bit display image");
     r.add<GBuffer>("GBuffer", "primary surfaces through the BVH: position, normals, material id, view direction, motion");
     r.add<PathTracer>("PathTracer", "null-scattering volumetric path tracer (delta/ratio tracking, NEE/phase MIS): the reference");
+    r.add<ImageSource>("ImageSource", "an image from an EXR file or from code, e.g. to measure or tone-map it");
     r.add<ErrorMeasure>("ErrorMeasure", "per-pixel error against a reference, and MAPE / relative MSE");
 }
 

@@ -19,6 +19,8 @@ PACKAGES=(
   libglfw3-dev libimgui-dev
   # tests (GoogleTest, a virtual display for the editor tests)
   googletest libgtest-dev xvfb xauth
+  # ghost-compare's report: plots (matplotlib, run by the system python3), and the headless browser its test uses
+  python3-matplotlib chromium
 )
 
 missing=()

@@ -8,9 +8,34 @@ if(NOT GHOST_GIT_COMMIT)
   set(GHOST_GIT_COMMIT "unknown")
 endif()
 
+# What the headless programs share: graph and scene set-up, scene animation, metrics, previews.
+add_library(ghost_app_render STATIC common/RenderSetup.cpp)
+target_link_libraries(ghost_app_render PUBLIC ghost_graph ghost_scene_gpu PRIVATE ghost_warnings)
+
 add_executable(ghost-render render/GhostRender.cpp)
-target_link_libraries(ghost-render PRIVATE ghost_passes ghost_graph ghost_warnings)
+target_link_libraries(ghost-render PRIVATE ghost_app_render ghost_passes ghost_graph ghost_warnings)
 target_compile_definitions(ghost-render PRIVATE GHOST_GIT_COMMIT="${GHOST_GIT_COMMIT}")
+
+# ghost-compare: methods side by side against a reference, and the report. Its parts are a library the tests use.
+add_library(ghost_compare STATIC
+  compare/CompareOptions.cpp
+  compare/Comparison.cpp
+  compare/EqualTime.cpp
+  compare/Evaluator.cpp
+  compare/GraphRun.cpp
+  compare/Plots.cpp
+  compare/Reference.cpp
+  compare/ReportHtml.cpp
+  compare/ReportImages.cpp
+  compare/Results.cpp
+  compare/SceneAssets.cpp
+)
+target_include_directories(ghost_compare PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/compare)
+target_link_libraries(ghost_compare PUBLIC ghost_app_render ghost_passes PRIVATE ghost_warnings)
+add_executable(ghost-compare compare/GhostCompare.cpp)
+target_link_libraries(ghost-compare PRIVATE ghost_compare ghost_warnings)
+target_compile_definitions(ghost-compare PRIVATE GHOST_GIT_COMMIT="${GHOST_GIT_COMMIT}"
+                           GHOST_REFERENCE_CACHE_DIR="${CMAKE_BINARY_DIR}/reference-cache")
 
 # The editor. Its window-free parts (options, camera, GPU scope timer) are a library the
 # tests use; the program itself needs GLFW and Dear ImGui (ghost_present, built with GHOST_BUILD_EDITOR).

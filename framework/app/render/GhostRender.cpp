@@ -6,17 +6,15 @@
 #include <filesystem>
 #include <unistd.h>
 
-#include "app/SceneCut.h"
+#include "app/common/RenderSetup.h"
 #include "core/Cli.h"
 #include "core/Error.h"
 #include "core/File.h"
 #include "core/Image.h"
 #include "core/Log.h"
 #include "core/Profiler.h"
-#include "graph/GraphFile.h"
 #include "graph/GraphRunner.h"
 #include "scene/Scene.h"
-#include "scene/SceneGpu.h"
 #include "PassLibrary.h"
 
 using namespace ghost;
@@ -34,29 +32,6 @@ struct Options {
     bool validation = false, listPasses = false, dumpPlan = false, warmupGiven = false, resGiven = false, timeGiven = false;
 };
 
-// --spp N sets the "spp" property of every pass that has one.
-void applySpp(graph::RenderGraph& graph, uint32_t spp) {
-    int applied = 0;
-    for (auto& node : graph.passes()) {
-        Properties p = graph.currentProperties(node);
-        if (!p.has("spp")) continue;
-        p.set("spp", spp);
-        graph.setPassProperties(node.name, p);
-        ++applied;
-    }
-    if (!applied) log::warn("--spp ", spp, ": no pass in ", graph.label(), " has an 'spp' property; ignored");
-}
-
-std::string previewName(const std::string& output) { return output + ".png"; }
-
-void writePreview(const fs::path& path, const Image& img, bool displayReferred) {
-    Image p = img;
-    if (!displayReferred)
-        for (size_t i = 0; i < p.rgba.size(); ++i)
-            if (i % 4 != 3) p.rgba[i] = linearToSrgb(p.rgba[i]);
-    writePng(path, p);
-}
-
 int run(const Options& o) {
     if (o.listPasses) {
         std::printf("pass types:\n");
@@ -69,9 +44,7 @@ int run(const Options& o) {
     if (o.timeGiven && !(o.time >= 0.f)) fail("option --time: expected a non-negative number of seconds, got ", o.time);
     std::vector<PropertyOverride> overrides;
     for (const auto& s : o.sets) overrides.push_back(parsePropertyOverride(s));
-    graph::RenderGraph graph = graph::loadGraph(o.graphFile);
-    if (o.spp) applySpp(graph, o.spp);
-    for (const auto& ov : overrides) graph.overrideProperty(ov);  // after --spp: the specific one wins
+    graph::RenderGraph graph = app::loadConfiguredGraph(o.graphFile, o.spp, overrides);
 
     gpu::DeviceDesc desc;
     desc.nameFilter = o.deviceName;
@@ -83,13 +56,8 @@ int run(const Options& o) {
     std::unique_ptr<Scene> scene;
     Resolution res = o.res;
     if (!o.sceneFile.empty()) {
-        SceneLoadOptions lo;
-        lo.volume.waitForFrames = true;
-        lo.volume.maxGridBytes = device->info().maxStorageBufferRange;
-        scene = Scene::load(o.sceneFile, lo);
-        if (!o.resGiven) res = {scene->desc().render.width, scene->desc().render.height};
-        scene->camera().setResolution(res.width, res.height);
-        SceneGpu::attach(device, *scene);
+        scene = app::loadSceneOnDevice(device, o.sceneFile, o.resGiven ? &o.res : nullptr);
+        if (!o.resGiven) res = app::sceneResolution(*scene);
     }
 
     Profiler profiler;
@@ -100,10 +68,8 @@ int run(const Options& o) {
     profiler.setMetadata("graph_file", o.graphFile);
     profiler.setMetadata("scene", o.sceneFile);
     profiler.setMetadata("resolution", {res.width, res.height});
-    profiler.setMetadata("device", device->info().name);
-    profiler.setMetadata("driver", device->info().driverName + " " + device->info().driverInfo);
     profiler.setMetadata("seed", o.seed);
-    profiler.setMetadata("commit", GHOST_GIT_COMMIT);
+    app::setDeviceMetadata(profiler, *device, GHOST_GIT_COMMIT);
 
     graph::GraphRunner runner(device, graph, &profiler);
     runner.setResolution(res.width, res.height);
@@ -116,17 +82,14 @@ int run(const Options& o) {
 
     const bool tty = ::isatty(STDERR_FILENO);
     auto start = std::chrono::steady_clock::now();
-    SceneCutDetector cuts;
+    app::SceneAnimator animator;
     for (uint32_t f = 0; f < o.frames; ++f) {
         auto t0 = std::chrono::steady_clock::now();
         if (scene) {
             // Accumulating passes average over every frame they see: an animated scene accumulates across its
             // motion unless --time fixes the instant, and temporal history follows the motion. Only a cut (a
             // sequence looping back) resets history, and with it accumulation.
-            const double time = o.timeGiven ? double(o.time) : double(f) / double(o.fps);
-            scene->gpu()->update(scene->update(time, f));
-            runner.setTime(time);
-            if (cuts.update(*scene)) runner.resetHistory();
+            animator.advance(*scene, runner, o.timeGiven ? double(o.time) : double(f) / double(o.fps), f);
         }
         runner.renderFrame();
         double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
@@ -141,11 +104,10 @@ int run(const Options& o) {
 
     // Measurements (e.g. ErrorMeasure's MAPE) of the last frame.
     nlohmann::json metrics = nlohmann::json::object();
-    for (const auto& pp : runner.plan()->passes())
-        for (const auto& [key, value] : pp.pass->metrics()) {
-            metrics[pp.name + "." + key] = value;
-            std::printf("%s.%s = %.6g\n", pp.name.c_str(), key.c_str(), value);
-        }
+    for (const auto& [key, value] : app::planMetrics(*runner.plan())) {
+        metrics[key] = value;
+        std::printf("%s = %.6g\n", key.c_str(), value);
+    }
     if (!metrics.empty()) profiler.setMetadata("metrics", metrics);
 
     ensureDirectory(o.outDir);
@@ -156,9 +118,8 @@ int run(const Options& o) {
         writeExr(exr, img);
         std::printf("wrote %s\n", exr.string().c_str());
         if (i == 0) {
-            const bool display = runner.plan()->outputTexture(outputs[i])->format() == gpu::Format::RGBA8Unorm;
-            fs::path png = fs::path(o.outDir) / previewName(outputs[i]);
-            writePreview(png, img, display);
+            fs::path png = fs::path(o.outDir) / (outputs[i] + ".png");
+            app::writePreview(png, img, app::isDisplayOutput(*runner.plan(), outputs[i]));
             std::printf("wrote %s\n", png.string().c_str());
         }
     }

@@ -1,0 +1,209 @@
+#include "Comparison.h"
+
+#include <cstdio>
+
+#include "SceneAssets.h"
+#include "app/common/RenderSetup.h"
+#include "core/Error.h"
+#include "core/File.h"
+#include "graph/GraphFile.h"
+
+namespace ghost::compare {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+const char* kPerFrameOption = "ghost-compare: the per-frame estimate is measured (Accumulate.mode=off)";
+
+std::vector<std::string> samplerPasses(graph::RenderGraph& g) {
+    std::vector<std::string> names;
+    for (const auto& node : g.passes())
+        if (g.currentProperties(node).has("spp")) names.push_back(node.name);
+    return names;
+}
+
+std::string frameName(uint32_t f) {
+    char buf[32];
+    std::snprintf(buf, sizeof(buf), "frame_%03u.exr", f);
+    return buf;
+}
+
+}  // namespace
+
+Comparison::Comparison(CompareOptions options, std::vector<MethodSpec> methods, std::vector<PropertyOverride> overrides)
+    : mOptions(std::move(options)), mMethods(std::move(methods)), mOverrides(std::move(overrides)) {}
+
+Comparison::~Comparison() = default;
+
+graph::RenderGraph Comparison::methodGraph(const MethodSpec& m, uint32_t spp) const {
+    graph::RenderGraph g = graph::loadGraph(m.file);
+    for (const auto& node : g.passes())
+        if (node.type == "Accumulate") g.overrideProperty({node.name, "mode", "off", kPerFrameOption});
+    if (spp) app::applySpp(g, spp);
+    for (const auto& ov : mOverrides)
+        if (g.findPass(ov.pass)) g.overrideProperty(ov);  // the specific one wins over --spp and the above
+    return g;
+}
+
+void Comparison::prepare() {
+    // Every --set must reach a pass of some method graph.
+    for (const auto& ov : mOverrides) {
+        bool found = false;
+        std::string passes;
+        for (const auto& m : mMethods) {
+            graph::RenderGraph g = graph::loadGraph(m.file);
+            found |= g.findPass(ov.pass) != nullptr;
+            passes += (passes.empty() ? "" : "; ") + m.name + ": " + g.passNames();
+        }
+        if (!found) fail(ov.option, ": no method graph has a pass '", ov.pass, "' (", passes, ")");
+    }
+    gpu::DeviceDesc desc;
+    desc.nameFilter = mOptions.deviceName;
+    mDevice = gpu::Device::create(desc);
+    std::fprintf(stderr, "ghost-compare: device %s\n", mDevice->info().name.c_str());
+    if (mOptions.reference != "auto") loadReferenceFile(mOptions.reference, mOptions.res);
+    else graph::loadGraph(fs::path(GHOST_SOURCE_DIR) / "graphs/reference.json");
+    // Compiling every graph on every scene builds the passes: a property a pass refuses fails here.
+    for (const auto& file : mOptions.scenes) {
+        auto scene = app::loadSceneOnDevice(mDevice, file, &mOptions.res);
+        for (const auto& m : mMethods) {
+            graph::RenderGraph g = methodGraph(m, isNullScattering(m) ? 1 : 0);
+            graph::GraphRunner runner(mDevice, g);
+            runner.setResolution(mOptions.res.width, mOptions.res.height);
+            runner.setScene(scene.get());
+            measuredOutput(runner.compile(), g);
+        }
+    }
+    mEvaluator = std::make_unique<Evaluator>(mDevice, mOptions.res, mOptions.exposure);
+}
+
+uint32_t Comparison::chooseEqualTimeSpp(SceneResult& sr, Scene& scene, const MethodSpec& m) {
+    EqualTimeChoice& choice = sr.equalTime;
+    for (const auto& other : sr.methods)
+        if (other.name != m.name && other.medianGpuMs > 0) {
+            choice.matched = other.name;
+            choice.targetMs = other.medianGpuMs;
+            break;
+        }
+    if (choice.matched.empty()) {
+        std::fprintf(stderr, "  %s/%s: no other method to match in time: 1 path per pixel\n", sr.name.c_str(),
+                     m.name.c_str());
+        return choice.spp = 1;
+    }
+    auto calibrate = [&](uint32_t spp) {
+        graph::RenderGraph g = methodGraph(m, spp);
+        GraphRunRequest req;
+        req.times.assign(4, sr.times.front());
+        req.seed = mOptions.seed + 7919;  // calibration images are thrown away
+        req.readEveryFrame = false;
+        req.label = sr.name + "/" + m.name + " calibration at " + std::to_string(spp) + " spp";
+        auto run = runGraph(mDevice, scene, g, mOptions.res, req);
+        choice.calibrations.push_back(calibrationOf(run.timings, samplerPasses(g), spp));
+        return choice.calibrations.back();
+    };
+    Calibration c1 = calibrate(1);
+    uint32_t n = sppForTime(choice.targetMs, c1.overheadMs, c1.samplerMs);
+    if (n > 1) {
+        Calibration cn = calibrate(n);
+        n = sppForTime(choice.targetMs, c1.overheadMs, cn.samplerMs / double(cn.spp));
+    }
+    std::fprintf(stderr, "  %s/%s: equal time with %s (%.2f ms GPU per frame): %u paths per pixel\n",
+                 sr.name.c_str(), m.name.c_str(), choice.matched.c_str(), choice.targetMs, n);
+    return choice.spp = n;
+}
+
+MethodResult Comparison::renderMethod(SceneResult& sr, Scene& scene, const MethodSpec& m, uint32_t spp) {
+    MethodResult mr;
+    mr.name = m.name;
+    mr.graphFile = m.file.string();
+    mr.spp = spp;
+    graph::RenderGraph g = methodGraph(m, spp);
+    GraphRunRequest req;
+    req.times = sr.times;
+    req.seed = mOptions.seed;
+    req.label = sr.name + "/" + m.name;
+    auto run = runGraph(mDevice, scene, g, mOptions.res, req);
+    mr.metrics = run.metrics;
+    const fs::path dir = fs::path(sr.name) / "methods" / m.name;
+    ensureDirectory(fs::path(mOptions.outDir) / dir);
+    for (uint32_t f = 0; f < run.images.size(); ++f) {
+        FrameResult fr;
+        fr.frame = f;
+        fr.time = sr.times[f];
+        fr.reference = sr.references.size() == 1 ? 0 : f;
+        fr.timing = run.timings[f];
+        Evaluation e = mEvaluator->evaluate(run.images[f], sr.references[fr.reference].image);
+        fr.mape = e.mape;
+        fr.relMse = e.relMse;
+        mr.exrs.push_back(dir / frameName(f));
+        writeExr(fs::path(mOptions.outDir) / mr.exrs.back(), run.images[f]);
+        mr.meanMape += e.mape / double(run.images.size());
+        mr.meanRelMse += e.relMse / double(run.images.size());
+        mr.frames.push_back(fr);
+        if (f + 1 == run.images.size()) mr.last = std::move(e);
+    }
+    mr.medianGpuMs = medianGpuMs(run.timings);
+    std::vector<double> wall;
+    for (const auto& t : run.timings) wall.push_back(t.wallMs);
+    mr.medianWallMs = computeStats(wall).median;
+    for (const auto& [pass, ms] : run.timings.front().passMs) mr.passMedianMs[pass] = medianPassMs(run.timings, pass);
+    std::fprintf(stderr, "  %s/%s: MAPE %.4f, relMSE %.4f, %.2f ms GPU per frame\n", sr.name.c_str(),
+                 m.name.c_str(), mr.meanMape, mr.meanRelMse, mr.medianGpuMs);
+    return mr;
+}
+
+std::vector<SceneResult> Comparison::run() {
+    std::vector<SceneResult> results;
+    ReferenceCache cache(mOptions.cacheDir);
+    ReferenceSettings rs;
+    rs.graphFile = fs::path(GHOST_SOURCE_DIR) / "graphs/reference.json";
+    rs.spp = mOptions.referenceSpp;
+    rs.seed = mOptions.seed + 1000003;  // independent of the methods' streams
+    rs.res = mOptions.res;
+    for (size_t si = 0; si < mOptions.scenes.size(); ++si) {
+        const std::string& file = mOptions.scenes[si];
+        SceneResult sr;
+        sr.name = fs::path(file).stem().string();
+        sr.file = file;
+        std::fprintf(stderr, "ghost-compare: scene %zu/%zu '%s'\n", si + 1, mOptions.scenes.size(), file.c_str());
+        auto scene = app::loadSceneOnDevice(mDevice, file, &mOptions.res);
+        for (uint32_t f = 0; f < mOptions.frames; ++f)
+            sr.times.push_back(mOptions.timeGiven ? double(mOptions.time) : double(f) / double(mOptions.fps));
+
+        // References: one per frame time; a static scene (or --time) looks the same at every frame.
+        const bool oneTime = mOptions.timeGiven || !sceneIsAnimated(scene->desc());
+        const fs::path refDir = fs::path(sr.name) / "reference";
+        ensureDirectory(fs::path(mOptions.outDir) / refDir);
+        if (mOptions.reference != "auto") {
+            sr.references.push_back(loadReferenceFile(mOptions.reference, mOptions.res));
+        } else {
+            const std::string sceneHash = hashSceneContent(scene->desc());
+            for (size_t f = 0; f < (oneTime ? 1 : sr.times.size()); ++f)
+                sr.references.push_back(cache.get(mDevice, *scene, rs, sceneHash, sr.times[f], sr.name));
+        }
+        for (size_t r = 0; r < sr.references.size(); ++r) {
+            sr.referenceExrs.push_back(refDir / frameName(uint32_t(r)));
+            writeExr(fs::path(mOptions.outDir) / sr.referenceExrs.back(), sr.references[r].image);
+        }
+        sr.referenceDisplay = mEvaluator->display(sr.references.back().image);
+
+        // The fixed-cost methods first: Null-Scattering's equal-time paths per pixel match one of them.
+        std::vector<MethodResult> byIndex(mMethods.size());
+        for (int pass = 0; pass < 2; ++pass)
+            for (size_t i = 0; i < mMethods.size(); ++i) {
+                const MethodSpec& m = mMethods[i];
+                if (isNullScattering(m) != (pass == 1)) continue;
+                std::fprintf(stderr, "ghost-compare: %s: method %s\n", sr.name.c_str(), m.name.c_str());
+                uint32_t spp = 0;
+                if (isNullScattering(m)) spp = mOptions.equalTimeMode() ? chooseEqualTimeSpp(sr, *scene, m) : 1;
+                byIndex[i] = renderMethod(sr, *scene, m, spp);
+                sr.methods.push_back(byIndex[i]);
+            }
+        sr.methods = std::move(byIndex);
+        results.push_back(std::move(sr));
+    }
+    return results;
+}
+
+}  // namespace ghost::compare

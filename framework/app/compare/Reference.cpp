@@ -1,0 +1,90 @@
+#include "Reference.h"
+
+#include <cstdio>
+#include <nlohmann/json.hpp>
+
+#include "GraphRun.h"
+#include "app/common/RenderSetup.h"
+#include "core/Error.h"
+#include "core/File.h"
+#include "core/Hash.h"
+
+namespace ghost::compare {
+
+namespace fs = std::filesystem;
+
+std::string ReferenceCache::key(const std::string& sceneHash, const ReferenceSettings& s, double time) {
+    char timeText[32];
+    std::snprintf(timeText, sizeof(timeText), "%.6f", time);
+    Hasher h;
+    h.add(std::string_view("ghost-compare reference v1"));
+    h.add(sceneHash).add(readTextFile(s.graphFile)).add(uint64_t(s.spp)).add(uint64_t(s.seed));
+    h.add(uint64_t(s.res.width)).add(uint64_t(s.res.height)).add(std::string_view(timeText));
+    return h.hex();
+}
+
+Reference ReferenceCache::get(const gpu::DevicePtr& device, Scene& scene, const ReferenceSettings& settings,
+                              const std::string& sceneHash, double time, const std::string& label) {
+    Reference ref;
+    ref.time = time;
+    ref.key = key(sceneHash, settings, time);
+    ref.file = mDir / (ref.key + ".exr");
+    const fs::path meta = mDir / (ref.key + ".json");
+    if (fs::is_regular_file(ref.file) && fs::is_regular_file(meta)) {
+        ref.image = readExr(ref.file);
+        ref.spp = nlohmann::json::parse(readTextFile(meta)).value("spp", 0u);
+        ref.cached = true;
+        std::fprintf(stderr, "  %s: reference at t = %.3f s from the cache (%s, %u paths per pixel)\n", label.c_str(),
+                     time, ref.file.string().c_str(), ref.spp);
+        return ref;
+    }
+    ref.image = renderReference(device, scene, settings, time, label, ref.spp);
+    ensureDirectory(mDir);
+    // Written under a temporary name, then renamed: an interrupted run never leaves a half-written entry.
+    const fs::path tmp = mDir / (ref.key + ".tmp.exr");
+    writeExr(tmp, ref.image);
+    fs::rename(tmp, ref.file);
+    nlohmann::json info = {{"scene", scene.desc().sourceFile.string()}, {"time", time}, {"spp", ref.spp},
+                           {"resolution", {settings.res.width, settings.res.height}},
+                           {"graph", settings.graphFile.string()}, {"seed", settings.seed}};
+    writeTextFile(meta, info.dump(2) + "\n");
+    return ref;
+}
+
+Image renderReference(const gpu::DevicePtr& device, Scene& scene, const ReferenceSettings& settings, double time,
+                      const std::string& label, uint32_t& spp) {
+    graph::RenderGraph graph = app::loadConfiguredGraph(settings.graphFile, 0, {});
+    // The graph's own paths per pixel per frame (fewer when fewer are asked for), over as many frames as needed.
+    uint32_t perFrame = 0;
+    for (const auto& node : graph.passes()) {
+        Properties p = graph.currentProperties(node);
+        if (p.has("spp")) perFrame = p.get<uint32_t>("spp", 0u);
+    }
+    if (perFrame == 0) fail(graph.label(), ": no pass has an 'spp' property, so the reference's paths cannot be counted");
+    if (settings.spp < perFrame) {
+        perFrame = settings.spp;
+        app::applySpp(graph, perFrame);
+    }
+    const uint32_t frames = (settings.spp + perFrame - 1) / perFrame;
+    spp = frames * perFrame;
+    std::fprintf(stderr, "  %s: rendering the reference at t = %.3f s: %u frames of %u paths per pixel\n",
+                 label.c_str(), time, frames, perFrame);
+    GraphRunRequest request;
+    request.times.assign(frames, time);
+    request.seed = settings.seed;
+    request.readEveryFrame = false;
+    request.label = label + "/reference";
+    return runGraph(device, scene, graph, settings.res, request).images.back();
+}
+
+Reference loadReferenceFile(const fs::path& file, Resolution res) {
+    Reference ref;
+    ref.image = readExr(file);
+    ref.file = file;
+    if (ref.image.width != res.width || ref.image.height != res.height)
+        fail("option --reference: '", file.string(), "' is ", ref.image.width, "x", ref.image.height,
+             ", the comparison renders ", res.width, "x", res.height, " (--res)");
+    return ref;
+}
+
+}  // namespace ghost::compare

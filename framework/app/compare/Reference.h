@@ -1,0 +1,55 @@
+// Reference: the converged image a method's frame is measured against. `auto` renders graphs/reference.json at
+// the frame's scene time to a stated number of paths per pixel, and keeps it in a cache keyed by a hash of
+// the scene file and every asset it reads, the resolution, the time, the reference graph file's content, the
+// path count and the seed: a changed asset or setting renders anew. Otherwise an EXR given on the command line
+// is the reference of every frame.
+#pragma once
+
+#include <filesystem>
+#include <map>
+#include <string>
+
+#include "core/Cli.h"
+#include "core/Image.h"
+#include "gpu/Gpu.h"
+#include "scene/Scene.h"
+
+namespace ghost::compare {
+
+struct ReferenceSettings {
+    std::filesystem::path graphFile;  // graphs/reference.json
+    uint32_t spp = 256;               // paths per pixel asked for
+    uint32_t seed = 0;
+    Resolution res;
+};
+
+struct Reference {
+    Image image;
+    double time = 0;
+    uint32_t spp = 0;      // paths per pixel it holds (at least the settings' spp)
+    bool cached = false;   // found in the cache rather than rendered now
+    std::string key;       // the cache key ("" for a given file)
+    std::filesystem::path file;  // the EXR
+};
+
+class ReferenceCache {
+public:
+    explicit ReferenceCache(std::filesystem::path dir) : mDir(std::move(dir)) {}
+    // The key of a reference of a scene (its content hash, SceneAssets.h) at a time.
+    static std::string key(const std::string& sceneHash, const ReferenceSettings& settings, double time);
+    // The cached reference of `key`, or one rendered now and stored.
+    Reference get(const gpu::DevicePtr& device, Scene& scene, const ReferenceSettings& settings,
+                  const std::string& sceneHash, double time, const std::string& label);
+
+private:
+    std::filesystem::path mDir;
+};
+
+// Renders the reference graph at one time: frames of the graph's own paths per pixel, accumulated, until at
+// least settings.spp. Returns the image and sets `spp` to the paths it holds.
+Image renderReference(const gpu::DevicePtr& device, Scene& scene, const ReferenceSettings& settings, double time,
+                      const std::string& label, uint32_t& spp);
+// A reference EXR given by the user, checked against the resolution (the message names the file).
+Reference loadReferenceFile(const std::filesystem::path& file, Resolution res);
+
+}  // namespace ghost::compare
