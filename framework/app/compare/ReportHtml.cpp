@@ -131,9 +131,7 @@ void writeScene(std::ostringstream& os, const fs::path& dir, const SceneResult& 
     os << "<section class=\"scene\" id=\"" << escape(s.name) << "\"><h2>" << escape(s.name) << "</h2>\n<p>"
        << escape(s.file) << "; reference: " << s.references.size() << " image(s), "
        << (s.references.front().spp ? std::to_string(s.references.front().spp) + " paths per pixel" : "given EXR");
-    if (!s.equalTime.matched.empty())
-        os << "; equal time: null_scattering at " << s.equalTime.spp << " paths per pixel matches "
-           << escape(s.equalTime.matched) << " (" << fmt("%.2f", s.equalTime.targetMs) << " ms GPU per frame)";
+    if (!s.equalTime.matched.empty()) os << "; equal time: " << escape(equalTimeSentence(s));
     os << "</p>\n";
     writeTable(os, s);
 
@@ -143,7 +141,7 @@ void writeScene(std::ostringstream& os, const fs::path& dir, const SceneResult& 
         const bool ref = i == s.methods.size();
         os << "<div class=\"cell\"><img class=\"main\" src=\"" << (ref ? im.reference : im.method[i]) << "\" alt=\""
            << (ref ? "reference" : escape(s.methods[i].name)) << "\"><div>"
-           << (ref ? std::string("reference") : escape(s.methods[i].name) + " (MAPE " + fmt("%.4f", s.methods[i].last.mape) + ")")
+           << (ref ? std::string("reference") : escape(s.methods[i].name) + " (this frame's MAPE " + fmt("%.4f", s.methods[i].last.mape) + ")")
            << "</div><div class=\"crops\">";
         for (const auto& c : im.crops[i]) os << "<img src=\"" << c << "\" alt=\"crop\">";
         os << "</div></div>\n";

@@ -56,6 +56,8 @@ nlohmann::json resultsJson(const CompareOptions& o, const RunInfo& info, const s
                 cal.push_back({{"spp", c.spp}, {"sampler_ms", c.samplerMs}, {"overhead_ms", c.overheadMs}});
             js["equal_time"] = {{"matched", s.equalTime.matched}, {"target_gpu_ms", s.equalTime.targetMs},
                                 {"calibrations", cal}, {"spp", s.equalTime.spp}};
+            for (const auto& m : s.methods)
+                if (m.name == "null_scattering") js["equal_time"]["measured_gpu_ms"] = m.medianGpuMs;
         }
         js["methods"] = nlohmann::json::array();
         for (const auto& m : s.methods) {
@@ -107,6 +109,21 @@ std::string summaryTable(const std::vector<SceneResult>& scenes, const std::stri
     return os.str();
 }
 
+std::string equalTimeSentence(const SceneResult& s) {
+    const EqualTimeChoice& e = s.equalTime;
+    if (e.matched.empty()) return "";
+    std::string text = "null_scattering at " + std::to_string(e.spp) + " paths per pixel matches " + e.matched + " (" +
+                       fmt("%.2f", e.targetMs) + " ms GPU per frame";
+    for (const auto& m : s.methods)
+        if (m.name == "null_scattering" && e.targetMs > 0)
+            text += "; measured " + fmt("%.2f", m.medianGpuMs) + " ms, " + fmt("%.2f", m.medianGpuMs / e.targetMs) + "x";
+    text += "); calibrations:";
+    for (const auto& c : e.calibrations)
+        text += " " + std::to_string(c.spp) + " spp -> sampler " + fmt("%.2f", c.samplerMs) + " ms + other " +
+                fmt("%.2f", c.overheadMs) + " ms;";
+    return text;
+}
+
 std::string reportMarkdown(const CompareOptions& o, const RunInfo& info, const std::vector<SceneResult>& scenes) {
     std::ostringstream os;
     os << "# ghost-compare report\n\n"
@@ -121,15 +138,7 @@ std::string reportMarkdown(const CompareOptions& o, const RunInfo& info, const s
         for (const auto& r : s.references)
             os << "- reference at t = " << fmt("%.3f", r.time) << " s: " << (r.spp ? std::to_string(r.spp) : "?")
                << " paths per pixel" << (r.cached ? " (cached)" : "") << "\n";
-        if (!s.equalTime.matched.empty()) {
-            os << "- equal time: null_scattering matched " << s.equalTime.matched << " ("
-               << fmt("%.2f", s.equalTime.targetMs) << " ms GPU per frame) with " << s.equalTime.spp
-               << " paths per pixel; calibrations:";
-            for (const auto& c : s.equalTime.calibrations)
-                os << " " << c.spp << " spp -> sampler " << fmt("%.2f", c.samplerMs) << " ms + other "
-                   << fmt("%.2f", c.overheadMs) << " ms;";
-            os << "\n";
-        }
+        if (!s.equalTime.matched.empty()) os << "- equal time: " << equalTimeSentence(s) << "\n";
         os << "\n![MAPE per frame](" << s.name << "/mape_per_frame.png) ![MAPE vs time](" << s.name
            << "/mape_vs_time.png)\n\n";
     }
