@@ -1,8 +1,7 @@
 // ImageSource: feeds an image from the CPU into a graph, so graphs can measure and display images that were not
 // rendered by this graph (ghost-compare's evaluation graph: a method's frame and its reference through
 // ErrorMeasure and ToneMapper). The image is an EXR file (property `file`) or set in code (setImage); it must
-// have the output resolution. It is uploaded every frame (a
-// staging copy: meant for small images and few frames).
+// have the output resolution. It is uploaded every frame (a staging copy: meant for small images and few frames).
 //
 // Outputs:    output   rgba32f, output resolution: the image
 // Properties: file (string, "")  EXR read at construction (relative to the working directory); "" = set in code

@@ -55,8 +55,7 @@ TEST(GhostCompare, BadInputIsRefusedBeforeRendering) {
                   "scene file '/nonexistent/scene.json' not found", out);
     expectRefused(test::runCompare(base + "--graphs null_scattering --set PathTracer.spq=3"),
                   "pass 'PathTracer' (PathTracer): unknown property 'spq'", out);
-    expectRefused(test::runCompare(base + "--graphs null_scattering --set PathTracer.spp=0"),
-                  "property 'spp'", out);
+    expectRefused(test::runCompare(base + "--graphs null_scattering --set PathTracer.spp=0"), "property 'spp'", out);
     expectRefused(test::runCompare(base + "--graphs null_scattering --set Nope.x=1"),
                   "--set Nope.x=1: no method graph has a pass 'Nope'", out);
     expectRefused(test::runCompare(base + "--frobnicate"), "unknown option '--frobnicate'", out);
@@ -115,12 +114,11 @@ TEST(GhostCompare, TinyComparisonWritesResultsThatMatchItsImages) {
         EXPECT_EQ(rows[1 + f][2], std::to_string(f));
         EXPECT_NEAR(std::stod(rows[1 + f][4]), m["frames"][f]["mape"].get<double>(), 1e-6);
     }
-    for (const char* file : {"report.md", "report.html", "default/methods/null_scattering.png",
-                             "default/reference.png", "default/reference_crop0.png",
-                             "default/methods/null_scattering_error.png", "default/methods/null_scattering_crop0.png",
-                             "default/methods/null_scattering_crop1.png", "default/mape_per_frame.png",
-                             "default/mape_vs_time.png", "default/methods/null_scattering/frame_001.exr",
-                             "default/reference/frame_000.exr"})
+    for (const char* file : {"report.md", "report.html", "default/methods/null_scattering.png", "default/reference.png",
+                             "default/reference_crop0.png", "default/methods/null_scattering_error.png",
+                             "default/methods/null_scattering_crop0.png", "default/methods/null_scattering_crop1.png",
+                             "default/mape_per_frame.png", "default/mape_vs_time.png",
+                             "default/methods/null_scattering/frame_001.exr", "default/reference/frame_000.exr"})
         EXPECT_TRUE(fs::is_regular_file(out / file)) << file;
     const std::string md = readTextFile(out / "report.md");
     EXPECT_NE(md.find("| default | null_scattering | 1 | **"), std::string::npos) << md;
@@ -168,9 +166,9 @@ TEST(GhostCompare, AutoReferenceIsCachedAndInvalidatedBySceneAndAssetChanges) {
 
     auto run = [&](const std::string& name) {
         const fs::path out = dir / name;
-        auto r = test::runCompare("--scene " + (dir / "scene.json").string() + " --graphs null_scattering --res 16x16 " +
-                                  "--frames 1 --reference auto --reference-spp 4 --cache " + cache.string() + " --out " +
-                                  out.string());
+        auto r = test::runCompare(
+            "--scene " + (dir / "scene.json").string() + " --graphs null_scattering --res 16x16 " +
+            "--frames 1 --reference auto --reference-spp 4 --cache " + cache.string() + " --out " + out.string());
         EXPECT_EQ(r.code, 0) << r.output;
         return std::make_pair(r, r.code == 0 ? test::readResults(out) : nlohmann::json());
     };

@@ -8,9 +8,13 @@ namespace ghost::test {
 
 namespace fs = std::filesystem;
 
-ProgramResult runCompare(const std::string& args) { return runProgram(GHOST_COMPARE_BIN, args); }
+ProgramResult runCompare(const std::string& args) {
+    return runProgram(GHOST_COMPARE_BIN, args);
+}
 
-std::string defaultScene() { return std::string(GHOST_SOURCE_DIR) + "/scenes/default.json"; }
+std::string defaultScene() {
+    return std::string(GHOST_SOURCE_DIR) + "/scenes/default.json";
+}
 
 fs::path writeGreyReference(const fs::path& dir, uint32_t size, float value) {
     Image ref(size, size, value);
@@ -26,6 +30,8 @@ ProgramResult runTinyComparison(const fs::path& dir, const std::string& extra) {
                       "--equal-frames --reference " + ref.string() + " --out " + (dir / "out").string() + " " + extra);
 }
 
-nlohmann::json readResults(const fs::path& out) { return nlohmann::json::parse(readTextFile(out / "results.json")); }
+nlohmann::json readResults(const fs::path& out) {
+    return nlohmann::json::parse(readTextFile(out / "results.json"));
+}
 
 }  // namespace ghost::test

@@ -43,7 +43,8 @@ TEST(ReportBrowser, LoadsWithoutErrorsAndTheFlipperSwitchesImages) {
     EXPECT_EQ(attribute(dom.output, "data-selftest-broken"), "") << "images that did not load";
     EXPECT_GE(std::stoi(attribute(dom.output, "data-selftest-images")), 12);
     EXPECT_EQ(attribute(dom.output, "data-selftest-initial"), "default/methods/null_scattering.png");
-    EXPECT_EQ(attribute(dom.output, "data-selftest-after2"), "default/methods/reference.png") << "key 2: the second method";
+    EXPECT_EQ(attribute(dom.output, "data-selftest-after2"), "default/methods/reference.png")
+        << "key 2: the second method";
     EXPECT_EQ(attribute(dom.output, "data-selftest-after-r"), "default/reference.png") << "key R: the reference image";
     EXPECT_EQ(attribute(dom.output, "data-selftest-after1"), "default/methods/null_scattering.png");
     // Console errors (uncaught exceptions, failed loads) appear in Chromium's log as CONSOLE lines.

@@ -39,7 +39,9 @@ std::unique_ptr<Scene> loadSceneOnDevice(const gpu::DevicePtr& device, const std
     return scene;
 }
 
-Resolution sceneResolution(const Scene& scene) { return {scene.desc().render.width, scene.desc().render.height}; }
+Resolution sceneResolution(const Scene& scene) {
+    return {scene.desc().render.width, scene.desc().render.height};
+}
 
 void SceneAnimator::advance(Scene& scene, graph::GraphRunner& runner, double time, uint32_t frame) {
     scene.gpu()->update(scene.update(time, frame));

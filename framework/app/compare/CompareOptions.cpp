@@ -13,18 +13,24 @@ namespace fs = std::filesystem;
 
 void declareOptions(Cli& cli, CompareOptions& o) {
     cli.option("--scene", o.scenes, "FILE", "scene file (JSON); repeat for several scenes")
-        .option("--graphs", o.graphs, "A,B,...", "methods: graph names in graphs/ or .json files (default " + o.graphs + ")")
+        .option("--graphs", o.graphs, "A,B,...",
+                "methods: graph names in graphs/ or .json files (default " + o.graphs + ")")
         .option("--res", o.res, "WxH", "resolution (default 160x90)")
         .option("--frames", o.frames, "N", "frames every method renders (default 8)")
-        .flag("--equal-time", o.equalTime, "null_scattering gets the paths per pixel that match the first other method's GPU time (default)")
-        .flag("--equal-frames", o.equalFrames, "every method renders the same frames, null_scattering at 1 path per pixel")
+        .flag("--equal-time", o.equalTime,
+              "null_scattering gets the paths per pixel that match the first other method's GPU time (default)")
+        .flag("--equal-frames", o.equalFrames,
+              "every method renders the same frames, null_scattering at 1 path per pixel")
         .option("--time", o.time, "SECONDS", "render every frame at this scene time (default: frame f at f / fps)")
         .option("--fps", o.fps, "N", "frames per second of scene time (default 24)")
-        .option("--reference", o.reference, "auto|FILE.exr", "auto: render graphs/reference.json per frame time (cached); or an EXR")
+        .option("--reference", o.reference, "auto|FILE.exr",
+                "auto: render graphs/reference.json per frame time (cached); or an EXR")
         .option("--reference-spp", o.referenceSpp, "N", "paths per pixel of an auto reference (default 256)")
         .option("--cache", o.cacheDir, "DIR", "where auto references are cached (default <build>/reference-cache)")
-        .option("--set", o.sets, "PASS.PROPERTY=VALUE", "set a property in every method graph that has the pass (repeatable)")
-        .option("--exposure", o.exposure, "STOPS", "exposure of every PNG in the report (ACES tone curve, sRGB; default 0)")
+        .option("--set", o.sets, "PASS.PROPERTY=VALUE",
+                "set a property in every method graph that has the pass (repeatable)")
+        .option("--exposure", o.exposure, "STOPS",
+                "exposure of every PNG in the report (ACES tone curve, sRGB; default 0)")
         .option("--seed", o.seed, "N", "random seed of the methods (the reference uses another stream)")
         .option("--device", o.deviceName, "NAME", "pick the device whose name contains NAME (or GHOST_DEVICE)")
         .option("--out", o.outDir, "DIR", "where results.json/csv, report.md/html and the images go (required)");

@@ -62,8 +62,10 @@ void Comparison::prepare() {
     desc.nameFilter = mOptions.deviceName;
     mDevice = gpu::Device::create(desc);
     std::fprintf(stderr, "ghost-compare: device %s\n", mDevice->info().name.c_str());
-    if (mOptions.reference != "auto") loadReferenceFile(mOptions.reference, mOptions.res);
-    else graph::loadGraph(fs::path(GHOST_SOURCE_DIR) / "graphs/reference.json");
+    if (mOptions.reference != "auto")
+        loadReferenceFile(mOptions.reference, mOptions.res);
+    else
+        graph::loadGraph(fs::path(GHOST_SOURCE_DIR) / "graphs/reference.json");
     // Compiling every graph on every scene builds the passes: a property a pass refuses fails here.
     for (const auto& file : mOptions.scenes) {
         auto scene = app::loadSceneOnDevice(mDevice, file, &mOptions.res);
@@ -108,8 +110,8 @@ uint32_t Comparison::chooseEqualTimeSpp(SceneResult& sr, Scene& scene, const Met
         Calibration cn = calibrate(n);
         n = sppForTime(choice.targetMs, c1.overheadMs, cn.samplerMs / double(cn.spp));
     }
-    std::fprintf(stderr, "  %s/%s: equal time with %s (%.2f ms GPU per frame): %u paths per pixel\n",
-                 sr.name.c_str(), m.name.c_str(), choice.matched.c_str(), choice.targetMs, n);
+    std::fprintf(stderr, "  %s/%s: equal time with %s (%.2f ms GPU per frame): %u paths per pixel\n", sr.name.c_str(),
+                 m.name.c_str(), choice.matched.c_str(), choice.targetMs, n);
     return choice.spp = n;
 }
 
@@ -148,8 +150,8 @@ MethodResult Comparison::renderMethod(SceneResult& sr, Scene& scene, const Metho
     for (const auto& t : run.timings) wall.push_back(t.wallMs);
     mr.medianWallMs = computeStats(wall).median;
     for (const auto& [pass, ms] : run.timings.front().passMs) mr.passMedianMs[pass] = medianPassMs(run.timings, pass);
-    std::fprintf(stderr, "  %s/%s: MAPE %.4f, relMSE %.4f, %.2f ms GPU per frame\n", sr.name.c_str(),
-                 m.name.c_str(), mr.meanMape, mr.meanRelMse, mr.medianGpuMs);
+    std::fprintf(stderr, "  %s/%s: MAPE %.4f, relMSE %.4f, %.2f ms GPU per frame\n", sr.name.c_str(), m.name.c_str(),
+                 mr.meanMape, mr.meanRelMse, mr.medianGpuMs);
     return mr;
 }
 

@@ -33,17 +33,17 @@ struct MethodResult {
     std::vector<FrameResult> frames;
     double medianGpuMs = 0, medianWallMs = 0, meanMape = 0, meanRelMse = 0;
     std::map<std::string, double> passMedianMs;
-    std::map<std::string, double> metrics;  // the passes' own metrics after the last frame
-    Evaluation last;                        // the last frame's measurement and images
+    std::map<std::string, double> metrics;    // the passes' own metrics after the last frame
+    Evaluation last;                          // the last frame's measurement and images
     std::vector<std::filesystem::path> exrs;  // per frame, relative to the output folder
 };
 
 struct SceneResult {
     std::string name, file;
-    std::vector<double> times;          // per frame
-    std::vector<Reference> references;  // per distinct time (one for a static scene)
+    std::vector<double> times;                         // per frame
+    std::vector<Reference> references;                 // per distinct time (one for a static scene)
     std::vector<std::filesystem::path> referenceExrs;  // relative to the output folder
-    Image referenceDisplay;             // the last frame's reference, tone-mapped
+    Image referenceDisplay;                            // the last frame's reference, tone-mapped
     std::vector<MethodResult> methods;
     EqualTimeChoice equalTime;
 };

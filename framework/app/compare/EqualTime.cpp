@@ -12,8 +12,10 @@ Calibration calibrationOf(const std::vector<FrameTiming>& timings, const std::ve
     if (timings.empty()) return c;
     for (const auto& [pass, ms] : timings.front().passMs) {
         const double median = medianPassMs(timings, pass);
-        if (std::find(samplerPasses.begin(), samplerPasses.end(), pass) != samplerPasses.end()) c.samplerMs += median;
-        else c.overheadMs += median;
+        if (std::find(samplerPasses.begin(), samplerPasses.end(), pass) != samplerPasses.end())
+            c.samplerMs += median;
+        else
+            c.overheadMs += median;
     }
     return c;
 }

@@ -50,6 +50,8 @@ Evaluation Evaluator::evaluate(const Image& image, const Image& reference) {
     return e;
 }
 
-Image Evaluator::display(const Image& image) { return evaluate(image, image).display; }
+Image Evaluator::display(const Image& image) {
+    return evaluate(image, image).display;
+}
 
 }  // namespace ghost::compare

@@ -5,12 +5,12 @@
 #include <filesystem>
 
 #include "Comparison.h"
+#include "PassLibrary.h"
 #include "Plots.h"
 #include "ReportHtml.h"
 #include "Results.h"
 #include "core/Error.h"
 #include "core/File.h"
-#include "PassLibrary.h"
 
 using namespace ghost;
 using namespace ghost::compare;

@@ -34,8 +34,10 @@ GraphRunResult runGraph(const gpu::DevicePtr& device, Scene& scene, graph::Rende
         animator.advance(scene, runner, request.times[f], uint32_t(f));
         runner.renderFrame();
         // Reading back waits for the frame, so frames do not overlap and each wall time is the frame's own.
-        if (request.readEveryFrame || f + 1 == n) result.images.push_back(runner.readOutput(result.output));
-        else runner.finish();
+        if (request.readEveryFrame || f + 1 == n)
+            result.images.push_back(runner.readOutput(result.output));
+        else
+            runner.finish();
         wall.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
         std::fprintf(stderr, "  %s: frame %zu/%zu (t = %.3f s) %.0f ms\n", request.label.c_str(), f + 1, n,
                      request.times[f], wall.back());

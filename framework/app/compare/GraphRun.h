@@ -9,9 +9,9 @@
 
 #include "core/Cli.h"
 #include "core/Image.h"
+#include "gpu/Gpu.h"
 #include "graph/ExecutionPlan.h"
 #include "graph/RenderGraph.h"
-#include "gpu/Gpu.h"
 #include "scene/Scene.h"
 
 namespace ghost::compare {

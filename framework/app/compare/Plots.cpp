@@ -19,8 +19,9 @@ std::string findPlotPython() {
         const std::string cmd = std::string(python) + " -c 'import matplotlib' > /dev/null 2>&1";
         if (std::system(cmd.c_str()) == 0) return python;
     }
-    fail("ghost-compare: the report's plots need matplotlib: neither /usr/bin/python3 nor python3 can import it "
-         "(install Debian's python3-matplotlib: scripts/install-deps.sh)");
+    fail(
+        "ghost-compare: the report's plots need matplotlib: neither /usr/bin/python3 nor python3 can import it "
+        "(install Debian's python3-matplotlib: scripts/install-deps.sh)");
 }
 
 void drawPlots(const std::string& python, const std::filesystem::path& results, const std::filesystem::path& dir) {

@@ -44,9 +44,12 @@ Reference ReferenceCache::get(const gpu::DevicePtr& device, Scene& scene, const 
     const fs::path tmp = mDir / (ref.key + ".tmp.exr");
     writeExr(tmp, ref.image);
     fs::rename(tmp, ref.file);
-    nlohmann::json info = {{"scene", scene.desc().sourceFile.string()}, {"time", time}, {"spp", ref.spp},
+    nlohmann::json info = {{"scene", scene.desc().sourceFile.string()},
+                           {"time", time},
+                           {"spp", ref.spp},
                            {"resolution", {settings.res.width, settings.res.height}},
-                           {"graph", settings.graphFile.string()}, {"seed", settings.seed}};
+                           {"graph", settings.graphFile.string()},
+                           {"seed", settings.seed}};
     writeTextFile(meta, info.dump(2) + "\n");
     return ref;
 }
@@ -60,7 +63,8 @@ Image renderReference(const gpu::DevicePtr& device, Scene& scene, const Referenc
         Properties p = graph.currentProperties(node);
         if (p.has("spp")) perFrame = p.get<uint32_t>("spp", 0u);
     }
-    if (perFrame == 0) fail(graph.label(), ": no pass has an 'spp' property, so the reference's paths cannot be counted");
+    if (perFrame == 0)
+        fail(graph.label(), ": no pass has an 'spp' property, so the reference's paths cannot be counted");
     if (settings.spp < perFrame) {
         perFrame = settings.spp;
         app::applySpp(graph, perFrame);

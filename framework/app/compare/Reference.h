@@ -26,9 +26,9 @@ struct ReferenceSettings {
 struct Reference {
     Image image;
     double time = 0;
-    uint32_t spp = 0;      // paths per pixel it holds (at least the settings' spp)
-    bool cached = false;   // found in the cache rather than rendered now
-    std::string key;       // the cache key ("" for a given file)
+    uint32_t spp = 0;            // paths per pixel it holds (at least the settings' spp)
+    bool cached = false;         // found in the cache rather than rendered now
+    std::string key;             // the cache key ("" for a given file)
     std::filesystem::path file;  // the EXR
 };
 

@@ -21,11 +21,16 @@ std::string fmt(const char* f, double v) {
 std::string escape(const std::string& s) {
     std::string out;
     for (char c : s) {
-        if (c == '<') out += "&lt;";
-        else if (c == '>') out += "&gt;";
-        else if (c == '&') out += "&amp;";
-        else if (c == '"') out += "&quot;";
-        else out += c;
+        if (c == '<')
+            out += "&lt;";
+        else if (c == '>')
+            out += "&gt;";
+        else if (c == '&')
+            out += "&amp;";
+        else if (c == '"')
+            out += "&quot;";
+        else
+            out += c;
     }
     return out;
 }
@@ -117,7 +122,8 @@ void writeTable(std::ostringstream& os, const SceneResult& s) {
     for (size_t i = 0; i < s.methods.size(); ++i) {
         const auto& m = s.methods[i];
         auto td = [&](size_t best, const std::string& text) {
-            return std::string(i == best ? "<td class=\"best\">" : "<td>") + text + (i == best ? " &#9733;" : "") + "</td>";
+            return std::string(i == best ? "<td class=\"best\">" : "<td>") + text + (i == best ? " &#9733;" : "") +
+                   "</td>";
         };
         os << "<tr><td class=\"name\">" << escape(m.name) << "</td><td>" << (m.spp ? std::to_string(m.spp) : "-")
            << "</td>" << td(bMape, fmt("%.4f", m.meanMape)) << td(bRel, fmt("%.4f", m.meanRelMse))
@@ -141,7 +147,8 @@ void writeScene(std::ostringstream& os, const fs::path& dir, const SceneResult& 
         const bool ref = i == s.methods.size();
         os << "<div class=\"cell\"><img class=\"main\" src=\"" << (ref ? im.reference : im.method[i]) << "\" alt=\""
            << (ref ? "reference" : escape(s.methods[i].name)) << "\"><div>"
-           << (ref ? std::string("reference") : escape(s.methods[i].name) + " (this frame's MAPE " + fmt("%.4f", s.methods[i].last.mape) + ")")
+           << (ref ? std::string("reference")
+                   : escape(s.methods[i].name) + " (this frame's MAPE " + fmt("%.4f", s.methods[i].last.mape) + ")")
            << "</div><div class=\"crops\">";
         for (const auto& c : im.crops[i]) os << "<img src=\"" << c << "\" alt=\"crop\">";
         os << "</div></div>\n";
@@ -156,7 +163,8 @@ void writeScene(std::ostringstream& os, const fs::path& dir, const SceneResult& 
     // Flipper: the items are the methods in order, then the reference (key R).
     std::string items = "[";
     for (size_t i = 0; i < s.methods.size(); ++i)
-        items += "{\"src\":\"" + im.method[i] + "\",\"label\":\"" + std::to_string(i + 1) + ": " + s.methods[i].name + "\"},";
+        items += "{\"src\":\"" + im.method[i] + "\",\"label\":\"" + std::to_string(i + 1) + ": " + s.methods[i].name +
+                 "\"},";
     items += "{\"src\":\"" + im.reference + "\",\"label\":\"R: reference\"}]";
     os << "<h3>Flipper (keys 1-" << s.methods.size() << ": methods, R: reference)</h3>\n<div class=\"flipper\" "
        << "data-items='" << items << "'><div class=\"label\">1: " << escape(s.methods[0].name) << "</div><img src=\""

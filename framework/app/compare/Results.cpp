@@ -13,13 +13,21 @@ std::string fmt(const char* f, double v) {
     return buf;
 }
 
-std::string sppText(const MethodResult& m) { return m.spp ? std::to_string(m.spp) : "-"; }
+std::string sppText(const MethodResult& m) {
+    return m.spp ? std::to_string(m.spp) : "-";
+}
 
 }  // namespace
 
-double meanMapeOf(const MethodResult& m) { return m.meanMape; }
-double meanRelMseOf(const MethodResult& m) { return m.meanRelMse; }
-double gpuMsOf(const MethodResult& m) { return m.medianGpuMs; }
+double meanMapeOf(const MethodResult& m) {
+    return m.meanMape;
+}
+double meanRelMseOf(const MethodResult& m) {
+    return m.meanRelMse;
+}
+double gpuMsOf(const MethodResult& m) {
+    return m.medianGpuMs;
+}
 
 size_t bestMethod(const SceneResult& s, double (*value)(const MethodResult&)) {
     size_t best = 0;
@@ -47,32 +55,45 @@ nlohmann::json resultsJson(const CompareOptions& o, const RunInfo& info, const s
         nlohmann::json js = {{"name", s.name}, {"file", s.file}, {"times", s.times}};
         js["references"] = nlohmann::json::array();
         for (size_t r = 0; r < s.references.size(); ++r)
-            js["references"].push_back({{"time", s.references[r].time}, {"spp", s.references[r].spp},
-                                        {"cached", s.references[r].cached}, {"key", s.references[r].key},
+            js["references"].push_back({{"time", s.references[r].time},
+                                        {"spp", s.references[r].spp},
+                                        {"cached", s.references[r].cached},
+                                        {"key", s.references[r].key},
                                         {"exr", s.referenceExrs[r].string()}});
         if (!s.equalTime.matched.empty()) {
             nlohmann::json cal = nlohmann::json::array();
             for (const auto& c : s.equalTime.calibrations)
                 cal.push_back({{"spp", c.spp}, {"sampler_ms", c.samplerMs}, {"overhead_ms", c.overheadMs}});
-            js["equal_time"] = {{"matched", s.equalTime.matched}, {"target_gpu_ms", s.equalTime.targetMs},
-                                {"calibrations", cal}, {"spp", s.equalTime.spp}};
+            js["equal_time"] = {{"matched", s.equalTime.matched},
+                                {"target_gpu_ms", s.equalTime.targetMs},
+                                {"calibrations", cal},
+                                {"spp", s.equalTime.spp}};
             for (const auto& m : s.methods)
                 if (m.name == "null_scattering") js["equal_time"]["measured_gpu_ms"] = m.medianGpuMs;
         }
         js["methods"] = nlohmann::json::array();
         for (const auto& m : s.methods) {
-            nlohmann::json jm = {{"name", m.name}, {"graph", m.graphFile}, {"mape", m.meanMape},
-                                 {"relmse", m.meanRelMse}, {"gpu_ms_median", m.medianGpuMs},
-                                 {"wall_ms_median", m.medianWallMs}, {"pass_gpu_ms_median", m.passMedianMs},
+            nlohmann::json jm = {{"name", m.name},
+                                 {"graph", m.graphFile},
+                                 {"mape", m.meanMape},
+                                 {"relmse", m.meanRelMse},
+                                 {"gpu_ms_median", m.medianGpuMs},
+                                 {"wall_ms_median", m.medianWallMs},
+                                 {"pass_gpu_ms_median", m.passMedianMs},
                                  {"metrics", m.metrics}};
             if (m.spp) jm["spp"] = m.spp;
             jm["frames"] = nlohmann::json::array();
             for (size_t f = 0; f < m.frames.size(); ++f) {
                 const auto& fr = m.frames[f];
-                jm["frames"].push_back({{"frame", fr.frame}, {"time", fr.time}, {"mape", fr.mape},
-                                        {"relmse", fr.relMse}, {"gpu_ms", fr.timing.gpuMs},
-                                        {"wall_ms", fr.timing.wallMs}, {"pass_gpu_ms", fr.timing.passMs},
-                                        {"reference", fr.reference}, {"exr", m.exrs[f].string()}});
+                jm["frames"].push_back({{"frame", fr.frame},
+                                        {"time", fr.time},
+                                        {"mape", fr.mape},
+                                        {"relmse", fr.relMse},
+                                        {"gpu_ms", fr.timing.gpuMs},
+                                        {"wall_ms", fr.timing.wallMs},
+                                        {"pass_gpu_ms", fr.timing.passMs},
+                                        {"reference", fr.reference},
+                                        {"exr", m.exrs[f].string()}});
             }
             js["methods"].push_back(jm);
         }
@@ -88,8 +109,8 @@ std::string resultsCsv(const std::vector<SceneResult>& scenes) {
         for (const auto& m : s.methods)
             for (const auto& f : m.frames)
                 os << s.name << ',' << m.name << ',' << f.frame << ',' << fmt("%.6f", f.time) << ','
-                   << fmt("%.9g", f.mape) << ',' << fmt("%.9g", f.relMse) << ',' << fmt("%.6g", f.timing.gpuMs)
-                   << ',' << fmt("%.6g", f.timing.wallMs) << ',' << (m.spp ? std::to_string(m.spp) : "") << '\n';
+                   << fmt("%.9g", f.mape) << ',' << fmt("%.9g", f.relMse) << ',' << fmt("%.6g", f.timing.gpuMs) << ','
+                   << fmt("%.6g", f.timing.wallMs) << ',' << (m.spp ? std::to_string(m.spp) : "") << '\n';
     return os.str();
 }
 
@@ -97,7 +118,8 @@ std::string summaryTable(const std::vector<SceneResult>& scenes, const std::stri
     std::ostringstream os;
     os << "| scene | method | paths/px | MAPE | relMSE | GPU ms/frame |\n|---|---|---|---|---|---|\n";
     for (const auto& s : scenes) {
-        const size_t bMape = bestMethod(s, meanMapeOf), bRel = bestMethod(s, meanRelMseOf), bMs = bestMethod(s, gpuMsOf);
+        const size_t bMape = bestMethod(s, meanMapeOf), bRel = bestMethod(s, meanRelMseOf),
+                     bMs = bestMethod(s, gpuMsOf);
         for (size_t i = 0; i < s.methods.size(); ++i) {
             const auto& m = s.methods[i];
             auto mark = [&](size_t best, const std::string& text) { return i == best ? marker + text + marker : text; };
@@ -116,7 +138,8 @@ std::string equalTimeSentence(const SceneResult& s) {
                        fmt("%.2f", e.targetMs) + " ms GPU per frame";
     for (const auto& m : s.methods)
         if (m.name == "null_scattering" && e.targetMs > 0)
-            text += "; measured " + fmt("%.2f", m.medianGpuMs) + " ms, " + fmt("%.2f", m.medianGpuMs / e.targetMs) + "x";
+            text +=
+                "; measured " + fmt("%.2f", m.medianGpuMs) + " ms, " + fmt("%.2f", m.medianGpuMs / e.targetMs) + "x";
     text += "); calibrations:";
     for (const auto& c : e.calibrations)
         text += " " + std::to_string(c.spp) + " spp -> sampler " + fmt("%.2f", c.samplerMs) + " ms + other " +

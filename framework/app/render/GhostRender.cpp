@@ -1,11 +1,12 @@
 // ghost-render: renders a graph file headless and writes every marked output as DIR/<Pass>.<field>.exr, a PNG
 // preview of the display output (the first marked output), and optionally a profile capture and a trace.
+#include <unistd.h>
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
-#include <unistd.h>
 
+#include "PassLibrary.h"
 #include "app/common/RenderSetup.h"
 #include "core/Cli.h"
 #include "core/Error.h"
@@ -15,7 +16,6 @@
 #include "core/Profiler.h"
 #include "graph/GraphRunner.h"
 #include "scene/Scene.h"
-#include "PassLibrary.h"
 
 using namespace ghost;
 namespace fs = std::filesystem;
@@ -29,13 +29,15 @@ struct Options {
     float fps = 24.f;
     float time = -1.f;  // --time: one fixed instant for every frame
     Resolution res{256, 256};
-    bool validation = false, listPasses = false, dumpPlan = false, warmupGiven = false, resGiven = false, timeGiven = false;
+    bool validation = false, listPasses = false, dumpPlan = false, warmupGiven = false, resGiven = false,
+         timeGiven = false;
 };
 
 int run(const Options& o) {
     if (o.listPasses) {
         std::printf("pass types:\n");
-        for (const auto& p : graph::PassRegistry::global().list()) std::printf("  %-16s %s\n", p.type.c_str(), p.description.c_str());
+        for (const auto& p : graph::PassRegistry::global().list())
+            std::printf("  %-16s %s\n", p.type.c_str(), p.description.c_str());
         return 0;
     }
     if (o.graphFile.empty()) fail("ghost-render: --graph FILE is required (see --help)");
@@ -94,8 +96,10 @@ int run(const Options& o) {
         runner.renderFrame();
         double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
         const bool milestone = o.frames <= 20 || (f + 1) % std::max(1u, o.frames / 10) == 0 || f + 1 == o.frames;
-        if (tty) std::fprintf(stderr, "\rframe %u/%u  %.1f ms/frame   ", f + 1, o.frames, ms);
-        else if (milestone) std::fprintf(stderr, "frame %u/%u  %.1f ms/frame (CPU, GPU runs behind)\n", f + 1, o.frames, ms);
+        if (tty)
+            std::fprintf(stderr, "\rframe %u/%u  %.1f ms/frame   ", f + 1, o.frames, ms);
+        else if (milestone)
+            std::fprintf(stderr, "frame %u/%u  %.1f ms/frame (CPU, GPU runs behind)\n", f + 1, o.frames, ms);
     }
     runner.finish();
     double totalMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
@@ -150,7 +154,8 @@ int main(int argc, char** argv) {
     try {
         passes::registerBuiltinPasses();
         Options o;
-        Cli cli("ghost-render", "Renders a render graph headless and writes its outputs (EXR, PNG preview), a profile and a trace.");
+        Cli cli("ghost-render",
+                "Renders a render graph headless and writes its outputs (EXR, PNG preview), a profile and a trace.");
         cli.option("--graph", o.graphFile, "FILE", "graph file (JSON), e.g. graphs/test_pattern.json")
             .option("--scene", o.sceneFile, "FILE", "scene file (JSON)")
             .option("--frames", o.frames, "N", "frames to render (default 1)")
@@ -159,7 +164,8 @@ int main(int argc, char** argv) {
                     "set a pass property (repeatable; VALUE is JSON or a bare word, e.g. --set Blur.radius=4)")
             .option("--res", o.res, "WxH", "output resolution (default: the scene's render.resolution, else 256x256)")
             .option("--fps", o.fps, "N", "frames per second of scene time: frame f renders time f / fps (default 24)")
-            .option("--time", o.time, "SECONDS", "render every frame at this scene time (references of animated scenes)")
+            .option("--time", o.time, "SECONDS",
+                    "render every frame at this scene time (references of animated scenes)")
             .option("--seed", o.seed, "N", "random seed; the same seed and device give the same images")
             .option("--out", o.outDir, "DIR", "where outputs go (default out/)")
             .option("--profile", o.profileFile, "FILE", "write a profile capture (Falcor's JSON layout)")
