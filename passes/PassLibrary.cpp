@@ -8,6 +8,7 @@
 #include "GhostReSTIR/GhostReSTIRShade.h"
 #include "GhostReSTIR/GhostReSTIRSpatial.h"
 #include "GhostReSTIR/GhostReSTIRTemporal.h"
+#include "ImageSource/ImageSource.h"
 #include "PathTracer/PathTracer.h"
 #include "SceneDebug/SceneDebug.h"
 #include "TestPattern/TestPattern.h"
@@ -27,6 +28,7 @@ void registerBuiltinPasses(graph::PassRegistry& r) {
     r.add<GhostReSTIRTemporal>("GhostReSTIR-Temporal", "Ghost ReSTIR temporal reuse (random replay in null-scattering PSS)");
     r.add<GhostReSTIRSpatial>("GhostReSTIR-Spatial", "Ghost ReSTIR spatial reuse, pairwise MIS with the canonical sample");
     r.add<GhostReSTIRShade>("GhostReSTIR-Shade", "Ghost ReSTIR final shading F * W, and reservoir debug images");
+    r.add<ImageSource>("ImageSource", "an image from an EXR file or from code, e.g. to measure or tone-map it");
     r.add<ErrorMeasure>("ErrorMeasure", "per-pixel error against a reference, and MAPE / relative MSE");
 }
 
