@@ -8,6 +8,7 @@ add_executable(test_pathtracer
   PathTracerScenes.cpp
   TrackingTest.cpp
   GhostReSTIRTest.cpp
+  GraphSweepTest.cpp
   ${CMAKE_SOURCE_DIR}/scenes/generator/GltfWriter.cpp
 )
 target_include_directories(test_pathtracer PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_SOURCE_DIR}/scenes/generator)

@@ -71,6 +71,7 @@ GraphRender renderGraph(Scene& scene, graph::RenderGraph& g, const std::string& 
     }
     for (const auto& pp : runner.plan()->passes())
         for (const auto& [key, value] : pp.pass->metrics()) r.metrics[pp.name + "." + key] = value;
+    for (const std::string& name : runner.plan()->outputs()) r.lastOutputs.emplace(name, runner.readOutput(name));
     return r;
 }
 

@@ -41,10 +41,11 @@ struct RenderResult {
 };
 RenderResult renderPathTracer(Scene& scene, const Properties& props, uint32_t frames, uint32_t seed = 1);
 
-// Renders `frames` frames of any graph (static scene time 0) and returns every frame of `output` and the metrics
-// of every pass after the last frame, as "<Pass>.<metric>".
+// Renders `frames` frames of any graph (static scene time 0) and returns every frame of `output`, every marked
+// output after the last frame, and the metrics of every pass after the last frame, as "<Pass>.<metric>".
 struct GraphRender {
     std::vector<Image> frames;
+    std::map<std::string, Image> lastOutputs;
     std::map<std::string, double> metrics;
 };
 GraphRender renderGraph(Scene& scene, graph::RenderGraph& g, const std::string& output, uint32_t frames, uint32_t seed = 1);
