@@ -23,6 +23,13 @@ if(TARGET ghost_scene_gpu)
   add_dependencies(ghost-bench-scene-gpu ghost-scene-assets)
 endif()
 
+# Baseline volume primitives: density pyramid build time and T*/T~/T cost per ray; cloud 128^3 vs 512^3.
+if(TARGET ghost_scene_gpu)
+  add_executable(ghost-bench-density-pyramid DensityPyramidBench.cpp)
+  target_link_libraries(ghost-bench-density-pyramid PRIVATE ghost_scene_gpu ghost_warnings)
+  add_dependencies(ghost-bench-density-pyramid ghost-scene-assets)
+endif()
+
 # Null-Scattering path tracer: ms per frame and paths per second per shipped scene at 256x256; cloud 128^3 vs 512^3.
 if(TARGET ghost_passes AND TARGET ghost_scene_gpu)
   add_executable(ghost-bench-pathtracer PathTracerBench.cpp)

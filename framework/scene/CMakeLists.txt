@@ -6,6 +6,7 @@ add_library(ghost_scene STATIC
   Blackbody.cpp
   BVH.cpp
   Camera.cpp
+  DensityPyramidLayout.cpp
   EnvMap.cpp
   Lights.cpp
   MajorantGrid.cpp
@@ -48,8 +49,9 @@ add_custom_command(
 add_custom_target(ghost-scene-assets ALL DEPENDS ${GHOST_GENERATED_STAMP})
 
 # ghost_scene_gpu: the scene on the GPU (SceneGpu: uploads, per-frame updates, binding by name into set 1 of
-# shaders/scene/SceneBindings.glsl). Separate from ghost_scene so the CPU library and its tests need no Vulkan.
+# shaders/scene/SceneBindings.glsl; DensityPyramid: the Baseline's coarse density grids, set 2, built by the
+# kernels beside it). Separate from ghost_scene so the CPU library and its tests need no Vulkan.
 if(TARGET ghost_gpu)
-  add_library(ghost_scene_gpu STATIC SceneGpu.cpp)
+  add_library(ghost_scene_gpu STATIC SceneGpu.cpp DensityPyramid.cpp)
   target_link_libraries(ghost_scene_gpu PUBLIC ghost_scene ghost_gpu PRIVATE ghost_warnings)
 endif()

@@ -62,15 +62,7 @@ vec3 volumeEmission(SceneVolume vol, vec3 worldPos) {
 
 // The ray interval inside the volume's world bounds, clipped to [ray.tMin, ray.tMax]; false when it misses.
 bool volumeClipRay(SceneVolume vol, Ray ray, out float t0, out float t1) {
-    vec3 invD = 1.0 / ray.d;
-    vec3 ta = (vol.params.boundsMin - ray.o) * invD, tb = (vol.params.boundsMax - ray.o) * invD;
-    vec3 tn = min(ta, tb), tf = max(ta, tb);
-    t0 = ray.tMin, t1 = ray.tMax;
-    for (int a = 0; a < 3; ++a) {
-        t0 = tn[a] > t0 ? tn[a] : t0;  // NaN-safe, as the BVH slab test
-        t1 = tf[a] < t1 ? tf[a] : t1;
-    }
-    return t0 < t1;
+    return rayClipBox(ray, vol.params.boundsMin, vol.params.boundsMax, t0, t1);
 }
 
 #endif
