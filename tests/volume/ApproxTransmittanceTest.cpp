@@ -6,6 +6,7 @@
 // short on a shipped scene.
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
 #include <random>
 
@@ -100,7 +101,9 @@ void expectTransmittance(const char* what, const std::vector<float>& gpu, const 
     double worst = 0;
     for (size_t i = 0; i < gpu.size(); ++i) {
         const double want = std::exp(-tau[i]);
-        const double tol = rel * (tau[i] + 1e-2) * want + 1e-6;
+        // Optical-depth error: relative, plus 1e-4 for float rounding of the crossing points (a ray grazing a
+        // voxel edge may give a float-long piece to the neighbour voxel).
+        const double tol = (rel * tau[i] + 1e-4) * want + 1e-6;
         nonTrivial += tau[i] > 0.05;
         worst = std::max(worst, std::abs(gpu[i] - want));
         if (!(std::abs(gpu[i] - want) <= tol) && ++bad < 5)
@@ -239,9 +242,9 @@ TEST_F(ApproxTransmittanceTest, DistanceSamplesInvertTheOpticalDepth) {
 
 // Per ray, the samples' u = 1 - exp(-tau(t)) (CPU optical depth at the GPU's t) is uniform on [0, 1 - T*(tMax))
 // and escapes have probability T*(tMax): 16 equal bins + the escape bin, chi-square with 16 degrees of freedom,
-// per ray and per sample slot (each of the 4 slots of one traversal has the distribution). Critical value at
-// 99.9%: 39.25; 8 rays x 4 slots, so with a correct sampler a false alarm somewhere has probability < 3.2%
-// (fixed seed: the run is deterministic).
+// per ray and per sample slot (each of the 4 slots of one traversal has the distribution). The optical depths
+// come from std::mt19937 (seed 17), so this tests the sampler alone. Critical value at 99.9%: 39.25; 8 rays x 4
+// slots, so a correct sampler raises a false alarm somewhere with probability < 3.2% (the run is deterministic).
 TEST_F(ApproxTransmittanceTest, DistanceSamplesHaveThePdfSigmaTStarTimesTStar) {
     PyramidScene& s = blobScene();
     CpuPyramid cpu = cpuOf(s);
@@ -252,8 +255,15 @@ TEST_F(ApproxTransmittanceTest, DistanceSamplesHaveThePdfSigmaTStarTimesTStar) {
     }
     ASSERT_EQ(rays.size(), 8u);
     const uint32_t perRay = 4096;
-    std::vector<GpuSample> g = gpuDistances(s, rays, {}, 1, PyramidCopy::Conservative, perRay, 17);
+    std::mt19937 rng(17);
+    std::exponential_distribution<float> e(1.f);
+    std::vector<Ray> repeated;
+    std::vector<Vec4> taus;
+    for (const Ray& r : rays)
+        for (uint32_t j = 0; j < perRay; ++j) repeated.push_back(r), taus.push_back({e(rng), e(rng), e(rng), e(rng)});
+    std::vector<GpuSample> g = gpuDistances(s, repeated, taus, 1, PyramidCopy::Conservative, 1, 0);
     int rejected = 0;
+    double sum = 0;
     for (size_t r = 0; r < rays.size(); ++r) {
         const double total = cpuDepthNearest(cpu, 1, true, rays[r], rays[r].tMin, rays[r].tMax);
         const double pHit = 1 - std::exp(-total);
@@ -274,15 +284,53 @@ TEST_F(ApproxTransmittanceTest, DistanceSamplesHaveThePdfSigmaTStarTimesTStar) {
                 const double expected = perRay * (b < 16 ? pHit / 16 : 1 - pHit);
                 chi2 += (observed[b] - expected) * (observed[b] - expected) / expected;
             }
+            sum += chi2;
             if (chi2 > 39.25) {
                 ++rejected;
                 ADD_FAILURE() << "ray " << r << " slot " << slot << ": chi-square " << chi2 << " (16 dof, 99.9% limit 39.25), "
                               << "escapes " << observed[16] << " of " << perRay << ", expected " << perRay * (1 - pHit);
             }
-            if (r == 0) std::printf("[ stats    ] ray 0 slot %d: chi-square %.1f (16 dof)\n", slot, chi2);
         }
     }
     EXPECT_EQ(rejected, 0);
+    std::printf("[ stats    ] distance samples: mean chi-square %.1f over 32 ray/slot pairs (16 expected)\n", sum / 32);
+}
+
+// The rng version draws one exponential per sample, in slot order, from its stream (rng.glsl replayed on the
+// CPU): its distances equal those of the tau version for the same optical depths.
+TEST_F(ApproxTransmittanceTest, SampledDistancesUseOneDrawPerSample) {
+    PyramidScene& s = blobScene();
+    std::vector<Ray> rays = volumeRays(s, 512, 10);
+    const uint32_t seed = 23;
+    auto pcg4d = [](std::array<uint32_t, 4> v) {
+        for (auto& x : v) x = x * 1664525u + 1013904223u;
+        v[0] += v[1] * v[3], v[1] += v[2] * v[0], v[2] += v[0] * v[1], v[3] += v[1] * v[2];
+        for (auto& x : v) x ^= x >> 16u;
+        v[0] += v[1] * v[3], v[1] += v[2] * v[0], v[2] += v[0] * v[1], v[3] += v[1] * v[2];
+        return v;
+    };
+    std::vector<Vec4> taus;
+    for (uint32_t i = 0; i < rays.size(); ++i) {
+        std::array<uint32_t, 4> k = pcg4d({i, i, 0u, 0u});  // rngCreate(uvec2(i, ray = i), 0, 0, 0, seed)
+        k = pcg4d({k[0], k[1] ^ seed, k[2] ^ 0x9e3779b9u, k[3] ^ 0x85ebca6bu});
+        Vec4 t;
+        for (uint32_t c = 0; c < 4; ++c)
+            (&t.x)[c] = -std::log(1.f - float(pcg4d({k[0], k[1], k[2], k[3] ^ c})[0] >> 8u) * (1.f / 16777216.f));
+        taus.push_back(t);
+    }
+    std::vector<GpuSample> a = gpuDistances(s, rays, {}, 1, PyramidCopy::Conservative, 1, seed);
+    std::vector<GpuSample> b = gpuDistances(s, rays, taus, 1, PyramidCopy::Conservative, 1, 0);
+    size_t bad = 0, hits = 0;
+    for (size_t i = 0; i < rays.size(); ++i) {
+        if (a[i].escaped != b[i].escaped) ++bad;
+        for (int k = 0; k < 4; ++k) {
+            hits += !((a[i].escaped >> k) & 1u);
+            if (std::abs(a[i].t[k] - b[i].t[k]) > 1e-4f * std::max(1.f, std::abs(b[i].t[k])) && ++bad < 5)
+                ADD_FAILURE() << "ray " << i << " sample " << k << ": rng t " << a[i].t[k] << ", tau t " << b[i].t[k];
+        }
+    }
+    EXPECT_EQ(bad, 0u);
+    EXPECT_GT(hits, rays.size());
 }
 
 // No walk stops before the ray's end on any shipped scene with a volume: camera rays (32 x 32) and rays through

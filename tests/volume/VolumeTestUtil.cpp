@@ -72,8 +72,13 @@ std::vector<float> readLevel(const DensityPyramid& p, PyramidCopy copy, uint32_t
 }
 
 gpu::ComputePipelinePtr volumeKernel(const std::string& file) {
-    return gpu::ComputePipeline::create(
-        gpuDevice(), {fs::path(GHOST_SOURCE_DIR) / "tests/volume/kernels" / file, {}, {}, true}, file);
+    // One pipeline per kernel and process: lavapipe compiles a pipeline at its first dispatch, and these are big.
+    static std::map<std::string, gpu::ComputePipelinePtr> cache;
+    auto& k = cache[file];
+    if (!k)
+        k = gpu::ComputePipeline::create(gpuDevice(), {fs::path(GHOST_SOURCE_DIR) / "tests/volume/kernels" / file, {}, {}, true},
+                                         file);
+    return k;
 }
 
 void dispatchVolumeKernel(gpu::ShaderVars& vars, const PyramidScene& s, uint32_t threads) {

@@ -40,6 +40,7 @@ bool advance(PyramidScene& s, double time, uint64_t frame);
 // One level of one volume of a copy, read back from the GPU (layout: the copy's own).
 std::vector<float> readLevel(const DensityPyramid& p, PyramidCopy copy, uint32_t volume, uint32_t level);
 
+// A kernel of tests/volume/kernels, made once per process.
 gpu::ComputePipelinePtr volumeKernel(const std::string& file);
 // Binds scene and pyramid, dispatches `threads` threads and waits.
 void dispatchVolumeKernel(gpu::ShaderVars& vars, const PyramidScene& s, uint32_t threads);
