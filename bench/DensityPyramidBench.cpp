@@ -1,6 +1,6 @@
 // ghost-bench-density-pyramid: the Baseline's volume primitives per scene (default: cloud_128 and cloud_512, the
-// resolution-scaling pair): the density pyramid's build time (median of N fresh builds after a warm-up, which
-// includes lavapipe's kernel compile), its memory, and the cost per primary ray of T*, four distance samples, T~
+// resolution-scaling pair): the density pyramid's build time (median of N rebuilds after a warm-up that includes
+// lavapipe's kernel compile), its memory, and the cost per primary ray of T*, four distance samples, T~
 // (level 1 and level 2), the exact T and nearest regular tracking at full resolution (median of N dispatches).
 // Usage: ghost-bench-density-pyramid [--repeat N] [--res N] [--levels N] [--device NAME] [--scene FILE ...]
 #include <algorithm>
@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "BenchTiming.h"
 #include "core/Cli.h"
 #include "core/Error.h"
 #include "core/Log.h"
@@ -23,14 +24,7 @@ namespace fs = std::filesystem;
 
 namespace {
 
-double msSince(std::chrono::steady_clock::time_point t0) {
-    return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
-}
-
-double median(std::vector<double> v) {
-    std::sort(v.begin(), v.end());
-    return v[v.size() / 2];
-}
+using bench::msSince;
 
 void benchScene(const gpu::DevicePtr& device, const fs::path& file, uint32_t repeat, uint32_t res, uint32_t levels) {
     SceneLoadOptions lo;
@@ -47,50 +41,44 @@ void benchScene(const gpu::DevicePtr& device, const fs::path& file, uint32_t rep
     std::printf("%s: density %dx%dx%d voxels (NanoVDB %.1f MiB)\n", file.filename().string().c_str(), hi0.x - lo0.x + 1,
                 hi0.y - lo0.y + 1, hi0.z - lo0.z + 1, double(g->sizeBytes()) / (1 << 20));
 
-    // Fresh builds: pass 0 warms up.
+    // Rebuilds of one pyramid (its kernels stay compiled, as in a renderer); pass 0 warms up.
     DensityPyramidOptions o;
     o.levels = levels;
-    std::vector<double> build;
-    std::unique_ptr<DensityPyramid> pyramid;
-    for (uint32_t pass = 0; pass <= repeat; ++pass) {
-        pyramid = std::make_unique<DensityPyramid>(device, *gpuScene, o);
-        auto cmd = device->createCommandList("bench.pyramid");
-        const auto t = std::chrono::steady_clock::now();
-        pyramid->update(*cmd, 0);
-        device->submitAndWait(*cmd);
-        if (pass > 0) build.push_back(msSince(t));
-    }
+    auto pyramid = std::make_unique<DensityPyramid>(device, *gpuScene, o);
+    const double buildMs = bench::medianSubmitMs(device, repeat, [&](gpu::CommandList& cmd, uint32_t pass) {
+        pyramid->markDirty();
+        pyramid->update(cmd, pass);
+    });
     const PyramidVolume& v = pyramid->layout().volumes[0];
-    std::printf("  pyramid: levels %u..%zu dense (level 0 %s), %.1f MiB (density + conservative), history %.1f MiB, "
-                "build median %.1f ms\n", v.denseFrom, v.levels.size() - 1, v.denseFrom == 0 ? "dense" : "in NanoVDB",
-                double(pyramid->bytes()) / (1 << 20), double(pyramid->historyBytes()) / (1 << 20), median(build));
+    std::printf(
+        "  pyramid: levels %u..%zu dense (level 0 %s), %.1f MiB (density + conservative), history %.1f MiB, "
+        "build median %.1f ms\n",
+        v.denseFrom, v.levels.size() - 1, v.denseFrom == 0 ? "dense" : "in NanoVDB",
+        double(pyramid->bytes()) / (1 << 20), double(pyramid->historyBytes()) / (1 << 20), buildMs);
 
-    auto kernel = gpu::ComputePipeline::create(
-        device, {fs::path(GHOST_SOURCE_DIR) / "bench/shaders/ApproxTransmittanceBench.comp", {}, {}, true},
-        "ApproxTransmittanceBench");
     auto out = device->createBuffer({uint64_t(res) * res * 8, gpu::MemoryType::DeviceLocal, "bench.T"});
     const char* names[] = {"T* (conservative level 1)", "4 distance samples (level 1)", "T~ (level 1, 1 voxel)",
-                           "T~ (level 2, 1.5 voxels)", "T (level 0, exact trilinear)", "regular tracking (level 0)"};
+                           "T~ (level 2, 1.5 voxels)",  "T (level 0, exact trilinear)", "regular tracking (level 0)"};
     for (uint32_t mode = 0; mode < 6; ++mode) {
-        std::vector<double> times;
-        double truncated = 0;
-        for (uint32_t pass = 0; pass <= repeat; ++pass) {
+        auto kernel =
+            gpu::ComputePipeline::create(device,
+                                         {fs::path(GHOST_SOURCE_DIR) / "bench/shaders/ApproxTransmittanceBench.comp",
+                                          {{"MODE", std::to_string(mode)}},
+                                          {},
+                                          true},
+                                         "ApproxTransmittanceBench");
+        const double ms = bench::medianSubmitMs(device, repeat, [&](gpu::CommandList& cmd, uint32_t) {
             gpu::ShaderVars vars(kernel);
             gpuScene->bind(vars);
             pyramid->bind(vars);
             vars["gOut"] = out;
             uint32_t size[2] = {res, res};
             vars["pc"]["size"] = size;
-            vars["pc"]["mode"] = mode;
-            auto cmd = device->createCommandList("bench.transmittance");
-            const auto t = std::chrono::steady_clock::now();
-            cmd->dispatchThreads(vars, res, res);
-            device->submitAndWait(*cmd);
-            if (pass > 0) times.push_back(msSince(t));
-        }
+            cmd.dispatchThreads(vars, res, res);
+        });
         std::vector<uint8_t> bytes = device->readback(*out);
+        double truncated = 0;
         for (uint32_t i = 0; i < res * res; ++i) truncated += reinterpret_cast<const float*>(bytes.data())[2 * i + 1];
-        const double ms = median(times);
         std::printf("  %-30s median %8.2f ms for %ux%u rays: %8.1f ns/ray%s\n", names[mode], ms, res, res,
                     ms * 1e6 / (double(res) * res), truncated > 0 ? "  (TRUNCATED WALKS)" : "");
     }

@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "BenchTiming.h"
 #include "core/Cli.h"
 #include "core/Error.h"
 #include "core/Log.h"
@@ -21,9 +22,7 @@ namespace fs = std::filesystem;
 
 namespace {
 
-double msSince(std::chrono::steady_clock::time_point t0) {
-    return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
-}
+using bench::msSince;
 
 void benchScene(const gpu::DevicePtr& device, const fs::path& file, uint32_t repeat, uint32_t res) {
     SceneLoadOptions lo;
@@ -48,22 +47,15 @@ void benchScene(const gpu::DevicePtr& device, const fs::path& file, uint32_t rep
     auto kernel = gpu::ComputePipeline::create(
         device, {fs::path(GHOST_SOURCE_DIR) / "bench/shaders/ClosestHitBench.comp", {}, {}, true}, "ClosestHitBench");
     auto out = device->createBuffer({uint64_t(res) * res * 4, gpu::MemoryType::DeviceLocal, "bench.t"});
-    std::vector<double> times;
-    for (uint32_t pass = 0; pass <= repeat; ++pass) {  // pass 0 warms up (lavapipe compiles the shader there)
+    const double median = bench::medianSubmitMs(device, repeat, [&](gpu::CommandList& cmd, uint32_t pass) {
         gpu::ShaderVars vars(kernel);
         gpuScene->bind(vars);
         vars["gOut"] = out;
         uint32_t size[2] = {res, res};
         vars["pc"]["size"] = size;
         vars["pc"]["pass"] = pass;
-        auto cmd = device->createCommandList("bench.closesthit");
-        auto t = std::chrono::steady_clock::now();
-        cmd->dispatchThreads(vars, res, res);
-        device->submitAndWait(*cmd);
-        if (pass > 0) times.push_back(msSince(t));
-    }
-    std::sort(times.begin(), times.end());
-    const double median = times[times.size() / 2];
+        cmd.dispatchThreads(vars, res, res);
+    });
     std::printf("  closest hit: %u triangles, %ux%u primary rays, median %.2f ms: %.2f Mrays/s\n",
                 uint32_t(scene->mesh().triangleCount()), res, res, median, double(res) * res / (median * 1e3));
 }

@@ -15,9 +15,11 @@ namespace {
 constexpr const char* kDensityName = "gDensityPyramid";
 constexpr const char* kConservativeName = "gDensityPyramidConservative";
 constexpr const char* kPreviousName = "gDensityPyramidPrevious";
+constexpr uint32_t kBaseRun = 16;  // voxels along z per thread of DensityPyramidBase.comp (kRun)
 
 gpu::ComputePipelinePtr kernel(const gpu::DevicePtr& device, const std::string& file) {
-    return gpu::ComputePipeline::create(device, {std::filesystem::path(GHOST_SOURCE_DIR) / "framework/scene" / file}, file);
+    return gpu::ComputePipeline::create(device, {std::filesystem::path(GHOST_SOURCE_DIR) / "framework/scene" / file},
+                                        file);
 }
 
 // 1 / (2n + 1) per axis: the odd-size weights (n - i, n, i + 1) / (2n + 1) are multiplied on the GPU, where a
@@ -42,7 +44,8 @@ std::shared_ptr<DensityPyramid> DensityPyramid::shared(gpu::DevicePtr device, co
     static std::mutex mutex;
     static std::map<const SceneGpu*, std::weak_ptr<DensityPyramid>> registry;
     std::lock_guard<std::mutex> lock(mutex);
-    for (auto it = registry.begin(); it != registry.end();) it = it->second.expired() ? registry.erase(it) : std::next(it);
+    for (auto it = registry.begin(); it != registry.end();)
+        it = it->second.expired() ? registry.erase(it) : std::next(it);
     std::shared_ptr<DensityPyramid> p = registry[&scene].lock();
     if (!p) {
         DensityPyramidOptions o;
@@ -97,8 +100,8 @@ void DensityPyramid::build(gpu::CommandList& cmd, uint32_t target) {
     for (size_t i = 0; i < scene.volumes().size(); ++i) {
         const Volume& v = scene.volumes()[i];
         const VolumeFrame& f = v.frame();
-        inputs.push_back({"volumes[" + std::to_string(i) + "] '" + v.desc().name + "'", f.density ? &*f.density : nullptr,
-                          v.animated()});
+        inputs.push_back({"volumes[" + std::to_string(i) + "] '" + v.desc().name + "'",
+                          f.density ? &*f.density : nullptr, v.animated()});
     }
     const uint64_t deviceLimit = mDevice->info().maxStorageBufferRange;
     const uint64_t limit = mOptions.maxBindingBytes ? std::min(mOptions.maxBindingBytes, deviceLimit) : deviceLimit;
@@ -115,21 +118,26 @@ void DensityPyramid::build(gpu::CommandList& cmd, uint32_t target) {
     for (uint32_t v = 0; v < layout.volumes.size(); ++v) {
         const PyramidVolume& vol = layout.volumes[v];
         if (vol.levels.empty()) continue;
-        // The first stored level straight from the NanoVDB grid (level 0 copied, or level 1 averaged).
+        // The first stored level from the NanoVDB grid: level 0 copied, then its conservative copy filled from
+        // the dense copy; or level 1 averaged straight from NanoVDB (stage 2) when level 0 stays there.
         const PyramidLevel& first = vol.levels[vol.denseFrom];
-        gpu::ShaderVars base(mBase);
-        mScene->bind(base);
-        base["gPyramidDensity"] = density;
-        base["gPyramidConservative"] = conservative;
-        base["pc"]["indexMin"] = vol.indexMin;
-        base["pc"]["volume"] = v;
-        base["pc"]["dims0"] = vol.levels[0].dims;
-        base["pc"]["densityOffset"] = uint32_t(first.densityOffset);
-        base["pc"]["dims"] = first.dims;
-        base["pc"]["conservativeOffset"] = uint32_t(first.conservativeOffset);
-        base["pc"]["oddWeightScale"] = oddWeightScale(first.dims);
-        base["pc"]["fillScale"] = 1.f / 27.f;
-        cmd.dispatchThreads(base, uint32_t(first.dims.x), uint32_t(first.dims.y), uint32_t(first.dims.z));
+        for (uint32_t stage : vol.denseFrom == 0 ? std::vector<uint32_t>{0u, 1u} : std::vector<uint32_t>{2u}) {
+            gpu::ShaderVars base(mBase);
+            mScene->bind(base);
+            base["gPyramidDensity"] = density;
+            base["gPyramidConservative"] = conservative;
+            base["pc"]["indexMin"] = vol.indexMin;
+            base["pc"]["volume"] = v;
+            base["pc"]["dims0"] = vol.levels[0].dims;
+            base["pc"]["densityOffset"] = uint32_t(first.densityOffset);
+            base["pc"]["dims"] = first.dims;
+            base["pc"]["conservativeOffset"] = uint32_t(first.conservativeOffset);
+            base["pc"]["oddWeightScale"] = oddWeightScale(first.dims);
+            base["pc"]["fillScale"] = 1.f / 27.f;
+            base["pc"]["stage"] = stage;
+            cmd.dispatchThreads(base, uint32_t(first.dims.x), uint32_t(first.dims.y),
+                                (uint32_t(first.dims.z) + kBaseRun - 1) / kBaseRun);
+        }
         // Then each level from the one before it, both copies in one dispatch.
         for (size_t k = vol.denseFrom + 1; k < vol.levels.size(); ++k) {
             const PyramidLevel& in = vol.levels[k - 1];
@@ -161,9 +169,12 @@ void DensityPyramid::bind(gpu::ShaderVars& vars) const {
 
 gpu::BufferPtr DensityPyramid::buffer(PyramidCopy copy) const {
     switch (copy) {
-        case PyramidCopy::Density: return mDensity[mCurrent];
-        case PyramidCopy::Conservative: return mConservative;
-        case PyramidCopy::PreviousDensity: return mDensity[mPrevious];
+        case PyramidCopy::Density:
+            return mDensity[mCurrent];
+        case PyramidCopy::Conservative:
+            return mConservative;
+        case PyramidCopy::PreviousDensity:
+            return mDensity[mPrevious];
     }
     return nullptr;
 }
@@ -178,7 +189,8 @@ uint64_t DensityPyramid::historyBytes() const {
 }
 
 std::map<std::string, double> DensityPyramid::metrics() const {
-    return {{"pyramidBytes", double(bytes())}, {"pyramidHistoryBytes", double(historyBytes())},
+    return {{"pyramidBytes", double(bytes())},
+            {"pyramidHistoryBytes", double(historyBytes())},
             {"pyramidBuilds", double(mBuilds)}};
 }
 

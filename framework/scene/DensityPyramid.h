@@ -57,6 +57,8 @@ public:
     // Binds the buffers of descriptor set 2 that the kernel declares (shaders/volume/DensityPyramid.glsl names).
     void bind(gpu::ShaderVars& vars) const;
 
+    // Rebuilds on the next update even if nothing changed (tools and benchmarks).
+    void markDirty() { mDirty = true; }
     uint32_t levels() const { return mOptions.levels; }
     void setLevels(uint32_t levels);
     // The layout of the current frame's copies, and of the previous frame's density copy.

@@ -4,7 +4,7 @@
 // weights (n - i, n, i + 1) / (2n + 1) for an odd size.
 #include "DensityPyramidBuild.glsl"
 
-layout(local_size_x = 4, local_size_y = 4, local_size_z = 4) in;
+layout(local_size_x = 8, local_size_y = 8, local_size_z = 4) in;
 layout(push_constant) uniform Push {
     ivec3 dimsIn; uint densityIn;    // the finer level and where it starts (words)
     ivec3 dimsOut; uint densityOut;  // this level

@@ -17,7 +17,9 @@ std::string mib(uint64_t bytes) {
     return buf;
 }
 
-std::string dimsText(int3 d) { return std::to_string(d.x) + "x" + std::to_string(d.y) + "x" + std::to_string(d.z); }
+std::string dimsText(int3 d) {
+    return std::to_string(d.x) + "x" + std::to_string(d.y) + "x" + std::to_string(d.z);
+}
 
 // The levels of one density grid, with no offsets yet.
 std::vector<PyramidLevel> levelsOf(const NanoGrid& g, uint32_t count) {
@@ -32,7 +34,8 @@ std::vector<PyramidLevel> levelsOf(const NanoGrid& g, uint32_t count) {
     for (uint32_t k = 0; k < count; ++k) {
         if (k > 0) {
             if (n.x == 1 && n.y == 1 && n.z == 1) break;
-            n = {int(pyramidNextSize(uint32_t(n.x))), int(pyramidNextSize(uint32_t(n.y))), int(pyramidNextSize(uint32_t(n.z)))};
+            n = {int(pyramidNextSize(uint32_t(n.x))), int(pyramidNextSize(uint32_t(n.y))),
+                 int(pyramidNextSize(uint32_t(n.z)))};
         }
         PyramidLevel l;
         l.dims = n;
@@ -59,7 +62,9 @@ int3 pyramidLevel0Min(const NanoGrid& g) {
     return {lo.x - 1, lo.y - 1, lo.z - 1};
 }
 
-uint32_t pyramidNextSize(uint32_t n) { return n <= 1 ? 1 : (n % 2 == 0 ? n / 2 : (n - 1) / 2); }
+uint32_t pyramidNextSize(uint32_t n) {
+    return n <= 1 ? 1 : (n % 2 == 0 ? n / 2 : (n - 1) / 2);
+}
 
 PyramidLayout planDensityPyramid(const std::vector<PyramidVolumeInput>& inputs, uint32_t levels,
                                  uint64_t maxBindingBytes, const std::string& limitName, const std::string& context) {
@@ -86,7 +91,8 @@ PyramidLayout planDensityPyramid(const std::vector<PyramidVolumeInput>& inputs, 
     };
     // Give up dense level 0, largest static volume first, until both buffers fit.
     uint64_t density, conservative;
-    for (totals(density, conservative); density > limitWords || conservative > limitWords; totals(density, conservative)) {
+    for (totals(density, conservative); density > limitWords || conservative > limitWords;
+         totals(density, conservative)) {
         PyramidVolume* largest = nullptr;
         for (PyramidVolume& v : out.volumes)
             if (v.denseFrom == 0 && v.levels.size() > 1 && !v.animated &&
@@ -102,10 +108,12 @@ PyramidLayout planDensityPyramid(const std::vector<PyramidVolumeInput>& inputs, 
             if (!worst || storedVoxels(v, v.denseFrom) > storedVoxels(*worst, worst->denseFrom)) worst = &v;
         const uint64_t bytes = 4 * std::max(density, conservative);
         std::string what = worst->name + " (level 0 " + dimsText(worst->levels[0].dims) + " voxels, levels " +
-                           std::to_string(worst->denseFrom) + ".." + std::to_string(worst->levels.size() - 1) + " stored)";
+                           std::to_string(worst->denseFrom) + ".." + std::to_string(worst->levels.size() - 1) +
+                           " stored)";
         if (worst->animated && worst->denseFrom == 0)
             fail(context, ": density pyramid: ", what, " needs ", mib(bytes), " in one storage buffer, more than ",
-                 limitName, " (", mib(maxBindingBytes), "); an animated volume keeps level 0 dense because temporal "
+                 limitName, " (", mib(maxBindingBytes),
+                 "); an animated volume keeps level 0 dense because temporal "
                  "reuse reads the previous frame's, so use a coarser grid for it");
         fail(context, ": density pyramid: ", what, " needs ", mib(bytes), " in one storage buffer, more than ",
              limitName, " (", mib(maxBindingBytes), "); use a coarser grid or fewer volumes");

@@ -40,8 +40,8 @@ int3 pyramidLevel0Min(const NanoGrid& grid);
 
 struct PyramidLevel {
     int3 dims;
-    float3 scale;   // level-0 voxels per voxel of this level, per axis
-    float3 origin;  // index-space position of voxel (0, 0, 0)'s centre
+    float3 scale;          // level-0 voxels per voxel of this level, per axis
+    float3 origin;         // index-space position of voxel (0, 0, 0)'s centre
     float voxelWorld = 0;  // mean world length of a voxel's edges (T~ steps are in these units)
     bool dense = false;    // stored in the pyramid buffers
     uint64_t densityOffset = 0, conservativeOffset = 0;  // words
@@ -59,9 +59,9 @@ struct PyramidVolume {
 
 // What the planner needs to know about one volume of a scene at one frame.
 struct PyramidVolumeInput {
-    std::string name;                  // for messages: "volumes[0] 'cloud'"
-    const NanoGrid* density = nullptr; // null: no density grid
-    bool animated = false;             // a sequence: level 0 must stay dense (the previous frame's is read)
+    std::string name;                   // for messages: "volumes[0] 'cloud'"
+    const NanoGrid* density = nullptr;  // null: no density grid
+    bool animated = false;              // a sequence: level 0 must stay dense (the previous frame's is read)
 };
 
 struct PyramidLayout {

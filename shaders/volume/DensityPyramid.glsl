@@ -87,13 +87,21 @@ float pyramidNanoValue(inout PyramidGrid g, ivec3 c) {
 float pyramidValue(inout PyramidGrid g, ivec3 c) {
     if (any(lessThan(c, ivec3(0))) || any(greaterThanEqual(c, g.dims))) return 0.0;
     if (g.dense) return uintBitsToFloat(pyramidWord(g.copy, g.offset + uint(c.x + g.dims.x * (c.y + g.dims.y * c.z))));
-    float d = pyramidNanoValue(g, c);
-    if (g.copy != kPyramidConservative || d != 0.0) return d;
-    // Conservative level 0 on the fly, in DensityPyramidBase.comp's order: the positive 3x3x3 neighbours / 27
-    // (one lookup site in a loop keeps the inlined code small; lavapipe counts its 27 iterations against the
-    // caller's top-level loop, so long walks on this copy stop early, and report it).
-    precise float sum = 0.0;
-    [[dont_unroll]] for (int n = 0; n < 27; ++n) sum += pyramidNanoValue(g, c + ivec3(n % 3, (n / 3) % 3, n / 9) - 1);
+    // Level 0 in NanoVDB: the voxel (n = -1), then, for a zero voxel of the conservative copy, its 3x3x3
+    // neighbourhood in DensityPyramidBase.comp's order (3x3 slabs at z - 1, z, z + 1, each y outer, x inner),
+    // sum / 27. One lookup site in a loop keeps the inlined code small; lavapipe counts these iterations against
+    // the caller's top-level loop, so long walks on this copy may stop early, and then report it.
+    precise float sum = 0.0, column = 0.0;
+    [[dont_unroll]] for (int n = -1; n < 27; ++n) {
+        int j = n % 9;
+        float d = pyramidNanoValue(g, n < 0 ? c : c + ivec3(j % 3, j / 3, n / 9) - 1);
+        if (n < 0) {
+            if (d != 0.0 || g.copy != kPyramidConservative) return d;
+            continue;
+        }
+        column += d;
+        if (j == 8) sum += column, column = 0.0;
+    }
     return sum * (1.0 / 27.0);
 }
 

@@ -16,9 +16,10 @@
 
 #include "volume/Tracking.glsl"
 
-// Cell steps one walk may take (lavapipe ends a top-level loop after 65535 nested iterations: keep walks short).
-// A walk that stops before its end reports it (regularWalkDone is false), whoever stopped it.
-const uint kMaxRegularSteps = 1u << 14;
+// Cell steps one walk may take (lavapipe ends a top-level loop after 65535 nested iterations: keep walks short);
+// a trilinear cell reads its 8 corners in a loop, so trilinear walks take fewer. A walk that stops before its end
+// reports it (regularWalkDone is false), whoever stopped it.
+const uint kMaxRegularSteps = 1u << 14, kMaxRegularTrilinearSteps = 1u << 12;
 
 struct RegularSource {
     uint volume, level, copy;
@@ -141,12 +142,10 @@ bool regularNextPiece(inout RegularWalk w, out float t0, out float t1, out float
         tau = w.densityScale * regularCellValue(w, c) * (t1 - t0);
         return true;
     }
-    // Simpson's rule on the cubic the trilinear density is along the ray (8 corner reads, written out: no loop).
+    // Simpson's rule on the cubic the trilinear density is along the ray (one lookup site in a loop over the 8
+    // corners keeps the inlined code small).
     float v[8];
-    v[0] = regularCellValue(w, c), v[1] = regularCellValue(w, c + ivec3(1, 0, 0));
-    v[2] = regularCellValue(w, c + ivec3(0, 1, 0)), v[3] = regularCellValue(w, c + ivec3(1, 1, 0));
-    v[4] = regularCellValue(w, c + ivec3(0, 0, 1)), v[5] = regularCellValue(w, c + ivec3(1, 0, 1));
-    v[6] = regularCellValue(w, c + ivec3(0, 1, 1)), v[7] = regularCellValue(w, c + ivec3(1, 1, 1));
+    [[dont_unroll]] for (int k = 0; k < 8; ++k) v[k] = regularCellValue(w, c + ivec3(k & 1, (k >> 1) & 1, k >> 2));
     vec3 f0 = w.q + t0 * w.dq - vec3(c), f1 = w.q + t1 * w.dq - vec3(c);
     float s = regularTrilinear(v, f0) + 4.0 * regularTrilinear(v, 0.5 * (f0 + f1)) + regularTrilinear(v, f1);
     tau = w.densityScale * (t1 - t0) * s / 6.0;
@@ -199,7 +198,8 @@ float regularTransmittanceOf(RegularSource s, Ray ray, out uint steps, out bool 
     RegularWalk w;
     if (!regularWalkBegin(s, ray, w)) return 1.0;
     float sum = 0.0, t0, t1, tau;
-    while (steps < kMaxRegularSteps && regularNextPiece(w, t0, t1, tau)) {
+    const uint maxSteps = s.trilinear ? kMaxRegularTrilinearSteps : kMaxRegularSteps;
+    while (steps < maxSteps && regularNextPiece(w, t0, t1, tau)) {
         steps++;
         sum += tau;
     }

@@ -54,21 +54,13 @@ void expectWalkMatchesIntegral(const std::string& sceneName, uint32_t count, uin
     const VolumeFrame& f = vol.frame();
     ASSERT_TRUE(f.majorant && f.density);
     CpuMajorant cpu{&*f.majorant, f.density->worldToIndex(), vol.desc().densityScale};
-    const Bounds3f b = f.worldBounds;
-    std::mt19937 rng(seed);
+    // From outside the bounds through a random interior point; some start inside, some end inside.
+    const std::vector<Ray> rays = randomRaysThrough(f.worldBounds, count, seed);
+    std::mt19937 rng(seed + 1000);
     std::uniform_real_distribution<float> u(0.f, 1.f);
-    std::vector<Ray> rays;
     std::vector<Vec4> packed;
     std::vector<float> tausFlat;
-    for (uint32_t i = 0; i < count; ++i) {
-        // From outside the bounds through a random interior point; some start inside, some end inside.
-        float3 target = b.pMin + b.diagonal() * float3{u(rng), u(rng), u(rng)};
-        float3 origin = b.centroid() + normalize(float3{u(rng) - 0.5f, u(rng) - 0.5f, u(rng) - 0.5f}) * length(b.diagonal());
-        if (i % 4 == 0) origin = b.pMin + b.diagonal() * float3{u(rng), u(rng), u(rng)};
-        Ray ray{origin, normalize(target - origin), 0.f, kInf};
-        if (i % 3 == 0) ray.tMax = length(target - origin);
-        if (i % 5 == 0) ray.tMin = 0.25f * length(target - origin);
-        rays.push_back(ray);
+    for (const Ray& ray : rays) {
         packed.push_back({ray.o.x, ray.o.y, ray.o.z, ray.tMin});
         packed.push_back({ray.d.x, ray.d.y, ray.d.z, ray.tMax});
         tausFlat.push_back(-std::log(1.f - u(rng)));

@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <map>
 #include <memory>
+#include <random>
 #include <string>
 #include <vector>
 
@@ -25,16 +26,22 @@ inline std::filesystem::path shippedScene(const std::string& name) {
     return std::filesystem::path(GHOST_SOURCE_DIR) / "scenes" / name;
 }
 
-// Loads (sequences wait for their frames, so updates are deterministic) and uploads a scene once per process.
+// How GPU tests load scenes: sequences wait for their frames (updates are deterministic), grids up to the
+// device's storage-buffer range.
+inline SceneLoadOptions testSceneLoadOptions() {
+    SceneLoadOptions o;
+    o.volume.waitForFrames = true;
+    o.volume.maxGridBytes = gpuDevice()->info().maxStorageBufferRange;
+    return o;
+}
+
+// Loads and uploads a scene once per process.
 inline GpuScene& gpuScene(const std::filesystem::path& file) {
     static std::map<std::string, GpuScene> cache;
     auto it = cache.find(file.string());
     if (it != cache.end()) return it->second;
-    SceneLoadOptions o;
-    o.volume.waitForFrames = true;
-    o.volume.maxGridBytes = gpuDevice()->info().maxStorageBufferRange;
     GpuScene s;
-    s.scene = Scene::load(file, o);
+    s.scene = Scene::load(file, testSceneLoadOptions());
     s.gpu = SceneGpu::create(gpuDevice(), *s.scene);
     return cache.emplace(file.string(), std::move(s)).first->second;
 }
@@ -83,5 +90,23 @@ inline void dispatchWithScene(gpu::ShaderVars& vars, const SceneGpu& scene, uint
 struct Vec4 {
     float x = 0, y = 0, z = 0, w = 0;
 };
+
+// Rays from around the bounds through random interior points; every 4th starts inside, every 3rd ends at its
+// target, every 5th starts a quarter of the way there.
+inline std::vector<Ray> randomRaysThrough(const Bounds3f& b, uint32_t count, uint32_t seed) {
+    std::mt19937 rng(seed);
+    std::uniform_real_distribution<float> u(0.f, 1.f);
+    std::vector<Ray> rays;
+    for (uint32_t i = 0; i < count; ++i) {
+        float3 target = b.pMin + b.diagonal() * float3{u(rng), u(rng), u(rng)};
+        float3 origin = b.centroid() + normalize(float3{u(rng) - 0.5f, u(rng) - 0.5f, u(rng) - 0.5f}) * length(b.diagonal());
+        if (i % 4 == 0) origin = b.pMin + b.diagonal() * float3{u(rng), u(rng), u(rng)};
+        Ray ray{origin, normalize(target - origin), 0.f, kInf};
+        if (i % 3 == 0) ray.tMax = length(target - origin);
+        if (i % 5 == 0) ray.tMin = 0.25f * length(target - origin);
+        rays.push_back(ray);
+    }
+    return rays;
+}
 
 }  // namespace ghost::test

@@ -8,6 +8,7 @@
 
 #include <array>
 #include <cmath>
+#include <functional>
 #include <random>
 
 #include "PyramidCpu.h"
@@ -92,7 +93,7 @@ CpuPyramid cpuOf(const PyramidScene& s) {
 }
 
 std::vector<Ray> volumeRays(const PyramidScene& s, uint32_t count, uint32_t seed) {
-    return randomRays(s.scene->volumes()[0].frame().worldBounds, count, seed);
+    return randomRaysThrough(s.scene->volumes()[0].frame().worldBounds, count, seed);
 }
 
 // |T_gpu - exp(-tau_cpu)| within a relative optical-depth tolerance (float sums over a few hundred cells).
@@ -114,6 +115,16 @@ void expectTransmittance(const char* what, const std::vector<float>& gpu, const 
     std::printf("[ stats    ] %s: largest |GPU - CPU| %.2e over %zu rays\n", what, worst, gpu.size());
 }
 
+// Runs fn on the blob and the Disney cloud, with the CPU twin and 1024 rays through the volume.
+void forBlobAndCloud(uint32_t seed,
+                     const std::function<void(PyramidScene&, const CpuPyramid&, const std::vector<Ray>&)>& fn) {
+    for (const char* scene : {"blob", "cloud.json"}) {
+        SCOPED_TRACE(scene);
+        PyramidScene& s = std::string(scene) == "blob" ? blobScene() : shippedPyramidScene(scene);
+        fn(s, cpuOf(s), volumeRays(s, 1024, seed));
+    }
+}
+
 std::vector<float> column(const std::vector<Vec4>& v, int c) {
     std::vector<float> out;
     for (const Vec4& x : v) out.push_back((&x.x)[c]);
@@ -125,11 +136,7 @@ std::vector<float> column(const std::vector<Vec4>& v, int c) {
 class ApproxTransmittanceTest : public GpuTest {};
 
 TEST_F(ApproxTransmittanceTest, TStarIsExpOfTheVoxelSumOnEveryLevel) {
-    for (const char* scene : {"blob", "cloud.json"}) {
-        SCOPED_TRACE(scene);
-        PyramidScene& s = std::string(scene) == "blob" ? blobScene() : shippedPyramidScene(scene);
-        CpuPyramid cpu = cpuOf(s);
-        std::vector<Ray> rays = volumeRays(s, 1024, 3);
+    forBlobAndCloud(3, [](PyramidScene& s, const CpuPyramid& cpu, const std::vector<Ray>& rays) {
         for (uint32_t level : {0u, 1u, 2u})
             for (PyramidCopy copy : {PyramidCopy::Density, PyramidCopy::Conservative}) {
                 RaySetup r;
@@ -137,30 +144,29 @@ TEST_F(ApproxTransmittanceTest, TStarIsExpOfTheVoxelSumOnEveryLevel) {
                 std::vector<Vec4> g = gpuTransmittances(s, rays, r);
                 std::vector<double> tau;
                 for (const Ray& ray : rays)
-                    tau.push_back(cpuDepthNearest(cpu, int(level), copy == PyramidCopy::Conservative, ray, ray.tMin, ray.tMax));
+                    tau.push_back(
+                        cpuDepthNearest(cpu, int(level), copy == PyramidCopy::Conservative, ray, ray.tMin, ray.tMax));
                 const std::string what = std::string("T* level ") + std::to_string(level) +
                                          (copy == PyramidCopy::Conservative ? " conservative" : " density");
                 expectTransmittance(what.c_str(), column(g, 0), tau, 1e-4);
                 for (const Vec4& x : g) EXPECT_EQ(x.w, 0.f) << "truncated walk";
             }
-    }
+    });
 }
 
 TEST_F(ApproxTransmittanceTest, TIsTheExactTransmittanceOfTheTrilinearDensity) {
-    for (const char* scene : {"blob", "cloud.json"}) {
-        SCOPED_TRACE(scene);
-        PyramidScene& s = std::string(scene) == "blob" ? blobScene() : shippedPyramidScene(scene);
-        CpuPyramid cpu = cpuOf(s);
-        std::vector<Ray> rays = volumeRays(s, 1024, 4);
+    forBlobAndCloud(4, [](PyramidScene& s, const CpuPyramid& cpu, const std::vector<Ray>& rays) {
         for (uint32_t level : {0u, 1u}) {
             RaySetup r;
             r.exactLevel = level;
             std::vector<Vec4> g = gpuTransmittances(s, rays, r);
             std::vector<double> tau;
-            for (const Ray& ray : rays) tau.push_back(cpuDepthTrilinear(cpu, int(level), false, ray, ray.tMin, ray.tMax));
-            expectTransmittance(("T (trilinear, exact) level " + std::to_string(level)).c_str(), column(g, 2), tau, 1e-4);
+            for (const Ray& ray : rays)
+                tau.push_back(cpuDepthTrilinear(cpu, int(level), false, ray, ray.tMin, ray.tMax));
+            expectTransmittance(("T (trilinear, exact) level " + std::to_string(level)).c_str(), column(g, 2), tau,
+                                1e-4);
         }
-    }
+    });
 }
 
 TEST_F(ApproxTransmittanceTest, TTildeIsTheMidpointMarchAndConvergesToT) {
@@ -168,7 +174,8 @@ TEST_F(ApproxTransmittanceTest, TTildeIsTheMidpointMarchAndConvergesToT) {
     CpuPyramid cpu = cpuOf(s);
     std::vector<Ray> rays = volumeRays(s, 1024, 5);
     // The Baseline's settings (reuse: level 1, 1 voxel; candidate NEE: level 2, 1.5 voxels) and finer steps on level 0.
-    const std::pair<uint32_t, float> settings[] = {{1, 1.f}, {2, 1.5f}, {0, 2.f}, {0, 1.f}, {0, 0.5f}, {0, 0.25f}, {0, 0.125f}};
+    const std::pair<uint32_t, float> settings[] = {{1, 1.f},  {2, 1.5f},  {0, 2.f},   {0, 1.f},
+                                                   {0, 0.5f}, {0, 0.25f}, {0, 0.125f}};
     std::vector<double> T;
     for (const Ray& ray : rays) T.push_back(std::exp(-cpuDepthTrilinear(cpu, 0, false, ray, ray.tMin, ray.tMax)));
     double lastError = 1e30;
@@ -214,9 +221,11 @@ TEST_F(ApproxTransmittanceTest, DistanceSamplesInvertTheOpticalDepth) {
                 std::string why;
                 if (escaped) {
                     ++escapes;
-                    if (total > tau * (1 + 1e-4) + 1e-5) why = "escaped with optical depth " + std::to_string(total) + " > tau";
+                    if (total > tau * (1 + 1e-4) + 1e-5)
+                        why = "escaped with optical depth " + std::to_string(total) + " > tau";
                     if (g[i].t[k] != r.tMax) why = "escaped but t != tMax";
-                    if (std::abs(g[i].pdf[k] - std::exp(-total)) > 1e-4 * std::exp(-total) + 1e-6) why = "escape probability != T*(tMax)";
+                    if (std::abs(g[i].pdf[k] - std::exp(-total)) > 1e-4 * std::exp(-total) + 1e-6)
+                        why = "escape probability != T*(tMax)";
                 } else {
                     ++hits;
                     const double at = cpuDepthNearest(cpu, int(level), true, r, r.tMin, g[i].t[k]);
@@ -231,7 +240,8 @@ TEST_F(ApproxTransmittanceTest, DistanceSamplesInvertTheOpticalDepth) {
                               std::to_string(after);
                     if (std::abs(g[i].T[k] - std::exp(-tau)) > 1e-6) why = "T*(t) != exp(-tau)";
                 }
-                if (!why.empty() && ++bad < 6) ADD_FAILURE() << "ray " << i << " sample " << k << " (tau " << tau << "): " << why;
+                if (!why.empty() && ++bad < 6)
+                    ADD_FAILURE() << "ray " << i << " sample " << k << " (tau " << tau << "): " << why;
             }
         }
         EXPECT_EQ(bad, 0u);
@@ -287,7 +297,8 @@ TEST_F(ApproxTransmittanceTest, DistanceSamplesHaveThePdfSigmaTStarTimesTStar) {
             sum += chi2;
             if (chi2 > 39.25) {
                 ++rejected;
-                ADD_FAILURE() << "ray " << r << " slot " << slot << ": chi-square " << chi2 << " (16 dof, 99.9% limit 39.25), "
+                ADD_FAILURE() << "ray " << r << " slot " << slot << ": chi-square " << chi2
+                              << " (16 dof, 99.9% limit 39.25), "
                               << "escapes " << observed[16] << " of " << perRay << ", expected " << perRay * (1 - pHit);
             }
         }
@@ -342,7 +353,8 @@ void expectNoTruncation(const std::string& name) {
     const Camera& cam = s.scene->camera();
     const float w = float(s.scene->desc().render.width), h = float(s.scene->desc().render.height);
     for (int y = 0; y < 32; ++y)
-        for (int x = 0; x < 32; ++x) rays.push_back(cam.primaryRay((float(x) + 0.5f) * w / 32.f, (float(y) + 0.5f) * h / 32.f));
+        for (int x = 0; x < 32; ++x)
+            rays.push_back(cam.primaryRay((float(x) + 0.5f) * w / 32.f, (float(y) + 0.5f) * h / 32.f));
     uint64_t truncations = 0, bad = 0;
     for (RaySetup r : {RaySetup{}, RaySetup{1, 1, 2, 0, 0, 0, 1.5f}}) {
         for (const Vec4& v : gpuTransmittances(s, rays, r)) {
@@ -352,11 +364,13 @@ void expectNoTruncation(const std::string& name) {
     }
     for (const GpuSample& x : gpuDistances(s, rays, {}, 1, PyramidCopy::Conservative, 1, 5)) {
         truncations += x.truncated;
-        for (int k = 0; k < 4; ++k) bad += !std::isfinite(x.pdf[k]) || !(x.T[k] >= 0.f && x.T[k] <= 1.f) || std::isnan(x.t[k]);
+        for (int k = 0; k < 4; ++k)
+            bad += !std::isfinite(x.pdf[k]) || !(x.T[k] >= 0.f && x.T[k] <= 1.f) || std::isnan(x.t[k]);
     }
     EXPECT_EQ(truncations, 0u) << name;
     EXPECT_EQ(bad, 0u) << name << ": values outside [0, 1] or not finite";
-    std::printf("[ stats    ] %s: %zu rays, %llu truncated walks\n", name.c_str(), rays.size(), (unsigned long long)truncations);
+    std::printf("[ stats    ] %s: %zu rays, %llu truncated walks\n", name.c_str(), rays.size(),
+                (unsigned long long)truncations);
 }
 
 TEST_F(ApproxTransmittanceTest, NoWalkIsCutShortOnTheShippedScenes) {
@@ -365,4 +379,6 @@ TEST_F(ApproxTransmittanceTest, NoWalkIsCutShortOnTheShippedScenes) {
         expectNoTruncation(name);
 }
 
-TEST_F(ApproxTransmittanceTest, NoWalkIsCutShortOnTheLargestCloud) { expectNoTruncation("cloud_512.json"); }
+TEST_F(ApproxTransmittanceTest, NoWalkIsCutShortOnTheLargestCloud) {
+    expectNoTruncation("cloud_512.json");
+}

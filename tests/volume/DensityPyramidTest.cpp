@@ -36,11 +36,14 @@ PyramidScene& proceduralScene(DensityPyramidOptions options = {}, const std::str
 }
 
 std::filesystem::path dragonScene() {
-    return writeSceneFile("dragon.json", R"({"volumes": [{"name": "dragon", "file": ")" + std::string(GHOST_SHARED_DIR) +
+    return writeSceneFile("dragon.json", R"({"volumes": [{"name": "dragon", "file": ")" +
+                                             std::string(GHOST_SHARED_DIR) +
                                              R"(/assets/vdb/vpt_dragon_fog.vdb", "densityScale": 20.0}]})");
 }
 
-const NanoGrid& densityOf(const PyramidScene& s) { return *s.scene->volumes()[0].frame().density; }
+const NanoGrid& densityOf(const PyramidScene& s) {
+    return *s.scene->volumes()[0].frame().density;
+}
 
 // Every level of both copies equals the CPU build, bit for bit.
 void expectLevelsMatchCpu(const PyramidScene& s, const NanoGrid& grid, PyramidCopy densityCopy = PyramidCopy::Density) {
@@ -52,11 +55,13 @@ void expectLevelsMatchCpu(const PyramidScene& s, const NanoGrid& grid, PyramidCo
     for (uint32_t k = v.denseFrom; k < v.levels.size(); ++k) {
         SCOPED_TRACE("level " + std::to_string(k));
         EXPECT_EQ(v.levels[k].dims, cpu.levels[k].dims);
-        const std::vector<PyramidCopy> copies =
-            densityCopy == PyramidCopy::PreviousDensity ? std::vector{densityCopy} : std::vector{densityCopy, PyramidCopy::Conservative};
+        const std::vector<PyramidCopy> copies = densityCopy == PyramidCopy::PreviousDensity
+                                                    ? std::vector{densityCopy}
+                                                    : std::vector{densityCopy, PyramidCopy::Conservative};
         for (PyramidCopy copy : copies) {
             const std::vector<float> gpu = readLevel(p, copy, 0, k);
-            const std::vector<float>& ref = copy == PyramidCopy::Conservative ? cpu.levels[k].conservative : cpu.levels[k].density;
+            const std::vector<float>& ref =
+                copy == PyramidCopy::Conservative ? cpu.levels[k].conservative : cpu.levels[k].density;
             ASSERT_EQ(gpu.size(), ref.size());
             size_t differ = 0, nonZero = 0;
             for (size_t i = 0; i < gpu.size(); ++i) {
@@ -71,7 +76,8 @@ void expectLevelsMatchCpu(const PyramidScene& s, const NanoGrid& grid, PyramidCo
 }
 
 // Looks up `points` (world) in level `level` of `copy` on the GPU: nearest, trilinear, sigma_t.
-std::vector<Vec4> gpuLookup(const PyramidScene& s, const std::vector<float3>& points, uint32_t level, PyramidCopy copy) {
+std::vector<Vec4> gpuLookup(const PyramidScene& s, const std::vector<float3>& points, uint32_t level,
+                            PyramidCopy copy) {
     std::vector<Vec4> in;
     for (float3 p : points) in.push_back({p.x, p.y, p.z, 0});
     auto k = volumeKernel("PyramidLookup.comp");
@@ -153,7 +159,7 @@ TEST_F(DensityPyramidTest, LayoutFollowsTheLevelRule) {
     const std::vector<uint32_t> t = l.table();
     EXPECT_EQ(t[0], 1u);
     EXPECT_EQ(t[1], kPyramidVolumeWords);
-    EXPECT_EQ(t[kPyramidHeaderWords + 16], 4u);  // levelCount
+    EXPECT_EQ(t[kPyramidHeaderWords + 16], 4u);                            // levelCount
     EXPECT_EQ(t[kPyramidHeaderWords + 20 + kPyramidLevelWords + 8], 16u);  // level 1 dims.x
     // A level count outside 1..8 names the field.
     try {
@@ -203,7 +209,8 @@ TEST_F(DensityPyramidTest, ConservativeCopyCoversTheDensity) {
         for (int y = 0; y < l0.dims.y; ++y)
             for (int x = 0; x < l0.dims.x; ++x) {
                 bool near = false;
-                for (int d = 0; d < 27; ++d) near |= l0.value(false, {x + d % 3 - 1, y + (d / 3) % 3 - 1, z + d / 9 - 1}) > 0.f;
+                for (int d = 0; d < 27; ++d)
+                    near |= l0.value(false, {x + d % 3 - 1, y + (d / 3) % 3 - 1, z + d / 9 - 1}) > 0.f;
                 if (!near || l0.value(false, {x, y, z}) > 0.f) continue;
                 filled += l0.value(true, {x, y, z}) > 0.f;
                 unfilled += l0.value(true, {x, y, z}) == 0.f;
@@ -229,8 +236,10 @@ TEST_F(DensityPyramidTest, ConservativeCopyCoversTheDensity) {
         for (size_t i = 0; i < points.size(); ++i) zeroCons += cons[i].x == 0.f, zeroPlain += plain[i].x == 0.f;
         EXPECT_EQ(zeroCons, 0u) << "level " << k << ": conservative lookups of zero where the density is not";
         EXPECT_GT(zeroPlain, 0u) << "level " << k << ": the plain average never vanishes here (test too weak)";
-        std::printf("[ stats    ] level %u: nearest value 0 at %zu (plain average) and %zu (conservative) of %zu points "
-                    "with density\n", k, zeroPlain, zeroCons, points.size());
+        std::printf(
+            "[ stats    ] level %u: nearest value 0 at %zu (plain average) and %zu (conservative) of %zu points "
+            "with density\n",
+            k, zeroPlain, zeroCons, points.size());
     }
 }
 
@@ -277,7 +286,8 @@ TEST_F(DensityPyramidTest, RefusesWhatDoesNotFitWithAClearMessage) {
         ADD_FAILURE() << "no error for a 4 KiB limit";
     } catch (const Error& e) {
         const std::string m = e.what();
-        for (const char* part : {"dragon.json", "density pyramid", "volumes[0] 'dragon'", "72x51x33", "maxBindingBytes", "MiB"})
+        for (const char* part :
+             {"dragon.json", "density pyramid", "volumes[0] 'dragon'", "72x51x33", "maxBindingBytes", "MiB"})
             EXPECT_NE(m.find(part), std::string::npos) << "'" << part << "' missing from: " << m;
     }
     // An animated volume must keep level 0 dense (temporal reuse reads the previous frame's).

@@ -8,11 +8,17 @@ namespace ghost::test {
 
 namespace {
 
-size_t at(int3 d, int3 c) { return size_t(c.x) + size_t(d.x) * (size_t(c.y) + size_t(d.y) * size_t(c.z)); }
-bool inside(int3 d, int3 c) { return c.x >= 0 && c.y >= 0 && c.z >= 0 && c.x < d.x && c.y < d.y && c.z < d.z; }
+size_t at(int3 d, int3 c) {
+    return size_t(c.x) + size_t(d.x) * (size_t(c.y) + size_t(d.y) * size_t(c.z));
+}
+bool inside(int3 d, int3 c) {
+    return c.x >= 0 && c.y >= 0 && c.z >= 0 && c.x < d.x && c.y < d.y && c.z < d.z;
+}
 
 // Next level size along an axis, and voxel i's finer voxels with their weights.
-int nextSize(int n) { return n == 1 ? 1 : n / 2; }
+int nextSize(int n) {
+    return n == 1 ? 1 : n / 2;
+}
 int taps(int nFine, int n, int i, int& first, float w[3]) {
     if (nFine == n) {
         first = i, w[0] = 1.f;
@@ -37,7 +43,8 @@ std::vector<double> crossings(const CpuPyramid& p, int level, const Ray& ray, do
     for (int k = 0; k < 3; ++k) {
         const double q0 = a[k] + shift, dq = b[k] - a[k];
         if (dq == 0.0) continue;
-        const double lo = std::floor(std::min(q0 + t0 * dq, q0 + t1 * dq)), hi = std::ceil(std::max(q0 + t0 * dq, q0 + t1 * dq));
+        const double lo = std::floor(std::min(q0 + t0 * dq, q0 + t1 * dq)),
+                     hi = std::ceil(std::max(q0 + t0 * dq, q0 + t1 * dq));
         for (double plane = lo; plane <= hi; plane += 1.0) {
             const double t = (plane - q0) / dq;
             if (t > t0 && t < t1) ts.push_back(t);
@@ -45,6 +52,15 @@ std::vector<double> crossings(const CpuPyramid& p, int level, const Ray& ray, do
     }
     std::sort(ts.begin(), ts.end());
     return ts;
+}
+
+// The crossings bounding the pieces of [t0, t1] inside a level's box of voxels (nearest) or dual cells (trilinear).
+std::vector<double> piecesInBox(const CpuPyramid& p, int level, bool trilinear, const Ray& ray, double t0, double t1) {
+    double c0, c1;
+    if (!cpuClip(p, level, trilinear, ray, c0, c1)) return {};
+    t0 = std::max(t0, c0), t1 = std::min(t1, c1);
+    if (!(t1 > t0)) return {};
+    return crossings(p, level, ray, trilinear ? 0.0 : 0.5, t0, t1);
 }
 
 }  // namespace
@@ -86,7 +102,8 @@ CpuPyramid cpuPyramid(const NanoGrid& g, float densityScale, uint32_t count) {
     p.worldToIndex = g.worldToIndex();
     p.densityScale = densityScale;
     const float4x4& m = g.indexToWorld();
-    for (int a = 0; a < 3; ++a) p.axisWorld[a] = std::sqrt(m.m[0][a] * m.m[0][a] + m.m[1][a] * m.m[1][a] + m.m[2][a] * m.m[2][a]);
+    for (int a = 0; a < 3; ++a)
+        p.axisWorld[a] = std::sqrt(m.m[0][a] * m.m[0][a] + m.m[1][a] * m.m[1][a] + m.m[2][a] * m.m[2][a]);
     // Level 0: the active box and one voxel around it.
     const int3 lo{g.indexMin().x - 1, g.indexMin().y - 1, g.indexMin().z - 1}, hi = g.indexMax();
     CpuLevel l0;
@@ -100,16 +117,20 @@ CpuPyramid cpuPyramid(const NanoGrid& g, float densityScale, uint32_t count) {
         for (int y = 0; y < l0.dims.y; ++y)
             for (int x = 0; x < l0.dims.x; ++x)
                 l0.density[at(l0.dims, {x, y, z})] = std::max(g.value({lo.x + x, lo.y + y, lo.z + z}), 0.f);
-    // Conservative level 0: a zero voxel gets the sum of its 3x3x3 neighbourhood (inside the box) / 27.
+    // Conservative level 0: a zero voxel gets the sum of its 3x3x3 neighbourhood (inside the box) / 27, summed as
+    // the kernel does: the 3x3 slabs at z - 1, z, z + 1, each y outer, x inner.
     for (int z = 0; z < l0.dims.z; ++z)
         for (int y = 0; y < l0.dims.y; ++y)
             for (int x = 0; x < l0.dims.x; ++x) {
                 float d = l0.density[at(l0.dims, {x, y, z})];
                 if (d == 0.f) {
                     float sum = 0.f;
-                    for (int dz = -1; dz <= 1; ++dz)
+                    for (int dz = -1; dz <= 1; ++dz) {
+                        float slab = 0.f;
                         for (int dy = -1; dy <= 1; ++dy)
-                            for (int dx = -1; dx <= 1; ++dx) sum += l0.value(false, {x + dx, y + dy, z + dz});
+                            for (int dx = -1; dx <= 1; ++dx) slab += l0.value(false, {x + dx, y + dy, z + dz});
+                        sum += slab;
+                    }
                     d = sum * (1.f / 27.f);
                 }
                 l0.conservative[at(l0.dims, {x, y, z})] = d;
@@ -173,11 +194,7 @@ bool cpuClip(const CpuPyramid& p, int level, bool trilinear, const Ray& ray, dou
 }
 
 double cpuDepthNearest(const CpuPyramid& p, int level, bool c, const Ray& ray, double t0, double t1) {
-    double c0, c1;
-    if (!cpuClip(p, level, false, ray, c0, c1)) return 0.0;
-    t0 = std::max(t0, c0), t1 = std::min(t1, c1);
-    if (!(t1 > t0)) return 0.0;
-    const std::vector<double> ts = crossings(p, level, ray, 0.5, t0, t1);
+    const std::vector<double> ts = piecesInBox(p, level, false, ray, t0, t1);
     double sum = 0;
     for (size_t i = 0; i + 1 < ts.size(); ++i) {
         const double tm = 0.5 * (ts[i] + ts[i + 1]);
@@ -194,11 +211,7 @@ double cpuSigmaNearest(const CpuPyramid& p, int level, bool c, const Ray& ray, d
 }
 
 double cpuDepthTrilinear(const CpuPyramid& p, int level, bool c, const Ray& ray, double t0, double t1) {
-    double c0, c1;
-    if (!cpuClip(p, level, true, ray, c0, c1)) return 0.0;
-    t0 = std::max(t0, c0), t1 = std::min(t1, c1);
-    if (!(t1 > t0)) return 0.0;
-    const std::vector<double> ts = crossings(p, level, ray, 0.0, t0, t1);
+    const std::vector<double> ts = piecesInBox(p, level, true, ray, t0, t1);
     const double x[3] = {-std::sqrt(0.6), 0.0, std::sqrt(0.6)}, w[3] = {5.0 / 9.0, 8.0 / 9.0, 5.0 / 9.0};
     double sum = 0;
     for (size_t i = 0; i + 1 < ts.size(); ++i) {

@@ -1,8 +1,9 @@
 // PyramidCpu: the CPU twin of the Baseline's volume primitives, written from the rules in docs/baseline-notes.md
 // without the library's code: the density pyramid (level 0 = the active box grown by one voxel; level sizes,
-// averaging weights and the conservative fill in the kernels' order, so the levels match bit for bit) and double-precision references along a world ray: the optical
-// depth of a level's nearest density (pieces between cell-plane crossings), of its trilinear density (3-point
-// Gauss-Legendre per dual-cell piece, exact for the cubic), and the fixed-step midpoint march.
+// averaging weights and the conservative fill in the kernels' order, so the levels match bit for bit) and
+// double-precision references along a world ray: the optical depth of a level's nearest density (pieces between
+// cell-plane crossings), of its trilinear density (3-point Gauss-Legendre per dual-cell piece, exact for the cubic),
+// and the fixed-step midpoint march.
 #pragma once
 
 #include <cstdint>

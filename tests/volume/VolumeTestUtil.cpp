@@ -4,13 +4,13 @@
 #include <openvdb/openvdb.h>
 
 #include <map>
-#include <random>
 
 namespace ghost::test {
 
 namespace fs = std::filesystem;
 
-fs::path writeBoxVdb(const std::string& file, int3 lo, int3 hi, float voxel, const std::function<float(int, int, int)>& fn) {
+fs::path writeBoxVdb(const std::string& file, int3 lo, int3 hi, float voxel,
+                     const std::function<float(int, int, int)>& fn) {
     openvdb::initialize();
     auto grid = openvdb::FloatGrid::create(0.f);
     grid->setName("density");
@@ -31,15 +31,13 @@ fs::path writeBoxVdb(const std::string& file, int3 lo, int3 hi, float voxel, con
 
 fs::path volumeScene(const std::string& name, const fs::path& vdb, float densityScale, const std::string& extra) {
     return writeSceneFile(name, R"({"volumes": [{"name": "v", "file": ")" + vdb.string() + R"(", "densityScale": )" +
-                                    std::to_string(densityScale) + extra + R"(}], "environment": {"color": [1, 1, 1]}})");
+                                    std::to_string(densityScale) + extra +
+                                    R"(}], "environment": {"color": [1, 1, 1]}})");
 }
 
 PyramidScene loadPyramidScene(const fs::path& file, DensityPyramidOptions options) {
-    SceneLoadOptions o;
-    o.volume.waitForFrames = true;
-    o.volume.maxGridBytes = gpuDevice()->info().maxStorageBufferRange;
     PyramidScene s;
-    s.scene = Scene::load(file, o);
+    s.scene = Scene::load(file, testSceneLoadOptions());
     s.gpu = SceneGpu::create(gpuDevice(), *s.scene);
     s.pyramid = std::make_unique<DensityPyramid>(gpuDevice(), *s.gpu, options);
     advance(s, 0.0, 0);
@@ -76,30 +74,14 @@ gpu::ComputePipelinePtr volumeKernel(const std::string& file) {
     static std::map<std::string, gpu::ComputePipelinePtr> cache;
     auto& k = cache[file];
     if (!k)
-        k = gpu::ComputePipeline::create(gpuDevice(), {fs::path(GHOST_SOURCE_DIR) / "tests/volume/kernels" / file, {}, {}, true},
-                                         file);
+        k = gpu::ComputePipeline::create(
+            gpuDevice(), {fs::path(GHOST_SOURCE_DIR) / "tests/volume/kernels" / file, {}, {}, true}, file);
     return k;
 }
 
 void dispatchVolumeKernel(gpu::ShaderVars& vars, const PyramidScene& s, uint32_t threads) {
     s.pyramid->bind(vars);
     dispatchWithScene(vars, *s.gpu, threads);
-}
-
-std::vector<Ray> randomRays(const Bounds3f& b, uint32_t count, uint32_t seed) {
-    std::mt19937 rng(seed);
-    std::uniform_real_distribution<float> u(0.f, 1.f);
-    std::vector<Ray> rays;
-    for (uint32_t i = 0; i < count; ++i) {
-        float3 target = b.pMin + b.diagonal() * float3{u(rng), u(rng), u(rng)};
-        float3 origin = b.centroid() + normalize(float3{u(rng) - 0.5f, u(rng) - 0.5f, u(rng) - 0.5f}) * length(b.diagonal());
-        if (i % 4 == 0) origin = b.pMin + b.diagonal() * float3{u(rng), u(rng), u(rng)};
-        Ray ray{origin, normalize(target - origin), 0.f, kInf};
-        if (i % 3 == 0) ray.tMax = length(target - origin);
-        if (i % 5 == 0) ray.tMin = 0.25f * length(target - origin);
-        rays.push_back(ray);
-    }
-    return rays;
 }
 
 std::vector<Vec4> packRays(const std::vector<Ray>& rays) {

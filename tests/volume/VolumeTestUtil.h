@@ -1,6 +1,6 @@
 // VolumeTestUtil: what the volume tests share: procedural VDB grids over any index box, scenes loaded and uploaded
 // with their density pyramid built (shipped ones cached per process), pyramid levels read back, test kernels from
-// tests/volume/kernels, random rays through a volume, and one synchronous dispatch with scene and pyramid bound.
+// tests/volume/kernels, rays packed for kernels, and one synchronous dispatch with scene and pyramid bound.
 #pragma once
 
 #include <filesystem>
@@ -45,8 +45,6 @@ gpu::ComputePipelinePtr volumeKernel(const std::string& file);
 // Binds scene and pyramid, dispatches `threads` threads and waits.
 void dispatchVolumeKernel(gpu::ShaderVars& vars, const PyramidScene& s, uint32_t threads);
 
-// Rays from around the bounds through random interior points (some start inside, some end at a point inside).
-std::vector<Ray> randomRays(const Bounds3f& bounds, uint32_t count, uint32_t seed);
 // Two vec4 per ray: (o, tMin), (d, tMax).
 std::vector<Vec4> packRays(const std::vector<Ray>& rays);
 
