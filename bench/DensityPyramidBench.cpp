@@ -2,7 +2,8 @@
 // resolution-scaling pair): the density pyramid's build time (median of N rebuilds after a warm-up that includes
 // lavapipe's kernel compile), its memory, and the cost per primary ray of T*, four distance samples, T~
 // (level 1 and level 2), the exact T and nearest regular tracking at full resolution (median of N dispatches).
-// Usage: ghost-bench-density-pyramid [--repeat N] [--res N] [--levels N] [--device NAME] [--scene FILE ...]
+// Usage: ghost-bench-density-pyramid [--repeat N] [--res N] [--levels N] [--max-binding-mib N] [--device NAME]
+// [--scene FILE ...]
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -26,7 +27,8 @@ namespace {
 
 using bench::msSince;
 
-void benchScene(const gpu::DevicePtr& device, const fs::path& file, uint32_t repeat, uint32_t res, uint32_t levels) {
+void benchScene(const gpu::DevicePtr& device, const fs::path& file, uint32_t repeat, uint32_t res, uint32_t levels,
+                uint64_t maxBindingBytes) {
     SceneLoadOptions lo;
     lo.volume.maxGridBytes = device->info().maxStorageBufferRange;
     lo.volume.waitForFrames = true;
@@ -44,6 +46,7 @@ void benchScene(const gpu::DevicePtr& device, const fs::path& file, uint32_t rep
     // Rebuilds of one pyramid (its kernels stay compiled, as in a renderer); pass 0 warms up.
     DensityPyramidOptions o;
     o.levels = levels;
+    o.maxBindingBytes = maxBindingBytes;
     auto pyramid = std::make_unique<DensityPyramid>(device, *gpuScene, o);
     const double buildMs = bench::medianSubmitMs(device, repeat, [&](gpu::CommandList& cmd, uint32_t pass) {
         pyramid->markDirty();
@@ -88,13 +91,14 @@ void benchScene(const gpu::DevicePtr& device, const fs::path& file, uint32_t rep
 
 int main(int argc, char** argv) {
     try {
-        uint32_t repeat = 3, res = 64, levels = 4;
+        uint32_t repeat = 3, res = 64, levels = 4, maxBindingMiB = 0;
         std::string deviceName;
         std::vector<std::string> files;
         Cli cli("ghost-bench-density-pyramid", "Density pyramid build time and Baseline transmittance cost per ray.");
         cli.option("--repeat", repeat, "N", "timed builds and dispatches (default 3)")
             .option("--res", res, "N", "primary rays N x N (default 64)")
             .option("--levels", levels, "N", "pyramid levels (default 4)")
+            .option("--max-binding-mib", maxBindingMiB, "N", "largest pyramid buffer in MiB (default: the device's)")
             .option("--device", deviceName, "NAME", "device whose name contains NAME")
             .option("--scene", files, "FILE", "scene file (repeatable; default cloud_128.json and cloud_512.json)");
         if (!cli.parse(argc, argv)) return 0;
@@ -105,7 +109,7 @@ int main(int argc, char** argv) {
         log::setLevel(log::Level::Warning);
         auto device = gpu::Device::create({.nameFilter = deviceName});
         std::printf("device: %s\n", device->info().summary().c_str());
-        for (const auto& f : files) benchScene(device, f, repeat, res, levels);
+        for (const auto& f : files) benchScene(device, f, repeat, res, levels, uint64_t(maxBindingMiB) << 20);
         return 0;
     } catch (const Error& e) {
         std::fprintf(stderr, "ghost-bench-density-pyramid: %s\n", e.what());
