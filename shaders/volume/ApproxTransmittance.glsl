@@ -73,7 +73,7 @@ DistanceSamples approxSampleDistances(uint v, Ray ray, uint level, uint copy, ui
     return approxDistancesForTau(v, ray, level, copy, tau, count);
 }
 
-// T~: ray marching through volume v on `level` of `copy` at a fixed step of `stepVoxels` voxels of that level
+// T~: ray marching through volume v on `level` of `copy` at a fixed step of `stepVoxels` (> 0) voxels of that level
 // (world length stepVoxels * voxelWorld), the trilinear density at each step's midpoint. The steps start where the
 // ray enters the level's box (or at ray.tMin inside it); the last one ends at the ray's end.
 float approxTTilde(uint v, Ray ray, uint level, uint copy, float stepVoxels, inout uint truncations) {
@@ -85,6 +85,10 @@ float approxTTilde(uint v, Ray ray, uint level, uint copy, float stepVoxels, ino
     float t0, t1;
     if (!rayClipBox(makeRay(q, dq, ray.tMin, ray.tMax), vec3(-1.0), vec3(g.dims), t0, t1)) return 1.0;
     float dt = stepVoxels * g.voxelWorld / length(ray.d);
+    if (!(dt > 0.0)) {  // a step of 0 voxels (a caller's bad property) never ends: count it, return no extinction
+        truncations++;
+        return 1.0;
+    }
     float n = ceil((t1 - t0) / dt);
     uint steps = uint(min(n, float(kMaxMarchSteps)));
     float sum = 0.0;
