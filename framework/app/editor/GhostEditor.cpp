@@ -22,6 +22,10 @@ std::vector<std::string> defaultGraphFiles() {
     for (const auto& e : fs::directory_iterator(fs::path(GHOST_SOURCE_DIR) / "graphs"))
         if (e.path().extension() == ".json") files.push_back(e.path().string());
     std::sort(files.begin(), files.end());
+    // Open on the Null-Scattering graph, the cheapest complete method (a ReSTIR graph traces several paths per
+    // pixel, slow on a CPU device); the others compile when first chosen.
+    auto ns = std::find_if(files.begin(), files.end(), [](const std::string& f) { return fs::path(f).stem() == "null_scattering"; });
+    if (ns != files.end()) std::rotate(files.begin(), ns, ns + 1);
     return files;
 }
 
