@@ -43,4 +43,20 @@ void checkDriverLoopLimit() {
     if (canary != 2u) noteCut(kCutLoop);
 }
 
+// Kernel statistics: a pass's counters live in a uint array of its own storage buffer (GLSL passes no buffers to
+// functions, so these are macros over the array).
+// Adds `value` to the 64-bit counter held in words [lo] (low) and [lo + 1] (high), carrying when the low wraps.
+#define GHOST_ADD_COUNT64(counters, lo, value)                                          \
+    {                                                                                   \
+        uint ghostAdd_ = (value);                                                           \
+        if (ghostAdd_ != 0u) {                                                              \
+            uint ghostBefore_ = atomicAdd(counters[lo], ghostAdd_);                         \
+            if (ghostBefore_ + ghostAdd_ < ghostBefore_) atomicAdd(counters[(lo) + 1u], 1u); \
+        }                                                                                   \
+    }
+// Counts this invocation once under each cut reason it noted: words [first .. first + kCutCount).
+#define GHOST_COUNT_CUTS(counters, first)                                          \
+    for (uint ghostBit_ = 0u; ghostBit_ < kCutCount; ++ghostBit_)                  \
+        if ((gWalkCuts & (1u << ghostBit_)) != 0u) atomicAdd(counters[(first) + ghostBit_], 1u)
+
 #endif

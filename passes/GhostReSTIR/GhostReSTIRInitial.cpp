@@ -7,21 +7,12 @@ namespace ghost::passes {
 
 namespace {
 const char* kReservoirs = "reservoirs";
-const std::vector<std::string> kMisModes = {"nee", "phase", "mis"};  // order = kMisNee, kMisPhase, kMisBoth
 constexpr uint32_t kStatsCount = 5 + kCutReasons;
-
-uint32_t indexOf(const std::vector<std::string>& v, const std::string& s) {
-    return uint32_t(std::find(v.begin(), v.end(), s) - v.begin());
-}
 }  // namespace
 
 GhostReSTIRInitial::GhostReSTIRInitial(gpu::DevicePtr device, const Properties& props)
     : GhostPass(std::move(device), "GhostReSTIR-Initial", kStatsCount) {
-    mProperties.add("maxBounces", mMaxBounces, "scattering vertices per path (default: the scene's)")
-        .range(0, 1024)
-        .slider(0, 64)
-        .shownAs([this] { return double(maxBounces()); });
-    mProperties.add("mis", mMis, kMisModes, "which strategies reach emitters");
+    mPath.declare(mProperties, &mScene);
     mProperties.add("method", mMethod, {"ghost"}, "ReSTIR method (ghost: this paper)");
     mProperties.read(props);
     mKernel = restir::createGhostKernel(mDevice, "Initial.comp");
@@ -33,10 +24,7 @@ graph::RenderPassReflection GhostReSTIRInitial::reflect(const graph::CompileData
     return r;
 }
 
-uint32_t GhostReSTIRInitial::maxBounces() const {
-    if (mMaxBounces) return *mMaxBounces;
-    return mScene ? mScene->desc().render.maxBounces : 8;
-}
+uint32_t GhostReSTIRInitial::maxBounces() const { return mPath.maxBouncesFor(mScene); }
 
 void GhostReSTIRInitial::execute(graph::RenderContext& ctx, const graph::RenderData& data) {
     SceneGpu& sceneGpu = beginFrame(ctx);
@@ -47,7 +35,7 @@ void GhostReSTIRInitial::execute(graph::RenderContext& ctx, const graph::RenderD
     vars["pc"]["frame"] = uint32_t(ctx.frame);
     vars["pc"]["seed"] = ctx.seed;
     vars["pc"]["maxBounces"] = maxBounces();
-    vars["pc"]["misMode"] = indexOf(kMisModes, mMis);
+    vars["pc"]["misMode"] = mPath.misMode();
     dispatchOverOutput(ctx, data, vars);
     mStats.record(*ctx.cmd, ctx.globalFrame);
 }

@@ -15,9 +15,8 @@
 //          per reason cut* (shaders/limits.glsl), since the last compile.
 #pragma once
 
-#include <optional>
-
 #include "GhostReSTIRCommon.h"
+#include "PathSettings.h"
 
 namespace ghost::passes {
 
@@ -32,8 +31,7 @@ public:
     uint32_t maxBounces() const;
 
 private:
-    std::optional<uint32_t> mMaxBounces;
-    std::string mMis = "mis";
+    PathSettings mPath;  // maxBounces, mis: stored in every reservoir for its replays
     std::string mMethod = "ghost";
 };
 

@@ -40,12 +40,6 @@ bool onPathEvent(PathEvent e) {
     return true;
 }
 
-void addCount64(uint lo, uint value) {
-    if (value == 0u) return;
-    uint before = atomicAdd(gStats.counters[lo], value);
-    if (before + value < before) atomicAdd(gStats.counters[lo + 1u], 1u);
-}
-
 void main() {
     uvec2 p = gl_GlobalInvocationID.xy;
     if (any(greaterThanEqual(p, pc.size))) return;
@@ -73,7 +67,6 @@ void main() {
     atomicAdd(gStats.counters[0], 1u);
     if (gDiscarded > 0u) atomicAdd(gStats.counters[1], gDiscarded);
     if (counters.violations > 0u) atomicAdd(gStats.counters[2], counters.violations);
-    addCount64(3u, counters.collisions);
-    for (uint b = 0u; b < kCutCount; ++b)
-        if ((gWalkCuts & (1u << b)) != 0u) atomicAdd(gStats.counters[5u + b], 1u);
+    GHOST_ADD_COUNT64(gStats.counters, 3u, counters.collisions);
+    GHOST_COUNT_CUTS(gStats.counters, 5u);
 }

@@ -127,8 +127,6 @@ void main() {
         }
         gOutput.r[index] = out_;
     }
-    uint before = atomicAdd(gStats.counters[2], counters.collisions);
-    if (before + counters.collisions < before) atomicAdd(gStats.counters[3], 1u);
-    for (uint b = 0u; b < kCutCount; ++b)
-        if ((gWalkCuts & (1u << b)) != 0u) atomicAdd(gStats.counters[4u + b], 1u);
+    GHOST_ADD_COUNT64(gStats.counters, 2u, counters.collisions);
+    GHOST_COUNT_CUTS(gStats.counters, 4u);
 }

@@ -31,13 +31,6 @@ bool onPathEvent(PathEvent e) {
     return true;
 }
 
-// A 64-bit counter as two words: carry into the high word when the low one wraps.
-void addCount64(uint lo, uint value) {
-    if (value == 0u) return;
-    uint before = atomicAdd(gStats.counters[lo], value);
-    if (before + value < before) atomicAdd(gStats.counters[lo + 1u], 1u);
-}
-
 void main() {
     uvec2 p = gl_GlobalInvocationID.xy;
     if (any(greaterThanEqual(p, pc.size))) return;
@@ -55,9 +48,8 @@ void main() {
     }
     if (counters.violations > 0u) atomicAdd(gStats.counters[1], counters.violations);
     atomicAdd(gStats.counters[2], 1u);
-    addCount64(3u, counters.collisions);
-    for (uint b = 0u; b < kCutCount; ++b)
-        if ((gWalkCuts & (1u << b)) != 0u) atomicAdd(gStats.counters[5u + b], 1u);
+    GHOST_ADD_COUNT64(gStats.counters, 3u, counters.collisions);
+    GHOST_COUNT_CUTS(gStats.counters, 5u);
     vec3 mean = L / float(max(pc.spp, 1u));
     if (pc.sampleIndex > 0u) mean += imageLoad(gOutput, ivec2(p)).rgb;
     imageStore(gOutput, ivec2(p), vec4(mean, 1.0));

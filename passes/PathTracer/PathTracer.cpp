@@ -3,8 +3,6 @@
 
 #include "WalkCuts.h"
 
-#include <algorithm>
-
 #include "scene/Scene.h"
 #include "scene/SceneGpu.h"
 
@@ -13,28 +11,17 @@ namespace ghost::passes {
 namespace {
 const char* kColor = "color";
 const char* kSpp = "spp";
-const char* kMaxBounces = "maxBounces";
-const char* kMis = "mis";
 const char* kTracking = "tracking";
-const std::vector<std::string> kMisModes = {"nee", "phase", "mis"};  // order = kMisNee, kMisPhase, kMisBoth
 const std::vector<std::string> kTrackings = {"delta", "regular"};
 // Stats words (PathTracer.comp): discarded, violations, paths, collisions (2 words), then one per cut reason.
 constexpr uint32_t kStatsCount = 5 + kCutReasons;
-constexpr uint32_t kMaxSpp = 4096, kMaxBouncesLimit = 1024;
-
-uint32_t indexOf(const std::vector<std::string>& v, const std::string& s) {
-    return uint32_t(std::find(v.begin(), v.end(), s) - v.begin());
-}
+constexpr uint32_t kMaxSpp = 4096;
 }  // namespace
 
 PathTracer::PathTracer(gpu::DevicePtr device, const Properties& props)
     : RenderPass(std::move(device)), mStats(mDevice, kStatsCount, "PathTracer.stats") {
     mProperties.add(kSpp, mSpp, "paths per pixel per frame").range(1, kMaxSpp).slider(1, 64);
-    mProperties.add(kMaxBounces, mMaxBounces, "scattering vertices per path (default: the scene's)")
-        .range(0, kMaxBouncesLimit)
-        .slider(0, 128)
-        .shownAs([this] { return double(maxBounces()); });
-    mProperties.add(kMis, mMis, kMisModes, "which strategies reach emitters");
+    mPath.declare(mProperties, &mScene);
     mProperties.add(kTracking, mTracking, kTrackings, "delta: null scattering; regular: the Baseline's voxel DDA");
     mProperties.read(props);
     mKernel = createKernel("PathTracer.comp");
@@ -48,10 +35,7 @@ graph::RenderPassReflection PathTracer::reflect(const graph::CompileData&) const
 
 void PathTracer::compile(const graph::CompileData&) { mResetStats = true; }
 
-uint32_t PathTracer::maxBounces() const {
-    if (mMaxBounces) return *mMaxBounces;
-    return mScene ? mScene->desc().render.maxBounces : 8;
-}
+uint32_t PathTracer::maxBounces() const { return mPath.maxBouncesFor(mScene); }
 
 void PathTracer::execute(graph::RenderContext& ctx, const graph::RenderData& data) {
     SceneGpu& sceneGpu = requireSceneGpu(mScene, name(), type());
@@ -73,7 +57,7 @@ void PathTracer::execute(graph::RenderContext& ctx, const graph::RenderData& dat
         vars["pc"]["spp"] = mSpp;
         vars["pc"]["sampleIndex"] = s;
         vars["pc"]["maxBounces"] = maxBounces();
-        vars["pc"]["misMode"] = indexOf(kMisModes, mMis);
+        vars["pc"]["misMode"] = mPath.misMode();
         vars["pc"]["regular"] = mTracking == "regular" ? 1u : 0u;
         dispatchOverOutput(ctx, data, vars);
     }

@@ -24,8 +24,7 @@
 //          cutPathSegments, cutRegularSteps, cutByDriverLoopLimit (shaders/limits.glsl), all since the last compile.
 #pragma once
 
-#include <optional>
-
+#include "PathSettings.h"
 #include "gpu/GpuReadback.h"
 #include "graph/RenderPass.h"
 
@@ -58,8 +57,7 @@ public:
 
 private:
     uint32_t mSpp = 1;
-    std::optional<uint32_t> mMaxBounces;
-    std::string mMis = "mis";
+    PathSettings mPath;  // maxBounces, mis
     std::string mTracking = "delta";
     Scene* mScene = nullptr;
     bool mResetStats = true;

@@ -89,12 +89,14 @@ struct PathCounters {
 };
 
 // The camera ray through `pixel` with the path's sub-pixel position (the camera stream), for an output of
-// `outputSize` pixels (the camera's resolution may differ: continuous coordinates are scaled).
-Ray pathCameraRay(Rng path, uvec2 pixel, uvec2 outputSize) {
+// `outputSize` pixels (the camera's resolution may differ: continuous coordinates are scaled), from this frame's
+// camera or (`previous`) last frame's.
+Ray pathCameraRayOf(Rng path, uvec2 pixel, uvec2 outputSize, bool previous) {
     Rng cam = cameraStream(path);
     vec2 film = (vec2(pixel) + rngNext2(cam)) * gScene.camera.resolution / vec2(outputSize);
-    return cameraRay(gScene.camera, film);
+    return previous ? cameraRayPrevious(gScene.camera, film) : cameraRay(gScene.camera, film);
 }
+Ray pathCameraRay(Rng path, uvec2 pixel, uvec2 outputSize) { return pathCameraRayOf(path, pixel, outputSize, false); }
 
 PathEvent pathEventInit(uint type, PathState s, uint segment, vec3 x, vec3 dIn) {
     PathEvent e;

@@ -40,10 +40,7 @@ vec3 ghostReplay(GhostReservoir r, uvec2 pixel, uvec2 size, bool previous, inout
     gShiftFound = false, gShiftF = vec3(0.0), gShiftX = vec3(0.0);
     Rng path;
     path.key = r.pathKey, path.counter = 0u;
-    Rng cam = cameraStream(path);
-    vec2 film = (vec2(pixel) + rngNext2(cam)) * gScene.camera.resolution / vec2(size);
-    Ray ray = previous ? cameraRayPrevious(gScene.camera, film) : cameraRay(gScene.camera, film);
-    traceNullScatteringPath(path, ray, params, counters);
+    traceNullScatteringPath(path, pathCameraRayOf(path, pixel, size, previous), params, counters);
     x = gShiftX;
     if (!gShiftFound || !isFiniteVec(gShiftF)) return vec3(0.0);
     return gShiftF;

@@ -83,17 +83,6 @@ double imageMean(const Image& img) {
     return s / double(img.width * img.height);
 }
 
-void expectClean(const GraphRender& r) {
-    for (const auto& [key, value] : r.metrics) {
-        const bool counter = key.find("truncated") != std::string::npos || key.find("cut") != std::string::npos ||
-                             key.find("discarded") != std::string::npos || key.find("Mismatches") != std::string::npos ||
-                             key.find("nonFinite") != std::string::npos || key.find("majorantViolations") != std::string::npos;
-        if (counter) {
-            EXPECT_EQ(value, 0.0) << key;
-        }
-    }
-}
-
 void expectSameMean(const SampleStats& a, const SampleStats& b, const std::string& what) {
     const double se = std::sqrt(a.stdError * a.stdError + b.stdError * b.stdError);
     EXPECT_LT(std::abs(a.mean - b.mean), 4.0 * se + 1e-3)
@@ -158,7 +147,7 @@ TEST_F(GhostReSTIRTest, SpatialReuseIsUnbiased) {
         auto scene = loadGpuScene(writeScene(std::string("restir_spatial_") + c.name[0] + ".json", restirScene(c.lighting)), kRes, kRes);
         graph::RenderGraph g = ghostGraph(false, true, false);
         GraphRender r = renderGraph(*scene, g, "Shade.color", 48, 5);
-        expectClean(r);
+        expectNoTrouble(r.metrics);
         EXPECT_GT(r.metrics["Spatial.neighbourShifts"], 0.0);
         std::vector<double> means;
         for (const Image& img : r.frames) means.push_back(imageMean(img));
@@ -175,7 +164,7 @@ TEST_F(GhostReSTIRTest, TemporalAndSpatialReuseIsUnbiasedOnAStaticScene) {
     for (uint32_t seed = 0; seed < 16; ++seed) {
         graph::RenderGraph g = ghostGraph(true, true, false);
         GraphRender r = renderGraph(*scene, g, "Shade.color", 6, 100 + seed);
-        expectClean(r);
+        expectNoTrouble(r.metrics);
         temporalSamples += r.metrics["Temporal.temporalSamples"];
         double s = 0;
         for (size_t f = 2; f < r.frames.size(); ++f) s += imageMean(r.frames[f]);
@@ -191,7 +180,7 @@ TEST_F(GhostReSTIRTest, StoredTargetsMatchReplayOnShippedScenes) {
     forEachShippedScene(32, 32, [](Scene& scene) {
         graph::RenderGraph g = ghostGraph(true, true, true);
         GraphRender r = renderGraph(scene, g, "Shade.color", 3, 7);
-        expectClean(r);
+        expectNoTrouble(r.metrics);
         EXPECT_GT(r.metrics["Shade.verifiedSamples"], 0.0);
         expectFiniteAndLit(r.frames);
     });

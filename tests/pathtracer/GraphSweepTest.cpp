@@ -17,13 +17,6 @@ namespace fs = std::filesystem;
 
 namespace {
 
-// Metrics that count something that went wrong (see each pass's header).
-bool isTroubleCounter(const std::string& key) {
-    for (const char* word : {"truncated", ".cut", "discarded", "Mismatches", "nonFinite", "majorantViolations"})
-        if (key.find(word) != std::string::npos) return true;
-    return false;
-}
-
 class GraphSweep : public GpuTest {};
 
 }  // namespace
@@ -43,10 +36,7 @@ TEST_F(GraphSweep, EveryGraphOnEveryShippedSceneIsClean) {
             ASSERT_FALSE(g.outputs().empty());
             GraphRender r = renderGraph(scene, g, g.outputs().front().str(), 2, 3);
             ++runs;
-            for (const auto& [key, value] : r.metrics)
-                if (isTroubleCounter(key)) {
-                    EXPECT_EQ(value, 0.0) << key;
-                }
+            expectNoTrouble(r.metrics);
             for (const auto& [name, img] : r.lastOutputs) {
                 size_t bad = 0;
                 for (float v : img.rgba) bad += !(std::isfinite(v) && v >= 0.f);

@@ -109,6 +109,15 @@ void expectFiniteAndLit(const std::vector<Image>& frames) {
     EXPECT_GT(sum, 0.0) << "an all-black image";
 }
 
+void expectNoTrouble(const std::map<std::string, double>& metrics) {
+    for (const auto& [key, value] : metrics)
+        for (const char* word : {"truncated", ".cut", "discarded", "Mismatches", "nonFinite", "majorantViolations"})
+            if (key.find(word) != std::string::npos) {
+                EXPECT_EQ(value, 0.0) << key;
+                break;
+            }
+}
+
 RayIntegral integrateRay(const Scene& scene, const Ray& ray, int steps, bool nearest) {
     RayIntegral r;
     if (scene.volumes().empty()) return r;

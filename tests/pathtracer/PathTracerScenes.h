@@ -55,6 +55,9 @@ GraphRender renderGraph(Scene& scene, graph::RenderGraph& g, const std::string& 
 void forEachShippedScene(uint32_t width, uint32_t height, const std::function<void(Scene&)>& fn);
 // Every value of every frame is finite, and not all of them are zero.
 void expectFiniteAndLit(const std::vector<Image>& frames);
+// Every pass metric that counts trouble ("<Pass>.truncated*", ".cut*", "discarded*", "*Mismatches", "nonFinite*",
+// "majorantViolations": paths cut short, non-finite samples dropped, stored targets that differ) is zero.
+void expectNoTrouble(const std::map<std::string, double>& metrics);
 
 // Transmittance and emitted radiance along a ray through volume 0 (midpoint rule, `steps` steps), with the
 // trilinear density delta tracking sees, or (`nearest`) the nearest-voxel one regular tracking sees.
