@@ -17,7 +17,7 @@ class SceneGpu;
 
 namespace ghost::passes::restir {
 
-constexpr uint32_t kReservoirBytes = 64;  // GhostReservoir, std430
+constexpr uint32_t kReservoirBytes = 112;  // GhostReservoir, std430 (shaders/restir/GhostReservoir.glsl)
 
 // A kernel of passes/GhostReSTIR/.
 gpu::ComputePipelinePtr createGhostKernel(const gpu::DevicePtr& device, const std::string& file);

@@ -2,14 +2,20 @@
 // pixel from the shared sampler (shaders/path/NullScatteringPath.glsl: delta tracking, per-segment streams,
 // NEE/phase MIS); every contribution event (NEE, emission at a tentative collision, a hit on an emitter, the
 // environment) is a candidate in primary sample space with RIS weight luminance(F); weighted reservoir sampling
-// keeps one. The reservoir (shaders/restir/GhostReservoir.glsl, 64 bytes) holds the path's stream key, the event,
-// F, W and M = 1, and the sampler settings every later replay of the sample uses.
+// keeps one. The reservoir (shaders/restir/GhostReservoir.glsl, 112 bytes) holds the path's stream key, the event,
+// F, W and M = 1, the sampler settings every later replay of the sample uses, and the path's reconnection vertex
+// for the hybrid shift (the first rough pair past x_1) with this domain's side of the Jacobian.
 //
 // Inputs:     none (needs a scene on the GPU)
 // Outputs:    reservoirs  buffer, one GhostReservoir per pixel
 // Properties: maxBounces (uint, the scene's render.maxBounces, else 8)  scattering vertices per path
 //             mis        (string, "mis")  nee | phase | mis: which strategies reach emitters (as the PathTracer)
 //             method     (string, "ghost")  the ReSTIR method (Baseline, Lin et al. 2021, is not written yet)
+//             shift      (string, "hybrid")  hybrid | replay | reconnection (restir/GhostShift.glsl); stored with
+//                        each sample with the rule below, so every reuse pass shifts it the same way
+//             nearField  (float, unset: 1% of the scene bounds' diagonal)  reconnect only across longer segments
+//             maxAnisotropy (float, 0.9)  medium vertices with |g| at most this are rough
+//             minRoughness  (float, 0.3)  glossy surfaces from this roughness on are rough (diffuse always)
 // Random streams: salted kSaltReSTIRInitial (pathStreams.glsl), so a PathTracer in the same graph is independent.
 // Metrics: paths, discardedCandidates (non-finite), majorantViolations, collisionsPerPath, truncatedPaths and
 //          per reason cut* (shaders/limits.glsl), since the last compile.
@@ -29,10 +35,16 @@ public:
     bool renderUI(Ui& ui) override;
     std::map<std::string, double> metrics() override;
     uint32_t maxBounces() const;
+    uint32_t shiftMode() const;
+    float nearField() const;  // world units
 
 private:
     PathSettings mPath;  // maxBounces, mis: stored in every reservoir for its replays
     std::string mMethod = "ghost";
+    std::string mShift = "hybrid";
+    std::optional<float> mNearField;
+    float mMaxAbsG = 0.9f;
+    float mMinRough = 0.3f;
 };
 
 }  // namespace ghost::passes

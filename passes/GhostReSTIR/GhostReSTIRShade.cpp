@@ -3,18 +3,29 @@
 #include "scene/Scene.h"
 #include "scene/SceneGpu.h"
 
+#include <array>
+#include <cstring>
+
 namespace ghost::passes {
 
 namespace {
 const char* kReservoirs = "reservoirs";
 const char* kColor = "color";
-const char* kDebug[4] = {"debugM", "debugW", "debugPathLength", "debugShiftFailed"};
-const char* kDebugVars[4] = {"gDebugM", "gDebugW", "gDebugPathLength", "gDebugShiftFailed"};
+constexpr int kDebugCount = 5;
+const char* kDebug[kDebugCount] = {"debugM", "debugW", "debugPathLength", "debugShiftFailed", "debugReconnection"};
+const char* kDebugVars[kDebugCount] = {"gDebugM", "gDebugW", "gDebugPathLength", "gDebugShiftFailed",
+                                       "gDebugReconnection"};
+constexpr uint32_t kCheckCount = 11 + kCutReasons;  // Verify.comp
 }  // namespace
 
 GhostReSTIRShade::GhostReSTIRShade(gpu::DevicePtr device, const Properties& props)
-    : GhostPass(std::move(device), "GhostReSTIR-Shade", 2), mChecks(mDevice, 2, "GhostReSTIR-Shade.checks") {
-    mProperties.add("verifyTarget", mVerify, "replay every sample and compare its target with the stored one");
+    : GhostPass(std::move(device), "GhostReSTIR-Shade", 2), mChecks(mDevice, kCheckCount, "GhostReSTIR-Shade.checks") {
+    mProperties.add("verifyTarget", mVerify,
+                    "shift every sample into its own domain and to a pixel verifyOffset away and back; compare targets,"
+                    " Jacobians and the reconstructed reconnection segment with the stored ones");
+    mProperties.add("verifyOffsetX", mVerifyOffsetX, "the round trip's pixel offset in x (wrapped into the image)")
+        .range(-64, 64);
+    mProperties.add("verifyOffsetY", mVerifyOffsetY, "the round trip's pixel offset in y").range(-64, 64);
     mProperties.read(props);
     mKernel = restir::createGhostKernel(mDevice, "Shade.comp");
 }
@@ -27,6 +38,9 @@ graph::RenderPassReflection GhostReSTIRShade::reflect(const graph::CompileData&)
     r.addOutput(kDebug[1], "contribution weight W").texture2D().format(gpu::Format::RGBA32Float);
     r.addOutput(kDebug[2], "path length of the sample").texture2D().format(gpu::Format::RGBA32Float);
     r.addOutput(kDebug[3], "1 where the temporal shift failed").texture2D().format(gpu::Format::RGBA32Float);
+    r.addOutput(kDebug[4], "the sample's reconnection vertex index k (0: replayed whole)")
+        .texture2D()
+        .format(gpu::Format::RGBA32Float);
     return r;
 }
 
@@ -37,7 +51,7 @@ void GhostReSTIRShade::execute(graph::RenderContext& ctx, const graph::RenderDat
     gpu::ShaderVars vars(mKernel);
     vars["Reservoirs"] = data.buffer(kReservoirs);
     vars["gColor"] = data.texture(kColor);
-    for (int i = 0; i < 4; ++i) vars[kDebugVars[i]] = data.texture(kDebug[i]);
+    for (int i = 0; i < kDebugCount; ++i) vars[kDebugVars[i]] = data.texture(kDebug[i]);
     vars["Stats"] = mStats.buffer();
     dispatchOverOutput(ctx, data, vars);
     mStats.record(*ctx.cmd, ctx.globalFrame);
@@ -47,6 +61,7 @@ void GhostReSTIRShade::execute(graph::RenderContext& ctx, const graph::RenderDat
         sceneGpu.bind(v);
         v["Reservoirs"] = data.buffer(kReservoirs);
         v["Checks"] = mChecks.buffer();
+        v["pc"]["offset"].setBytes(std::array<int32_t, 2>{mVerifyOffsetX, mVerifyOffsetY}.data(), 2 * sizeof(int32_t));
         dispatchOverOutput(ctx, data, v);
         mChecks.record(*ctx.cmd, ctx.globalFrame);
     }
@@ -57,8 +72,20 @@ std::map<std::string, double> GhostReSTIRShade::metrics() {
     std::map<std::string, double> m = {{"nonFiniteEstimates", double(v[0])}, {"storedTargetMismatches", double(v[1])}};
     if (mVerify) {
         const auto& c = mChecks.read().values;
+        float maxError = 0.0f;
+        std::memcpy(&maxError, &c[9], sizeof(float));
         m["verifiedSamples"] = double(c[0]);
         m["targetMismatches"] = double(c[1]);
+        m["verifiedReconnections"] = double(c[2]);
+        m["jacobianMismatches"] = double(c[3]);
+        m["verifiedOwnDomain"] = double(c[4]);
+        m["segmentMismatches"] = double(c[5]);
+        m["roundTrips"] = double(c[6]);
+        m["roundTripsOtherNulls"] = double(c[7]);
+        m["roundTripFailures"] = double(c[8]);
+        m["maxReciprocityError"] = double(maxError);
+        m["roundTripsTried"] = double(c[10]);
+        addCutMetrics(m, "Verify", &c[11]);
     }
     return m;
 }

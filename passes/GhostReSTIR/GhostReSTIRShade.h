@@ -9,9 +9,13 @@
 //             debugW            rgba32f, its contribution weight W
 //             debugPathLength   rgba32f, the sample's path length (scattering vertices)
 //             debugShiftFailed  rgba32f, 1 where the last temporal shift into the pixel failed
-// Properties: verifyTarget (bool, false)
+//             debugReconnection rgba32f, the sample's reconnection vertex index k (0: shifted by replay alone)
+// Properties: verifyTarget (bool, false), verifyOffsetX/Y (int, 3 and 2): see Verify.comp
 // Metrics: nonFiniteEstimates, storedTargetMismatches (p_hat != luminance(F) as stored), and with verifyTarget
-//          verifiedSamples and targetMismatches (replayed p_hat differs from the stored one by more than 1e-3).
+//          verifiedSamples, targetMismatches (replayed p_hat differs from the stored one by more than 1e-3),
+//          verifiedReconnections, jacobianMismatches, verifiedOwnDomain, segmentMismatches (the identity shift did
+//          not find the base segment's n nulls and tau_n | tau_{n+1} again), roundTripsTried, roundTrips,
+//          roundTripsOtherNulls (n' != n), roundTripFailures, maxReciprocityError (max |J J' - 1|), truncatedVerify.
 #pragma once
 
 #include "GhostReSTIRCommon.h"
@@ -29,6 +33,7 @@ public:
 
 private:
     bool mVerify = false;
+    int32_t mVerifyOffsetX = 3, mVerifyOffsetY = 2;
     gpu::ComputePipelinePtr mVerifyKernel;
     gpu::GpuReadback<uint32_t> mChecks;
 };

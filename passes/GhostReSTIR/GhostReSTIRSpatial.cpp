@@ -11,7 +11,7 @@ const char* kPosW = "posW";
 const char* kReused = "reused";
 const char* kState = "state";
 const char* kFirstRound = "firstRound";
-constexpr uint32_t kStatsCount = 4 + kCutReasons;
+constexpr uint32_t kStatsCount = 4 + kCutReasons + 2;  // + reconnection shifts, of them failed
 }  // namespace
 
 GhostReSTIRSpatial::GhostReSTIRSpatial(gpu::DevicePtr device, const Properties& props)
@@ -71,6 +71,8 @@ std::map<std::string, double> GhostReSTIRSpatial::metrics() {
                                        {"failedShifts", double(v[1])},
                                        {"replayCollisions", restir::counter64(&v[2])}};
     addCutMetrics(m, "Replays", &v[4]);
+    m["reconnectionShifts"] = double(v[4 + kCutReasons]);
+    m["failedReconnectionShifts"] = double(v[5 + kCutReasons]);
     return m;
 }
 

@@ -9,7 +9,7 @@ namespace {
 const char* kReservoirs = "reservoirs";
 const char* kPrevReservoirs = "prevReservoirs";
 const char* kMotion = "motion";
-constexpr uint32_t kStatsCount = 4 + kCutReasons;
+constexpr uint32_t kStatsCount = 4 + kCutReasons + 2;  // + reconnection shifts, of them failed
 }  // namespace
 
 GhostReSTIRTemporal::GhostReSTIRTemporal(gpu::DevicePtr device, const Properties& props)
@@ -54,6 +54,8 @@ std::map<std::string, double> GhostReSTIRTemporal::metrics() {
                                        {"failedShifts", double(v[1])},
                                        {"replayCollisions", restir::counter64(&v[2])}};
     addCutMetrics(m, "Replays", &v[4]);
+    m["reconnectionShifts"] = double(v[4 + kCutReasons]);
+    m["failedReconnectionShifts"] = double(v[5 + kCutReasons]);
     return m;
 }
 

@@ -3,6 +3,9 @@
 // is a candidate in primary sample space with RIS weight w = luminance(F) (F with the roulette factor: the PSS
 // source pdf of the event is the roulette's survival probability, so w = p_hat / p_source), kept by weighted
 // reservoir sampling. The reservoir stores F without the roulette factor and W = w_sum / p_hat(Y) (M = 1).
+// It also finds the path's reconnection vertex x_k for the hybrid shift (GhostReservoir.glsl): the first k >= 2
+// whose pair (x_{k-1}, x_k) is a reconnection pair, with this domain's side of the Jacobian; a chosen event
+// reconnects there when x_k is before it (k <= the event's depth).
 #include "path/NullScatteringPath.glsl"
 #include "restir/GhostReservoir.glsl"
 
@@ -17,6 +20,10 @@ layout(push_constant) uniform Push {
     uint seed;
     uint maxBounces;
     uint misMode;
+    uint shift;
+    float nearField;
+    float maxAbsG;
+    float minRough;
 } pc;
 
 ReservoirStream gStream = ReservoirStream(0.0, 0.0);
@@ -24,8 +31,30 @@ Rng gChoice;
 GhostReservoir gR;
 uint gDiscarded = 0u;
 
+// The path's reconnection vertex so far (k = 0: none yet) and the vertex before the current one.
+ReconnectionRule gRule;
+uint gK = 0u, gNk = 0u;
+bool gSurfaceK = false, gHaveWk = false, gPrevRough = false;
+vec3 gXk = vec3(0.0), gWk = vec3(0.0), gPrevX = vec3(0.0);
+float gJacK = 1.0, gPdfWk = 1.0;
+
+void noteVertex(PathEvent e) {
+    bool rough = reconnectionRough(gRule, e.vertex);
+    if (gK == 0u && e.depth >= 2u && reconnectionPair(gRule, gPrevRough, gPrevX, rough, e.x)) {
+        float d = distance(e.x, gPrevX);
+        gK = e.depth, gXk = e.x, gNk = e.nulls, gSurfaceK = e.vertex.surface;
+        gJacK = e.dirPdf * e.P_null * (gSurfaceK ? abs(dot(e.vertex.ng, e.dIn)) : e.mu_bar) / (d * d);
+    }
+    gPrevX = e.x, gPrevRough = rough;
+}
+
 bool onPathEvent(PathEvent e) {
-    if (e.type == kPathVertex) return true;
+    // The direction out of x_k: the first event on segment k arrives along it.
+    if (gK != 0u && !gHaveWk && e.segment == gK) gWk = e.dIn, gPdfWk = e.dirPdf, gHaveWk = true;
+    if (e.type == kPathVertex) {
+        noteVertex(e);
+        return true;
+    }
     if (!isFiniteVec(e.F)) {
         gDiscarded++;
         return true;
@@ -36,6 +65,13 @@ bool onPathEvent(PathEvent e) {
         gR.event = packReservoirEvent(e.type, e.segment, e.depth, kReservoirValid);
         gR.collision = e.type == kPathCollisionEmission ? e.collision : 0u;
         gR.x = e.x;
+        bool reconnects = gK != 0u && gK <= e.depth;
+        bool pastXk = reconnects && e.segment >= gK;
+        gR.recon = reconnects ? packReconnection(gK, pastXk, gNk) : 0u;
+        gR.xk = reconnects ? gXk : vec3(0.0);
+        gR.wk = pastXk ? gWk : vec3(0.0);
+        gR.jacobian = reconnects ? gJacK * (pastXk ? gPdfWk : 1.0) : 1.0;
+        setReservoirFlag(gR, kReservoirSurfaceXk, reconnects && gSurfaceK);
     }
     return true;
 }
@@ -47,9 +83,10 @@ void main() {
     gChoice = rngSegment(pathStreamSalted(p, pc.frame, 0u, pc.seed, kSaltReSTIRReuse), 0u);
     gR = emptyReservoir();
     gR.pathKey = path.key;
-    gR.settings = packReservoirSettings(pc.maxBounces, pc.misMode);
-    PathParams params;
-    params.maxBounces = pc.maxBounces, params.misMode = pc.misMode, params.regular = false, params.roulette = true;
+    gR.settings = packReservoirSettings(pc.maxBounces, pc.misMode, pc.shift);
+    gR.nearField = pc.nearField, gR.maxAbsG = pc.maxAbsG, gR.minRough = pc.minRough;
+    gRule = reservoirRule(gR);
+    PathParams params = pathParams(pc.maxBounces, pc.misMode, false, true);
     PathCounters counters = PathCounters(0u, 0u);
     traceNullScatteringPath(path, pathCameraRay(path, p, pc.size), params, counters);
 
@@ -61,6 +98,7 @@ void main() {
         // No contribution: an empty sample that still counts as one candidate.
         gR.F = vec3(0.0), gR.W = 0.0, gR.pHat = 0.0;
         gR.event = packReservoirEvent(0u, 0u, 0u, 0u);
+        gR.recon = 0u, gR.jacobian = 1.0;
     }
     gReservoirs.r[p.y * pc.size.x + p.x] = gR;
 

@@ -11,6 +11,7 @@ layout(set = 0, binding = 2, rgba32f) uniform writeonly image2D gDebugM;
 layout(set = 0, binding = 3, rgba32f) uniform writeonly image2D gDebugW;
 layout(set = 0, binding = 4, rgba32f) uniform writeonly image2D gDebugPathLength;
 layout(set = 0, binding = 5, rgba32f) uniform writeonly image2D gDebugShiftFailed;
+layout(set = 0, binding = 7, rgba32f) uniform writeonly image2D gDebugReconnection;
 layout(set = 0, binding = 6, std430) buffer Stats { uint counters[2]; } gStats;  // [0] non-finite, [1] F/pHat mismatches
 layout(push_constant) uniform Push { uvec2 size; } pc;
 
@@ -30,5 +31,6 @@ void main() {
     imageStore(gDebugM, q, vec4(vec3(r.M), 1.0));
     imageStore(gDebugW, q, vec4(vec3(r.W), 1.0));
     imageStore(gDebugPathLength, q, vec4(vec3(float(reservoirPathLength(r))), 1.0));
+    imageStore(gDebugReconnection, q, vec4(vec3(float(reservoirK(r))), 1.0));
     imageStore(gDebugShiftFailed, q, vec4(vec3((reservoirFlags(r) & kReservoirShiftFailed) != 0u ? 1.0 : 0.0), 1.0));
 }

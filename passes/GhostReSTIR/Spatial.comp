@@ -1,11 +1,11 @@
 #version 460
 // GhostReSTIR-Spatial kernel: one round of spatial reuse, pairwise MIS with the canonical sample (the pixel's own
-// reservoir) over k neighbours within a radius, each shifted here by random replay (restir/GhostShift.glsl,
-// Jacobian 1). Pair j weighs the canonical (confidence M_c / k) against neighbour j (M_j) with the balance
+// reservoir) over k neighbours within a radius, each shifted here by the hybrid shift (restir/GhostShift.glsl;
+// targets in another domain are taken times the shift's Jacobian, ALGORITHMS.md section 4). Pair j weighs the canonical (confidence M_c / k) against neighbour j (M_j) with the balance
 // heuristic, and the pairs themselves by their confidence pi_j = (M_c / k + M_j) / (M_c + sum M_j):
-//   m_j(x_j) = pi_j M_j p_j(y_j) / (M_j p_j(y_j) + M_c / k p_c(x_j))                      (x_j = y_j replayed here)
-//   m_c(y_c) = sum_j pi_j (M_c / k) p_c(y_c) / (M_j p_j(y_c') + M_c / k p_c(y_c))          (y_c' = y_c replayed at j)
-// so that the weights of every sample sum to one. Resampling weights w = m p_c W; W_out = sum w / p_c(Y); M_out =
+//   m_j(x_j) = pi_j M_j p_j(y_j) / (M_j p_j(y_j) + M_c / k p_c(x_j) J_j)                (x_j = y_j shifted here)
+//   m_c(y_c) = sum_j pi_j (M_c / k) p_c(y_c) / (M_j p_j(y_c') J_c + M_c / k p_c(y_c))     (y_c' = y_c shifted to j)
+// so that the weights of every sample sum to one. Resampling weights w = m p_c J W; W_out = sum w / p_c(Y); M_out =
 // M_c + sum M_j. A neighbour outside the image or on a background pixel (no surface and no volume on its camera
 // ray) is no technique (M_j = 0); background pixels keep their own sample.
 // The host dispatches pc.phase = 0 .. k - 1 (neighbour j: two replays) and then pc.phase = k (the canonical and
@@ -20,8 +20,9 @@ layout(set = 0, binding = 1, std430) buffer Output { GhostReservoir r[]; } gOutp
 // Per pixel: x = sum of resampling weights so far, y = the canonical's MIS weight so far, z = M so far.
 layout(set = 0, binding = 2, std430) buffer State { vec4 s[]; } gState;
 layout(set = 0, binding = 3) uniform sampler2D gPosW;
-// [0] neighbour shifts tried, [1] of them failed, [2] [3] collisions (64-bit), [4 + b] replays cut (limits.glsl).
-layout(set = 0, binding = 4, std430) buffer Stats { uint counters[4 + kCutCount]; } gStats;
+// [0] neighbour shifts tried, [1] of them failed, [2] [3] collisions (64-bit), [4 + b] replays cut (limits.glsl),
+// [4 + kCutCount] neighbour shifts that reconnect, [5 + kCutCount] of them failed.
+layout(set = 0, binding = 4, std430) buffer Stats { uint counters[6 + kCutCount]; } gStats;
 layout(push_constant) uniform Push {
     uvec2 size;
     uint frame;
@@ -83,29 +84,30 @@ void main() {
         float M_j = Ms[j];
         if (M_j > 0.0) {
             GhostReservoir nb = gInput.r[ns[j].y * pc.size.x + ns[j].x];
-            // Replays: 0 the neighbour's sample here; 1 the canonical sample at the neighbour.
-            vec3 F_xj = vec3(0.0), x_j = vec3(0.0);
+            // Shifts: 0 the neighbour's sample here; 1 the canonical sample to the neighbour. Targets in the
+            // other domain are taken times the shift's Jacobian (p_c(T(x_j)) |J|, p_j(T^-1(y_c)) |J|).
+            ShiftResult s_j;
+            s_j.F = vec3(0.0), s_j.J = 0.0;
             float pj_yc = 0.0;
             [[dont_unroll]] for (uint job = 0u; job < 2u; ++job) {
                 bool neighbourJob = job == 0u;
                 if (!(neighbourJob ? reservoirValid(nb) : reservoirValid(c))) continue;
-                vec3 x;
-                vec3 F = ghostReplay(neighbourJob ? nb : c, neighbourJob ? p : ns[j], pc.size, false, counters, x);
-                if (neighbourJob) F_xj = F, x_j = x;
-                else pj_yc = ghostTargetPdf(F);
+                ShiftResult sr = ghostShift(neighbourJob ? nb : c, neighbourJob ? p : ns[j], pc.size, false, counters);
+                if (neighbourJob) s_j = sr;
+                else pj_yc = ghostTargetPdf(sr.F) * sr.J;
             }
-            float pc_xj = ghostTargetPdf(F_xj);
+            float pc_xj = ghostTargetPdf(s_j.F) * s_j.J;
             float m_j = reservoirValid(nb) ? pairwiseNeighbourWeight(c.M, pc.neighbours, M_j, M_sum, nb.pHat, pc_xj) : 0.0;
-            if (streamCandidate(s, m_j * pc_xj * nb.W, rngNext(choice))) {
-                GhostReservoir chosen = nb;
-                chosen.F = F_xj, chosen.x = x_j;
-                gOutput.r[index] = chosen;
-            }
+            if (streamCandidate(s, m_j * pc_xj * nb.W, rngNext(choice))) gOutput.r[index] = shiftedReservoir(nb, s_j);
             state.y += pairwiseCanonicalTerm(c.M, pc.neighbours, M_j, M_sum, c.pHat, pj_yc);
             state.z += M_j;
             if (reservoirValid(nb)) {
                 atomicAdd(gStats.counters[0], 1u);
                 if (!(pc_xj > 0.0)) atomicAdd(gStats.counters[1], 1u);
+                if (reservoirK(nb) != 0u) {
+                    atomicAdd(gStats.counters[4u + kCutCount], 1u);
+                    if (!(pc_xj > 0.0)) atomicAdd(gStats.counters[5u + kCutCount], 1u);
+                }
             }
         } else {
             // Not a technique: its pair's share goes to the canonical.

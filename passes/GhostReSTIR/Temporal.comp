@@ -1,13 +1,16 @@
 #version 460
 // GhostReSTIR-Temporal kernel: combines this frame's reservoir of each pixel with last frame's reservoir of the
-// pixel it reprojects to (the G-buffer's motion vector), shifted into this pixel's domain by random replay
-// (restir/GhostShift.glsl; Jacobian 1). Generalized balance heuristic over {current, previous} with confidences
+// pixel it reprojects to (the G-buffer's motion vector), shifted into this pixel's domain by the hybrid shift
+// (restir/GhostShift.glsl; targets in another domain times the shift's Jacobian). Generalized balance heuristic over {current, previous} with confidences
 // M_c and M_p = min(M_prev, cap * M_c):
-//   m_c(y_c) = M_c p_c(y_c) / (M_c p_c(y_c) + M_p p_p(y_c)),  m_p(x_p) = M_p p_p(y_p) / (M_c p_c(x_p) + M_p p_p(y_p))
-// with x_p the previous sample replayed here under this frame's camera. The previous domain's target p_p is
+//   m_c(y_c) = M_c p_c(y_c) / (M_c p_c(y_c) + M_p p_p(y_c') J'),  m_p(x_p) = M_p p_p(y_p) / (M_c p_c(x_p) J + M_p p_p(y_p))
+// with x_p the previous sample shifted here under this frame's camera and y_c' the current one shifted to the
+// previous pixel under last frame's camera. The previous domain's target p_p is
 // evaluated by replay from the previous pixel under last frame's camera and this frame's volume (ALGORITHMS.md
 // section 4, [open]: no history of the density is kept; both weights use the same p_p, so they sum to one and the
-// estimate stays unbiased). For a static volume p_p(y_p) is the stored target; pc.reevaluatePrevious replays it.
+// estimate stays unbiased; the Jacobian side of y_p in that MIS weight is re-evaluated the same way, while the
+// resampling weight's Jacobian uses the side stored with x_p, which is the map's true base side). For a static
+// volume p_p(y_p) and that side are the stored ones; pc.reevaluatePrevious replays them.
 // The replays run one per iteration of a [[dont_unroll]] loop: one copy of the path code in the kernel.
 #include "restir/GhostShift.glsl"
 #include "restir/ResamplingMis.glsl"
@@ -18,8 +21,9 @@ layout(set = 0, binding = 0, std430) buffer Current { GhostReservoir r[]; } gCur
 layout(set = 0, binding = 1, std430) readonly buffer Previous { GhostReservoir r[]; } gPrevious;
 layout(set = 0, binding = 3) uniform sampler2D gMotion;
 // [0] pixels with a previous sample, [1] shifts of the previous sample that failed, [2] [3] collisions (64-bit),
-// [4 + b] replays cut by limits.glsl reason bit b.
-layout(set = 0, binding = 4, std430) buffer Stats { uint counters[4 + kCutCount]; } gStats;
+// [4 + b] replays cut by limits.glsl reason bit b, [4 + kCutCount] previous samples that reconnect, [5 + kCutCount]
+// of them failed.
+layout(set = 0, binding = 4, std430) buffer Stats { uint counters[6 + kCutCount]; } gStats;
 layout(push_constant) uniform Push {
     uvec2 size;
     uint frame;
@@ -43,34 +47,36 @@ void main() {
     float M_c = c.M, M_p = min(prev.M, pc.maxHistory * c.M);
     PathCounters counters = PathCounters(0u, 0u);
 
-    // Replays: 0 the previous sample here (x_p); 1 the current sample at the previous pixel, last frame's camera;
-    // 2 the previous sample at its own pixel, last frame's camera (only when the volume changed).
-    vec3 F_xp = vec3(0.0), xAt = vec3(0.0), x0 = vec3(0.0);
-    float pp_yc = 0.0, pp_yp = prev.pHat;
+    // Shifts: 0 the previous sample here (x_p); 1 the current sample to the previous pixel, last frame's camera;
+    // 2 the previous sample at its own pixel, last frame's camera (only when the volume changed: the previous
+    // domain's target and Jacobian side with this frame's volume).
+    ShiftResult s_p;
+    s_p.F = vec3(0.0), s_p.J = 0.0, s_p.jacobian = 0.0;
+    float pp_yc = 0.0, pp_yp = prev.pHat, jacobianPrev = prev.jacobian;
     bool prevValid = reservoirValid(prev), curValid = reservoirValid(c);
     uint jobs = pc.reevaluatePrevious != 0u ? 3u : 2u;
     [[dont_unroll]] for (uint job = 0u; job < jobs; ++job) {
         bool usePrev = job != 1u;
         if (!(usePrev ? prevValid : curValid)) continue;
-        vec3 x;
-        vec3 F = ghostReplay(usePrev ? prev : c, job == 0u ? p : uvec2(q), pc.size, job != 0u, counters, x);
-        if (job == 0u) F_xp = F, x0 = x;
-        else if (job == 1u) pp_yc = ghostTargetPdf(F);
-        else pp_yp = ghostTargetPdf(F);
+        ShiftResult sr = ghostShift(usePrev ? prev : c, job == 0u ? p : uvec2(q), pc.size, job != 0u, counters);
+        if (job == 0u) s_p = sr;
+        else if (job == 1u) pp_yc = ghostTargetPdf(sr.F) * sr.J;
+        else pp_yp = ghostTargetPdf(sr.F), jacobianPrev = sr.J > 0.0 ? sr.jacobian : 0.0;
     }
-    float pc_xp = ghostTargetPdf(F_xp);
+    // p_c(T(x_p)) |J| for the resampling weight (J against the side stored when x_p was drawn), and for the MIS
+    // weight against the previous domain's side evaluated as the canonical's inverse shift evaluates it.
+    float pc_xp = ghostTargetPdf(s_p.F) * s_p.J;
+    float J_mis = reservoirK(prev) == 0u ? s_p.J : (jacobianPrev > 0.0 ? s_p.jacobian / jacobianPrev : 0.0);
+    float pc_xp_mis = ghostTargetPdf(s_p.F) * J_mis;
 
     // Resampling weights and the choice.
     Rng choice = rngSegment(pathStreamSalted(p, pc.frame, 1u, pc.seed, kSaltReSTIRReuse), 0u);
     float m_c = balanceWeight2(M_c, c.pHat, M_p, pp_yc);
-    float m_p = prevValid ? balanceWeight2(M_p, pp_yp, M_c, pc_xp) : 0.0;
+    float m_p = prevValid && pp_yp > 0.0 ? balanceWeight2(M_p, pp_yp, M_c, pc_xp_mis) : 0.0;
     ReservoirStream s = ReservoirStream(0.0, 0.0);
     GhostReservoir out_ = c;
     streamCandidate(s, m_c * c.pHat * c.W, rngNext(choice));
-    if (streamCandidate(s, m_p * pc_xp * prev.W, rngNext(choice))) {
-        out_ = prev;
-        out_.F = F_xp, out_.x = x0;
-    }
+    if (streamCandidate(s, m_p * pc_xp * prev.W, rngNext(choice))) out_ = shiftedReservoir(prev, s_p);
     out_.M = M_c + M_p;
     out_.pHat = ghostTargetPdf(out_.F);
     out_.W = out_.pHat > 0.0 ? s.wSum / out_.pHat : 0.0;
@@ -84,6 +90,10 @@ void main() {
 
     if (prevValid) atomicAdd(gStats.counters[0], 1u);
     if (failed) atomicAdd(gStats.counters[1], 1u);
+    if (prevValid && reservoirK(prev) != 0u) {
+        atomicAdd(gStats.counters[4u + kCutCount], 1u);
+        if (failed) atomicAdd(gStats.counters[5u + kCutCount], 1u);
+    }
     GHOST_ADD_COUNT64(gStats.counters, 2u, counters.collisions);
     GHOST_COUNT_CUTS(gStats.counters, 4u);
 }

@@ -34,9 +34,7 @@ bool onPathEvent(PathEvent e) {
 void main() {
     uvec2 p = gl_GlobalInvocationID.xy;
     if (any(greaterThanEqual(p, pc.size))) return;
-    PathParams params;
-    params.maxBounces = pc.maxBounces, params.misMode = pc.misMode, params.regular = pc.regular != 0u;
-    params.roulette = true;
+    PathParams params = pathParams(pc.maxBounces, pc.misMode, pc.regular != 0u, true);
     PathCounters counters = PathCounters(0u, 0u);
     Rng path = pathStreamSalted(p, pc.frame, pc.sampleIndex, pc.seed, kSaltPathTracer);
     traceNullScatteringPath(path, pathCameraRay(path, p, pc.size), params, counters);

@@ -39,7 +39,38 @@ struct PathParams {
     uint misMode;     // kMisNee, kMisPhase or kMisBoth (directLighting.glsl)
     bool regular;     // regular tracking (voxel DDA, nearest density) instead of delta / ratio tracking
     bool roulette;    // Russian roulette after the second vertex (off for a shift's replay: the target excludes it)
+    // Reconnection (a hybrid shift's offset path, ALGORITHMS.md section 4; reconnectDepth 0: none). Segments before
+    // reconnectDepth - 1 replay the path's streams; vertex reconnectDepth - 1 turns toward reconnectX instead of
+    // sampling a direction; the segment to reconnectX is tracked with every collision forced null on the ghost-
+    // reparameterized depth sequence of the stored segment (reconnectNulls: the base segment's null count, where
+    // its real collision depth is merged into the first ghost depth; a surface end merges nothing); the vertex at
+    // reconnectX is real (a volume vertex keeps the base's event uniform and the shift fails when that is no
+    // longer a scatter); with reconnectHasDir it leaves along reconnectDir (the base's direction out of it).
+    uint reconnectDepth;
+    vec3 reconnectX;
+    vec3 reconnectDir;
+    bool reconnectHasDir;
+    bool reconnectSurface;
+    uint reconnectNulls;
 };
+
+// What the reconnection of a path found (set by traceNullScatteringPath when PathParams.reconnectDepth != 0).
+struct PathReconnection {
+    bool reached;      // the path arrived at the reconnection vertex (and, with a direction, left it)
+    float jacobian;    // this domain's side of eq. 3: p(w'|x'_{k-1}) mu_bar(x_k) prod P_null' G' [p(w_k|in'_k)]
+    uint nulls;        // forced nulls on the offset segment
+    float tauToEnd;    // the crossing element's part up to x_k (the offset's real-collision depth) and past it
+    float tauPastEnd;
+};
+PathReconnection gReconnect;
+
+PathParams pathParams(uint maxBounces, uint misMode, bool regular, bool roulette) {
+    PathParams p;
+    p.maxBounces = maxBounces, p.misMode = misMode, p.regular = regular, p.roulette = roulette;
+    p.reconnectDepth = 0u, p.reconnectX = vec3(0.0), p.reconnectDir = vec3(0.0), p.reconnectHasDir = false;
+    p.reconnectSurface = false, p.reconnectNulls = 0u;
+    return p;
+}
 
 // Event types.
 const uint kPathVertex = 0u;             // a real scattering vertex, about to scatter (no contribution)
@@ -60,6 +91,7 @@ struct PathEvent {
     vec3 x;              // vertex / collision / emitter hit point; NEE: the light point (environment: wi)
     vec3 dIn;            // direction the path arrived along at x (NEE: from the vertex to the light)
     vec3 prevX;          // the scattering vertex (or camera) the event's segment started from
+    float dirPdf;        // solid-angle pdf of the direction the event's segment started along (0: camera ray)
     uint light;          // NEE and emitter hits: light index, else 0xffffffff
     float misWeight;     // the MIS weight inside F (1 where there is no other strategy)
     float lightPdf;      // NEE: the light strategy's solid-angle pdf; emitter hits: p_l of reaching it by NEE
@@ -80,6 +112,7 @@ struct PathState {
     vec3 prevX;      // last scattering vertex (for the light pdf of an emitter hit)
     uint depth;      // scattering vertices so far
     float rrWeight;  // prod 1 / (1 - q) of the roulette survived so far (inside beta)
+    float dirPdf;    // solid-angle pdf of the direction the current segment started along (0: camera ray)
 };
 
 // What one path cost and saw (the caller adds them to its statistics).
@@ -101,7 +134,7 @@ Ray pathCameraRay(Rng path, uvec2 pixel, uvec2 outputSize) { return pathCameraRa
 PathEvent pathEventInit(uint type, PathState s, uint segment, vec3 x, vec3 dIn) {
     PathEvent e;
     e.type = type, e.depth = s.depth, e.segment = segment, e.collision = 0u, e.F = vec3(0.0), e.beta = s.beta;
-    e.rrWeight = s.rrWeight;
+    e.rrWeight = s.rrWeight, e.dirPdf = s.dirPdf;
     e.x = x, e.dIn = dIn, e.prevX = s.prevX, e.light = 0xffffffffu, e.misWeight = 1.0, e.lightPdf = 0.0;
     e.nulls = 0u, e.P_null = 1.0, e.mu_bar = 0.0;
     e.vertex = mediumVertex(x, dIn, 0.0);
@@ -142,12 +175,27 @@ bool pathScatterAt(inout PathState s, ScatterVertex v, DeltaTrackResult d, Rng p
         if (!onPathEvent(ev)) return false;
     }
 
-    // Sample the next direction from the phase function or BSDF.
+    // Sample the next direction from the phase function or BSDF (a reconnection fixes it: toward the reconnection
+    // vertex, or the base's direction out of it; the three uniforms are drawn either way).
     vec3 wi, weight;
     float pdf;
-    if (!scatterSample(v, vec3(rngNext(vrng), rngNext2(vrng)), wi, pdf, weight)) return false;
+    vec3 u = vec3(rngNext(vrng), rngNext2(vrng));
+    bool toVertex = params.reconnectDepth != 0u && s.depth + 1u == params.reconnectDepth;
+    bool outOfVertex = params.reconnectDepth != 0u && s.depth == params.reconnectDepth && params.reconnectHasDir;
+    if (toVertex || outOfVertex) {
+        wi = toVertex ? normalize(params.reconnectX - v.x) : params.reconnectDir;
+        pdf = scatterPdf(v, wi);
+        vec3 f = scatterEval(v, wi);
+        if (!(pdf > 0.0) || f == vec3(0.0)) return false;
+        weight = f / pdf;
+        gReconnect.jacobian *= pdf;
+        if (outOfVertex) gReconnect.reached = true;
+    } else if (!scatterSample(v, u, wi, pdf, weight)) {
+        return false;
+    }
     s.beta *= weight;
     s.r_l = s.r_u / pdf;
+    s.dirPdf = pdf;
     s.prevX = v.x;
     if (!pathRussianRoulette(s, vrng, params.roulette)) return false;
     ray = makeRay(scatterRayOrigin(v, wi), wi, 0.0, kInf);
@@ -209,14 +257,93 @@ bool pathEmitterHit(PathState s, uint type, uint segment, vec3 x, vec3 d, uint l
     return onPathEvent(e);
 }
 
+// The reconnection segment of a hybrid shift's offset path (PathParams.reconnect*): from the vertex x'_{k-1} the
+// ray left (`ray`, already turned toward reconnectX) to x_k. Fails (false) when a surface or a quad light is in the
+// way, when a surface end is not where the ray meets its first surface, or when the base's event uniform is no
+// longer a scatter at a volume end (the density there changed). The tentative collisions before x_k are forced
+// nulls on the ghost-reparameterized depth sequence (ALGORITHMS.md section 4, paper eq. 2): in F each has weight
+// 1, their null probabilities go into the Jacobian (|de'/de|); emission at them is not reported (no sample that
+// reconnects at x_k has its event before x_k). Then scatters at x_k as the sampler does.
+bool pathReconnectSegment(inout PathState s, inout Ray ray, Rng path, uint segment, PathParams params,
+                          inout PathCounters counters) {
+    vec3 X = params.reconnectX;
+    float dist = length(X - ray.o);
+    // Surfaces and quad lights on the way.
+    Ray probe = ray;
+    probe.tMax = params.reconnectSurface ? dist * 1.01 + 1e-3 : dist;
+    TriangleHit hit;
+    bool onSurface = bvhClosestHit(probe, hit);
+    uint quad;
+    if (!isinf(quadLightsIntersect(probe, quad))) return false;
+    if (params.reconnectSurface) {
+        if (!onSurface || abs(hit.t - dist) > 1e-3 * dist + 1e-4) return false;
+        dist = hit.t;
+    } else if (onSurface) {
+        return false;
+    }
+
+    // Forced nulls on the reparameterized sequence up to x_k.
+    Rng srng = segmentStream(path, segment);
+    uint n = params.reconnectNulls;
+    DepthSequence stored = depthSequence(srng, kNoMerge, 0.0);
+    DepthSequence seq = params.reconnectSurface
+        ? stored : depthSequence(srng, n, depthSequenceAt(stored, n) + depthSequenceAt(stored, n + 1u));
+    DeltaTrackResult d = deltaTrackResultInit(dist);
+    gReconnect.nulls = 0u, gReconnect.tauToEnd = 0.0, gReconnect.tauPastEnd = 0.0;
+    float mu_bar = 0.0;
+    if (gScene.volumeCount > 0u) {
+        Ray seg = ray;
+        seg.tMax = dist;
+        ForcedNullResult fr = forcedNullTrack(0u, seg, seq);
+        counters.collisions += fr.nulls + 1u;
+        checkDriverLoopLimit();  // after the segment's walk (limits.glsl)
+        d.nulls = fr.nulls, d.P_null = fr.P_null, d.collisions = fr.nulls;
+        gReconnect.nulls = fr.nulls, gReconnect.tauToEnd = fr.tauToEnd, gReconnect.tauPastEnd = fr.tauPastEnd;
+        gReconnect.jacobian *= fr.P_null;
+        mu_bar = fr.mu_bar;
+    }
+
+    ScatterVertex v;
+    if (params.reconnectSurface) {
+        SurfaceHit sh = surfaceAt(ray, hit);
+        v = surfaceVertex(sh.position, ray.d, sh.shadingNormal, sh.geometricNormal, sceneMaterial(sh.material));
+        gReconnect.jacobian *= abs(dot(sh.geometricNormal, ray.d)) / (dist * dist);
+    } else {
+        // The real event at x_k: the base's event uniform (draw 2n + 1 of the segment) must still pick a scatter.
+        if (gScene.volumeCount == 0u || !(mu_bar > 0.0)) return false;
+        SceneVolume vol = sceneVolume(0u);
+        Rng er = srng;
+        rngSkipTo(er, 2u * n + 1u);
+        float e = rngNext(er);
+        float sigma_t = trackSigmaT(vol, X);
+        vec3 albedo = vol.params.albedo, sigma_a = (1.0 - albedo) * sigma_t, sigma_s = albedo * sigma_t;
+        float pAbsorb = (sigma_a.x + sigma_a.y + sigma_a.z) / (3.0 * mu_bar);
+        float pScatter = (sigma_s.x + sigma_s.y + sigma_s.z) / (3.0 * mu_bar);
+        if (!(e >= pAbsorb && e < pAbsorb + pScatter)) return false;
+        d.event = kTrackScattered, d.t = dist, d.mu_bar = mu_bar;
+        s.beta *= sigma_s / (pScatter * mu_bar);
+        v = mediumVertex(X, ray.d, vol.params.anisotropy);
+        gReconnect.jacobian *= mu_bar / (dist * dist);
+    }
+    if (!params.reconnectHasDir) gReconnect.reached = true;
+    return pathScatterAt(s, v, d, path, segment, params, counters, ray);
+}
+
 // Traces one path from `ray` (usually pathCameraRay(path, pixel, size)) with the streams of `path`, reporting
 // its events to onPathEvent.
 void traceNullScatteringPath(Rng path, Ray ray, PathParams params, inout PathCounters counters) {
     PathState s;
-    s.beta = vec3(1.0), s.r_u = 1.0, s.r_l = 1.0, s.prevX = ray.o, s.depth = 0u, s.rrWeight = 1.0;
+    s.beta = vec3(1.0), s.r_u = 1.0, s.r_l = 1.0, s.prevX = ray.o, s.depth = 0u, s.rrWeight = 1.0, s.dirPdf = 0.0;
+    gReconnect.reached = false, gReconnect.jacobian = 1.0, gReconnect.nulls = 0u;
+    gReconnect.tauToEnd = 0.0, gReconnect.tauPastEnd = 0.0;
     bool ended = false;  // the path ended by its own rules or the caller's (not by a limit)
     uint segment = 0u;
     for (; segment < kMaxPathSegments; ++segment) {
+        // A hybrid shift's reconnection segment.
+        if (params.reconnectDepth != 0u && segment + 1u == params.reconnectDepth) {
+            if (!pathReconnectSegment(s, ray, path, segment, params, counters)) { ended = true; break; }
+            continue;
+        }
         // Closest surface or quad light: the segment ends there.
         TriangleHit hit;
         bool onSurface = bvhClosestHit(ray, hit);

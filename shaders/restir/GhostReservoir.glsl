@@ -4,7 +4,15 @@
 // its target is p_hat = luminance(F) with F = f / p of that event without the Russian-roulette factor (the
 // roulette's survival probability is part of the candidate's source pdf instead, so a replay never depends on it).
 //
-// std430 layout, 64 bytes:
+// A sample may carry a reconnection vertex x_k (the hybrid shift, restir/GhostShift.glsl): the first k >= 2 with
+// x_{k-1} and x_k both rough (reconnectionRough) and |x_k - x_{k-1}| above the near-field distance, among the
+// vertices before the event. Offsets replay the path up to x_{k-1}, reconnect to x_k through the ghost-
+// reparameterized segment and continue with the same streams (leaving x_k along the stored direction when the
+// event is past x_k). What is stored is the same in every domain the sample is shifted to: the stream key, x_k,
+// the direction out of it, and the base segment's null count n (where the stream's real-collision depth is merged
+// into the first ghost depth); only F, the target and `jacobian` (this domain's side of the Jacobian, eq. 3) change.
+//
+// std430 layout, 112 bytes:
 //   offset  0  uvec4 pathKey     the path's stream key (Rng.key of pathStreamSalted(pixel, frame, 0, seed, salt))
 //   offset 16  vec3  F           F of the selected event (RGB), in the domain of the pixel that owns the reservoir
 //   offset 28  float W           unbiased contribution weight: the pixel estimate is F * W
@@ -16,14 +24,34 @@
 //   offset 48  vec3  x           where the event is (a light point, collision, hit point; the environment: the
 //                                direction): for debug views and reprojection
 //   offset 60  uint  settings    the sampler settings the path was drawn with: maxBounces (bits 0-15), MIS mode
-//                                (bits 16-17); every replay of the sample uses them
+//                                (bits 16-17), shift (bits 18-19: kShiftHybrid, kShiftReplay, kShiftReconnection);
+//                                every replay of the sample uses them
+//   offset 64  vec3  xk          the reconnection vertex x_k (a volume collision or a surface point)
+//   offset 76  float jacobian    this domain's side of eq. 3: p(w|x_{k-1}) mu_bar(x_k) prod P_null |cos_k| / d^2,
+//                                times p(w_k|in_k) when the event is past x_k (mu_bar only at a volume x_k, cos
+//                                only at a surface x_k); J of a shift from here = offset's jacobian / this
+//   offset 80  vec3  wk          the direction out of x_k (when the event is past x_k)
+//   offset 92  uint  recon       k (bits 0-7; 0: no reconnection, the sample shifts by random replay), whether wk
+//                                is used (bit 8), the base segment's null count n (bits 9-31)
+//   offset 96  float nearField   the reconnection rule the sample was drawn with (every shift checks the same one):
+//   offset 100 float maxAbsG     near-field distance (world units), the largest |g| of a rough medium vertex, the
+//   offset 104 float minRough    smallest roughness of a rough glossy surface (diffuse surfaces are rough)
+//   offset 108 float lastJ       debug: the Jacobian of the shift that brought the sample here (1: none)
 #ifndef GHOST_RESTIR_RESERVOIR_GLSL
 #define GHOST_RESTIR_RESERVOIR_GLSL
 
 #include "math.glsl"
+#include "scatterVertex.glsl"
 
 const uint kReservoirValid = 1u;        // holds a sample (M > 0 and a contribution event)
 const uint kReservoirShiftFailed = 2u;  // debug: the last reuse could not shift this pixel's sample somewhere
+const uint kReservoirSurfaceXk = 4u;    // the reconnection vertex is on a surface
+const uint kReservoirShifted = 8u;      // the sample was shifted here from another domain (else drawn here)
+
+// Shift mappings (ALGORITHMS.md section 4; the GhostReSTIR-Initial pass's `shift` property).
+const uint kShiftHybrid = 0u;        // replay the prefix, reconnect at the first rough pair past x_1
+const uint kShiftReplay = 1u;        // random replay only
+const uint kShiftReconnection = 2u;  // reconnect as early as allowed (x_2): every vertex counts as rough
 
 struct GhostReservoir {
     uvec4 pathKey;
@@ -35,12 +63,22 @@ struct GhostReservoir {
     float pHat;
     vec3 x;
     uint settings;
+    vec3 xk;
+    float jacobian;
+    vec3 wk;
+    uint recon;
+    float nearField;
+    float maxAbsG;
+    float minRough;
+    float lastJ;
 };
 
 GhostReservoir emptyReservoir() {
     GhostReservoir r;
     r.pathKey = uvec4(0u), r.F = vec3(0.0), r.W = 0.0, r.M = 0.0, r.event = 0u, r.collision = 0u, r.pHat = 0.0;
     r.x = vec3(0.0), r.settings = 0u;
+    r.xk = vec3(0.0), r.jacobian = 1.0, r.wk = vec3(0.0), r.recon = 0u;
+    r.nearField = 0.0, r.maxAbsG = 0.0, r.minRough = 1.0, r.lastJ = 1.0;
     return r;
 }
 
@@ -60,9 +98,39 @@ void setReservoirFlag(inout GhostReservoir r, uint flag, bool on) {
     r.event = (r.event & 0x00ffffffu) | (flags << 24u);
 }
 
-uint packReservoirSettings(uint maxBounces, uint misMode) { return min(maxBounces, 0xffffu) | (misMode << 16u); }
+uint packReservoirSettings(uint maxBounces, uint misMode, uint shift) {
+    return min(maxBounces, 0xffffu) | (misMode << 16u) | (shift << 18u);
+}
 uint reservoirMaxBounces(GhostReservoir r) { return r.settings & 0xffffu; }
 uint reservoirMisMode(GhostReservoir r) { return (r.settings >> 16u) & 3u; }
+uint reservoirShift(GhostReservoir r) { return (r.settings >> 18u) & 3u; }
+
+uint reservoirK(GhostReservoir r) { return r.recon & 0xffu; }
+bool reservoirHasDirOut(GhostReservoir r) { return (r.recon & 0x100u) != 0u; }
+uint reservoirBaseNulls(GhostReservoir r) { return r.recon >> 9u; }
+uint packReconnection(uint k, bool hasDir, uint nulls) {
+    return min(k, 0xffu) | (hasDir ? 0x100u : 0u) | (min(nulls, 0x7fffffu) << 9u);
+}
+
+// The reconnection rule (stored with the sample: every shift of it applies the same one).
+struct ReconnectionRule {
+    uint shift;
+    float nearField, maxAbsG, minRough;
+};
+ReconnectionRule reservoirRule(GhostReservoir r) {
+    return ReconnectionRule(reservoirShift(r), r.nearField, r.maxAbsG, r.minRough);
+}
+// A vertex a reconnection may use: a medium vertex with |g| <= maxAbsG, a diffuse surface or a glossy one at least
+// minRough rough (every vertex under kShiftReconnection).
+bool reconnectionRough(ReconnectionRule rule, ScatterVertex v) {
+    if (rule.shift == kShiftReconnection) return true;
+    if (v.surface) return v.material.metallic <= 0.0 || v.material.roughness >= rule.minRough;
+    return abs(v.g) <= rule.maxAbsG;
+}
+// Whether the pair (x_{j-1}, x_j) is a reconnection pair.
+bool reconnectionPair(ReconnectionRule rule, bool roughA, vec3 a, bool roughB, vec3 b) {
+    return rule.shift != kShiftReplay && roughA && roughB && distance(a, b) > rule.nearField;
+}
 
 // The target function of Ghost ReSTIR: no transmittance, the same at every stage.
 float ghostTargetPdf(vec3 F) { return luminance(F); }

@@ -1,11 +1,21 @@
 // GhostShift: moves a Ghost ReSTIR sample into another domain (another pixel, or the previous frame's camera) and
-// evaluates its target there, by random replay in null-scattering primary sample space (ALGORITHMS.md section 4):
-// the offset path draws exactly the base path's random numbers (its stream key), from the offset pixel's camera
-// ray through the same sub-pixel position, with the same sampler (path/NullScatteringPath.glsl), and the sample
-// is the offset path's event with the base event's identity (type, segment, tentative-collision index). Per-segment
-// streams make a different null count in one segment change no other decision: those draws are the segment's
-// ghost tail. The map is the identity on the random numbers, so its Jacobian is 1 and it is its own inverse.
-// The shift fails (F = 0) when the offset path ends before that event or has another event there.
+// evaluates its target there with the hybrid shift of ALGORITHMS.md section 4 (paper section 2.2):
+// - Random replay of the prefix: the offset path draws the base path's random numbers (its stream key) from the
+//   offset pixel's camera ray through the same sub-pixel position, with the same sampler
+//   (path/NullScatteringPath.glsl). Per-segment streams make a different null count in one segment change no other
+//   decision (those draws are the segment's ghost tail). Jacobian 1. A sample without a reconnection vertex
+//   (GhostReservoir.glsl) is replayed whole.
+// - Reconnection at x_k (k >= 2): vertex x'_{k-1} turns toward x_k; the segment is tracked with forced nulls on
+//   the base segment's depth sequence with its real-collision depth merged into the first ghost depth (eq. 2); x_k
+//   keeps the base's event uniform; past x_k the path leaves along the stored direction and draws the same
+//   streams. Jacobian (eq. 3): J = jacobian' / jacobian with jacobian = p(w|x_{k-1}) mu_bar(x_k) prod P_null G
+//   [p(w_k|in_k)], the offset's side computed by the sampler, the base's stored in the reservoir.
+// Light samples and environment directions need no reconnection of their own: lights are sampled by area and the
+// environment by direction from the vertex stream alone, so replay reaches the same light point or direction.
+// The shift fails (F = 0) when the offset path ends before the event or has another event there, when the
+// reconnection is blocked or x_k is no longer a scatter, and when the offset would have chosen another
+// reconnection vertex (a replayed pair that qualifies, or a last pair that does not): that keeps the map
+// invertible, since the inverse shift applies the same rule to the offset path.
 //
 // Russian roulette is off in a replay: the target excludes the roulette factor (GhostReservoir.glsl).
 // A kernel that includes this file gets its onPathEvent (it must not define another).
@@ -16,34 +26,86 @@
 #include "restir/GhostReservoir.glsl"
 
 // What a replay looks for and what it found.
-uint gShiftType = 0u, gShiftSegment = 0u, gShiftCollision = 0u;
-bool gShiftFound = false;
-vec3 gShiftF = vec3(0.0), gShiftX = vec3(0.0);
-uint gShiftPathLength = 0u;
+uint gShiftType = 0u, gShiftSegment = 0u, gShiftCollision = 0u, gShiftDepth = 0u, gShiftK = 0u;
+bool gShiftFound = false, gShiftInvalid = false, gShiftPrevRough = false;
+vec3 gShiftF = vec3(0.0), gShiftX = vec3(0.0), gShiftXk = vec3(0.0), gShiftPrevX = vec3(0.0);
+ReconnectionRule gShiftRule;
+
+// The reconnection rule on the offset path: no replayed pair may qualify, the pair (x'_{k-1}, x_k) must.
+bool shiftCheckVertex(PathEvent e) {
+    uint j = e.depth;
+    bool rough = reconnectionRough(gShiftRule, e.vertex);
+    bool replayed = gShiftK == 0u ? j <= gShiftDepth : j < gShiftK;
+    if (replayed && j >= 2u && reconnectionPair(gShiftRule, gShiftPrevRough, gShiftPrevX, rough, e.x)) return false;
+    if (gShiftK != 0u && j + 1u == gShiftK && !reconnectionPair(gShiftRule, rough, e.x, true, gShiftXk)) return false;
+    if (gShiftK != 0u && j == gShiftK && !rough) return false;
+    gShiftPrevX = e.x, gShiftPrevRough = rough;
+    return true;
+}
 
 bool onPathEvent(PathEvent e) {
+    if (e.type == kPathVertex && !shiftCheckVertex(e)) {
+        gShiftInvalid = true;
+        return false;
+    }
     if (e.segment > gShiftSegment) return false;  // past the event's segment: it is not on this path
     if (e.segment < gShiftSegment || e.type != gShiftType) return true;
     if (e.type == kPathCollisionEmission && e.collision != gShiftCollision) return e.collision < gShiftCollision;
-    gShiftFound = true, gShiftF = e.F / e.rrWeight, gShiftX = e.x, gShiftPathLength = e.depth;
+    gShiftFound = true, gShiftF = e.F / e.rrWeight, gShiftX = e.x;
     return false;
 }
 
-// Replays the sample `r` from `pixel` of an output of `size` pixels, with this frame's camera or (`previous`) the
-// last frame's, with the sampler settings the sample was drawn with. Returns F in that domain (0 when the shift
-// fails); `x` is where the event is.
-vec3 ghostReplay(GhostReservoir r, uvec2 pixel, uvec2 size, bool previous, inout PathCounters counters, out vec3 x) {
-    PathParams params;
-    params.maxBounces = reservoirMaxBounces(r), params.misMode = reservoirMisMode(r);
-    params.regular = false, params.roulette = false;
+// A shifted sample: F in the offset domain (0 when the shift failed), where its event is, the offset's side of
+// the Jacobian and the Jacobian itself (1 for random replay), and the reconnection segment as the offset drew it.
+struct ShiftResult {
+    vec3 F;
+    vec3 x;
+    float jacobian;   // the offset domain's side (stored when the sample moves there)
+    float J;          // |du'/du| of this shift
+    uint nulls;       // forced nulls on the offset's reconnection segment
+    float tauToEnd, tauPastEnd;
+};
+
+// Shifts the sample `r` to `pixel` of an output of `size` pixels, with this frame's camera or (`previous`) the
+// last frame's, with the sampler settings and reconnection rule the sample was drawn with.
+ShiftResult ghostShift(GhostReservoir r, uvec2 pixel, uvec2 size, bool previous, inout PathCounters counters) {
+    PathParams params = pathParams(reservoirMaxBounces(r), reservoirMisMode(r), false, false);
+    gShiftK = reservoirK(r);
+    if (gShiftK != 0u) {
+        params.reconnectDepth = gShiftK, params.reconnectX = r.xk, params.reconnectDir = r.wk;
+        params.reconnectHasDir = reservoirHasDirOut(r);
+        params.reconnectSurface = (reservoirFlags(r) & kReservoirSurfaceXk) != 0u;
+        params.reconnectNulls = reservoirBaseNulls(r);
+    }
     gShiftType = reservoirEventType(r), gShiftSegment = reservoirSegment(r), gShiftCollision = r.collision;
-    gShiftFound = false, gShiftF = vec3(0.0), gShiftX = vec3(0.0);
+    gShiftDepth = reservoirPathLength(r), gShiftXk = r.xk, gShiftRule = reservoirRule(r);
+    gShiftFound = false, gShiftInvalid = false, gShiftPrevRough = false;
+    gShiftF = vec3(0.0), gShiftX = vec3(0.0), gShiftPrevX = vec3(0.0);
     Rng path;
     path.key = r.pathKey, path.counter = 0u;
     traceNullScatteringPath(path, pathCameraRayOf(path, pixel, size, previous), params, counters);
-    x = gShiftX;
-    if (!gShiftFound || !isFiniteVec(gShiftF)) return vec3(0.0);
-    return gShiftF;
+
+    ShiftResult s;
+    s.F = vec3(0.0), s.x = gShiftX, s.jacobian = 1.0, s.J = 0.0;
+    s.nulls = gReconnect.nulls, s.tauToEnd = gReconnect.tauToEnd, s.tauPastEnd = gReconnect.tauPastEnd;
+    bool ok = gShiftFound && !gShiftInvalid && isFiniteVec(gShiftF);
+    if (gShiftK != 0u) {
+        s.jacobian = gReconnect.jacobian;
+        s.J = r.jacobian > 0.0 ? gReconnect.jacobian / r.jacobian : 0.0;
+        ok = ok && gReconnect.reached && s.J > 0.0 && !isinf(s.J) && !isnan(s.J);
+    } else {
+        s.J = 1.0;
+    }
+    if (ok) s.F = gShiftF;
+    else s.J = 0.0;
+    return s;
+}
+
+// The sample as it is in the domain it was shifted to.
+GhostReservoir shiftedReservoir(GhostReservoir r, ShiftResult s) {
+    r.F = s.F, r.x = s.x, r.jacobian = s.jacobian, r.lastJ = s.J;
+    setReservoirFlag(r, kReservoirShifted, true);
+    return r;
 }
 
 #endif

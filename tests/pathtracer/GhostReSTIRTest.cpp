@@ -45,11 +45,13 @@ const char* kQuadLight =
     R"("lights": [{"type": "quad", "position": [0.0, 0.75, 0.0], "u": [0.5, 0.0, 0.0], "v": [0.0, 0.0, 0.5], "radiance": [12, 12, 12]}])";
 
 // The Ghost ReSTIR graph of graphs/ghost_restir.json without accumulation (output: Shade.color).
-graph::RenderGraph ghostGraph(bool temporal, bool spatial, bool verify) {
+graph::RenderGraph ghostGraph(bool temporal, bool spatial, bool verify, const std::string& shift = "hybrid") {
     passes::registerBuiltinPasses();
     graph::RenderGraph g("ghost_restir_test");
     g.addPass("GBuffer", "GBuffer", Properties());
-    g.addPass("Initial", "GhostReSTIR-Initial", Properties());
+    Properties ip;
+    ip.set("shift", shift);
+    g.addPass("Initial", "GhostReSTIR-Initial", ip);
     Properties sp;
     sp.set("neighbours", 3u);
     sp.set("radius", 5.0f);
@@ -145,13 +147,22 @@ TEST_F(GhostReSTIRTest, SpatialReuseIsUnbiased) {
     for (const Case& c : cases) {
         SCOPED_TRACE(c.name);
         auto scene = loadGpuScene(writeScene(std::string("restir_spatial_") + c.name[0] + ".json", restirScene(c.lighting)), kRes, kRes);
-        graph::RenderGraph g = ghostGraph(false, true, false);
-        GraphRender r = renderGraph(*scene, g, "Shade.color", 48, 5);
-        expectNoTrouble(r.metrics);
-        EXPECT_GT(r.metrics["Spatial.neighbourShifts"], 0.0);
-        std::vector<double> means;
-        for (const Image& img : r.frames) means.push_back(imageMean(img));
-        expectSameMean(sampleStats(means), pathTracerMean(*scene, 24), std::string("spatial reuse, ") + c.name);
+        const SampleStats reference = pathTracerMean(*scene, 24);
+        // The hybrid shift (the default), and reconnection at x_2 wherever the segment is long enough (most
+        // reconnections, so a wrong Jacobian would show most).
+        for (const char* shift : {"hybrid", "reconnection"}) {
+            graph::RenderGraph g = ghostGraph(false, true, false, shift);
+            GraphRender r = renderGraph(*scene, g, "Shade.color", 48, 5);
+            expectNoTrouble(r.metrics);
+            EXPECT_GT(r.metrics["Spatial.neighbourShifts"], 0.0);
+            EXPECT_GT(r.metrics["Spatial.reconnectionShifts"], 0.0) << shift;
+            std::printf("[ stats    ] %s, %s: %.0f neighbour shifts, %.0f of them reconnect, %.0f failed\n", c.name, shift,
+                        r.metrics["Spatial.neighbourShifts"], r.metrics["Spatial.reconnectionShifts"],
+                        r.metrics["Spatial.failedShifts"]);
+            std::vector<double> means;
+            for (const Image& img : r.frames) means.push_back(imageMean(img));
+            expectSameMean(sampleStats(means), reference, std::string("spatial reuse, ") + c.name + ", " + shift + " shift");
+        }
     }
 }
 
@@ -172,6 +183,36 @@ TEST_F(GhostReSTIRTest, TemporalAndSpatialReuseIsUnbiasedOnAStaticScene) {
     }
     EXPECT_GT(temporalSamples, 0.0) << "temporal reuse never found a previous sample";
     expectSameMean(sampleStats(runs), pathTracerMean(*scene, 24), "temporal + spatial reuse");
+}
+
+// The hybrid shift is invertible and its Jacobian reciprocal (ALGORITHMS.md section 6), on the GPU over many random
+// paths in the heterogeneous medium (Initial's samples, no reuse, so each sample is in the domain it was drawn in):
+// - the shift of a sample into its own domain reconstructs its reconnection segment: the same n forced nulls and
+//   the crossing depth split back into the stream's tau_n and tau_{n+1} (1e-3 relative or 1e-4 absolute), the same
+//   target and the same side of the Jacobian (1e-3 relative);
+// - a shift to a pixel (3, 2) away and back succeeds both ways (never fails on the way back), returns the same
+//   target, and J(u) J(T(u)) = 1 within 2e-3 (float: positions, null products and pdfs are recomputed), over at
+//   least 10^4 round trips, a good part of them with a different null count on the offset.
+TEST_F(GhostReSTIRTest, HybridShiftIsInvertibleWithReciprocalJacobians) {
+    auto scene = loadGpuScene(writeScene("restir_invert.json", restirScene(kQuadLight)), 64, 64);
+    for (const char* shift : {"hybrid", "reconnection"}) {
+        SCOPED_TRACE(shift);
+        graph::RenderGraph g = ghostGraph(false, false, true, shift);
+        GraphRender r = renderGraph(*scene, g, "Shade.color", 6, 17);
+        auto& m = r.metrics;
+        expectNoTrouble(m);
+        std::printf("[ stats    ] %s: %.0f samples, %.0f reconnect (%.0f in their own domain), %.0f round trips of %.0f"
+                    " tried, %.0f with n' != n, max |J J' - 1| = %.2e, %.0f segment / %.0f Jacobian / %.0f target mismatches\n",
+                    shift, m["Shade.verifiedSamples"], m["Shade.verifiedReconnections"], m["Shade.verifiedOwnDomain"],
+                    m["Shade.roundTrips"], m["Shade.roundTripsTried"], m["Shade.roundTripsOtherNulls"],
+                    m["Shade.maxReciprocityError"], m["Shade.segmentMismatches"], m["Shade.jacobianMismatches"],
+                    m["Shade.targetMismatches"]);
+        EXPECT_EQ(m["Shade.verifiedOwnDomain"], m["Shade.verifiedReconnections"]);
+        EXPECT_GE(m["Shade.roundTrips"], 1e4);
+        EXPECT_GT(m["Shade.roundTripsOtherNulls"], 0.1 * m["Shade.roundTrips"]);
+        EXPECT_EQ(m["Shade.roundTripFailures"], 0.0);
+        EXPECT_LT(m["Shade.maxReciprocityError"], 2e-3);
+    }
 }
 
 // The target each stage stored is the one a replay at shading finds, on every shipped scene (32x32, 3 frames, the
