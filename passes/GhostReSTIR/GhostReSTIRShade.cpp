@@ -11,6 +11,7 @@ namespace ghost::passes {
 namespace {
 const char* kReservoirs = "reservoirs";
 const char* kColor = "color";
+const char* kVerifyState = "verifyState";
 constexpr int kDebugCount = 5;
 const char* kDebug[kDebugCount] = {"debugM", "debugW", "debugPathLength", "debugShiftFailed", "debugReconnection"};
 const char* kDebugVars[kDebugCount] = {"gDebugM", "gDebugW", "gDebugPathLength", "gDebugShiftFailed",
@@ -38,6 +39,7 @@ graph::RenderPassReflection GhostReSTIRShade::reflect(const graph::CompileData&)
     r.addOutput(kDebug[1], "contribution weight W").texture2D().format(gpu::Format::RGBA32Float);
     r.addOutput(kDebug[2], "path length of the sample").texture2D().format(gpu::Format::RGBA32Float);
     r.addOutput(kDebug[3], "1 where the temporal shift failed").texture2D().format(gpu::Format::RGBA32Float);
+    r.addInternal(kVerifyState, "verifyTarget: per pixel between its shift dispatches").buffer(32);
     r.addOutput(kDebug[4], "the sample's reconnection vertex index k (0: replayed whole)")
         .texture2D()
         .format(gpu::Format::RGBA32Float);
@@ -57,12 +59,16 @@ void GhostReSTIRShade::execute(graph::RenderContext& ctx, const graph::RenderDat
     mStats.record(*ctx.cmd, ctx.globalFrame);
     if (mVerify) {
         if (!mVerifyKernel) mVerifyKernel = restir::createGhostKernel(mDevice, "Verify.comp");
-        gpu::ShaderVars v(mVerifyKernel);
-        sceneGpu.bind(v);
-        v["Reservoirs"] = data.buffer(kReservoirs);
-        v["Checks"] = mChecks.buffer();
-        v["pc"]["offset"].setBytes(std::array<int32_t, 2>{mVerifyOffsetX, mVerifyOffsetY}.data(), 2 * sizeof(int32_t));
-        dispatchOverOutput(ctx, data, v);
+        for (uint32_t phase = 0; phase < 3; ++phase) {  // Verify.comp: one shift per dispatch
+            gpu::ShaderVars v(mVerifyKernel);
+            sceneGpu.bind(v);
+            v["Reservoirs"] = data.buffer(kReservoirs);
+            v["Checks"] = mChecks.buffer();
+            v["State"] = data.buffer(kVerifyState);
+            v["pc"]["offset"].setBytes(std::array<int32_t, 2>{mVerifyOffsetX, mVerifyOffsetY}.data(), 2 * sizeof(int32_t));
+            v["pc"]["phase"] = phase;
+            dispatchOverOutput(ctx, data, v);
+        }
         mChecks.record(*ctx.cmd, ctx.globalFrame);
     }
 }

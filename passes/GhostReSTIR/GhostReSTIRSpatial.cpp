@@ -45,7 +45,7 @@ void GhostReSTIRSpatial::execute(graph::RenderContext& ctx, const graph::RenderD
     for (uint32_t round = 0; round < mRounds; ++round) {
         const gpu::BufferPtr& in = round == 0 ? input : data.buffer(kFirstRound);
         const gpu::BufferPtr& out = round + 1 == mRounds ? output : data.buffer(kFirstRound);
-        for (uint32_t phase = 0; phase <= mNeighbours; ++phase) {
+        for (uint32_t phase = 0; phase <= 2 * mNeighbours; ++phase) {  // Spatial.comp: one shift per dispatch
             gpu::ShaderVars vars(mKernel);
             sceneGpu.bind(vars);
             vars["Input"] = in;

@@ -9,6 +9,7 @@ namespace {
 const char* kReservoirs = "reservoirs";
 const char* kPrevReservoirs = "prevReservoirs";
 const char* kMotion = "motion";
+const char* kState = "state";
 constexpr uint32_t kStatsCount = 4 + kCutReasons + 2;  // + reconnection shifts, of them failed
 }  // namespace
 
@@ -25,6 +26,7 @@ graph::RenderPassReflection GhostReSTIRTemporal::reflect(const graph::CompileDat
     r.addInOut(kReservoirs, "this frame's reservoirs, combined with last frame's in place").buffer(restir::kReservoirBytes);
     r.addInput(kPrevReservoirs, "last frame's final reservoirs (history edge)").buffer(restir::kReservoirBytes);
     r.addInput(kMotion, "motion vectors: previous pixel minus this one").texture2D();
+    r.addInternal(kState, "per pixel between the shift dispatches: the previous domain's targets").buffer(16);
     return r;
 }
 
@@ -33,18 +35,25 @@ void GhostReSTIRTemporal::execute(graph::RenderContext& ctx, const graph::Render
     if (!mEnabled) return;  // the reservoirs pass through untouched
     bool animated = false;
     for (const Volume& v : mScene->volumes()) animated |= v.animated();
-    gpu::ShaderVars vars(mKernel);
-    sceneGpu.bind(vars);
-    vars["Current"] = data.buffer(kReservoirs);
-    vars["Previous"] = data.buffer(kPrevReservoirs);
-    bindSampled(vars, "gMotion", data.texture(kMotion));
-    vars["Stats"] = mStats.buffer();
-    vars["pc"]["frame"] = uint32_t(ctx.frame);
-    vars["pc"]["seed"] = ctx.seed;
-    vars["pc"]["historyValid"] = (mEnabled && data.historyValid()) ? 1u : 0u;
-    vars["pc"]["reevaluatePrevious"] = animated ? 1u : 0u;
-    vars["pc"]["maxHistory"] = mMaxHistory;
-    dispatchOverOutput(ctx, data, vars);
+    // One dispatch per shift (Temporal.comp): the current sample to the previous pixel, the previous sample at its
+    // own pixel (only when the volume changed), then the previous sample here and the combination.
+    for (uint32_t phase = 0; phase < 3; ++phase) {
+        if (phase == 1 && !animated) continue;
+        gpu::ShaderVars vars(mKernel);
+        sceneGpu.bind(vars);
+        vars["Current"] = data.buffer(kReservoirs);
+        vars["Previous"] = data.buffer(kPrevReservoirs);
+        vars["State"] = data.buffer(kState);
+        bindSampled(vars, "gMotion", data.texture(kMotion));
+        vars["Stats"] = mStats.buffer();
+        vars["pc"]["frame"] = uint32_t(ctx.frame);
+        vars["pc"]["seed"] = ctx.seed;
+        vars["pc"]["historyValid"] = (mEnabled && data.historyValid()) ? 1u : 0u;
+        vars["pc"]["reevaluatePrevious"] = animated ? 1u : 0u;
+        vars["pc"]["maxHistory"] = mMaxHistory;
+        vars["pc"]["phase"] = phase;
+        dispatchOverOutput(ctx, data, vars);
+    }
     mStats.record(*ctx.cmd, ctx.globalFrame);
 }
 

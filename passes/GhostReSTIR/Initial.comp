@@ -36,14 +36,14 @@ ReconnectionRule gRule;
 uint gK = 0u, gNk = 0u;
 bool gSurfaceK = false, gHaveWk = false, gPrevRough = false;
 vec3 gXk = vec3(0.0), gWk = vec3(0.0), gPrevX = vec3(0.0);
-float gJacK = 1.0, gPdfWk = 1.0;
+float gJacK = 0.0, gPdfWk = 1.0;  // gJacK: log of the base's side of the Jacobian at x_k
 
 void noteVertex(PathEvent e) {
     bool rough = reconnectionRough(gRule, e.vertex);
     if (gK == 0u && e.depth >= 2u && reconnectionPair(gRule, gPrevRough, gPrevX, rough, e.x)) {
         float d = distance(e.x, gPrevX);
         gK = e.depth, gXk = e.x, gNk = e.nulls, gSurfaceK = e.vertex.surface;
-        gJacK = e.dirPdf * e.P_null * (gSurfaceK ? abs(dot(e.vertex.ng, e.dIn)) : e.mu_bar) / (d * d);
+        gJacK = log(e.dirPdf) + e.logP_null + log(gSurfaceK ? abs(dot(e.vertex.ng, e.dIn)) : e.mu_bar) - 2.0 * log(d);
     }
     gPrevX = e.x, gPrevRough = rough;
 }
@@ -70,7 +70,7 @@ bool onPathEvent(PathEvent e) {
         gR.recon = reconnects ? packReconnection(gK, pastXk, gNk) : 0u;
         gR.xk = reconnects ? gXk : vec3(0.0);
         gR.wk = pastXk ? gWk : vec3(0.0);
-        gR.jacobian = reconnects ? gJacK * (pastXk ? gPdfWk : 1.0) : 1.0;
+        gR.jacobian = reconnects ? gJacK + (pastXk ? log(gPdfWk) : 0.0) : 0.0;
         setReservoirFlag(gR, kReservoirSurfaceXk, reconnects && gSurfaceK);
     }
     return true;
@@ -98,7 +98,7 @@ void main() {
         // No contribution: an empty sample that still counts as one candidate.
         gR.F = vec3(0.0), gR.W = 0.0, gR.pHat = 0.0;
         gR.event = packReservoirEvent(0u, 0u, 0u, 0u);
-        gR.recon = 0u, gR.jacobian = 1.0;
+        gR.recon = 0u, gR.jacobian = 0.0;
     }
     gReservoirs.r[p.y * pc.size.x + p.x] = gR;
 

@@ -8,8 +8,9 @@
 // so that the weights of every sample sum to one. Resampling weights w = m p_c J W; W_out = sum w / p_c(Y); M_out =
 // M_c + sum M_j. A neighbour outside the image or on a background pixel (no surface and no volume on its camera
 // ray) is no technique (M_j = 0); background pixels keep their own sample.
-// The host dispatches pc.phase = 0 .. k - 1 (neighbour j: two replays) and then pc.phase = k (the canonical and
-// the final weight), so no dispatch nests more than two paths inside one top-level loop (limits.glsl).
+// The host dispatches pc.phase = 0 .. 2k - 1 (neighbour j: 2j shifts the canonical sample to j, 2j + 1 shifts j's
+// sample here) and then pc.phase = 2k (the canonical and the final weight): one shift per dispatch, since a loop
+// around several would itself be a top-level loop that the driver's limit cuts (limits.glsl).
 // The running state per pixel is the output reservoir (the candidate chosen so far) and gState.
 #include "restir/GhostShift.glsl"
 #include "restir/ResamplingMis.glsl"
@@ -17,7 +18,8 @@
 layout(local_size_x = 8, local_size_y = 8) in;
 layout(set = 0, binding = 0, std430) readonly buffer Input { GhostReservoir r[]; } gInput;
 layout(set = 0, binding = 1, std430) buffer Output { GhostReservoir r[]; } gOutput;
-// Per pixel: x = sum of resampling weights so far, y = the canonical's MIS weight so far, z = M so far.
+// Per pixel: x = sum of resampling weights so far, y = the canonical's MIS weight so far, z = M so far, w = the
+// canonical's target at the current neighbour (times the Jacobian).
 layout(set = 0, binding = 2, std430) buffer State { vec4 s[]; } gState;
 layout(set = 0, binding = 3) uniform sampler2D gPosW;
 // [0] neighbour shifts tried, [1] of them failed, [2] [3] collisions (64-bit), [4 + b] replays cut (limits.glsl),
@@ -30,7 +32,7 @@ layout(push_constant) uniform Push {
     uint neighbours;  // k
     float radius;     // pixels
     uint round;
-    uint phase;       // 0 .. k - 1: neighbour `phase`; k: the canonical and the final weight
+    uint phase;       // 0 .. 2k - 1: neighbour phase / 2 (even: canonical there, odd: its sample here); 2k: final
 } pc;
 
 // No surface under the pixel and no volume on its camera ray: nothing to reuse.
@@ -63,7 +65,7 @@ void main() {
     uint index = p.y * pc.size.x + p.x;
     GhostReservoir c = gInput.r[index];
     if (isBackground(p)) {
-        if (pc.phase == pc.neighbours) gOutput.r[index] = c;
+        if (pc.phase == 2u * pc.neighbours) gOutput.r[index] = c;
         return;
     }
     // Confidences of every technique (each dispatch recomputes the same neighbours).
@@ -79,27 +81,27 @@ void main() {
     ReservoirStream s = ReservoirStream(state.x, 0.0);
     PathCounters counters = PathCounters(0u, 0u);
 
-    if (pc.phase < pc.neighbours) {
-        uint j = pc.phase;
+    if (pc.phase < 2u * pc.neighbours) {
+        uint j = pc.phase / 2u;
         float M_j = Ms[j];
-        if (M_j > 0.0) {
-            GhostReservoir nb = gInput.r[ns[j].y * pc.size.x + ns[j].x];
-            // Shifts: 0 the neighbour's sample here; 1 the canonical sample to the neighbour. Targets in the
-            // other domain are taken times the shift's Jacobian (p_c(T(x_j)) |J|, p_j(T^-1(y_c)) |J|).
-            ShiftResult s_j;
-            s_j.F = vec3(0.0), s_j.J = 0.0;
-            float pj_yc = 0.0;
-            [[dont_unroll]] for (uint job = 0u; job < 2u; ++job) {
-                bool neighbourJob = job == 0u;
-                if (!(neighbourJob ? reservoirValid(nb) : reservoirValid(c))) continue;
-                ShiftResult sr = ghostShift(neighbourJob ? nb : c, neighbourJob ? p : ns[j], pc.size, false, counters);
-                if (neighbourJob) s_j = sr;
-                else pj_yc = ghostTargetPdf(sr.F) * sr.J;
-            }
+        bool toNeighbour = pc.phase % 2u == 0u;
+        GhostReservoir nb = gInput.r[ns[j].y * pc.size.x + ns[j].x];
+        // The one call of the path code (each call site inlines a whole path): even phases shift the canonical
+        // sample to neighbour j, odd ones neighbour j's sample here.
+        ShiftResult sh;
+        sh.F = vec3(0.0), sh.J = 0.0;
+        if (M_j > 0.0 && reservoirValid(toNeighbour ? c : nb))
+            sh = ghostShift(toNeighbour ? c : nb, toNeighbour ? ns[j] : p, pc.size, false, counters);
+        if (M_j > 0.0 && toNeighbour) {
+            // p_j(T^-1(y_c)) |J|, kept in state.w for the next phase.
+            state.w = ghostTargetPdf(sh.F) * sh.J;
+        } else if (M_j > 0.0) {
+            // Neighbour j's sample here: p_c(T(x_j)) |J|; its resampling weight and the canonical's term.
+            ShiftResult s_j = sh;
             float pc_xj = ghostTargetPdf(s_j.F) * s_j.J;
             float m_j = reservoirValid(nb) ? pairwiseNeighbourWeight(c.M, pc.neighbours, M_j, M_sum, nb.pHat, pc_xj) : 0.0;
             if (streamCandidate(s, m_j * pc_xj * nb.W, rngNext(choice))) gOutput.r[index] = shiftedReservoir(nb, s_j);
-            state.y += pairwiseCanonicalTerm(c.M, pc.neighbours, M_j, M_sum, c.pHat, pj_yc);
+            state.y += pairwiseCanonicalTerm(c.M, pc.neighbours, M_j, M_sum, c.pHat, state.w);
             state.z += M_j;
             if (reservoirValid(nb)) {
                 atomicAdd(gStats.counters[0], 1u);
@@ -109,7 +111,7 @@ void main() {
                     if (!(pc_xj > 0.0)) atomicAdd(gStats.counters[5u + kCutCount], 1u);
                 }
             }
-        } else {
+        } else if (pc.phase % 2u == 1u) {
             // Not a technique: its pair's share goes to the canonical.
             state.y += pairwiseCanonicalTerm(c.M, pc.neighbours, 0.0, M_sum, c.pHat, 0.0);
         }

@@ -11,7 +11,7 @@
 // estimate stays unbiased; the Jacobian side of y_p in that MIS weight is re-evaluated the same way, while the
 // resampling weight's Jacobian uses the side stored with x_p, which is the map's true base side). For a static
 // volume p_p(y_p) and that side are the stored ones; pc.reevaluatePrevious replays them.
-// The replays run one per iteration of a [[dont_unroll]] loop: one copy of the path code in the kernel.
+// The host dispatches the kernel once per shift (pc.phase); one call of the path code in the kernel.
 #include "restir/GhostShift.glsl"
 #include "restir/ResamplingMis.glsl"
 
@@ -20,6 +20,8 @@ layout(local_size_x = 8, local_size_y = 8) in;
 layout(set = 0, binding = 0, std430) buffer Current { GhostReservoir r[]; } gCurrent;
 layout(set = 0, binding = 1, std430) readonly buffer Previous { GhostReservoir r[]; } gPrevious;
 layout(set = 0, binding = 3) uniform sampler2D gMotion;
+// Per pixel between phases: x = p_p(y_c') J', y = p_p(y_p), z = log of y_p's Jacobian side (previous domain).
+layout(set = 0, binding = 2, std430) buffer State { vec4 s[]; } gState;
 // [0] pixels with a previous sample, [1] shifts of the previous sample that failed, [2] [3] collisions (64-bit),
 // [4 + b] replays cut by limits.glsl reason bit b, [4 + kCutCount] previous samples that reconnect, [5 + kCutCount]
 // of them failed.
@@ -31,6 +33,7 @@ layout(push_constant) uniform Push {
     uint historyValid;
     uint reevaluatePrevious;  // 1: replay p_p(y_p) (the volume changes between frames)
     float maxHistory;         // previous M capped at maxHistory * M_c
+    uint phase;               // 0, 1 (only when reevaluatePrevious), 2
 } pc;
 
 void main() {
@@ -47,26 +50,32 @@ void main() {
     float M_c = c.M, M_p = min(prev.M, pc.maxHistory * c.M);
     PathCounters counters = PathCounters(0u, 0u);
 
-    // Shifts: 0 the previous sample here (x_p); 1 the current sample to the previous pixel, last frame's camera;
-    // 2 the previous sample at its own pixel, last frame's camera (only when the volume changed: the previous
-    // domain's target and Jacobian side with this frame's volume).
-    ShiftResult s_p;
-    s_p.F = vec3(0.0), s_p.J = 0.0, s_p.jacobian = 0.0;
-    float pp_yc = 0.0, pp_yp = prev.pHat, jacobianPrev = prev.jacobian;
+    // One shift per dispatch (a loop around several would itself be a top-level loop the driver's limit cuts,
+    // limits.glsl): phase 0 the current sample to the previous pixel under last frame's camera (p_p(y_c') J');
+    // phase 1, only when the volume changed, the previous sample at its own pixel under last frame's camera (the
+    // previous domain's target and Jacobian side with this frame's volume); phase 2 the previous sample here, then
+    // the weights. gState carries the first two results.
     bool prevValid = reservoirValid(prev), curValid = reservoirValid(c);
-    uint jobs = pc.reevaluatePrevious != 0u ? 3u : 2u;
-    [[dont_unroll]] for (uint job = 0u; job < jobs; ++job) {
-        bool usePrev = job != 1u;
-        if (!(usePrev ? prevValid : curValid)) continue;
-        ShiftResult sr = ghostShift(usePrev ? prev : c, job == 0u ? p : uvec2(q), pc.size, job != 0u, counters);
-        if (job == 0u) s_p = sr;
-        else if (job == 1u) pp_yc = ghostTargetPdf(sr.F) * sr.J;
-        else pp_yp = ghostTargetPdf(sr.F), jacobianPrev = sr.J > 0.0 ? sr.jacobian : 0.0;
+    vec4 state = pc.phase == 0u ? vec4(0.0, prev.pHat, prev.jacobian, 0.0) : gState.s[index];
+    // The one call of the path code (each call site inlines a whole path).
+    ShiftResult sh;
+    sh.F = vec3(0.0), sh.J = 0.0, sh.jacobian = 0.0;
+    if (pc.phase == 0u ? curValid : prevValid)
+        sh = ghostShift(pc.phase == 0u ? c : prev, pc.phase < 2u ? uvec2(q) : p, pc.size, pc.phase < 2u, counters);
+    if (pc.phase < 2u) {
+        if (pc.phase == 0u) state.x = ghostTargetPdf(sh.F) * sh.J;
+        else if (prevValid) state.y = ghostTargetPdf(sh.F), state.z = sh.jacobian;
+        gState.s[index] = state;
+        GHOST_ADD_COUNT64(gStats.counters, 2u, counters.collisions);
+        GHOST_COUNT_CUTS(gStats.counters, 4u);
+        return;
     }
+    float pp_yc = state.x, pp_yp = state.y, jacobianPrev = state.z;  // jacobianPrev: a log, as stored
+    ShiftResult s_p = sh;
     // p_c(T(x_p)) |J| for the resampling weight (J against the side stored when x_p was drawn), and for the MIS
     // weight against the previous domain's side evaluated as the canonical's inverse shift evaluates it.
     float pc_xp = ghostTargetPdf(s_p.F) * s_p.J;
-    float J_mis = reservoirK(prev) == 0u ? s_p.J : (jacobianPrev > 0.0 ? s_p.jacobian / jacobianPrev : 0.0);
+    float J_mis = reservoirK(prev) == 0u || !(s_p.J > 0.0) ? s_p.J : exp(s_p.jacobian - jacobianPrev);
     float pc_xp_mis = ghostTargetPdf(s_p.F) * J_mis;
 
     // Resampling weights and the choice.

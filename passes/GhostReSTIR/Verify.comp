@@ -7,7 +7,7 @@
 //   tau_{n+1} (past it) to 1e-3 relative or 1e-4 absolute;
 // - invertibility and reciprocity: the sample shifted to a pixel pc.offset away and back must succeed both ways,
 //   come back with the same target, and J(u) J(T(u)) = 1 (the largest |J J' - 1| is recorded).
-// The three shifts run in one [[dont_unroll]] loop (one copy of the path code).
+// The host dispatches the three shifts one per dispatch (pc.phase).
 #include "restir/GhostShift.glsl"
 
 layout(local_size_x = 8, local_size_y = 8) in;
@@ -18,9 +18,11 @@ layout(set = 0, binding = 0, std430) readonly buffer Reservoirs { GhostReservoir
 // another target, [9] max |J J' - 1| (float bits), [10] forward shifts of reconnecting samples tried,
 // [11 + b] shifts cut by limits.glsl reason b.
 layout(set = 0, binding = 1, std430) buffer Checks { uint counters[11 + kCutCount]; } gChecks;
+layout(set = 0, binding = 2, std430) buffer State { vec4 s[]; } gState;  // two per pixel (see main)
 layout(push_constant) uniform Push {
     uvec2 size;
     ivec2 offset;  // the round trip's other pixel (wrapped into the image)
+    uint phase;
 } pc;
 
 bool relativeDiffers(float a, float b) { return abs(a - b) > 1e-3 * max(abs(b), 1e-20); }
@@ -36,47 +38,55 @@ void main() {
     uvec2 b = uvec2((ivec2(p) + pc.offset + ivec2(pc.size)) % ivec2(pc.size));
     PathCounters counters = PathCounters(0u, 0u);
 
-    // Shifts: 0 the identity, 1 to pixel b, 2 back from b (only for a reconnecting sample whose shift to b worked).
-    ShiftResult s0, s1, s2;
-    s0.J = 0.0, s1.J = 0.0, s2.J = 0.0;
-    GhostReservoir there = r;
-    uint jobs = reconnects ? 3u : 1u;
-    [[dont_unroll]] for (uint job = 0u; job < jobs; ++job) {
-        if (job == 2u && !(s1.J > 0.0)) break;
-        ShiftResult s = ghostShift(job == 2u ? there : r, job == 1u ? b : p, pc.size, false, counters);
-        if (job == 0u) s0 = s;
-        else if (job == 1u) s1 = s, there = shiftedReservoir(r, s);
-        else s2 = s;
+    // One shift per dispatch (pc.phase; a loop around several would itself be a top-level loop the driver's limit
+    // cuts, limits.glsl): 0 the identity, 1 to pixel b, 2 back from b (reconnecting samples whose shift worked).
+    // gState keeps (target, nulls, J) of the identity and (J, nulls, log side) of the shift to b.
+    if (pc.phase > 0u && !reconnects) return;
+    uint index = p.y * pc.size.x + p.x;
+    // The one call of the path code (each call site inlines a whole path: keep it to one).
+    GhostReservoir base = r;
+    vec4 one = pc.phase == 2u ? gState.s[2u * index + 1u] : vec4(0.0);
+    if (pc.phase == 2u) {
+        if (!(one.x > 0.0)) return;
+        base.jacobian = one.z;  // the sample as it is at b
     }
-
-    atomicAdd(gChecks.counters[0], 1u);
-    if (relativeDiffers(ghostTargetPdf(s0.F), r.pHat)) atomicAdd(gChecks.counters[1], 1u);
-    if (reconnects) {
-        atomicAdd(gChecks.counters[2], 1u);
-        if (!(s0.J > 0.0) || relativeDiffers(s0.jacobian, r.jacobian)) atomicAdd(gChecks.counters[3], 1u);
-        if ((reservoirFlags(r) & kReservoirShifted) == 0u) {
-            atomicAdd(gChecks.counters[4], 1u);
-            uint n = reservoirBaseNulls(r);
-            Rng path;
-            path.key = r.pathKey, path.counter = 0u;
-            DepthSequence stored = depthSequence(segmentStream(path, reservoirK(r) - 1u), kNoMerge, 0.0);
-            bool surface = (reservoirFlags(r) & kReservoirSurfaceXk) != 0u;
-            bool differs = s0.nulls != n;
-            if (!surface) {
-                differs = differs || depthDiffers(s0.tauToEnd, depthSequenceAt(stored, n)) ||
-                          depthDiffers(s0.tauPastEnd, depthSequenceAt(stored, n + 1u));
+    ShiftResult sh = ghostShift(base, pc.phase == 1u ? b : p, pc.size, false, counters);
+    if (pc.phase == 0u) {
+        gState.s[2u * index] = vec4(ghostTargetPdf(sh.F), uintBitsToFloat(sh.nulls), sh.J, 0.0);
+        atomicAdd(gChecks.counters[0], 1u);
+        if (relativeDiffers(ghostTargetPdf(sh.F), r.pHat)) atomicAdd(gChecks.counters[1], 1u);
+        if (reconnects) {
+            atomicAdd(gChecks.counters[2], 1u);
+            // The stored side is a logarithm: 1e-3 relative on the side is 1e-3 absolute on its log.
+            if (!(sh.J > 0.0) || abs(sh.jacobian - r.jacobian) > 1e-3) atomicAdd(gChecks.counters[3], 1u);
+            if ((reservoirFlags(r) & kReservoirShifted) == 0u) {
+                atomicAdd(gChecks.counters[4], 1u);
+                uint n = reservoirBaseNulls(r);
+                Rng path;
+                path.key = r.pathKey, path.counter = 0u;
+                DepthSequence stored = depthSequence(segmentStream(path, reservoirK(r) - 1u), kNoMerge, 0.0);
+                bool surface = (reservoirFlags(r) & kReservoirSurfaceXk) != 0u;
+                bool differs = sh.nulls != n;
+                if (!surface) {
+                    differs = differs || depthDiffers(sh.tauToEnd, depthSequenceAt(stored, n)) ||
+                              depthDiffers(sh.tauPastEnd, depthSequenceAt(stored, n + 1u));
+                }
+                if (differs) atomicAdd(gChecks.counters[5], 1u);
             }
-            if (differs) atomicAdd(gChecks.counters[5], 1u);
         }
+    } else if (pc.phase == 1u) {
+        gState.s[2u * index + 1u] = vec4(sh.J, uintBitsToFloat(sh.nulls), sh.jacobian, 0.0);
         atomicAdd(gChecks.counters[10], 1u);
-        if (s1.J > 0.0) {
+        if (sh.J > 0.0) {
             atomicAdd(gChecks.counters[6], 1u);
-            if (s1.nulls != s0.nulls) atomicAdd(gChecks.counters[7], 1u);
-            if (!(s2.J > 0.0) || relativeDiffers(ghostTargetPdf(s2.F), ghostTargetPdf(s0.F))) {
-                atomicAdd(gChecks.counters[8], 1u);
-            } else {
-                atomicMax(gChecks.counters[9], floatBitsToUint(abs(s1.J * s2.J - 1.0)));
-            }
+            if (sh.nulls != floatBitsToUint(gState.s[2u * index].y)) atomicAdd(gChecks.counters[7], 1u);
+        }
+    } else {
+        vec4 zero = gState.s[2u * index];
+        if (!(sh.J > 0.0) || relativeDiffers(ghostTargetPdf(sh.F), zero.x)) {
+            atomicAdd(gChecks.counters[8], 1u);
+        } else {
+            atomicMax(gChecks.counters[9], floatBitsToUint(abs(one.x * sh.J - 1.0)));
         }
     }
     GHOST_COUNT_CUTS(gChecks.counters, 11u);

@@ -57,7 +57,8 @@ struct PathParams {
 // What the reconnection of a path found (set by traceNullScatteringPath when PathParams.reconnectDepth != 0).
 struct PathReconnection {
     bool reached;      // the path arrived at the reconnection vertex (and, with a direction, left it)
-    float jacobian;    // this domain's side of eq. 3: p(w'|x'_{k-1}) mu_bar(x_k) prod P_null' G' [p(w_k|in'_k)]
+    float logJacobian; // log of this domain's side of eq. 3: p(w'|x'_{k-1}) mu_bar(x_k) prod P_null' G' [p(w_k|in'_k)]
+                       // (logarithms: null products and 1 / d^2 leave float's range in dense media)
     uint nulls;        // forced nulls on the offset segment
     float tauToEnd;    // the crossing element's part up to x_k (the offset's real-collision depth) and past it
     float tauPastEnd;
@@ -98,6 +99,7 @@ struct PathEvent {
     // Segment data (vertex events, and NEE events of that vertex): the flight that ended at the vertex.
     uint nulls;          // null collisions before the vertex
     float P_null;        // product of their null probabilities (regular tracking: T)
+    float logP_null;     // its logarithm (no underflow)
     float mu_bar;        // the majorant at the vertex (regular tracking: sigma_t; surfaces: 0)
     ScatterVertex vertex;  // vertex and NEE events: the scattering vertex
 };
@@ -136,7 +138,7 @@ PathEvent pathEventInit(uint type, PathState s, uint segment, vec3 x, vec3 dIn) 
     e.type = type, e.depth = s.depth, e.segment = segment, e.collision = 0u, e.F = vec3(0.0), e.beta = s.beta;
     e.rrWeight = s.rrWeight, e.dirPdf = s.dirPdf;
     e.x = x, e.dIn = dIn, e.prevX = s.prevX, e.light = 0xffffffffu, e.misWeight = 1.0, e.lightPdf = 0.0;
-    e.nulls = 0u, e.P_null = 1.0, e.mu_bar = 0.0;
+    e.nulls = 0u, e.P_null = 1.0, e.logP_null = 0.0, e.mu_bar = 0.0;
     e.vertex = mediumVertex(x, dIn, 0.0);
     return e;
 }
@@ -161,7 +163,8 @@ bool pathScatterAt(inout PathState s, ScatterVertex v, DeltaTrackResult d, Rng p
     if (s.depth >= params.maxBounces) return false;
     s.depth++;
     PathEvent ev = pathEventInit(kPathVertex, s, segment, v.x, v.dIn);
-    ev.collision = d.nulls, ev.nulls = d.nulls, ev.P_null = d.P_null, ev.mu_bar = d.mu_bar, ev.vertex = v;
+    ev.collision = d.nulls, ev.nulls = d.nulls, ev.P_null = d.P_null, ev.logP_null = d.logP_null, ev.mu_bar = d.mu_bar;
+    ev.vertex = v;
     if (!onPathEvent(ev)) return false;
 
     // Sample direct lighting at the vertex.
@@ -183,12 +186,15 @@ bool pathScatterAt(inout PathState s, ScatterVertex v, DeltaTrackResult d, Rng p
     bool toVertex = params.reconnectDepth != 0u && s.depth + 1u == params.reconnectDepth;
     bool outOfVertex = params.reconnectDepth != 0u && s.depth == params.reconnectDepth && params.reconnectHasDir;
     if (toVertex || outOfVertex) {
-        wi = toVertex ? normalize(params.reconnectX - v.x) : params.reconnectDir;
+        // Toward x_k from the ray origin the vertex's rays leave from (so that the identity shift finds the base
+        // direction again to float precision, surfaces included).
+        wi = toVertex ? normalize(params.reconnectX - scatterRayOrigin(v, normalize(params.reconnectX - v.x)))
+                      : params.reconnectDir;
         pdf = scatterPdf(v, wi);
         vec3 f = scatterEval(v, wi);
         if (!(pdf > 0.0) || f == vec3(0.0)) return false;
         weight = f / pdf;
-        gReconnect.jacobian *= pdf;
+        gReconnect.logJacobian += log(pdf);
         if (outOfVertex) gReconnect.reached = true;
     } else if (!scatterSample(v, u, wi, pdf, weight)) {
         return false;
@@ -268,6 +274,7 @@ bool pathReconnectSegment(inout PathState s, inout Ray ray, Rng path, uint segme
                           inout PathCounters counters) {
     vec3 X = params.reconnectX;
     float dist = length(X - ray.o);
+    float dJ = distance(X, s.prevX);  // vertex to vertex, as the base's side is measured (GhostReSTIR Initial)
     // Surfaces and quad lights on the way.
     Ray probe = ray;
     probe.tMax = params.reconnectSurface ? dist * 1.01 + 1e-3 : dist;
@@ -297,9 +304,9 @@ bool pathReconnectSegment(inout PathState s, inout Ray ray, Rng path, uint segme
         ForcedNullResult fr = forcedNullTrack(0u, seg, seq);
         counters.collisions += fr.nulls + 1u;
         checkDriverLoopLimit();  // after the segment's walk (limits.glsl)
-        d.nulls = fr.nulls, d.P_null = fr.P_null, d.collisions = fr.nulls;
+        d.nulls = fr.nulls, d.P_null = fr.P_null, d.logP_null = fr.logP_null, d.collisions = fr.nulls;
         gReconnect.nulls = fr.nulls, gReconnect.tauToEnd = fr.tauToEnd, gReconnect.tauPastEnd = fr.tauPastEnd;
-        gReconnect.jacobian *= fr.P_null;
+        gReconnect.logJacobian += fr.logP_null;
         mu_bar = fr.mu_bar;
     }
 
@@ -307,7 +314,7 @@ bool pathReconnectSegment(inout PathState s, inout Ray ray, Rng path, uint segme
     if (params.reconnectSurface) {
         SurfaceHit sh = surfaceAt(ray, hit);
         v = surfaceVertex(sh.position, ray.d, sh.shadingNormal, sh.geometricNormal, sceneMaterial(sh.material));
-        gReconnect.jacobian *= abs(dot(sh.geometricNormal, ray.d)) / (dist * dist);
+        gReconnect.logJacobian += log(abs(dot(sh.geometricNormal, ray.d))) - 2.0 * log(dJ);
     } else {
         // The real event at x_k: the base's event uniform (draw 2n + 1 of the segment) must still pick a scatter.
         if (gScene.volumeCount == 0u || !(mu_bar > 0.0)) return false;
@@ -323,7 +330,7 @@ bool pathReconnectSegment(inout PathState s, inout Ray ray, Rng path, uint segme
         d.event = kTrackScattered, d.t = dist, d.mu_bar = mu_bar;
         s.beta *= sigma_s / (pScatter * mu_bar);
         v = mediumVertex(X, ray.d, vol.params.anisotropy);
-        gReconnect.jacobian *= mu_bar / (dist * dist);
+        gReconnect.logJacobian += log(mu_bar) - 2.0 * log(dJ);
     }
     if (!params.reconnectHasDir) gReconnect.reached = true;
     return pathScatterAt(s, v, d, path, segment, params, counters, ray);
@@ -334,7 +341,7 @@ bool pathReconnectSegment(inout PathState s, inout Ray ray, Rng path, uint segme
 void traceNullScatteringPath(Rng path, Ray ray, PathParams params, inout PathCounters counters) {
     PathState s;
     s.beta = vec3(1.0), s.r_u = 1.0, s.r_l = 1.0, s.prevX = ray.o, s.depth = 0u, s.rrWeight = 1.0, s.dirPdf = 0.0;
-    gReconnect.reached = false, gReconnect.jacobian = 1.0, gReconnect.nulls = 0u;
+    gReconnect.reached = false, gReconnect.logJacobian = 0.0, gReconnect.nulls = 0u;
     gReconnect.tauToEnd = 0.0, gReconnect.tauPastEnd = 0.0;
     bool ended = false;  // the path ended by its own rules or the caller's (not by a limit)
     uint segment = 0u;

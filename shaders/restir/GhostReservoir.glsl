@@ -27,9 +27,9 @@
 //                                (bits 16-17), shift (bits 18-19: kShiftHybrid, kShiftReplay, kShiftReconnection);
 //                                every replay of the sample uses them
 //   offset 64  vec3  xk          the reconnection vertex x_k (a volume collision or a surface point)
-//   offset 76  float jacobian    this domain's side of eq. 3: p(w|x_{k-1}) mu_bar(x_k) prod P_null |cos_k| / d^2,
-//                                times p(w_k|in_k) when the event is past x_k (mu_bar only at a volume x_k, cos
-//                                only at a surface x_k); J of a shift from here = offset's jacobian / this
+//   offset 76  float jacobian    log of this domain's side of eq. 3: p(w|x_{k-1}) mu_bar(x_k) prod P_null |cos_k| /
+//                                d^2, times p(w_k|in_k) when the event is past x_k (mu_bar only at a volume x_k,
+//                                cos only at a surface x_k); J of a shift from here = exp(offset's - this)
 //   offset 80  vec3  wk          the direction out of x_k (when the event is past x_k)
 //   offset 92  uint  recon       k (bits 0-7; 0: no reconnection, the sample shifts by random replay), whether wk
 //                                is used (bit 8), the base segment's null count n (bits 9-31)
@@ -77,7 +77,7 @@ GhostReservoir emptyReservoir() {
     GhostReservoir r;
     r.pathKey = uvec4(0u), r.F = vec3(0.0), r.W = 0.0, r.M = 0.0, r.event = 0u, r.collision = 0u, r.pHat = 0.0;
     r.x = vec3(0.0), r.settings = 0u;
-    r.xk = vec3(0.0), r.jacobian = 1.0, r.wk = vec3(0.0), r.recon = 0u;
+    r.xk = vec3(0.0), r.jacobian = 0.0, r.wk = vec3(0.0), r.recon = 0u;
     r.nearField = 0.0, r.maxAbsG = 0.0, r.minRough = 1.0, r.lastJ = 1.0;
     return r;
 }

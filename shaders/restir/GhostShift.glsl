@@ -9,7 +9,8 @@
 //   the base segment's depth sequence with its real-collision depth merged into the first ghost depth (eq. 2); x_k
 //   keeps the base's event uniform; past x_k the path leaves along the stored direction and draws the same
 //   streams. Jacobian (eq. 3): J = jacobian' / jacobian with jacobian = p(w|x_{k-1}) mu_bar(x_k) prod P_null G
-//   [p(w_k|in_k)], the offset's side computed by the sampler, the base's stored in the reservoir.
+//   [p(w_k|in_k)], the offset's side computed by the sampler, the base's stored in the reservoir (both as
+//   logarithms).
 // Light samples and environment directions need no reconnection of their own: lights are sampled by area and the
 // environment by direction from the vertex stream alone, so replay reaches the same light point or direction.
 // The shift fails (F = 0) when the offset path ends before the event or has another event there, when the
@@ -60,7 +61,7 @@ bool onPathEvent(PathEvent e) {
 struct ShiftResult {
     vec3 F;
     vec3 x;
-    float jacobian;   // the offset domain's side (stored when the sample moves there)
+    float jacobian;   // log of the offset domain's side (stored when the sample moves there)
     float J;          // |du'/du| of this shift
     uint nulls;       // forced nulls on the offset's reconnection segment
     float tauToEnd, tauPastEnd;
@@ -86,13 +87,13 @@ ShiftResult ghostShift(GhostReservoir r, uvec2 pixel, uvec2 size, bool previous,
     traceNullScatteringPath(path, pathCameraRayOf(path, pixel, size, previous), params, counters);
 
     ShiftResult s;
-    s.F = vec3(0.0), s.x = gShiftX, s.jacobian = 1.0, s.J = 0.0;
+    s.F = vec3(0.0), s.x = gShiftX, s.jacobian = 0.0, s.J = 0.0;
     s.nulls = gReconnect.nulls, s.tauToEnd = gReconnect.tauToEnd, s.tauPastEnd = gReconnect.tauPastEnd;
     bool ok = gShiftFound && !gShiftInvalid && isFiniteVec(gShiftF);
     if (gShiftK != 0u) {
-        s.jacobian = gReconnect.jacobian;
-        s.J = r.jacobian > 0.0 ? gReconnect.jacobian / r.jacobian : 0.0;
-        ok = ok && gReconnect.reached && s.J > 0.0 && !isinf(s.J) && !isnan(s.J);
+        s.jacobian = gReconnect.logJacobian;
+        s.J = exp(gReconnect.logJacobian - r.jacobian);
+        ok = ok && gReconnect.reached && s.J > 0.0 && !isinf(s.J) && !isnan(s.J) && !isinf(s.jacobian);
     } else {
         s.J = 1.0;
     }

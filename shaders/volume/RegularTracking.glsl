@@ -168,7 +168,7 @@ DeltaTrackResult regularTrack(uint v, Ray ray, inout Rng rng) {
     for (; i < kMaxRegularSteps; ++i) {
         if (!regularNextVoxel(w, t0, t1, sigma_t)) {
             // Escaped: the phase strategy's pdf of passing is T = exp(-sum) itself.
-            r.r_l_scale = exp(sum), r.P_null = exp(-sum);
+            r.r_l_scale = exp(sum), r.P_null = exp(-sum), r.logP_null = -sum;
             return r;
         }
         r.collisions++;
@@ -194,7 +194,7 @@ DeltaTrackResult regularTrack(uint v, Ray ray, inout Rng rng) {
         return r;
     }
     noteLoopCut(i, kMaxRegularSteps, kCutRegular);
-    r.r_l_scale = exp(sum), r.P_null = exp(-sum);
+    r.r_l_scale = exp(sum), r.P_null = exp(-sum), r.logP_null = -sum;
     return r;
 }
 

@@ -105,6 +105,7 @@ struct DeltaTrackResult {
     uint majorantViolations; // tentative collisions with sigma_t > mu_bar (a majorant too small: silent bias)
     uint nulls;              // null collisions before the real one (or before the end)
     float P_null;            // product of their null probabilities sigma_n / mu_bar (= 1 / r_l_scale)
+    float logP_null;         // its logarithm, summed (the product underflows in long dense segments)
     float mu_bar;            // the majorant at the real collision (0 when escaped)
 };
 
@@ -112,6 +113,7 @@ DeltaTrackResult deltaTrackResultInit(float tMax) {
     DeltaTrackResult r;
     r.event = kTrackEscaped, r.t = tMax, r.scatterWeight = vec3(1.0), r.emission = vec3(0.0);
     r.r_l_scale = 1.0, r.collisions = 0u, r.majorantViolations = 0u, r.nulls = 0u, r.P_null = 1.0, r.mu_bar = 0.0;
+    r.logP_null = 0.0;
     return r;
 }
 
@@ -128,6 +130,7 @@ bool deltaTrackAdd(inout DeltaTrackResult r, TentativeCollision c) {
     // Null collision: continue; the light strategy would have had to pass it as a null too.
     r.nulls++;
     r.P_null *= c.P_null;
+    r.logP_null += log(c.P_null);
     r.r_l_scale /= c.P_null;
     return false;
 }
@@ -235,6 +238,7 @@ float depthSequenceNext(inout DepthSequence s) { return depthSequenceAt(s, s.nex
 struct ForcedNullResult {
     uint nulls;          // elements consumed before the end: each is a null collision, forced null (never real)
     float P_null;        // product of their null probabilities: the ratio-tracking estimate of T to the end
+    float logP_null;     // its logarithm, summed (the product underflows in long dense segments)
     uint crossing;       // index of the element whose depth crosses the end point
     float tauToEnd;      // the part of that element up to the end (majorant units)
     float tauPastEnd;    // the rest of it past the end
@@ -246,7 +250,7 @@ struct ForcedNullResult {
 // is a null (as in ratio tracking). The crossing element is split at the end point (inverse of eq. 2).
 ForcedNullResult forcedNullTrack(uint v, Ray ray, inout DepthSequence seq) {
     ForcedNullResult r;
-    r.nulls = 0u, r.P_null = 1.0, r.tauToEnd = 0.0, r.tauPastEnd = 0.0, r.crossing = seq.next;
+    r.nulls = 0u, r.P_null = 1.0, r.logP_null = 0.0, r.tauToEnd = 0.0, r.tauPastEnd = 0.0, r.crossing = seq.next;
     r.mu_bar = majorantAt(v, ray.o + ray.tMax * ray.d);
     SceneVolume vol = sceneVolume(v);
     MajorantDDA it = majorantDDABegin(v, ray);
@@ -260,7 +264,9 @@ ForcedNullResult forcedNullTrack(uint v, Ray ray, inout DepthSequence seq) {
             return r;
         }
         r.nulls++;
-        r.P_null *= nullProbability(trackSigmaT(vol, ray.o + t * ray.d), mu_bar);
+        float P_n = nullProbability(trackSigmaT(vol, ray.o + t * ray.d), mu_bar);
+        r.P_null *= P_n;
+        r.logP_null += log(P_n);
     }
     noteLoopCut(i, kMaxTentativeCollisions, kCutTentative);
     return r;

@@ -33,12 +33,12 @@ fs::path restirBlob() {
     return p;
 }
 
-std::string restirScene(const std::string& lighting) {
+std::string restirScene(const std::string& lighting, float densityScale = 4.0f, uint32_t maxBounces = 3) {
     return "{\"camera\": {\"position\": [0.0, 0.3, 2.6], \"target\": [0.0, 0.0, 0.0], \"fovY\": 28},\n"
            "\"volumes\": [{\"name\": \"blob\", \"file\": \"" + restirBlob().string() +
-           "\", \"transform\": {\"scale\": 0.0625, \"translate\": [-0.46875, -0.46875, -0.46875]}, \"densityScale\": 4.0, "
-           "\"albedo\": [0.9, 0.7, 0.5], \"anisotropy\": 0.6}],\n" + lighting +
-           ",\n\"render\": {\"resolution\": [16, 16], \"maxBounces\": 3}\n}\n";
+           "\", \"transform\": {\"scale\": 0.0625, \"translate\": [-0.46875, -0.46875, -0.46875]}, \"densityScale\": " +
+           std::to_string(densityScale) + ", \"albedo\": [0.9, 0.7, 0.5], \"anisotropy\": 0.6}],\n" + lighting +
+           ",\n\"render\": {\"resolution\": [16, 16], \"maxBounces\": " + std::to_string(maxBounces) + "}\n}\n";
 }
 
 const char* kQuadLight =
@@ -148,9 +148,9 @@ TEST_F(GhostReSTIRTest, SpatialReuseIsUnbiased) {
         SCOPED_TRACE(c.name);
         auto scene = loadGpuScene(writeScene(std::string("restir_spatial_") + c.name[0] + ".json", restirScene(c.lighting)), kRes, kRes);
         const SampleStats reference = pathTracerMean(*scene, 24);
-        // The hybrid shift (the default), and reconnection at x_2 wherever the segment is long enough (most
-        // reconnections, so a wrong Jacobian would show most).
-        for (const char* shift : {"hybrid", "reconnection"}) {
+        // The hybrid shift (the default; in this all-rough medium it reconnects at x_2 wherever the segment is
+        // longer than the near-field bound, as the `reconnection` shift would).
+        for (const char* shift : {"hybrid"}) {
             graph::RenderGraph g = ghostGraph(false, true, false, shift);
             GraphRender r = renderGraph(*scene, g, "Shade.color", 48, 5);
             expectNoTrouble(r.metrics);
@@ -191,14 +191,15 @@ TEST_F(GhostReSTIRTest, TemporalAndSpatialReuseIsUnbiasedOnAStaticScene) {
 //   the crossing depth split back into the stream's tau_n and tau_{n+1} (1e-3 relative or 1e-4 absolute), the same
 //   target and the same side of the Jacobian (1e-3 relative);
 // - a shift to a pixel (3, 2) away and back succeeds both ways (never fails on the way back), returns the same
-//   target, and J(u) J(T(u)) = 1 within 2e-3 (float: positions, null products and pdfs are recomputed), over at
+//   target, and J(u) J(T(u)) = 1 within 1e-4 (float: positions, null products and pdfs are recomputed), over at
 //   least 10^4 round trips, a good part of them with a different null count on the offset.
 TEST_F(GhostReSTIRTest, HybridShiftIsInvertibleWithReciprocalJacobians) {
-    auto scene = loadGpuScene(writeScene("restir_invert.json", restirScene(kQuadLight)), 64, 64);
-    for (const char* shift : {"hybrid", "reconnection"}) {
+    // A denser medium and more bounces than the unbiasedness scenes: most samples are past x_2.
+    auto scene = loadGpuScene(writeScene("restir_invert.json", restirScene(kQuadLight, 12.0f, 6)), 64, 64);
+    for (const char* shift : {"hybrid"}) {
         SCOPED_TRACE(shift);
         graph::RenderGraph g = ghostGraph(false, false, true, shift);
-        GraphRender r = renderGraph(*scene, g, "Shade.color", 6, 17);
+        GraphRender r = renderGraph(*scene, g, "Shade.color", 30, 17);
         auto& m = r.metrics;
         expectNoTrouble(m);
         std::printf("[ stats    ] %s: %.0f samples, %.0f reconnect (%.0f in their own domain), %.0f round trips of %.0f"
@@ -211,7 +212,7 @@ TEST_F(GhostReSTIRTest, HybridShiftIsInvertibleWithReciprocalJacobians) {
         EXPECT_GE(m["Shade.roundTrips"], 1e4);
         EXPECT_GT(m["Shade.roundTripsOtherNulls"], 0.1 * m["Shade.roundTrips"]);
         EXPECT_EQ(m["Shade.roundTripFailures"], 0.0);
-        EXPECT_LT(m["Shade.maxReciprocityError"], 2e-3);
+        EXPECT_LT(m["Shade.maxReciprocityError"], 1e-4);
     }
 }
 
