@@ -1,5 +1,8 @@
 #include "core/Properties.h"
 
+#include <charconv>
+#include <cmath>
+
 namespace ghost {
 
 Properties::Properties(nlohmann::json json) : mJson(std::move(json)) {
@@ -26,6 +29,15 @@ void Properties::rejectUnread(const std::string& context, const std::vector<std:
 
 void Properties::typeError(const std::string& key, const char* expected, const nlohmann::json& v) {
     fail("property '", key, "': expected ", expected, ", got ", v.dump());
+}
+
+double Properties::shortestDouble(float value) {
+    if (!std::isfinite(value)) return double(value);
+    char buf[32];
+    const auto r = std::to_chars(buf, buf + sizeof(buf), value);  // shortest round-trip form of the float
+    double out = double(value);
+    std::from_chars(buf, r.ptr, out);
+    return out;
 }
 
 }  // namespace ghost

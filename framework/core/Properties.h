@@ -28,8 +28,12 @@ public:
     }
     template <typename T>
     void set(const std::string& key, const T& value) {
-        mJson[key] = value;
+        if constexpr (std::is_same_v<T, float>) mJson[key] = shortestDouble(value);
+        else mJson[key] = value;
     }
+    // The double with the shortest decimal form that reads back as this float (0.9f is written as 0.9, not as
+    // 0.8999999761581421): graph files keep the numbers people typed.
+    static double shortestDouble(float value);
     bool has(const std::string& key) const { return mJson.contains(key); }
     void erase(const std::string& key) { mJson.erase(key); }
     const nlohmann::json& json() const { return mJson; }

@@ -93,14 +93,73 @@ void expectSameMean(const SampleStats& a, const SampleStats& b, const std::strin
                 a.mean, a.stdError, a.n, b.mean, b.stdError, b.n, (a.mean - b.mean) / se);
 }
 
-SampleStats pathTracerMean(Scene& scene, uint32_t frames) {
+// Mean over one block of b x b pixels (channel average).
+double blockMean(const Image& img, uint32_t bx, uint32_t by, uint32_t b) {
+    double s = 0;
+    for (uint32_t y = by * b; y < (by + 1) * b; ++y)
+        for (uint32_t x = bx * b; x < (bx + 1) * b; ++x) {
+            const float* p = img.pixel(x, y);
+            s += (double(p[0]) + double(p[1]) + double(p[2])) / 3.0;
+        }
+    return s / double(b * b);
+}
+
+// Per-block statistics over independent frames (block size kBlock): errors that cancel in the image mean show here.
+constexpr uint32_t kBlock = 4;
+std::vector<SampleStats> blockStats(const std::vector<Image>& frames) {
+    const uint32_t nx = frames[0].width / kBlock, ny = frames[0].height / kBlock;
+    std::vector<SampleStats> out;
+    for (uint32_t by = 0; by < ny; ++by)
+        for (uint32_t bx = 0; bx < nx; ++bx) {
+            std::vector<double> v;
+            for (const Image& img : frames) v.push_back(blockMean(img, bx, by, kBlock));
+            out.push_back(sampleStats(v));
+        }
+    return out;
+}
+
+// Every block agrees within 4.5 combined standard errors plus 1e-3 (16 blocks: a family-wise false alarm rate
+// of about 1e-4 for normal means); prints the worst block.
+void expectSameBlocks(const std::vector<SampleStats>& a, const std::vector<SampleStats>& b, const std::string& what) {
+    double worstZ = 0;
+    size_t worst = 0;
+    for (size_t i = 0; i < a.size(); ++i) {
+        const double se = std::sqrt(a[i].stdError * a[i].stdError + b[i].stdError * b[i].stdError);
+        EXPECT_LT(std::abs(a[i].mean - b[i].mean), 4.5 * se + 1e-3) << what << ", block " << i << ": ReSTIR " << a[i].mean
+                                                                      << ", PathTracer " << b[i].mean << " +- " << se;
+        const double z = se > 0 ? (a[i].mean - b[i].mean) / se : 0.0;
+        if (std::abs(z) > std::abs(worstZ)) worstZ = z, worst = i;
+    }
+    std::printf("[ stats    ] %s: %zu blocks of %ux%u, worst block %zu at z = %.2f\n", what.c_str(), a.size(), kBlock, kBlock,
+                worst, worstZ);
+}
+
+struct PathTracerRun {
+    SampleStats mean;
+    std::vector<SampleStats> blocks;
+};
+PathTracerRun pathTracerRun(Scene& scene, uint32_t frames) {
     Properties p;
     p.set("spp", 8u);
     RenderResult pt = renderPathTracer(scene, p, frames, 91);
     EXPECT_EQ(pt.truncatedPaths, 0.0);
     std::vector<double> means;
     for (const Image& img : pt.frames) means.push_back(imageMean(img));
-    return sampleStats(means);
+    return {sampleStats(means), blockStats(pt.frames)};
+}
+SampleStats pathTracerMean(Scene& scene, uint32_t frames) { return pathTracerRun(scene, frames).mean; }
+
+// MAPE of one frame against a reference, |x - r| / (r + 0.01) over pixels and channels (the ErrorMeasure pass's
+// definition).
+double mape(const Image& img, const Image& ref) {
+    double s = 0;
+    for (uint32_t y = 0; y < img.height; ++y)
+        for (uint32_t x = 0; x < img.width; ++x)
+            for (int c = 0; c < 3; ++c) {
+                const double r = ref.pixel(x, y)[c];
+                s += std::abs(double(img.pixel(x, y)[c]) - r) / (r + 0.01);
+            }
+    return s / double(3 * img.width * img.height);
 }
 
 class GhostReSTIRTest : public GpuTest {};
@@ -147,7 +206,7 @@ TEST_F(GhostReSTIRTest, SpatialReuseIsUnbiased) {
     for (const Case& c : cases) {
         SCOPED_TRACE(c.name);
         auto scene = loadGpuScene(writeScene(std::string("restir_spatial_") + c.name[0] + ".json", restirScene(c.lighting)), kRes, kRes);
-        const SampleStats reference = pathTracerMean(*scene, 24);
+        const PathTracerRun reference = pathTracerRun(*scene, 24);
         // The hybrid shift (the default; in this all-rough medium it reconnects at x_2 wherever the segment is
         // longer than the near-field bound, as the `reconnection` shift would).
         for (const char* shift : {"hybrid"}) {
@@ -161,7 +220,8 @@ TEST_F(GhostReSTIRTest, SpatialReuseIsUnbiased) {
                         r.metrics["Spatial.failedShifts"]);
             std::vector<double> means;
             for (const Image& img : r.frames) means.push_back(imageMean(img));
-            expectSameMean(sampleStats(means), reference, std::string("spatial reuse, ") + c.name + ", " + shift + " shift");
+            expectSameMean(sampleStats(means), reference.mean, std::string("spatial reuse, ") + c.name + ", " + shift + " shift");
+            expectSameBlocks(blockStats(r.frames), reference.blocks, std::string("spatial reuse per block, ") + c.name);
         }
     }
 }
@@ -183,6 +243,35 @@ TEST_F(GhostReSTIRTest, TemporalAndSpatialReuseIsUnbiasedOnAStaticScene) {
     }
     EXPECT_GT(temporalSamples, 0.0) << "temporal reuse never found a previous sample";
     expectSameMean(sampleStats(runs), pathTracerMean(*scene, 24), "temporal + spatial reuse");
+}
+
+// A case where reuse must help (ALGORITHMS.md section 6): a volume lit by a small, bright quad light, where a
+// path tracer's next-event estimate is noisy. At an equal number of frames (8, one path per pixel each for
+// Null-Scattering; the full Ghost graph without accumulation), the mean per-frame MAPE of the last 4 frames
+// against a 512-path reference must be below 0.7 of Null-Scattering's. Both are printed.
+TEST_F(GhostReSTIRTest, ReuseBeatsOnePathPerPixelAtEqualFrames) {
+    const char* smallLight =
+        R"("lights": [{"type": "quad", "position": [0.3, 0.9, 0.2], "u": [0.08, 0.0, 0.0], "v": [0.0, 0.0, 0.08], "radiance": [400, 400, 400]}])";
+    auto scene = loadGpuScene(writeScene("restir_small_light.json", restirScene(smallLight)), 32, 32);
+    Properties refProps;
+    refProps.set("spp", 32u);
+    RenderResult ref = renderPathTracer(*scene, refProps, 16, 501);
+    Image reference = ref.frames[0];
+    for (size_t f = 1; f < ref.frames.size(); ++f)
+        for (size_t i = 0; i < reference.rgba.size(); ++i) reference.rgba[i] += ref.frames[f].rgba[i];
+    for (float& v : reference.rgba) v /= float(ref.frames.size());
+
+    Properties one;
+    one.set("spp", 1u);
+    RenderResult ns = renderPathTracer(*scene, one, 8, 77);
+    graph::RenderGraph g = ghostGraph(true, true, false);
+    GraphRender gh = renderGraph(*scene, g, "Shade.color", 8, 77);
+    expectNoTrouble(gh.metrics);
+    double mapeNs = 0, mapeGhost = 0;
+    for (size_t f = 4; f < 8; ++f) mapeNs += mape(ns.frames[f], reference) / 4.0, mapeGhost += mape(gh.frames[f], reference) / 4.0;
+    std::printf("[ stats    ] per-frame MAPE at 32x32, frames 5-8: Ghost ReSTIR %.3f, Null-Scattering 1 spp %.3f (ratio %.2f)\n",
+                mapeGhost, mapeNs, mapeGhost / mapeNs);
+    EXPECT_LT(mapeGhost, 0.7 * mapeNs);
 }
 
 // The hybrid shift is invertible and its Jacobian reciprocal (ALGORITHMS.md section 6), on the GPU over many random
