@@ -49,6 +49,17 @@ float quadLightsIntersect(Ray ray, out uint light) {
     return tBest;
 }
 
+// Where a ray first meets a surface (BVH) or a quad light: the t of that end (+inf: neither). `onSurface`: a mesh
+// triangle `hit`; `quad`: the quad light's index (0xffffffff: none; a quad in front of the surface wins).
+float closestSurfaceOrQuad(Ray ray, out TriangleHit hit, out bool onSurface, out uint quad) {
+    onSurface = bvhClosestHit(ray, hit);
+    Ray toHit = ray;
+    toHit.tMax = onSurface ? hit.t : kInf;
+    float tQuad = quadLightsIntersect(toHit, quad);
+    if (!isinf(tQuad)) onSurface = false;
+    return min(tQuad, toHit.tMax);
+}
+
 // Solid-angle pdf with which NEE from `ref` would have chosen light `li` at point p (normal n) or, for the
 // environment, direction d: the light's pmf times its pdf. 0 for a light NEE cannot sample.
 float lightChoicePdf(uint li, vec3 ref, vec3 p, vec3 n, vec3 d) {

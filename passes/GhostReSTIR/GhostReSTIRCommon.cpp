@@ -3,6 +3,7 @@
 #include <filesystem>
 
 #include "core/Error.h"
+#include "scene/DensityPyramid.h"
 #include "scene/Scene.h"
 #include "scene/SceneGpu.h"
 
@@ -30,6 +31,18 @@ SceneGpu& GhostPass::beginFrame(graph::RenderContext& ctx, bool* restarted) {
         mResetStats = false;
     }
     return gpu;
+}
+
+gpu::ShaderVars GhostPass::baselineVars(graph::RenderContext& ctx, SceneGpu& scene, const char* file, uint32_t levels) {
+    if (!mBaselineKernel) mBaselineKernel = createGhostKernel(mDevice, file);
+    mPyramid = updatedPyramid(mDevice, scene, *ctx.cmd, ctx.globalFrame, levels);
+    gpu::ShaderVars vars(mBaselineKernel);
+    scene.bind(vars);
+    mPyramid->bind(vars);
+    vars["Stats"] = mStats.buffer();
+    vars["pc"]["frame"] = uint32_t(ctx.frame);
+    vars["pc"]["seed"] = ctx.seed;
+    return vars;
 }
 
 }  // namespace ghost::passes::restir

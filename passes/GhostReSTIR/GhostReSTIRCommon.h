@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "BaselineSettings.h"
 #include "WalkCuts.h"
 #include "gpu/GpuReadback.h"
 #include "graph/RenderPass.h"
@@ -36,7 +37,7 @@ public:
     GhostPass(gpu::DevicePtr device, const std::string& type, uint32_t counters)
         : RenderPass(std::move(device)), mStats(mDevice, counters, type + ".stats") {}
     void compile(const graph::CompileData&) override { mResetStats = true; }
-    void setScene(Scene* scene) override { mScene = scene; }
+    void setScene(Scene* scene) override { mScene = scene, mPyramid.reset(); }
 
 protected:
     // The scene on the GPU (requireGhostScene), with the counters zeroed on the first frame after a compile
@@ -45,9 +46,16 @@ protected:
     // The last completed counters when `wait` is false (the UI), else the newest submitted ones (metrics).
     const std::vector<uint32_t>& counters(bool wait) const { return wait ? mStats.read().values : mStats.latest().values; }
 
+    // Method baseline: the kernel passes/GhostReSTIR/<file> (made on first use) with the scene and the density
+    // pyramid (updated for this frame, at least `levels` levels) bound, and the pass's counters as "Stats".
+    gpu::ShaderVars baselineVars(graph::RenderContext& ctx, SceneGpu& scene, const char* file, uint32_t levels = 1);
+
     Scene* mScene = nullptr;
     gpu::ComputePipelinePtr mKernel;
     gpu::GpuReadback<uint32_t> mStats;
+    BaselineSettings mBaseline;               // the `method` property, and the Baseline's T~ settings
+    std::shared_ptr<DensityPyramid> mPyramid;  // method baseline: the scene's pyramid (held while the pass uses it)
+    gpu::ComputePipelinePtr mBaselineKernel;
 
 private:
     bool mResetStats = true;

@@ -1,5 +1,7 @@
 #include "GhostReSTIRInitial.h"
 
+#include "core/Error.h"
+#include "scene/DensityPyramid.h"
 #include "scene/Scene.h"
 #include "scene/SceneGpu.h"
 
@@ -13,20 +15,37 @@ constexpr uint32_t kStatsCount = 5 + kCutReasons;
 GhostReSTIRInitial::GhostReSTIRInitial(gpu::DevicePtr device, const Properties& props)
     : GhostPass(std::move(device), "GhostReSTIR-Initial", kStatsCount) {
     mPath.declare(mProperties, &mScene);
-    mProperties.add("method", mMethod, {"ghost"}, "ReSTIR method (ghost: this paper)");
+    mBaseline.declare(mProperties, true);
+    mBaseline.option(mProperties, "candidates", mCandidates, 4, "Baseline: distance samples per pixel (release: 4)").range(1, 16);
+    mBaseline.option(mProperties, "starLevel", mStarLevel, 1, "Baseline: T* and distance sampling, conservative level (release: 1)")
+        .range(0, 7);
+    mBaseline.option(mProperties, "neeLevel", mNeeLevel, 2, "Baseline: candidates' shadow-ray T~ level (release: 2)").range(0, 7);
+    mBaseline.option(mProperties, "neeStep", mNeeStep, 1.5f, "Baseline: candidates' shadow-ray step in voxels (release: 1.5)")
+        .range(0.05, 16.0)
+        .slider(0.25, 4.0, true);
+    mBaseline.option(mProperties, "pyramidLevels", mPyramidLevels, 4, "Baseline: density pyramid levels (release: 4 to 7)").range(1, 8);
     mProperties.read(props);
+    checkBaselineBounces();
     mKernel = restir::createGhostKernel(mDevice, "Initial.comp");
+}
+
+void GhostReSTIRInitial::checkBaselineBounces() const {
+    if (mBaseline.baseline() && mPath.maxBounces && *mPath.maxBounces != 1)
+        fail("pass '", name(), "' (GhostReSTIR-Initial): property 'maxBounces': method baseline renders single scattering "
+             "only (the release's default, 1); expected 1 or unset, got ", *mPath.maxBounces);
 }
 
 graph::RenderPassReflection GhostReSTIRInitial::reflect(const graph::CompileData&) const {
     graph::RenderPassReflection r;
-    r.addOutput(kReservoirs, "one GhostReservoir per pixel: this frame's candidate").buffer(restir::kReservoirBytes);
+    r.addOutput(kReservoirs, "one reservoir per pixel (GhostReservoir or BaselineReservoir): this frame's candidate")
+        .buffer(mBaseline.reservoirBytes());
     return r;
 }
 
-uint32_t GhostReSTIRInitial::maxBounces() const { return mPath.maxBouncesFor(mScene); }
+uint32_t GhostReSTIRInitial::maxBounces() const { return mBaseline.baseline() ? 1u : mPath.maxBouncesFor(mScene); }
 
 void GhostReSTIRInitial::execute(graph::RenderContext& ctx, const graph::RenderData& data) {
+    if (mBaseline.baseline()) return executeBaseline(ctx, data);
     SceneGpu& sceneGpu = beginFrame(ctx);
     gpu::ShaderVars vars(mKernel);
     sceneGpu.bind(vars);
@@ -40,8 +59,34 @@ void GhostReSTIRInitial::execute(graph::RenderContext& ctx, const graph::RenderD
     mStats.record(*ctx.cmd, ctx.globalFrame);
 }
 
+void GhostReSTIRInitial::executeBaseline(graph::RenderContext& ctx, const graph::RenderData& data) {
+    checkBaselineBounces();
+    SceneGpu& sceneGpu = beginFrame(ctx);
+    gpu::ShaderVars vars = baselineVars(ctx, sceneGpu, "BaselineInitial.comp", mPyramidLevels.value_or(4));
+    vars["Reservoirs"] = data.buffer(kReservoirs);
+    vars["pc"]["candidates"] = mCandidates.value_or(4);
+    vars["pc"]["starLevel"] = mStarLevel.value_or(1);
+    vars["pc"]["neeLevel"] = mNeeLevel.value_or(2);
+    vars["pc"]["neeStep"] = mNeeStep.value_or(1.5f);
+    vars["pc"]["tildeLevel"] = mBaseline.level();
+    vars["pc"]["tildeStep"] = mBaseline.step();
+    dispatchOverOutput(ctx, data, vars);
+    mStats.record(*ctx.cmd, ctx.globalFrame);
+}
+
 std::map<std::string, double> GhostReSTIRInitial::metrics() {
     const auto& v = counters(true);
+    if (mBaseline.baseline()) {
+        std::map<std::string, double> m = {{"pixels", double(v[0])},
+                                           {"candidates", double(v[1])},
+                                           {"discardedCandidates", double(v[2])},
+                                           {"retargetLost", double(v[3])},
+                                           {"truncatedWalks", double(v[4])}};
+        addCutMetrics(m, "Pixels", &v[5]);
+        if (mPyramid)
+            for (const auto& [k, x] : mPyramid->metrics()) m[k] = x;
+        return m;
+    }
     const double paths = v[0];
     std::map<std::string, double> m = {{"paths", paths},
                                        {"discardedCandidates", double(v[1])},
@@ -54,7 +99,10 @@ std::map<std::string, double> GhostReSTIRInitial::metrics() {
 bool GhostReSTIRInitial::renderUI(Ui& ui) {
     const bool changed = RenderPass::renderUI(ui);
     const auto& v = counters(false);
-    ui.text("paths " + std::to_string(v[0]) + ", discarded candidates " + std::to_string(v[1]));
+    if (mBaseline.baseline())
+        ui.text("pixels " + std::to_string(v[0]) + ", truncated walks " + std::to_string(v[4]));
+    else
+        ui.text("paths " + std::to_string(v[0]) + ", discarded candidates " + std::to_string(v[1]));
     return changed;
 }
 

@@ -9,10 +9,21 @@
 // Outputs:    reservoirs  buffer, one GhostReservoir per pixel
 // Properties: maxBounces (uint, the scene's render.maxBounces, else 8)  scattering vertices per path
 //             mis        (string, "mis")  nee | phase | mis: which strategies reach emitters (as the PathTracer)
-//             method     (string, "ghost")  the ReSTIR method (Baseline, Lin et al. 2021, is not written yet)
+//             method     (string, "ghost")  ghost | baseline (Lin et al. 2021: BaselineInitial.comp, see below)
+// Method baseline (docs/baseline-notes.md section 3; the release's defaults; written only when set):
+//             candidates    (uint, 4)      distance samples per pixel, up to 4 per traversal (release mInitialM)
+//             starLevel     (uint, 1)      T* and distance sampling: conservative pyramid level, nearest
+//             neeLevel      (uint, 2)      candidates' shadow rays: T~ pyramid level (release lighting mip)
+//             neeStep       (float, 1.5)   and step in voxels of that level (release scale 2 at mip 2)
+//             tildeLevel, tildeStep (1, 1) T~ of the retargeting after RIS (BaselineSettings.h)
+//             pyramidLevels (uint, 4)      levels of the density pyramid (release scripts: 4 to 7)
+//   Single scattering only (the release's default mMaxBounces = 1): maxBounces must be unset or 1; mis is unused
+//   (the Baseline samples lights only). The reservoir is a BaselineReservoir (32 bytes).
 // Random streams: salted kSaltReSTIRInitial (pathStreams.glsl), so a PathTracer in the same graph is independent.
 // Metrics: paths, discardedCandidates (non-finite), majorantViolations, collisionsPerPath, truncatedPaths and
-//          per reason cut* (shaders/limits.glsl), since the last compile.
+//          per reason cut* (shaders/limits.glsl), since the last compile. Baseline: pixels, candidates,
+//          discardedCandidates, retargetLost (samples whose T~ target was 0), truncatedWalks and cut*, pyramidBytes,
+//          pyramidHistoryBytes (last frame's density kept for temporal MIS; 0 for static scenes), pyramidBuilds.
 #pragma once
 
 #include "GhostReSTIRCommon.h"
@@ -31,8 +42,12 @@ public:
     uint32_t maxBounces() const;
 
 private:
+    void executeBaseline(graph::RenderContext& ctx, const graph::RenderData& data);
+    void checkBaselineBounces() const;
+
     PathSettings mPath;  // maxBounces, mis: stored in every reservoir for its replays
-    std::string mMethod = "ghost";
+    std::optional<uint32_t> mCandidates, mStarLevel, mNeeLevel, mPyramidLevels;
+    std::optional<float> mNeeStep;
 };
 
 }  // namespace ghost::passes

@@ -9,9 +9,12 @@
 //             debugW            rgba32f, its contribution weight W
 //             debugPathLength   rgba32f, the sample's path length (scattering vertices)
 //             debugShiftFailed  rgba32f, 1 where the last temporal shift into the pixel failed
-// Properties: verifyTarget (bool, false)
+// Properties: verifyTarget (bool, false)  (method ghost)
+//             method       (string, "ghost")  ghost | baseline (Lin et al. 2021: BaselineShade.comp, F evaluated
+//                          with the exact transmittance T at full resolution, times W = wSum / (p_hat M))
 // Metrics: nonFiniteEstimates, storedTargetMismatches (p_hat != luminance(F) as stored), and with verifyTarget
 //          verifiedSamples and targetMismatches (replayed p_hat differs from the stored one by more than 1e-3).
+//          Baseline: nonFiniteEstimates, truncatedWalks and cut*.
 #pragma once
 
 #include "GhostReSTIRCommon.h"

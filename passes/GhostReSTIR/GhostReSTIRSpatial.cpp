@@ -20,17 +20,19 @@ GhostReSTIRSpatial::GhostReSTIRSpatial(gpu::DevicePtr device, const Properties& 
     mProperties.add("neighbours", mNeighbours, "neighbours per pixel and round").range(1, 8);
     mProperties.add("radius", mRadius, "neighbourhood radius in pixels").range(1.f, 256.f).slider(1.f, 64.f);
     mProperties.add("rounds", mRounds, "rounds of spatial reuse").range(1, 2);
+    mBaseline.declare(mProperties, true);
     mProperties.read(props);
     mKernel = restir::createGhostKernel(mDevice, "Spatial.comp");
 }
 
 graph::RenderPassReflection GhostReSTIRSpatial::reflect(const graph::CompileData&) const {
     graph::RenderPassReflection r;
-    r.addInput(kReservoirs, "the reservoirs to reuse").buffer(restir::kReservoirBytes);
+    const uint32_t bytes = mBaseline.reservoirBytes();
+    r.addInput(kReservoirs, "the reservoirs to reuse").buffer(bytes);
     r.addInput(kPosW, "G-buffer world positions (w < 0: no surface)").texture2D();
-    r.addOutput(kReused, "the resampled reservoirs").buffer(restir::kReservoirBytes);
+    r.addOutput(kReused, "the resampled reservoirs").buffer(bytes);
     r.addInternal(kState, "per pixel: resampling weight sum, canonical MIS weight, M").buffer(16);
-    r.addInternal(kFirstRound, "the first round's output when there are two").buffer(restir::kReservoirBytes);
+    r.addInternal(kFirstRound, "the first round's output when there are two").buffer(bytes);
     return r;
 }
 
@@ -46,8 +48,13 @@ void GhostReSTIRSpatial::execute(graph::RenderContext& ctx, const graph::RenderD
         const gpu::BufferPtr& in = round == 0 ? input : data.buffer(kFirstRound);
         const gpu::BufferPtr& out = round + 1 == mRounds ? output : data.buffer(kFirstRound);
         for (uint32_t phase = 0; phase <= mNeighbours; ++phase) {
-            gpu::ShaderVars vars(mKernel);
-            sceneGpu.bind(vars);
+            gpu::ShaderVars vars = mBaseline.baseline() ? baselineVars(ctx, sceneGpu, "BaselineSpatial.comp") : gpu::ShaderVars(mKernel);
+            if (mBaseline.baseline()) {
+                vars["pc"]["tildeLevel"] = mBaseline.level();
+                vars["pc"]["tildeStep"] = mBaseline.step();
+            } else {
+                sceneGpu.bind(vars);
+            }
             vars["Input"] = in;
             vars["Output"] = out;
             vars["State"] = data.buffer(kState);
@@ -67,6 +74,12 @@ void GhostReSTIRSpatial::execute(graph::RenderContext& ctx, const graph::RenderD
 
 std::map<std::string, double> GhostReSTIRSpatial::metrics() {
     const auto& v = counters(true);
+    if (mBaseline.baseline()) {
+        std::map<std::string, double> m = {
+            {"neighbourShifts", double(v[0])}, {"failedShifts", double(v[1])}, {"truncatedWalks", double(v[2])}};
+        addCutMetrics(m, "Pixels", &v[3]);
+        return m;
+    }
     std::map<std::string, double> m = {{"neighbourShifts", double(v[0])},
                                        {"failedShifts", double(v[1])},
                                        {"replayCollisions", restir::counter64(&v[2])}};

@@ -11,6 +11,9 @@
 //             neighbours (uint, 3)      k, 1 to 8
 //             radius     (float, 20)    pixels
 //             rounds     (uint, 1)      1 or 2 (the second reuses the first's output)
+//             method     (string, "ghost")  ghost | baseline (Lin et al. 2021: BaselineSpatial.comp, neighbours + 1
+//                        taps including the pixel on an R2 sequence, depth-and-light copy, Talbot MIS; the release
+//                        uses 3 neighbours, radius 10); tildeLevel, tildeStep: its T~ (BaselineSettings.h)
 // Metrics: neighbourShifts, failedShifts, replayCollisions, truncatedReplays and per reason cut*
 //          (shaders/limits.glsl), since the last compile.
 #pragma once

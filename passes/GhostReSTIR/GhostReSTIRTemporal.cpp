@@ -16,19 +16,22 @@ GhostReSTIRTemporal::GhostReSTIRTemporal(gpu::DevicePtr device, const Properties
     : GhostPass(std::move(device), "GhostReSTIR-Temporal", kStatsCount) {
     mProperties.add("enabled", mEnabled, "reuse last frame's reservoirs");
     mProperties.add("maxHistory", mMaxHistory, "previous M capped at maxHistory x current M").positive().slider(1.f, 100.f, true);
+    mBaseline.declare(mProperties, true);
     mProperties.read(props);
     mKernel = restir::createGhostKernel(mDevice, "Temporal.comp");
 }
 
 graph::RenderPassReflection GhostReSTIRTemporal::reflect(const graph::CompileData&) const {
     graph::RenderPassReflection r;
-    r.addInOut(kReservoirs, "this frame's reservoirs, combined with last frame's in place").buffer(restir::kReservoirBytes);
-    r.addInput(kPrevReservoirs, "last frame's final reservoirs (history edge)").buffer(restir::kReservoirBytes);
+    const uint32_t bytes = mBaseline.reservoirBytes();
+    r.addInOut(kReservoirs, "this frame's reservoirs, combined with last frame's in place").buffer(bytes);
+    r.addInput(kPrevReservoirs, "last frame's final reservoirs (history edge)").buffer(bytes);
     r.addInput(kMotion, "motion vectors: previous pixel minus this one").texture2D();
     return r;
 }
 
 void GhostReSTIRTemporal::execute(graph::RenderContext& ctx, const graph::RenderData& data) {
+    if (mBaseline.baseline()) return executeBaseline(ctx, data);
     SceneGpu& sceneGpu = beginFrame(ctx);
     if (!mEnabled) return;  // the reservoirs pass through untouched
     bool animated = false;
@@ -48,8 +51,29 @@ void GhostReSTIRTemporal::execute(graph::RenderContext& ctx, const graph::Render
     mStats.record(*ctx.cmd, ctx.globalFrame);
 }
 
+void GhostReSTIRTemporal::executeBaseline(graph::RenderContext& ctx, const graph::RenderData& data) {
+    SceneGpu& sceneGpu = beginFrame(ctx);
+    if (!mEnabled) return;
+    gpu::ShaderVars vars = baselineVars(ctx, sceneGpu, "BaselineTemporal.comp");
+    vars["Current"] = data.buffer(kReservoirs);
+    vars["Previous"] = data.buffer(kPrevReservoirs);
+    bindSampled(vars, "gMotion", data.texture(kMotion));
+    vars["pc"]["historyValid"] = data.historyValid() ? 1u : 0u;
+    vars["pc"]["maxHistory"] = mMaxHistory;
+    vars["pc"]["tildeLevel"] = mBaseline.level();
+    vars["pc"]["tildeStep"] = mBaseline.step();
+    dispatchOverOutput(ctx, data, vars);
+    mStats.record(*ctx.cmd, ctx.globalFrame);
+}
+
 std::map<std::string, double> GhostReSTIRTemporal::metrics() {
     const auto& v = counters(true);
+    if (mBaseline.baseline()) {
+        std::map<std::string, double> m = {
+            {"temporalSamples", double(v[0])}, {"failedShifts", double(v[1])}, {"truncatedWalks", double(v[2])}};
+        addCutMetrics(m, "Pixels", &v[3]);
+        return m;
+    }
     std::map<std::string, double> m = {{"temporalSamples", double(v[0])},
                                        {"failedShifts", double(v[1])},
                                        {"replayCollisions", restir::counter64(&v[2])}};

@@ -10,7 +10,10 @@
 // Inputs:     prevReservoirs  buffer, last frame's final reservoirs (a history edge)
 //             motion          rg32f, the G-buffer's motion vectors (GBuffer.motion)
 // Properties: enabled    (bool, true)    off: this frame's reservoirs pass through
-//             maxHistory (float, 20)     previous M capped at maxHistory x current M
+//             maxHistory (float, 20)     previous M capped at maxHistory x current M (the release's Baseline: 4)
+//             method     (string, "ghost")  ghost | baseline (Lin et al. 2021: BaselineTemporal.comp reprojects
+//                        the sample's first vertex, copies depth and light sample, Talbot MIS with last frame's
+//                        camera and density); tildeLevel, tildeStep: its T~ (BaselineSettings.h)
 // Metrics: temporalSamples (pixels with a previous sample), failedShifts, replayCollisions, truncatedReplays and
 //          per reason cut* (shaders/limits.glsl), since the last compile.
 #pragma once
@@ -25,6 +28,7 @@ public:
     std::string type() const override { return "GhostReSTIR-Temporal"; }
     graph::RenderPassReflection reflect(const graph::CompileData& data) const override;
     void execute(graph::RenderContext& ctx, const graph::RenderData& data) override;
+    void executeBaseline(graph::RenderContext& ctx, const graph::RenderData& data);
     bool renderUI(Ui& ui) override;
     std::map<std::string, double> metrics() override;
 

@@ -219,13 +219,12 @@ void traceNullScatteringPath(Rng path, Ray ray, PathParams params, inout PathCou
     for (; segment < kMaxPathSegments; ++segment) {
         // Closest surface or quad light: the segment ends there.
         TriangleHit hit;
-        bool onSurface = bvhClosestHit(ray, hit);
-        Ray toHit = ray;
-        toHit.tMax = onSurface ? hit.t : kInf;
+        bool onSurface;
         uint quad;
-        float tQuad = quadLightsIntersect(toHit, quad);
-        bool onQuad = !isinf(tQuad);
-        if (onQuad) toHit.tMax = tQuad, onSurface = false;
+        Ray toHit = ray;
+        toHit.tMax = closestSurfaceOrQuad(ray, hit, onSurface, quad);
+        bool onQuad = quad != 0xffffffffu;
+        float tQuad = toHit.tMax;
 
         // Delta (or regular) tracking through the medium: emission at tentative collisions, then absorb / scatter /
         // pass.
