@@ -1,6 +1,6 @@
-# test_pathtracer: the Null-Scattering path tracer (passes/PathTracer) and the tracking library it uses, proven
-# against analytic and numerically integrated answers on small procedural scenes (VDB grids and glTF written into a
-# temporary folder), plus a no-NaN sweep over the shipped scenes. Fixed seeds; each test states its tolerance.
+# test_pathtracer: the Null-Scattering path tracer (passes/PathTracer), the ReSTIR passes (Ghost and Baseline) and
+# the tracking library they use, proven against analytic and numerically integrated answers and against each other
+# on small procedural scenes (VDB grids and glTF written into a temporary folder), plus sweeps over the shipped scenes. Fixed seeds; each test states its tolerance.
 find_package(OpenVDB REQUIRED)
 add_executable(test_pathtracer
   GBufferTest.cpp
@@ -8,6 +8,7 @@ add_executable(test_pathtracer
   PathTracerScenes.cpp
   TrackingTest.cpp
   GhostReSTIRTest.cpp
+  BaselineTest.cpp
   GraphSweepTest.cpp
   ${CMAKE_SOURCE_DIR}/scenes/generator/GltfWriter.cpp
 )

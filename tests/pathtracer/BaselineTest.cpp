@@ -1,0 +1,232 @@
+// BaselineTest: the Baseline (Lin et al. 2021's volumetric ReSTIR, method baseline of the GhostReSTIR passes;
+// ALGORITHMS.md sections 3 and 6):
+// - without reuse (temporal and spatial off) it is unbiased: RIS with the approximate target T* and the retargeting
+//   to T~ leave W an unbiased contribution weight, and Shade evaluates F with the exact T. Its mean matches the
+//   Null-Scattering PathTracer's at one bounce (the Baseline renders single scattering) in every 8x8 block, on the
+//   default scene (surfaces, a quad light, a sky) and on an emissive volume;
+// - the conservative grid works: two one-voxel sheets at grid positions where the normal mip 1 would be zero over
+//   the outer eighth of their trilinear optical depth still receive all their light (a non-conservative T* would
+//   lose about 12.5% there, far outside the test's interval);
+// - with reuse, its bias against the PathTracer is measured and printed per shipped scene (not asserted: the
+//   depth-conversion shift under camera motion, and everything else the release does, are what they are).
+// Statistics: frames without reuse are independent, so the per-frame block means give the standard error; with
+// reuse, independent runs (seeds) give it. Each block check is |difference| < 4 combined standard errors (two-sided
+// 99.994% per block for normal means; 99.9% for 16 blocks together) plus 1e-4 relative. Seeds are fixed.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "GpuTestEnv.h"
+#include "PassLibrary.h"
+#include "PathTracerScenes.h"
+
+using namespace ghost;
+using namespace ghost::test;
+namespace fs = std::filesystem;
+
+namespace {
+
+constexpr uint32_t kRes = 32, kBlock = 8;
+
+// The Baseline graph of graphs/baseline.json without accumulation (output: Shade.color).
+graph::RenderGraph baselineGraph(bool temporal, bool spatial) {
+    passes::registerBuiltinPasses();
+    graph::RenderGraph g("baseline_test");
+    Properties method;
+    method.set("method", std::string("baseline"));
+    g.addPass("GBuffer", "GBuffer", Properties());
+    g.addPass("Initial", "GhostReSTIR-Initial", method);
+    Properties tp = method;
+    tp.set("enabled", temporal);
+    tp.set("maxHistory", 4.0f);
+    g.addPass("Temporal", "GhostReSTIR-Temporal", tp);
+    Properties sp = method;
+    sp.set("enabled", spatial);
+    sp.set("neighbours", 3u);
+    sp.set("radius", 10.0f);
+    g.addPass("Spatial", "GhostReSTIR-Spatial", sp);
+    g.addPass("Shade", "GhostReSTIR-Shade", method);
+    g.addEdge("GBuffer.motion", "Temporal.motion");
+    g.addEdge("GBuffer.posW", "Spatial.posW");
+    g.addEdge("Initial.reservoirs", "Temporal.reservoirs");
+    g.addEdge("Temporal.reservoirs", "Spatial.reservoirs");
+    g.addEdge("Spatial.reused", "Temporal.prevReservoirs", true);
+    g.addEdge("Spatial.reused", "Shade.reservoirs");
+    g.markOutput("Shade.color");
+    return g;
+}
+
+// Mean of the grey value over pixels [x0, x0 + w) x [y0, y0 + h).
+double regionMean(const Image& img, uint32_t x0, uint32_t y0, uint32_t w, uint32_t h) {
+    double s = 0;
+    for (uint32_t y = y0; y < y0 + h; ++y)
+        for (uint32_t x = x0; x < x0 + w; ++x) {
+            const float* p = img.pixel(x, y);
+            s += (double(p[0]) + double(p[1]) + double(p[2])) / 3.0;
+        }
+    return s / double(w * h);
+}
+
+// Per 8x8 block, the statistics of its per-frame means.
+std::vector<SampleStats> blockStats(const std::vector<Image>& frames) {
+    std::vector<SampleStats> out;
+    for (uint32_t by = 0; by < kRes / kBlock; ++by)
+        for (uint32_t bx = 0; bx < kRes / kBlock; ++bx) {
+            std::vector<double> means;
+            for (const Image& img : frames) means.push_back(regionMean(img, bx * kBlock, by * kBlock, kBlock, kBlock));
+            out.push_back(sampleStats(means));
+        }
+    return out;
+}
+
+double zScore(const SampleStats& a, const SampleStats& b) {
+    const double se = std::sqrt(a.stdError * a.stdError + b.stdError * b.stdError);
+    return se > 0 ? (a.mean - b.mean) / se : 0.0;
+}
+
+// Every block of the Baseline (no reuse) agrees with the PathTracer at one bounce; prints the worst block.
+void expectBlocksMatch(const std::vector<Image>& baseline, const std::vector<Image>& reference, const std::string& what) {
+    auto a = blockStats(baseline), b = blockStats(reference);
+    double worst = 0;
+    for (size_t i = 0; i < a.size(); ++i) {
+        const double se = std::sqrt(a[i].stdError * a[i].stdError + b[i].stdError * b[i].stdError);
+        EXPECT_LT(std::abs(a[i].mean - b[i].mean), 4.0 * se + 1e-4 * std::abs(b[i].mean))
+            << what << ", block " << i << ": Baseline " << a[i].mean << " +- " << a[i].stdError << ", PathTracer "
+            << b[i].mean << " +- " << b[i].stdError;
+        worst = std::max(worst, std::abs(zScore(a[i], b[i])));
+    }
+    std::vector<double> ma, mb;
+    for (const Image& img : baseline) ma.push_back(regionMean(img, 0, 0, kRes, kRes));
+    for (const Image& img : reference) mb.push_back(regionMean(img, 0, 0, kRes, kRes));
+    const SampleStats sa = sampleStats(ma), sb = sampleStats(mb);
+    std::printf("[ stats    ] %s: image mean Baseline %.5f +- %.5f (n %zu), PathTracer %.5f +- %.5f (n %zu), z = %.2f; "
+                "%zu blocks, max |z| = %.2f\n",
+                what.c_str(), sa.mean, sa.stdError, sa.n, sb.mean, sb.stdError, sb.n, zScore(sa, sb), a.size(), worst);
+}
+
+// The PathTracer at one bounce (the Baseline's single scattering), `frames` frames of 8 paths per pixel.
+std::vector<Image> singleScatteringReference(Scene& scene, uint32_t frames) {
+    Properties p;
+    p.set("spp", 8u);
+    p.set("maxBounces", 1u);
+    RenderResult pt = renderPathTracer(scene, p, frames, 91);
+    EXPECT_EQ(pt.truncatedPaths, 0.0);
+    return pt.frames;
+}
+
+// A Baseline render without reuse: every frame independent.
+std::vector<Image> baselineWithoutReuse(Scene& scene, uint32_t frames, uint32_t seed) {
+    graph::RenderGraph g = baselineGraph(false, false);
+    GraphRender r = renderGraph(scene, g, "Shade.color", frames, seed);
+    expectNoTrouble(r.metrics);
+    EXPECT_EQ(r.metrics["Initial.pixels"], double(kRes * kRes));
+    return r.frames;
+}
+
+fs::path emissiveBlob() {
+    static fs::path p = writeVdb("baseline_emissive.vdb", {"density", "emission"}, 16, [](const std::string& g, int i, int j, int k) {
+        const float x = (float(i) - 7.5f) / 8.f, y = (float(j) - 7.5f) / 8.f, z = (float(k) - 7.5f) / 8.f;
+        const float r2 = x * x + y * y + z * z;
+        if (r2 > 1.f) return 0.f;
+        if (g == "emission") return (1.f - r2) * (0.5f + 0.5f * std::sin(2.1f * float(i)));
+        return 0.4f + 0.4f * std::cos(0.9f * float(j) + 0.4f * float(k));
+    });
+    return p;
+}
+
+// Two one-voxel sheets (x index 1 and 12, so the padded level 0 starts at x = 0 and each sheet's trilinear tent
+// reaches into a mip-1 cell whose normal average is zero).
+fs::path thinSheets() {
+    static fs::path p = writeVdb("baseline_sheets.vdb", {"density"}, 16, [](const std::string&, int i, int j, int k) {
+        return (i == 1 || i == 12) && j >= 2 && j <= 13 && k >= 2 && k <= 13 ? 1.f : 0.f;
+    });
+    return p;
+}
+
+class BaselineTest : public GpuTest {};
+
+}  // namespace
+
+// Without reuse the Baseline is unbiased: the default scene (surfaces, quad light, sky) and an emissive volume
+// under a sky, block by block.
+TEST_F(BaselineTest, WithoutReuseMatchesThePathTracerPerBlock) {
+    {
+        SCOPED_TRACE("default scene");
+        auto scene = loadGpuScene(fs::path(GHOST_SOURCE_DIR) / "scenes/default.json", kRes, kRes);
+        expectBlocksMatch(baselineWithoutReuse(*scene, 64, 5), singleScatteringReference(*scene, 32), "default scene, no reuse");
+    }
+    {
+        SCOPED_TRACE("emissive volume");
+        const std::string json =
+            "{\"camera\": {\"position\": [0.0, 0.2, 2.4], \"target\": [0.0, 0.0, 0.0], \"fovY\": 30},\n"
+            "\"volumes\": [{\"name\": \"blob\", \"file\": \"" + emissiveBlob().string() +
+            "\", \"emissionGrid\": \"emission\", \"emissionScale\": 3.0, \"emissionColor\": [1.0, 0.6, 0.3], "
+            "\"transform\": {\"scale\": 0.0625, \"translate\": [-0.5, -0.5, -0.5]}, \"densityScale\": 6.0, "
+            "\"albedo\": [0.7, 0.7, 0.7], \"anisotropy\": 0.4}],\n"
+            "\"environment\": {\"color\": [0.3, 0.4, 0.6]},\n\"render\": {\"resolution\": [32, 32], \"maxBounces\": 1}\n}\n";
+        auto scene = loadGpuScene(writeScene("baseline_emissive.json", json), kRes, kRes);
+        expectBlocksMatch(baselineWithoutReuse(*scene, 64, 6), singleScatteringReference(*scene, 32), "emissive volume, no reuse");
+    }
+}
+
+// The conservative grid keeps every part of a thin feature reachable by distance sampling: the sheets receive all
+// their light. The interval is checked to be tight enough to see the eighth of the optical depth a normal mip-1
+// T* would miss.
+TEST_F(BaselineTest, ConservativeGridKeepsThinFeaturesLit) {
+    const std::string json =
+        "{\"camera\": {\"position\": [-2.5, 0.0, 0.0], \"target\": [0.0, 0.0, 0.0], \"fovY\": 20},\n"
+        "\"volumes\": [{\"name\": \"sheets\", \"file\": \"" + thinSheets().string() +
+        "\", \"transform\": {\"scale\": 0.0625, \"translate\": [-0.5, -0.5, -0.5]}, \"densityScale\": 5.0, "
+        "\"albedo\": [0.9, 0.9, 0.9], \"anisotropy\": 0.0}],\n"
+        "\"environment\": {\"color\": [0.6, 0.7, 1.0]},\n\"render\": {\"resolution\": [32, 32], \"maxBounces\": 1}\n}\n";
+    auto scene = loadGpuScene(writeScene("baseline_sheets.json", json), kRes, kRes);
+    std::vector<Image> baseline = baselineWithoutReuse(*scene, 64, 8), reference = singleScatteringReference(*scene, 32);
+    expectBlocksMatch(baseline, reference, "thin sheets, no reuse");
+    // The scattered light alone (the sky seen through the sheets is subtracted: T = exp(-tau) is the same for
+    // both), over the central 16x16 pixels where the sheets cover the view.
+    std::vector<double> a, b;
+    for (const Image& img : baseline) a.push_back(regionMean(img, 8, 8, 16, 16));
+    for (const Image& img : reference) b.push_back(regionMean(img, 8, 8, 16, 16));
+    const SampleStats sa = sampleStats(a), sb = sampleStats(b);
+    const double se = std::sqrt(sa.stdError * sa.stdError + sb.stdError * sb.stdError);
+    EXPECT_GT(sa.mean, 0.0);
+    EXPECT_LT(std::abs(sa.mean - sb.mean), 4.0 * se) << "Baseline " << sa.mean << ", PathTracer " << sb.mean;
+    // Light scattered by the sheets: what reaches the camera beyond the sky attenuated by them, which is at least
+    // the sky times (1 - T) times the albedo's share; a 12.5% loss of it must lie outside 4 standard errors.
+    const double sky = (0.6 + 0.7 + 1.0) / 3.0, T = std::exp(-2.0 * 5.0 / 16.0);
+    const double scattered = sb.mean - sky * T;
+    std::printf("[ stats    ] sheets, centre: Baseline %.5f +- %.5f, PathTracer %.5f +- %.5f, scattered light %.5f, "
+                "4 se = %.1f%% of it\n",
+                sa.mean, sa.stdError, sb.mean, sb.stdError, scattered, 100.0 * 4.0 * se / scattered);
+    EXPECT_GT(scattered, 0.0);
+    EXPECT_LT(4.0 * se, 0.125 * scattered) << "the test could not see a non-conservative grid's loss";
+}
+
+// With temporal and spatial reuse the Baseline's bias against the PathTracer (one bounce) is measured on every
+// shipped scene and printed; only cleanliness is asserted. Runs: 4 seeds of 6 frames (statistic: the mean of the
+// last 4 frames of a run), the PathTracer 12 frames of 8 paths.
+TEST_F(BaselineTest, ReuseBiasIsMeasuredOnShippedScenes) {
+    forEachShippedScene(kRes, kRes, [](Scene& scene) {
+        std::vector<double> runs;
+        double temporalSamples = 0, neighbourShifts = 0;
+        for (uint32_t seed = 0; seed < 4; ++seed) {
+            graph::RenderGraph g = baselineGraph(true, true);
+            GraphRender r = renderGraph(scene, g, "Shade.color", 6, 200 + seed);
+            expectNoTrouble(r.metrics);
+            expectFiniteAndLit(r.frames);
+            temporalSamples += r.metrics["Temporal.temporalSamples"];
+            neighbourShifts += r.metrics["Spatial.neighbourShifts"];
+            double s = 0;
+            for (size_t f = 2; f < r.frames.size(); ++f) s += regionMean(r.frames[f], 0, 0, kRes, kRes);
+            runs.push_back(s / double(r.frames.size() - 2));
+        }
+        std::vector<double> ref;
+        for (const Image& img : singleScatteringReference(scene, 12)) ref.push_back(regionMean(img, 0, 0, kRes, kRes));
+        const SampleStats a = sampleStats(runs), b = sampleStats(ref);
+        std::printf("[ bias     ] %s: Baseline with reuse %.5f +- %.5f (%zu runs), PathTracer %.5f +- %.5f, bias %+.2f%%, "
+                    "z = %.2f (temporal samples %.0f, neighbour shifts %.0f)\n",
+                    scene.desc().sourceFile.filename().string().c_str(), a.mean, a.stdError, a.n, b.mean, b.stdError,
+                    b.mean > 0 ? 100.0 * (a.mean - b.mean) / b.mean : 0.0, zScore(a, b), temporalSamples, neighbourShifts);
+        EXPECT_GT(neighbourShifts, 0.0);
+    });
+}
