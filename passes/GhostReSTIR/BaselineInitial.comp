@@ -39,8 +39,6 @@ void main() {
     BaselineTr neeTr = baselineTTilde(pc.neeLevel, pc.neeStep, kPyramidDensity);
     Ray toEnd = cam;
     toEnd.tMax = end.t;
-    SceneVolume vol = sceneVolume(0u);
-    vec3 albedo = vol.params.albedo;
     uint truncations = 0u, discarded = 0u;
 
     ReservoirStream s = ReservoirStream(0.0, 0.0);
@@ -61,8 +59,9 @@ void main() {
             vec3 E = end.emission, scatter = vec3(1.0);
             bool lit = end.surface;
             ScatterVertex v = end.vertex;
-            if (!atEnd) {
-                vec3 x = cam.o + d.t[k] * cam.d;
+            if (!atEnd) {  // (only with a volume)
+                SceneVolume vol = sceneVolume(0u);
+                vec3 albedo = vol.params.albedo, x = cam.o + d.t[k] * cam.d;
                 float sigma_t = baselineSigmaT(x, kPyramidDensity);
                 if (!(sigma_t > 0.0)) continue;  // no density at full resolution: a candidate of weight 0
                 E = (1.0 - albedo) * sigma_t * volumeEmission(vol, x);

@@ -61,7 +61,8 @@ void main() {
     uint taps = min(pc.neighbours + 1u, kMaxTaps);
     bool last = pc.phase + 1u == taps;
     if (isBackground(p, baselineCameraRay(p, pc.size, pc.frame, pc.seed, false))) {
-        if (last) gOutput.r[index] = gInput.r[index];
+        BaselineReservoir c = gInput.r[index];
+        if (last) gOutput.r[index] = c;
         return;
     }
     // The taps' pixels and confidences (every dispatch finds the same ones).
@@ -103,7 +104,8 @@ void main() {
     }
     state.x = s.wSum;
     if (last) {
-        BaselineReservoir chosen = state.x > 0.0 ? gOutput.r[index] : emptyBaselineReservoir();
+        BaselineReservoir chosen = emptyBaselineReservoir();
+        if (state.x > 0.0) chosen = gOutput.r[index];
         gOutput.r[index] = baselineFinish(chosen, state.x, M_sum);
     } else {
         gState.s[index] = state;

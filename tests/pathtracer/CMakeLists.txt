@@ -1,6 +1,7 @@
 # test_pathtracer: the Null-Scattering path tracer (passes/PathTracer), the ReSTIR passes (Ghost and Baseline) and
 # the tracking library they use, proven against analytic and numerically integrated answers and against each other
-# on small procedural scenes (VDB grids and glTF written into a temporary folder), plus sweeps over the shipped scenes. Fixed seeds; each test states its tolerance.
+# on small procedural scenes (VDB grids and glTF written into a temporary folder), plus sweeps over the shipped
+# scenes. Fixed seeds; each test states its tolerance.
 find_package(OpenVDB REQUIRED)
 add_executable(test_pathtracer
   GBufferTest.cpp
