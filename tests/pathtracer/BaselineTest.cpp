@@ -79,9 +79,10 @@ std::vector<SampleStats> blockStats(const std::vector<Image>& frames) {
     return out;
 }
 
+// (a - b) / combined standard error; 0 where both are exact (a block that sees only the sky).
 double zScore(const SampleStats& a, const SampleStats& b) {
     const double se = std::sqrt(a.stdError * a.stdError + b.stdError * b.stdError);
-    return se > 0 ? (a.mean - b.mean) / se : 0.0;
+    return se > 1e-6 * std::abs(b.mean) ? (a.mean - b.mean) / se : 0.0;
 }
 
 // Every block of the Baseline (no reuse) agrees with the PathTracer at one bounce; prints the worst block.
@@ -119,7 +120,7 @@ std::vector<Image> baselineWithoutReuse(Scene& scene, uint32_t frames, uint32_t 
     graph::RenderGraph g = baselineGraph(false, false);
     GraphRender r = renderGraph(scene, g, "Shade.color", frames, seed);
     expectNoTrouble(r.metrics);
-    EXPECT_EQ(r.metrics["Initial.pixels"], double(kRes * kRes));
+    EXPECT_EQ(r.metrics["Initial.pixels"], double(frames * kRes * kRes));
     return r.frames;
 }
 
@@ -203,10 +204,11 @@ TEST_F(BaselineTest, ConservativeGridKeepsThinFeaturesLit) {
 }
 
 // With temporal and spatial reuse the Baseline's bias against the PathTracer (one bounce) is measured on every
-// shipped scene and printed; only cleanliness is asserted. Runs: 4 seeds of 6 frames (statistic: the mean of the
-// last 4 frames of a run), the PathTracer 12 frames of 8 paths.
+// shipped scene and printed; only cleanliness is asserted. At 16x16 (the suite's time), runs: 4 seeds of 6 frames
+// (statistic: the mean of the last 4 frames of a run), the PathTracer 12 frames of 8 paths.
 TEST_F(BaselineTest, ReuseBiasIsMeasuredOnShippedScenes) {
-    forEachShippedScene(kRes, kRes, [](Scene& scene) {
+    constexpr uint32_t res = 16;
+    forEachShippedScene(res, res, [](Scene& scene) {
         std::vector<double> runs;
         double temporalSamples = 0, neighbourShifts = 0;
         for (uint32_t seed = 0; seed < 4; ++seed) {
@@ -217,11 +219,11 @@ TEST_F(BaselineTest, ReuseBiasIsMeasuredOnShippedScenes) {
             temporalSamples += r.metrics["Temporal.temporalSamples"];
             neighbourShifts += r.metrics["Spatial.neighbourShifts"];
             double s = 0;
-            for (size_t f = 2; f < r.frames.size(); ++f) s += regionMean(r.frames[f], 0, 0, kRes, kRes);
+            for (size_t f = 2; f < r.frames.size(); ++f) s += regionMean(r.frames[f], 0, 0, res, res);
             runs.push_back(s / double(r.frames.size() - 2));
         }
         std::vector<double> ref;
-        for (const Image& img : singleScatteringReference(scene, 12)) ref.push_back(regionMean(img, 0, 0, kRes, kRes));
+        for (const Image& img : singleScatteringReference(scene, 12)) ref.push_back(regionMean(img, 0, 0, res, res));
         const SampleStats a = sampleStats(runs), b = sampleStats(ref);
         std::printf("[ bias     ] %s: Baseline with reuse %.5f +- %.5f (%zu runs), PathTracer %.5f +- %.5f, bias %+.2f%%, "
                     "z = %.2f (temporal samples %.0f, neighbour shifts %.0f)\n",
