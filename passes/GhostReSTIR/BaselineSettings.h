@@ -21,7 +21,7 @@
 namespace ghost {
 class DensityPyramid;
 class SceneGpu;
-}
+}  // namespace ghost
 
 namespace ghost::passes::restir {
 
@@ -36,8 +36,8 @@ struct BaselineSettings {
     void declare(PropertyList& list, bool tilde);
     // Adds a Baseline setting that is unset by default (the editor shows `fallback`, the release's value) and shown
     // only for method baseline.
-    PropertyList::Property& option(PropertyList& list, const char* name, std::optional<uint32_t>& value, uint32_t fallback,
-                                   const char* description) const;
+    PropertyList::Property& option(PropertyList& list, const char* name, std::optional<uint32_t>& value,
+                                   uint32_t fallback, const char* description) const;
     PropertyList::Property& option(PropertyList& list, const char* name, std::optional<float>& value, float fallback,
                                    const char* description) const;
     bool baseline() const { return method == "baseline"; }
@@ -49,7 +49,7 @@ struct BaselineSettings {
 
 // The scene's density pyramid, updated for this frame (a rebuild when an animated volume changed frame), with at
 // least `levels` levels.
-std::shared_ptr<DensityPyramid> updatedPyramid(const gpu::DevicePtr& device, const SceneGpu& scene, gpu::CommandList& cmd,
-                                               uint64_t frame, uint32_t levels);
+std::shared_ptr<DensityPyramid> updatedPyramid(const gpu::DevicePtr& device, const SceneGpu& scene,
+                                               gpu::CommandList& cmd, uint64_t frame, uint32_t levels);
 
 }  // namespace ghost::passes::restir

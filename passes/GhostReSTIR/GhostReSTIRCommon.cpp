@@ -11,15 +11,15 @@ namespace ghost::passes::restir {
 
 gpu::ComputePipelinePtr createGhostKernel(const gpu::DevicePtr& device, const std::string& file) {
     namespace fs = std::filesystem;
-    return gpu::ComputePipeline::create(device, {fs::path(GHOST_SOURCE_DIR) / "passes/GhostReSTIR" / file, {}, {}, true},
-                                        "GhostReSTIR/" + file);
+    return gpu::ComputePipeline::create(
+        device, {fs::path(GHOST_SOURCE_DIR) / "passes/GhostReSTIR" / file, {}, {}, true}, "GhostReSTIR/" + file);
 }
 
 SceneGpu& requireGhostScene(Scene* scene, const std::string& pass, const std::string& type) {
     SceneGpu& gpu = requireSceneGpu(scene, pass, type);
     if (scene->volumes().size() > 1)
-        fail("pass '", pass, "' (", type, "): scene '", scene->desc().sourceFile.string(), "' has ", scene->volumes().size(),
-             " volumes; the path sampler tracks one medium (volume 0) so far");
+        fail("pass '", pass, "' (", type, "): scene '", scene->desc().sourceFile.string(), "' has ",
+             scene->volumes().size(), " volumes; the path sampler tracks one medium (volume 0) so far");
     return gpu;
 }
 

@@ -53,7 +53,7 @@ protected:
     Scene* mScene = nullptr;
     gpu::ComputePipelinePtr mKernel;
     gpu::GpuReadback<uint32_t> mStats;
-    BaselineSettings mBaseline;               // the `method` property, and the Baseline's T~ settings
+    BaselineSettings mBaseline;                // the `method` property, and the Baseline's T~ settings
     std::shared_ptr<DensityPyramid> mPyramid;  // method baseline: the scene's pyramid (held while the pass uses it)
     gpu::ComputePipelinePtr mBaselineKernel;
 

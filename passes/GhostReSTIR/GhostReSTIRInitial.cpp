@@ -16,14 +16,22 @@ GhostReSTIRInitial::GhostReSTIRInitial(gpu::DevicePtr device, const Properties& 
     : GhostPass(std::move(device), "GhostReSTIR-Initial", kStatsCount) {
     mPath.declare(mProperties, &mScene);
     mBaseline.declare(mProperties, true);
-    mBaseline.option(mProperties, "candidates", mCandidates, 4, "Baseline: distance samples per pixel (release: 4)").range(1, 16);
-    mBaseline.option(mProperties, "starLevel", mStarLevel, 1, "Baseline: T* and distance sampling, conservative level (release: 1)")
+    mBaseline.option(mProperties, "candidates", mCandidates, 4, "Baseline: distance samples per pixel (release: 4)")
+        .range(1, 16);
+    mBaseline
+        .option(mProperties, "starLevel", mStarLevel, 1,
+                "Baseline: T* and distance sampling, conservative level (release: 1)")
         .range(0, 7);
-    mBaseline.option(mProperties, "neeLevel", mNeeLevel, 2, "Baseline: candidates' shadow-ray T~ level (release: 2)").range(0, 7);
-    mBaseline.option(mProperties, "neeStep", mNeeStep, 1.5f, "Baseline: candidates' shadow-ray step in voxels (release: 1.5)")
+    mBaseline.option(mProperties, "neeLevel", mNeeLevel, 2, "Baseline: candidates' shadow-ray T~ level (release: 2)")
+        .range(0, 7);
+    mBaseline
+        .option(mProperties, "neeStep", mNeeStep, 1.5f,
+                "Baseline: candidates' shadow-ray step in voxels (release: 1.5)")
         .range(0.05, 16.0)
         .slider(0.25, 4.0, true);
-    mBaseline.option(mProperties, "pyramidLevels", mPyramidLevels, 4, "Baseline: density pyramid levels (release: 4 to 7)").range(1, 8);
+    mBaseline
+        .option(mProperties, "pyramidLevels", mPyramidLevels, 4, "Baseline: density pyramid levels (release: 4 to 7)")
+        .range(1, 8);
     mProperties.read(props);
     checkBaselineBounces();
     mKernel = restir::createGhostKernel(mDevice, "Initial.comp");
@@ -31,8 +39,10 @@ GhostReSTIRInitial::GhostReSTIRInitial(gpu::DevicePtr device, const Properties& 
 
 void GhostReSTIRInitial::checkBaselineBounces() const {
     if (mBaseline.baseline() && mPath.maxBounces && *mPath.maxBounces != 1)
-        fail("pass '", name(), "' (GhostReSTIR-Initial): property 'maxBounces': method baseline renders single scattering "
-             "only (the release's default, 1); expected 1 or unset, got ", *mPath.maxBounces);
+        fail("pass '", name(),
+             "' (GhostReSTIR-Initial): property 'maxBounces': method baseline renders single scattering "
+             "only (the release's default, 1); expected 1 or unset, got ",
+             *mPath.maxBounces);
 }
 
 graph::RenderPassReflection GhostReSTIRInitial::reflect(const graph::CompileData&) const {
@@ -42,7 +52,9 @@ graph::RenderPassReflection GhostReSTIRInitial::reflect(const graph::CompileData
     return r;
 }
 
-uint32_t GhostReSTIRInitial::maxBounces() const { return mBaseline.baseline() ? 1u : mPath.maxBouncesFor(mScene); }
+uint32_t GhostReSTIRInitial::maxBounces() const {
+    return mBaseline.baseline() ? 1u : mPath.maxBouncesFor(mScene);
+}
 
 void GhostReSTIRInitial::execute(graph::RenderContext& ctx, const graph::RenderData& data) {
     if (mBaseline.baseline()) return executeBaseline(ctx, data);

@@ -13,7 +13,8 @@ const char* kDebugVars[4] = {"gDebugM", "gDebugW", "gDebugPathLength", "gDebugSh
 }  // namespace
 
 GhostReSTIRShade::GhostReSTIRShade(gpu::DevicePtr device, const Properties& props)
-    : GhostPass(std::move(device), "GhostReSTIR-Shade", 2 + kCutReasons), mChecks(mDevice, 2, "GhostReSTIR-Shade.checks") {
+    : GhostPass(std::move(device), "GhostReSTIR-Shade", 2 + kCutReasons),
+      mChecks(mDevice, 2, "GhostReSTIR-Shade.checks") {
     mProperties.add("verifyTarget", mVerify, "replay every sample and compare its target with the stored one");
     mBaseline.declare(mProperties, false);
     mProperties.read(props);

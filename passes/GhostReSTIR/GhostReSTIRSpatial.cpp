@@ -48,7 +48,8 @@ void GhostReSTIRSpatial::execute(graph::RenderContext& ctx, const graph::RenderD
         const gpu::BufferPtr& in = round == 0 ? input : data.buffer(kFirstRound);
         const gpu::BufferPtr& out = round + 1 == mRounds ? output : data.buffer(kFirstRound);
         for (uint32_t phase = 0; phase <= mNeighbours; ++phase) {
-            gpu::ShaderVars vars = mBaseline.baseline() ? baselineVars(ctx, sceneGpu, "BaselineSpatial.comp") : gpu::ShaderVars(mKernel);
+            gpu::ShaderVars vars =
+                mBaseline.baseline() ? baselineVars(ctx, sceneGpu, "BaselineSpatial.comp") : gpu::ShaderVars(mKernel);
             if (mBaseline.baseline()) {
                 vars["pc"]["tildeLevel"] = mBaseline.level();
                 vars["pc"]["tildeStep"] = mBaseline.step();

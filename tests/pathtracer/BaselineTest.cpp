@@ -19,6 +19,8 @@
 #include "GpuTestEnv.h"
 #include "PassLibrary.h"
 #include "PathTracerScenes.h"
+#include "graph/GraphRunner.h"
+#include "scene/SceneGpu.h"
 
 using namespace ghost;
 using namespace ghost::test;
@@ -86,23 +88,27 @@ double zScore(const SampleStats& a, const SampleStats& b) {
 }
 
 // Every block of the Baseline (no reuse) agrees with the PathTracer at one bounce; prints the worst block.
-void expectBlocksMatch(const std::vector<Image>& baseline, const std::vector<Image>& reference, const std::string& what) {
+void expectBlocksMatch(const std::vector<Image>& baseline, const std::vector<Image>& reference,
+                       const std::string& what) {
     auto a = blockStats(baseline), b = blockStats(reference);
     double worst = 0;
+    size_t worstBlock = 0;
     for (size_t i = 0; i < a.size(); ++i) {
         const double se = std::sqrt(a[i].stdError * a[i].stdError + b[i].stdError * b[i].stdError);
         EXPECT_LT(std::abs(a[i].mean - b[i].mean), 4.0 * se + 1e-4 * std::abs(b[i].mean))
             << what << ", block " << i << ": Baseline " << a[i].mean << " +- " << a[i].stdError << ", PathTracer "
             << b[i].mean << " +- " << b[i].stdError;
-        worst = std::max(worst, std::abs(zScore(a[i], b[i])));
+        if (std::abs(zScore(a[i], b[i])) > worst) worst = std::abs(zScore(a[i], b[i])), worstBlock = i;
     }
     std::vector<double> ma, mb;
     for (const Image& img : baseline) ma.push_back(regionMean(img, 0, 0, kRes, kRes));
     for (const Image& img : reference) mb.push_back(regionMean(img, 0, 0, kRes, kRes));
     const SampleStats sa = sampleStats(ma), sb = sampleStats(mb);
-    std::printf("[ stats    ] %s: image mean Baseline %.5f +- %.5f (n %zu), PathTracer %.5f +- %.5f (n %zu), z = %.2f; "
-                "%zu blocks, max |z| = %.2f\n",
-                what.c_str(), sa.mean, sa.stdError, sa.n, sb.mean, sb.stdError, sb.n, zScore(sa, sb), a.size(), worst);
+    std::printf(
+        "[ stats    ] %s: image mean Baseline %.5f +- %.5f (n %zu), PathTracer %.5f +- %.5f (n %zu), z = %.2f; "
+        "%zu blocks, max |z| = %.2f (block %zu: %.5f +- %.5f vs %.5f +- %.5f)\n",
+        what.c_str(), sa.mean, sa.stdError, sa.n, sb.mean, sb.stdError, sb.n, zScore(sa, sb), a.size(), worst, worstBlock,
+        a[worstBlock].mean, a[worstBlock].stdError, b[worstBlock].mean, b[worstBlock].stdError);
 }
 
 // The PathTracer at one bounce (the Baseline's single scattering), `frames` frames of 8 paths per pixel.
@@ -125,13 +131,14 @@ std::vector<Image> baselineWithoutReuse(Scene& scene, uint32_t frames, uint32_t 
 }
 
 fs::path emissiveBlob() {
-    static fs::path p = writeVdb("baseline_emissive.vdb", {"density", "emission"}, 16, [](const std::string& g, int i, int j, int k) {
-        const float x = (float(i) - 7.5f) / 8.f, y = (float(j) - 7.5f) / 8.f, z = (float(k) - 7.5f) / 8.f;
-        const float r2 = x * x + y * y + z * z;
-        if (r2 > 1.f) return 0.f;
-        if (g == "emission") return (1.f - r2) * (0.5f + 0.5f * std::sin(2.1f * float(i)));
-        return 0.4f + 0.4f * std::cos(0.9f * float(j) + 0.4f * float(k));
-    });
+    static fs::path p =
+        writeVdb("baseline_emissive.vdb", {"density", "emission"}, 16, [](const std::string& g, int i, int j, int k) {
+            const float x = (float(i) - 7.5f) / 8.f, y = (float(j) - 7.5f) / 8.f, z = (float(k) - 7.5f) / 8.f;
+            const float r2 = x * x + y * y + z * z;
+            if (r2 > 1.f) return 0.f;
+            if (g == "emission") return (1.f - r2) * (0.5f + 0.5f * std::sin(2.1f * float(i)));
+            return 0.4f + 0.4f * std::cos(0.9f * float(j) + 0.4f * float(k));
+        });
     return p;
 }
 
@@ -154,19 +161,23 @@ TEST_F(BaselineTest, WithoutReuseMatchesThePathTracerPerBlock) {
     {
         SCOPED_TRACE("default scene");
         auto scene = loadGpuScene(fs::path(GHOST_SOURCE_DIR) / "scenes/default.json", kRes, kRes);
-        expectBlocksMatch(baselineWithoutReuse(*scene, 64, 5), singleScatteringReference(*scene, 32), "default scene, no reuse");
+        expectBlocksMatch(baselineWithoutReuse(*scene, 64, 5), singleScatteringReference(*scene, 32),
+                          "default scene, no reuse");
     }
     {
         SCOPED_TRACE("emissive volume");
         const std::string json =
             "{\"camera\": {\"position\": [0.0, 0.2, 2.4], \"target\": [0.0, 0.0, 0.0], \"fovY\": 30},\n"
-            "\"volumes\": [{\"name\": \"blob\", \"file\": \"" + emissiveBlob().string() +
+            "\"volumes\": [{\"name\": \"blob\", \"file\": \"" +
+            emissiveBlob().string() +
             "\", \"emissionGrid\": \"emission\", \"emissionScale\": 3.0, \"emissionColor\": [1.0, 0.6, 0.3], "
             "\"transform\": {\"scale\": 0.0625, \"translate\": [-0.5, -0.5, -0.5]}, \"densityScale\": 6.0, "
             "\"albedo\": [0.7, 0.7, 0.7], \"anisotropy\": 0.4}],\n"
-            "\"environment\": {\"color\": [0.3, 0.4, 0.6]},\n\"render\": {\"resolution\": [32, 32], \"maxBounces\": 1}\n}\n";
+            "\"environment\": {\"color\": [0.3, 0.4, 0.6]},\n\"render\": {\"resolution\": [32, 32], \"maxBounces\": "
+            "1}\n}\n";
         auto scene = loadGpuScene(writeScene("baseline_emissive.json", json), kRes, kRes);
-        expectBlocksMatch(baselineWithoutReuse(*scene, 64, 6), singleScatteringReference(*scene, 32), "emissive volume, no reuse");
+        expectBlocksMatch(baselineWithoutReuse(*scene, 64, 6), singleScatteringReference(*scene, 32),
+                          "emissive volume, no reuse");
     }
 }
 
@@ -176,12 +187,15 @@ TEST_F(BaselineTest, WithoutReuseMatchesThePathTracerPerBlock) {
 TEST_F(BaselineTest, ConservativeGridKeepsThinFeaturesLit) {
     const std::string json =
         "{\"camera\": {\"position\": [-2.5, 0.0, 0.0], \"target\": [0.0, 0.0, 0.0], \"fovY\": 20},\n"
-        "\"volumes\": [{\"name\": \"sheets\", \"file\": \"" + thinSheets().string() +
+        "\"volumes\": [{\"name\": \"sheets\", \"file\": \"" +
+        thinSheets().string() +
         "\", \"transform\": {\"scale\": 0.0625, \"translate\": [-0.5, -0.5, -0.5]}, \"densityScale\": 5.0, "
         "\"albedo\": [0.9, 0.9, 0.9], \"anisotropy\": 0.0}],\n"
-        "\"environment\": {\"color\": [0.6, 0.7, 1.0]},\n\"render\": {\"resolution\": [32, 32], \"maxBounces\": 1}\n}\n";
+        "\"environment\": {\"color\": [0.6, 0.7, 1.0]},\n\"render\": {\"resolution\": [32, 32], \"maxBounces\": "
+        "1}\n}\n";
     auto scene = loadGpuScene(writeScene("baseline_sheets.json", json), kRes, kRes);
-    std::vector<Image> baseline = baselineWithoutReuse(*scene, 64, 8), reference = singleScatteringReference(*scene, 32);
+    std::vector<Image> baseline = baselineWithoutReuse(*scene, 64, 8),
+                       reference = singleScatteringReference(*scene, 32);
     expectBlocksMatch(baseline, reference, "thin sheets, no reuse");
     // The scattered light alone (the sky seen through the sheets is subtracted: T = exp(-tau) is the same for
     // both), over the central 16x16 pixels where the sheets cover the view.
@@ -196,39 +210,52 @@ TEST_F(BaselineTest, ConservativeGridKeepsThinFeaturesLit) {
     // the sky times (1 - T) times the albedo's share; a 12.5% loss of it must lie outside 4 standard errors.
     const double sky = (0.6 + 0.7 + 1.0) / 3.0, T = std::exp(-2.0 * 5.0 / 16.0);
     const double scattered = sb.mean - sky * T;
-    std::printf("[ stats    ] sheets, centre: Baseline %.5f +- %.5f, PathTracer %.5f +- %.5f, scattered light %.5f, "
-                "4 se = %.1f%% of it\n",
-                sa.mean, sa.stdError, sb.mean, sb.stdError, scattered, 100.0 * 4.0 * se / scattered);
+    std::printf(
+        "[ stats    ] sheets, centre: Baseline %.5f +- %.5f, PathTracer %.5f +- %.5f, scattered light %.5f, "
+        "4 se = %.1f%% of it\n",
+        sa.mean, sa.stdError, sb.mean, sb.stdError, scattered, 100.0 * 4.0 * se / scattered);
     EXPECT_GT(scattered, 0.0);
     EXPECT_LT(4.0 * se, 0.125 * scattered) << "the test could not see a non-conservative grid's loss";
 }
 
 // With temporal and spatial reuse the Baseline's bias against the PathTracer (one bounce) is measured on every
-// shipped scene and printed; only cleanliness is asserted. At 16x16 (the suite's time), runs: 4 seeds of 6 frames
-// (statistic: the mean of the last 4 frames of a run), the PathTracer 12 frames of 8 paths.
+// shipped scene and printed; only cleanliness is asserted. At 16x16 (the suite's time), runs: 6 independent runs
+// (seeds; one runner, history reset between runs, so the kernels are built once) of 6 frames, the statistic of a
+// run the mean of its last 4 frames (the first two build up history); the PathTracer 12 frames of 8 paths.
 TEST_F(BaselineTest, ReuseBiasIsMeasuredOnShippedScenes) {
-    constexpr uint32_t res = 16;
+    constexpr uint32_t res = 16, runs = 6, frames = 6;
     forEachShippedScene(res, res, [](Scene& scene) {
-        std::vector<double> runs;
-        double temporalSamples = 0, neighbourShifts = 0;
-        for (uint32_t seed = 0; seed < 4; ++seed) {
-            graph::RenderGraph g = baselineGraph(true, true);
-            GraphRender r = renderGraph(scene, g, "Shade.color", 6, 200 + seed);
-            expectNoTrouble(r.metrics);
-            expectFiniteAndLit(r.frames);
-            temporalSamples += r.metrics["Temporal.temporalSamples"];
-            neighbourShifts += r.metrics["Spatial.neighbourShifts"];
+        graph::RenderGraph g = baselineGraph(true, true);
+        graph::GraphRunner runner(gpuDevice(), g);
+        runner.setResolution(res, res);
+        runner.setScene(&scene);
+        std::vector<double> means;
+        for (uint32_t run = 0; run < runs; ++run) {
+            runner.setSeed(200 + run);
+            runner.resetHistory();
             double s = 0;
-            for (size_t f = 2; f < r.frames.size(); ++f) s += regionMean(r.frames[f], 0, 0, res, res);
-            runs.push_back(s / double(r.frames.size() - 2));
+            for (uint32_t f = 0; f < frames; ++f) {
+                scene.gpu()->update(scene.update(0.0, f));
+                runner.renderFrame();
+                const Image img = runner.readOutput("Shade.color");
+                expectFiniteAndLit({img});
+                if (f >= 2) s += regionMean(img, 0, 0, res, res);
+            }
+            means.push_back(s / double(frames - 2));
         }
+        std::map<std::string, double> metrics;
+        for (const auto& pp : runner.plan()->passes())
+            for (const auto& [key, value] : pp.pass->metrics()) metrics[pp.name + "." + key] = value;
+        expectNoTrouble(metrics);
+        EXPECT_GT(metrics["Spatial.neighbourShifts"], 0.0);
         std::vector<double> ref;
         for (const Image& img : singleScatteringReference(scene, 12)) ref.push_back(regionMean(img, 0, 0, res, res));
-        const SampleStats a = sampleStats(runs), b = sampleStats(ref);
+        const SampleStats a = sampleStats(means), b = sampleStats(ref);
         std::printf("[ bias     ] %s: Baseline with reuse %.5f +- %.5f (%zu runs), PathTracer %.5f +- %.5f, bias %+.2f%%, "
                     "z = %.2f (temporal samples %.0f, neighbour shifts %.0f)\n",
                     scene.desc().sourceFile.filename().string().c_str(), a.mean, a.stdError, a.n, b.mean, b.stdError,
-                    b.mean > 0 ? 100.0 * (a.mean - b.mean) / b.mean : 0.0, zScore(a, b), temporalSamples, neighbourShifts);
-        EXPECT_GT(neighbourShifts, 0.0);
+                    b.mean > 0 ? 100.0 * (a.mean - b.mean) / b.mean : 0.0, zScore(a, b), metrics["Temporal.temporalSamples"],
+                    metrics["Spatial.neighbourShifts"]);
+        std::fflush(stdout);
     });
 }
