@@ -161,7 +161,7 @@ TEST_F(BaselineTest, WithoutReuseMatchesThePathTracerPerBlock) {
     {
         SCOPED_TRACE("default scene");
         auto scene = loadGpuScene(fs::path(GHOST_SOURCE_DIR) / "scenes/default.json", kRes, kRes);
-        expectBlocksMatch(baselineWithoutReuse(*scene, 64, 5), singleScatteringReference(*scene, 32),
+        expectBlocksMatch(baselineWithoutReuse(*scene, 256, 5), singleScatteringReference(*scene, 96),
                           "default scene, no reuse");
     }
     {
@@ -176,7 +176,7 @@ TEST_F(BaselineTest, WithoutReuseMatchesThePathTracerPerBlock) {
             "\"environment\": {\"color\": [0.3, 0.4, 0.6]},\n\"render\": {\"resolution\": [32, 32], \"maxBounces\": "
             "1}\n}\n";
         auto scene = loadGpuScene(writeScene("baseline_emissive.json", json), kRes, kRes);
-        expectBlocksMatch(baselineWithoutReuse(*scene, 64, 6), singleScatteringReference(*scene, 32),
+        expectBlocksMatch(baselineWithoutReuse(*scene, 256, 6), singleScatteringReference(*scene, 96),
                           "emissive volume, no reuse");
     }
 }
@@ -194,8 +194,8 @@ TEST_F(BaselineTest, ConservativeGridKeepsThinFeaturesLit) {
         "\"environment\": {\"color\": [0.6, 0.7, 1.0]},\n\"render\": {\"resolution\": [32, 32], \"maxBounces\": "
         "1}\n}\n";
     auto scene = loadGpuScene(writeScene("baseline_sheets.json", json), kRes, kRes);
-    std::vector<Image> baseline = baselineWithoutReuse(*scene, 64, 8),
-                       reference = singleScatteringReference(*scene, 32);
+    std::vector<Image> baseline = baselineWithoutReuse(*scene, 256, 8),
+                       reference = singleScatteringReference(*scene, 96);
     expectBlocksMatch(baseline, reference, "thin sheets, no reuse");
     // The scattered light alone (the sky seen through the sheets is subtracted: T = exp(-tau) is the same for
     // both), over the central 16x16 pixels where the sheets cover the view.
