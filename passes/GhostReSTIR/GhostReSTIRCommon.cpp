@@ -3,6 +3,7 @@
 #include <filesystem>
 
 #include "core/Error.h"
+#include "scene/DensityPyramid.h"
 #include "scene/Scene.h"
 #include "scene/SceneGpu.h"
 
@@ -10,15 +11,15 @@ namespace ghost::passes::restir {
 
 gpu::ComputePipelinePtr createGhostKernel(const gpu::DevicePtr& device, const std::string& file) {
     namespace fs = std::filesystem;
-    return gpu::ComputePipeline::create(device, {fs::path(GHOST_SOURCE_DIR) / "passes/GhostReSTIR" / file, {}, {}, true},
-                                        "GhostReSTIR/" + file);
+    return gpu::ComputePipeline::create(
+        device, {fs::path(GHOST_SOURCE_DIR) / "passes/GhostReSTIR" / file, {}, {}, true}, "GhostReSTIR/" + file);
 }
 
 SceneGpu& requireGhostScene(Scene* scene, const std::string& pass, const std::string& type) {
     SceneGpu& gpu = requireSceneGpu(scene, pass, type);
     if (scene->volumes().size() > 1)
-        fail("pass '", pass, "' (", type, "): scene '", scene->desc().sourceFile.string(), "' has ", scene->volumes().size(),
-             " volumes; the path sampler tracks one medium (volume 0) so far");
+        fail("pass '", pass, "' (", type, "): scene '", scene->desc().sourceFile.string(), "' has ",
+             scene->volumes().size(), " volumes; the path sampler tracks one medium (volume 0) so far");
     return gpu;
 }
 
@@ -30,6 +31,18 @@ SceneGpu& GhostPass::beginFrame(graph::RenderContext& ctx, bool* restarted) {
         mResetStats = false;
     }
     return gpu;
+}
+
+gpu::ShaderVars GhostPass::baselineVars(graph::RenderContext& ctx, SceneGpu& scene, const char* file, uint32_t levels) {
+    if (!mBaselineKernel) mBaselineKernel = createGhostKernel(mDevice, file);
+    mPyramid = updatedPyramid(mDevice, scene, *ctx.cmd, ctx.globalFrame, levels);
+    gpu::ShaderVars vars(mBaselineKernel);
+    scene.bind(vars);
+    mPyramid->bind(vars);
+    vars["Stats"] = mStats.buffer();
+    vars["pc"]["frame"] = uint32_t(ctx.frame);
+    vars["pc"]["seed"] = ctx.seed;
+    return vars;
 }
 
 }  // namespace ghost::passes::restir

@@ -20,20 +20,22 @@ constexpr uint32_t kCheckCount = 11 + kCutReasons;  // Verify.comp
 }  // namespace
 
 GhostReSTIRShade::GhostReSTIRShade(gpu::DevicePtr device, const Properties& props)
-    : GhostPass(std::move(device), "GhostReSTIR-Shade", 2), mChecks(mDevice, kCheckCount, "GhostReSTIR-Shade.checks") {
+    : GhostPass(std::move(device), "GhostReSTIR-Shade", 2 + kCutReasons),
+      mChecks(mDevice, kCheckCount, "GhostReSTIR-Shade.checks") {
     mProperties.add("verifyTarget", mVerify,
                     "shift every sample into its own domain and to a pixel verifyOffset away and back; compare targets,"
                     " Jacobians and the reconstructed reconnection segment with the stored ones");
     mProperties.add("verifyOffsetX", mVerifyOffsetX, "the round trip's pixel offset in x (wrapped into the image)")
         .range(-64, 64);
     mProperties.add("verifyOffsetY", mVerifyOffsetY, "the round trip's pixel offset in y").range(-64, 64);
+    mBaseline.declare(mProperties, false);
     mProperties.read(props);
     mKernel = restir::createGhostKernel(mDevice, "Shade.comp");
 }
 
 graph::RenderPassReflection GhostReSTIRShade::reflect(const graph::CompileData&) const {
     graph::RenderPassReflection r;
-    r.addInput(kReservoirs, "the final reservoirs").buffer(restir::kReservoirBytes);
+    r.addInput(kReservoirs, "the final reservoirs").buffer(mBaseline.reservoirBytes());
     r.addOutput(kColor, "F * W: this frame's estimate").texture2D().format(gpu::Format::RGBA32Float);
     r.addOutput(kDebug[0], "confidence M").texture2D().format(gpu::Format::RGBA32Float);
     r.addOutput(kDebug[1], "contribution weight W").texture2D().format(gpu::Format::RGBA32Float);
@@ -50,14 +52,15 @@ void GhostReSTIRShade::execute(graph::RenderContext& ctx, const graph::RenderDat
     bool restarted = false;
     SceneGpu& sceneGpu = beginFrame(ctx, &restarted);
     if (restarted) ctx.cmd->fillBuffer(*mChecks.buffer(), 0);
-    gpu::ShaderVars vars(mKernel);
+    const bool baseline = mBaseline.baseline();
+    gpu::ShaderVars vars = baseline ? baselineVars(ctx, sceneGpu, "BaselineShade.comp") : gpu::ShaderVars(mKernel);
     vars["Reservoirs"] = data.buffer(kReservoirs);
     vars["gColor"] = data.texture(kColor);
     for (int i = 0; i < kDebugCount; ++i) vars[kDebugVars[i]] = data.texture(kDebug[i]);
     vars["Stats"] = mStats.buffer();
     dispatchOverOutput(ctx, data, vars);
     mStats.record(*ctx.cmd, ctx.globalFrame);
-    if (mVerify) {
+    if (mVerify && !baseline) {
         if (!mVerifyKernel) mVerifyKernel = restir::createGhostKernel(mDevice, "Verify.comp");
         for (uint32_t phase = 0; phase < 3; ++phase) {  // Verify.comp: one shift per dispatch
             gpu::ShaderVars v(mVerifyKernel);
@@ -75,6 +78,11 @@ void GhostReSTIRShade::execute(graph::RenderContext& ctx, const graph::RenderDat
 
 std::map<std::string, double> GhostReSTIRShade::metrics() {
     const auto& v = counters(true);
+    if (mBaseline.baseline()) {
+        std::map<std::string, double> m = {{"nonFiniteEstimates", double(v[0])}, {"truncatedWalks", double(v[1])}};
+        addCutMetrics(m, "Pixels", &v[2]);
+        return m;
+    }
     std::map<std::string, double> m = {{"nonFiniteEstimates", double(v[0])}, {"storedTargetMismatches", double(v[1])}};
     if (mVerify) {
         const auto& c = mChecks.read().values;
