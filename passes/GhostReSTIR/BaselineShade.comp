@@ -14,6 +14,7 @@ layout(set = 0, binding = 2, rgba32f) uniform writeonly image2D gDebugM;
 layout(set = 0, binding = 3, rgba32f) uniform writeonly image2D gDebugW;
 layout(set = 0, binding = 4, rgba32f) uniform writeonly image2D gDebugPathLength;
 layout(set = 0, binding = 5, rgba32f) uniform writeonly image2D gDebugShiftFailed;
+layout(set = 0, binding = 7, rgba32f) uniform writeonly image2D gDebugReconnection;  // 0: the Baseline never reconnects
 // [0] non-finite estimates, [1] walks truncated, [2 + b] pixels with a cut of limits.glsl reason bit b.
 layout(set = 0, binding = 6, std430) buffer Stats { uint counters[2 + kCutCount]; } gStats;
 layout(push_constant) uniform Push {
@@ -42,6 +43,7 @@ void main() {
     imageStore(gDebugM, q, vec4(vec3(r.M), 1.0));
     imageStore(gDebugW, q, vec4(vec3(W), 1.0));
     imageStore(gDebugPathLength, q, vec4(vec3(baselineValid(r) ? float(baselinePathLength(r)) : 0.0), 1.0));
+    imageStore(gDebugReconnection, q, vec4(0.0, 0.0, 0.0, 1.0));
     imageStore(gDebugShiftFailed, q, vec4(vec3((r.flags & kBaselineShiftFailed) != 0u ? 1.0 : 0.0), 1.0));
     if (truncations > 0u) atomicAdd(gStats.counters[1], truncations);
     GHOST_COUNT_CUTS(gStats.counters, 2u);
