@@ -36,3 +36,10 @@ if(TARGET ghost_passes AND TARGET ghost_scene_gpu)
   target_link_libraries(ghost-bench-pathtracer PRIVATE ghost_passes ghost_scene_gpu ghost_warnings)
   add_dependencies(ghost-bench-pathtracer ghost-scene-assets)
 endif()
+
+# The three methods' per-pass GPU time side by side (Ghost / Baseline per scene, cloud 512^3 / 128^3 per method).
+if(TARGET ghost_compare)
+  add_executable(ghost-bench-restir ReSTIRBench.cpp)
+  target_link_libraries(ghost-bench-restir PRIVATE ghost_compare ghost_warnings)
+  add_dependencies(ghost-bench-restir ghost-scene-assets)
+endif()

@@ -5,17 +5,17 @@
 
 namespace ghost {
 
-PropertyOverride parsePropertyOverride(const std::string& text) {
+PropertyOverride parsePropertyOverride(const std::string& text, const std::string& optionName) {
     PropertyOverride o;
-    o.option = "--set " + text;
+    o.option = optionName + " " + text;
     const auto eq = text.find('=');
     const auto dot = text.find('.');
     if (eq == std::string::npos || dot == std::string::npos || dot > eq || dot == 0 || dot + 1 == eq)
-        fail("option --set: expected PASS.PROPERTY=VALUE (e.g. PathTracer.spp=4), got '", text, "'");
+        fail("option ", optionName, ": expected PASS.PROPERTY=VALUE (e.g. PathTracer.spp=4), got '", text, "'");
     o.pass = text.substr(0, dot);
     o.property = text.substr(dot + 1, eq - dot - 1);
     if (o.property.find('.') != std::string::npos)
-        fail("option --set: expected PASS.PROPERTY=VALUE with one '.', got '", text, "'");
+        fail("option ", optionName, ": expected PASS.PROPERTY=VALUE with one '.', got '", text, "'");
     const std::string value = text.substr(eq + 1);
     if (value.empty()) fail("option ", o.option, ": expected a value after '=' (JSON, or a bare word)");
     try {

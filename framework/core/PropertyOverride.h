@@ -16,6 +16,7 @@ struct PropertyOverride {
 };
 
 // Throws ghost::Error naming the option and the expected form on bad input.
-PropertyOverride parsePropertyOverride(const std::string& text);
+// `optionName` is the option the text came with ("--set", "--reference-set"), for messages.
+PropertyOverride parsePropertyOverride(const std::string& text, const std::string& optionName = "--set");
 
 }  // namespace ghost

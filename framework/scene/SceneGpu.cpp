@@ -288,7 +288,32 @@ void SceneGpu::uploadVolumes(bool initial, const std::vector<uint32_t>& changed)
 void SceneGpu::update(const SceneChanges& changes) {
     mParams.camera = mScene->camera().gpuData();  // cheap; set even when only the frame index moved
     mParams.frame = mParams.camera.frameIndex;
-    if (!changes.volumes.empty() || changes.volumeParams) uploadVolumes(false, changes.volumes);
+    // What the frame before this one rendered with, for bindPrevious (released one update later).
+    mPrevVolumes = mVolumes, mPrevMajorants = mMajorants;
+    std::copy(std::begin(mGrids), std::end(mGrids), std::begin(mPrevGrids));
+    mVolumesChanged = !changes.volumes.empty() || changes.volumeParams;
+    if (mVolumesChanged) uploadVolumes(false, changes.volumes);
+}
+
+uint64_t SceneGpu::previousVolumeBytes() const {
+    if (!mVolumesChanged) return 0;
+    uint64_t bytes = 0;
+    auto add = [&](const gpu::BufferPtr& prev, const gpu::BufferPtr& now) {
+        if (prev && prev != now) bytes += prev->size();
+    };
+    add(mPrevVolumes, mVolumes);
+    add(mPrevMajorants, mMajorants);
+    for (uint32_t i = 0; i < kSceneMaxGrids; ++i) add(mPrevGrids[i], mGrids[i]);
+    return bytes;
+}
+
+void SceneGpu::bindPrevious(gpu::ShaderVars& vars) const {
+    bind(vars);
+    if (!mVolumesChanged) return;
+    if (vars.has("gSceneVolumes")) vars["gSceneVolumes"] = mPrevVolumes;
+    if (vars.has("gSceneMajorants")) vars["gSceneMajorants"] = mPrevMajorants;
+    if (vars.has(kGrids))
+        for (uint32_t i = 0; i < kSceneMaxGrids; ++i) vars[kGrids][i] = mPrevGrids[i];
 }
 
 gpu::BufferPtr SceneGpu::buffer(const std::string& n) const {

@@ -9,6 +9,7 @@
 //   auto& gpu = SceneGpu::attach(device, *scene);    // uploads; passes find it as scene->gpu()
 //   per frame: gpu.update(scene->update(time, frame));
 //   in a pass: scene->gpu()->bind(vars);             // only the scene variables the kernel declares
+//   last frame's volumes: scene->gpu()->bindPrevious(vars) (what the frame before the last update rendered with)
 //
 // A grid (or any scene buffer) larger than the device's maxStorageBufferRange is refused with a message naming
 // the scene file, the volume, the grid and the limit.
@@ -79,6 +80,14 @@ public:
 
     // Binds every scene variable the kernel declares (SceneBindings.glsl names; ShaderVars::has decides).
     void bind(gpu::ShaderVars& vars) const;
+    // As bind(), with the volume records, majorant grids and grids the previous frame rendered with (the state
+    // before the last update()): temporal reuse evaluates the previous frame's domain with them. Equal to bind()
+    // when the last update changed no volume. The old buffers stay alive for one more frame to serve this.
+    void bindPrevious(gpu::ShaderVars& vars) const;
+    // Whether the last update() replaced any volume's data (a sequence moved to another frame, an edited medium).
+    bool volumesChanged() const { return mVolumesChanged; }
+    // Bytes kept alive only for bindPrevious (0 when the last update changed no volume).
+    uint64_t previousVolumeBytes() const;
 
     const Scene& scene() const { return *mScene; }
     const SceneGpuParams& params() const { return mParams; }
@@ -109,6 +118,9 @@ private:
     gpu::BufferPtr mVolumes, mMajorants, mBvhNodes, mBvhTriangles, mVertices, mIndices, mMaterialIds, mMaterials,
         mLights, mLightCdf, mTriangleLights, mEnvCdf, mBlackbody;
     gpu::BufferPtr mGrids[kSceneMaxGrids];
+    // The volume buffers of the frame before the last update (bindPrevious).
+    gpu::BufferPtr mPrevVolumes, mPrevMajorants, mPrevGrids[kSceneMaxGrids];
+    bool mVolumesChanged = false;
     gpu::TexturePtr mEnvTexture;
     gpu::SamplerPtr mEnvSampler;
     // Grid slots of each volume (density, emission, temperature), fixed at load.

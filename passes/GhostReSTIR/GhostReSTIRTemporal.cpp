@@ -17,6 +17,9 @@ GhostReSTIRTemporal::GhostReSTIRTemporal(gpu::DevicePtr device, const Properties
     : GhostPass(std::move(device), "GhostReSTIR-Temporal", kStatsCount) {
     mProperties.add("enabled", mEnabled, "reuse last frame's reservoirs");
     mProperties.add("maxHistory", mMaxHistory, "previous M capped at maxHistory x current M").positive().slider(1.f, 100.f, true);
+    mProperties.add("previousVolume", mPreviousVolume, {"exact", "current"},
+                    "the volume the previous frame's domain is evaluated with when the medium changed: last frame's "
+                    "(exact) or this frame's (the paper's open option)");
     mBaseline.declare(mProperties, true);
     mProperties.read(props);
     mKernel = restir::createGhostKernel(mDevice, "Temporal.comp");
@@ -36,14 +39,19 @@ void GhostReSTIRTemporal::execute(graph::RenderContext& ctx, const graph::Render
     if (mBaseline.baseline()) return executeBaseline(ctx, data);
     SceneGpu& sceneGpu = beginFrame(ctx);
     if (!mEnabled) return;  // the reservoirs pass through untouched
-    bool animated = false;
-    for (const Volume& v : mScene->volumes()) animated |= v.animated();
+    // Did the medium change since last frame (a sequence moved on)? Then the previous domain is evaluated with last
+    // frame's volume buffers (exact), or re-evaluated with this frame's (previousVolume: current).
+    const bool changed = sceneGpu.volumesChanged();
+    const bool reevaluate = changed && mPreviousVolume == "current";
+    mChangedVolumeFrames += changed ? 1 : 0;
+    mPreviousVolumeBytes = sceneGpu.previousVolumeBytes();
     // One dispatch per shift (Temporal.comp): the current sample to the previous pixel, the previous sample at its
-    // own pixel (only when the volume changed), then the previous sample here and the combination.
+    // own pixel (only when re-evaluating), then the previous sample here and the combination.
     for (uint32_t phase = 0; phase < 3; ++phase) {
-        if (phase == 1 && !animated) continue;
+        if (phase == 1 && !reevaluate) continue;
         gpu::ShaderVars vars(mKernel);
-        sceneGpu.bind(vars);
+        if (phase < 2 && !reevaluate) sceneGpu.bindPrevious(vars);  // the previous domain as it was
+        else sceneGpu.bind(vars);
         vars["Current"] = data.buffer(kReservoirs);
         vars["Previous"] = data.buffer(kPrevReservoirs);
         vars["State"] = data.buffer(kState);
@@ -52,7 +60,7 @@ void GhostReSTIRTemporal::execute(graph::RenderContext& ctx, const graph::Render
         vars["pc"]["frame"] = uint32_t(ctx.frame);
         vars["pc"]["seed"] = ctx.seed;
         vars["pc"]["historyValid"] = (mEnabled && data.historyValid()) ? 1u : 0u;
-        vars["pc"]["reevaluatePrevious"] = animated ? 1u : 0u;
+        vars["pc"]["reevaluatePrevious"] = reevaluate ? 1u : 0u;
         vars["pc"]["maxHistory"] = mMaxHistory;
         vars["pc"]["phase"] = phase;
         dispatchOverOutput(ctx, data, vars);
@@ -89,6 +97,8 @@ std::map<std::string, double> GhostReSTIRTemporal::metrics() {
     addCutMetrics(m, "Replays", &v[4]);
     m["reconnectionShifts"] = double(v[4 + kCutReasons]);
     m["failedReconnectionShifts"] = double(v[5 + kCutReasons]);
+    m["changedVolumeFrames"] = double(mChangedVolumeFrames);
+    m["previousVolumeBytes"] = double(mPreviousVolumeBytes);
     return m;
 }
 

@@ -2,20 +2,26 @@
 // combined with last frame's reservoir of the pixel it reprojects to (the G-buffer's motion vectors), shifted here
 // by random replay in null-scattering primary sample space (Jacobian 1), with the generalized balance heuristic
 // over {current, previous} and the previous confidence capped at maxHistory x the current one. Last frame's
-// reservoirs come through a history edge (the Spatial pass's output, or this pass's own); no density or mip of
-// the previous frame is kept: the previous domain's target is evaluated by replay under last frame's camera and
-// this frame's volume (kernel Temporal.comp says why that keeps the weights a partition of unity).
+// reservoirs come through a history edge (the Spatial pass's output, or this pass's own). The previous domain
+// (last frame's camera and volume) is evaluated where the MIS weights need it: by default with last frame's
+// volume buffers (SceneGpu::bindPrevious; the scene keeps them one frame longer), which makes the weights exact;
+// `previousVolume: current` evaluates it with this frame's volume instead, the paper's open option (ALGORITHMS.md
+// section 4): still a partition of unity, but a weight can credit the previous frame with paths it could not
+// produce where the medium changed (kernel Temporal.comp), and it costs one more shift per pixel.
 //
 // InOut:      reservoirs      buffer, this frame's reservoirs (GhostReSTIR-Initial), combined in place
 // Inputs:     prevReservoirs  buffer, last frame's final reservoirs (a history edge)
 //             motion          rg32f, the G-buffer's motion vectors (GBuffer.motion)
 // Properties: enabled    (bool, true)    off: this frame's reservoirs pass through
 //             maxHistory (float, 20)     previous M capped at maxHistory x current M (the release's Baseline: 4)
+//             previousVolume (string, "exact")  exact | current: the volume the previous domain is evaluated
+//                        with when the medium changed since last frame (see above; static media: no difference)
 //             method     (string, "ghost")  ghost | baseline (Lin et al. 2021: BaselineTemporal.comp reprojects
 //                        the sample's first vertex, copies depth and light sample, Talbot MIS with last frame's
 //                        camera and density); tildeLevel, tildeStep: its T~ (BaselineSettings.h)
 // Metrics: temporalSamples (pixels with a previous sample), failedShifts, replayCollisions, truncatedReplays and
-//          per reason cut* (shaders/limits.glsl), since the last compile.
+//          per reason cut* (shaders/limits.glsl), since the last compile; changedVolumeFrames (frames whose medium
+//          changed since the frame before, since the pass was made), previousVolumeBytes (last frame's volume buffers kept, last frame).
 #pragma once
 
 #include "GhostReSTIRCommon.h"
@@ -35,6 +41,8 @@ public:
 private:
     bool mEnabled = true;
     float mMaxHistory = 20.f;
+    std::string mPreviousVolume = "exact";
+    uint64_t mChangedVolumeFrames = 0, mPreviousVolumeBytes = 0;
 };
 
 }  // namespace ghost::passes

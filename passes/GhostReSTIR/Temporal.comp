@@ -5,12 +5,16 @@
 // M_c and M_p = min(M_prev, cap * M_c):
 //   m_c(y_c) = M_c p_c(y_c) / (M_c p_c(y_c) + M_p p_p(y_c') J'),  m_p(x_p) = M_p p_p(y_p) / (M_c p_c(x_p) J + M_p p_p(y_p))
 // with x_p the previous sample shifted here under this frame's camera and y_c' the current one shifted to the
-// previous pixel under last frame's camera. The previous domain's target p_p is
-// evaluated by replay from the previous pixel under last frame's camera and this frame's volume (ALGORITHMS.md
-// section 4, [open]: no history of the density is kept; both weights use the same p_p, so they sum to one and the
-// estimate stays unbiased; the Jacobian side of y_p in that MIS weight is re-evaluated the same way, while the
-// resampling weight's Jacobian uses the side stored with x_p, which is the map's true base side). For a static
-// volume p_p(y_p) and that side are the stored ones; pc.reevaluatePrevious replays them.
+// previous pixel under last frame's camera. The previous domain's target p_p is evaluated by the host's choice
+// (GhostReSTIRTemporal.h, previousVolume):
+// - exact (default): phase 0 runs with last frame's volume buffers bound (SceneGpu::bindPrevious), so p_p(y_c') J'
+//   is the previous domain's own, and p_p(y_p) and y_p's Jacobian side are the stored ones (computed last frame);
+// - current (pc.reevaluatePrevious): this frame's volume stands in for last frame's (ALGORITHMS.md section 4,
+//   [open]); phase 1 replays p_p(y_p) and y_p's Jacobian side the same way, so both weights use the same p_p and
+//   sum to one; the resampling weight's Jacobian keeps the side stored with x_p, the map's true base side. Where
+//   the medium changed, p_p can then be non-zero for a y the previous frame could not produce, which credits the
+//   previous technique with mass it never delivers (the bias GhostReSTIRTest measures).
+// For a static volume both are the same and phase 1 is skipped.
 // The host dispatches the kernel once per shift (pc.phase); one call of the path code in the kernel.
 #include "restir/GhostShift.glsl"
 #include "restir/ResamplingMis.glsl"

@@ -59,6 +59,11 @@ TEST(GhostCompare, BadInputIsRefusedBeforeRendering) {
     expectRefused(test::runCompare(base + "--graphs null_scattering --set Nope.x=1"),
                   "--set Nope.x=1: no method graph has a pass 'Nope'", out);
     expectRefused(test::runCompare(base + "--frobnicate"), "unknown option '--frobnicate'", out);
+    expectRefused(test::runCompare(base + "--graphs null_scattering --reference-set PathTracer"),
+                  "option --reference-set: expected PASS.PROPERTY=VALUE", out);
+    expectRefused(test::runCompare(base + "--graphs null_scattering --reference-set Nope.maxBounces=1"), "Nope", out);
+    expectRefused(test::runCompare(base + "--graphs null_scattering --reference-set PathTracer.maxBounces=-2"),
+                  "maxBounces", out);
     expectRefused(test::runCompare(base + "--graphs null_scattering --equal-time --equal-frames"),
                   "--equal-time and --equal-frames exclude each other", out);
     expectRefused(test::runCompare(base + "--graphs null_scattering --reference /nonexistent.exr"),

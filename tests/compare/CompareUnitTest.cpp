@@ -30,6 +30,24 @@ TEST(CompareReferenceKey, ChangesWithEverySetting) {
     t = s;
     t.seed = 1;
     EXPECT_NE(k, ReferenceCache::key("scenehash", t, 0.0));
+    // A --reference-set, and its value.
+    t = s;
+    t.overrides.push_back(parsePropertyOverride("PathTracer.maxBounces=1", "--reference-set"));
+    const std::string k1 = ReferenceCache::key("scenehash", t, 0.0);
+    EXPECT_NE(k, k1);
+    t.overrides.back() = parsePropertyOverride("PathTracer.maxBounces=2", "--reference-set");
+    EXPECT_NE(k1, ReferenceCache::key("scenehash", t, 0.0));
+}
+
+// The key holds a hash of the code that renders the reference: every file under shaders/ and under passes/<Type>/
+// of the reference graph's pass types; the hash is stable within a process and differs from the graph-only one.
+TEST(CompareReferenceKey, CoversTheKernelSources) {
+    const std::string graph = std::string(GHOST_SOURCE_DIR) + "/graphs/reference.json";
+    const std::string& h = ReferenceCache::codeHash(graph);
+    EXPECT_EQ(h.size(), 16u) << h;
+    EXPECT_EQ(h, ReferenceCache::codeHash(graph));
+    // Another graph with other pass types hashes other directories.
+    EXPECT_NE(h, ReferenceCache::codeHash(std::string(GHOST_SOURCE_DIR) + "/graphs/ghost_restir.json"));
 }
 
 TEST(CompareSceneAssets, ListsEveryFileTheSceneReads) {

@@ -1,6 +1,8 @@
 // GhostReSTIRTest: Ghost ReSTIR (passes/GhostReSTIR) is right (ALGORITHMS.md section 6):
 // - unbiased: the image mean of spatial-only reuse, and of temporal + spatial reuse on a static scene, equals the
-//   Null-Scattering PathTracer's mean on a heterogeneous anisotropic medium under a quad light and under a sky;
+//   Null-Scattering PathTracer's mean on a heterogeneous anisotropic medium under a quad light and under a sky,
+//   per 4x4 block too; and under camera motion with a medium that changes every frame, against the PathTracer at
+//   each frame's time;
 // - a partition of unity: the resampling MIS weights (shaders/restir/ResamplingMis.glsl) of all techniques sum to
 //   one for every sample some technique can produce (random confidences and targets, zeros included);
 // - consistent: the target stored by every stage equals the target replayed at shading (Shade's verifyTarget), on
@@ -10,7 +12,9 @@
 // < 4 combined standard errors (about 99.99% two-sided for normal means) plus 1e-3 absolute. Seeds are fixed.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <cstring>
 
 #include "GpuTestEnv.h"
@@ -44,8 +48,36 @@ std::string restirScene(const std::string& lighting, float densityScale = 4.0f, 
 const char* kQuadLight =
     R"("lights": [{"type": "quad", "position": [0.0, 0.75, 0.0], "u": [0.5, 0.0, 0.0], "v": [0.0, 0.0, 0.5], "radiance": [12, 12, 12]}])";
 
+// A medium that moves and changes: 6 frames of a 24 fps sequence, a blob (the restir_blob pattern inside a
+// sphere of radius 5.5 voxels) whose centre moves one voxel along x per frame, so voxels fill and empty; the camera
+// moves too (about one pixel per frame at 16x16). Frame f is shown at time (f + 0.5) / 24.
+constexpr uint32_t kAnimatedFrames = 6;
+double animatedTime(uint32_t f) { return (double(f) + 0.5) / 24.0; }
+std::string animatedScene() {
+    for (uint32_t f = 0; f < kAnimatedFrames; ++f) {
+        char name[64];
+        std::snprintf(name, sizeof(name), "restir_anim_%04u.vdb", f);
+        writeVdb(name, {"density"}, 16, [f](const std::string&, int i, int j, int k) {
+            const float dx = float(i) - 5.0f - float(f), dy = float(j) - 7.5f, dz = float(k) - 7.5f;
+            if (dx * dx + dy * dy + dz * dz > 5.5f * 5.5f) return 0.0f;
+            return 0.5f + 0.45f * std::sin(0.7f * float(i) + 0.4f * float(f)) * std::cos(0.5f * float(j)) *
+                              std::sin(0.9f * float(k) + 0.3f);
+        });
+    }
+    const std::string pattern = (testFolder() / "restir_anim_####.vdb").string();
+    return "{\"camera\": {\"position\": [0.0, 0.3, 2.6], \"target\": [0.0, 0.0, 0.0], \"fovY\": 28,\n"
+           "  \"keyframes\": [{\"time\": 0.0, \"position\": [0.0, 0.3, 2.6], \"target\": [0.0, 0.0, 0.0]},\n"
+           "                {\"time\": 0.25, \"position\": [0.5, 0.45, 2.5], \"target\": [0.05, 0.0, 0.0]}]},\n"
+           "\"volumes\": [{\"name\": \"blob\", \"file\": \"" + pattern +
+           "\", \"firstFrame\": 0, \"lastFrame\": " + std::to_string(kAnimatedFrames - 1) +
+           ", \"fps\": 24, \"loop\": false, \"transform\": {\"scale\": 0.0625, \"translate\": [-0.46875, -0.46875, -0.46875]},"
+           " \"densityScale\": 4.0, \"albedo\": [0.9, 0.7, 0.5], \"anisotropy\": 0.6}],\n" + std::string(kQuadLight) +
+           ",\n\"render\": {\"resolution\": [16, 16], \"maxBounces\": 3}\n}\n";
+}
+
 // The Ghost ReSTIR graph of graphs/ghost_restir.json without accumulation (output: Shade.color).
-graph::RenderGraph ghostGraph(bool temporal, bool spatial, bool verify, const std::string& shift = "hybrid") {
+graph::RenderGraph ghostGraph(bool temporal, bool spatial, bool verify, const std::string& shift = "hybrid",
+                              const std::string& previousVolume = "exact") {
     passes::registerBuiltinPasses();
     graph::RenderGraph g("ghost_restir_test");
     g.addPass("GBuffer", "GBuffer", Properties());
@@ -62,7 +94,9 @@ graph::RenderGraph ghostGraph(bool temporal, bool spatial, bool verify, const st
     g.addPass("Shade", "GhostReSTIR-Shade", sh);
     g.addEdge("GBuffer.posW", "Spatial.posW");
     if (temporal) {
-        g.addPass("Temporal", "GhostReSTIR-Temporal", Properties());
+        Properties tp;
+        tp.set("previousVolume", previousVolume);
+        g.addPass("Temporal", "GhostReSTIR-Temporal", tp);
         g.addEdge("GBuffer.motion", "Temporal.motion");
         g.addEdge("Initial.reservoirs", "Temporal.reservoirs");
         g.addEdge("Temporal.reservoirs", "Spatial.reservoirs");
@@ -138,10 +172,11 @@ struct PathTracerRun {
     SampleStats mean;
     std::vector<SampleStats> blocks;
 };
-PathTracerRun pathTracerRun(Scene& scene, uint32_t frames) {
+PathTracerRun pathTracerRun(Scene& scene, uint32_t frames, double time = 0.0, std::vector<Image>* images = nullptr) {
     Properties p;
     p.set("spp", 8u);
-    RenderResult pt = renderPathTracer(scene, p, frames, 91);
+    RenderResult pt = renderPathTracer(scene, p, frames, 91, time);
+    if (images) *images = pt.frames;
     EXPECT_EQ(pt.truncatedPaths, 0.0);
     std::vector<double> means;
     for (const Image& img : pt.frames) means.push_back(imageMean(img));
@@ -226,23 +261,115 @@ TEST_F(GhostReSTIRTest, SpatialReuseIsUnbiased) {
     }
 }
 
-// Temporal + spatial reuse on a static scene: independent runs (seeds) of 6 frames; the statistic of a run is
-// the mean of its last 4 frames (the first two build up history).
+// The average image of frames [first, end) of a render.
+Image averageImage(const std::vector<Image>& frames, size_t first, size_t end) {
+    Image avg = frames[first];
+    for (size_t f = first + 1; f < end; ++f)
+        for (size_t i = 0; i < avg.rgba.size(); ++i) avg.rgba[i] += frames[f].rgba[i];
+    for (float& v : avg.rgba) v /= float(end - first);
+    return avg;
+}
+
+// Temporal + spatial reuse on a static scene: 24 independent runs (seeds) of 6 frames; the statistic of a run is
+// its average image over the last 4 frames (the first two build up history), compared in its mean and per 4x4
+// block (block standard errors from 24 runs: Student t with 23 degrees of freedom, about 2.5e-3 family-wise false
+// alarm rate at 4.5 se over 16 blocks).
 TEST_F(GhostReSTIRTest, TemporalAndSpatialReuseIsUnbiasedOnAStaticScene) {
     auto scene = loadGpuScene(writeScene("restir_temporal.json", restirScene(kQuadLight)), kRes, kRes);
     std::vector<double> runs;
+    std::vector<Image> runImages;
     double temporalSamples = 0;
-    for (uint32_t seed = 0; seed < 16; ++seed) {
+    for (uint32_t seed = 0; seed < 24; ++seed) {
         graph::RenderGraph g = ghostGraph(true, true, false);
         GraphRender r = renderGraph(*scene, g, "Shade.color", 6, 100 + seed);
         expectNoTrouble(r.metrics);
         temporalSamples += r.metrics["Temporal.temporalSamples"];
-        double s = 0;
-        for (size_t f = 2; f < r.frames.size(); ++f) s += imageMean(r.frames[f]);
-        runs.push_back(s / double(r.frames.size() - 2));
+        runImages.push_back(averageImage(r.frames, 2, r.frames.size()));
+        runs.push_back(imageMean(runImages.back()));
     }
     EXPECT_GT(temporalSamples, 0.0) << "temporal reuse never found a previous sample";
-    expectSameMean(sampleStats(runs), pathTracerMean(*scene, 24), "temporal + spatial reuse");
+    const PathTracerRun reference = pathTracerRun(*scene, 24);
+    expectSameMean(sampleStats(runs), reference.mean, "temporal + spatial reuse");
+    expectSameBlocks(blockStats(runImages), reference.blocks, "temporal + spatial reuse per block");
+}
+
+// Temporal + spatial reuse while the camera moves and the medium changes every frame (animatedScene: voxels fill
+// and empty). Reference: the PathTracer at each frame's time (24 frames of 8 spp each). With previousVolume: exact
+// (the default: the previous domain is evaluated with last frame's volume, SceneGpu::bindPrevious) the estimate
+// is unbiased: over 24 runs, the mean of frames 2-5 and each of those frames agree with the reference within 4 se
+// (plus 1e-3), and every 4x4 block of the runs' average image of frames 2-5 within 4.5 se. previousVolume:
+// current (this frame's volume stands in for last frame's, the paper's open option) is measured and printed, not
+// asserted: its MIS weights are a partition of unity but can give the previous frame weight for paths it could
+// not produce (Temporal.comp).
+TEST_F(GhostReSTIRTest, TemporalReuseIsUnbiasedUnderCameraMotionAndAChangingMedium) {
+    auto scene = loadGpuScene(writeScene("restir_motion.json", animatedScene()), kRes, kRes);
+    constexpr uint32_t kFirst = 2, kRuns = 24;
+    // The reference per measured frame, and per PathTracer frame index the average over the measured times.
+    std::vector<SampleStats> reference;
+    std::vector<Image> referenceAverage;
+    for (uint32_t f = kFirst; f < kAnimatedFrames; ++f) {
+        std::vector<Image> images;
+        reference.push_back(pathTracerRun(*scene, 24, animatedTime(f), &images).mean);
+        if (referenceAverage.empty()) referenceAverage = images;
+        else
+            for (size_t j = 0; j < images.size(); ++j)
+                for (size_t i = 0; i < images[j].rgba.size(); ++i) referenceAverage[j].rgba[i] += images[j].rgba[i];
+    }
+    const double measured = double(kAnimatedFrames - kFirst);
+    for (Image& img : referenceAverage)
+        for (float& v : img.rgba) v /= float(measured);
+    SampleStats combinedReference;
+    for (const SampleStats& r : reference) {
+        combinedReference.mean += r.mean / measured;
+        combinedReference.stdError += r.stdError * r.stdError / (measured * measured);
+    }
+    combinedReference.stdError = std::sqrt(combinedReference.stdError);
+    combinedReference.n = reference[0].n;
+
+    for (const char* mode : {"exact", "current"}) {
+        SCOPED_TRACE(mode);
+        const bool exact = std::string(mode) == "exact";
+        std::vector<std::vector<double>> perFrame(kAnimatedFrames);
+        std::vector<double> runs;
+        std::vector<Image> runImages;
+        double temporalSamples = 0, changedFrames = 0, previousBytes = 0;
+        for (uint32_t seed = 0; seed < kRuns; ++seed) {
+            graph::RenderGraph g = ghostGraph(true, true, false, "hybrid", mode);
+            GraphRender r = renderGraph(*scene, g, "Shade.color", kAnimatedFrames, 300 + seed, animatedTime);
+            expectNoTrouble(r.metrics);
+            temporalSamples += r.metrics["Temporal.temporalSamples"];
+            changedFrames += r.metrics["Temporal.changedVolumeFrames"];
+            previousBytes = std::max(previousBytes, r.metrics["Temporal.previousVolumeBytes"]);
+            for (uint32_t f = kFirst; f < kAnimatedFrames; ++f) perFrame[f].push_back(imageMean(r.frames[f]));
+            runImages.push_back(averageImage(r.frames, kFirst, kAnimatedFrames));
+            runs.push_back(imageMean(runImages.back()));
+        }
+        EXPECT_GT(temporalSamples, 0.0);
+        EXPECT_GE(changedFrames, double(kRuns * (kAnimatedFrames - 1))) << "the medium did not change every frame";
+        EXPECT_GT(previousBytes, 0.0) << "no previous volume was kept";
+        const SampleStats all = sampleStats(runs);
+        const double se = std::sqrt(all.stdError * all.stdError + combinedReference.stdError * combinedReference.stdError);
+        std::printf("[ stats    ] previousVolume %s: frames %u-%u mean %.5f +- %.5f vs PathTracer %.5f +- %.5f: bias %+.2f%% "
+                    "(z = %.2f); %.0f previous samples, %.0f bytes of last frame's volume kept\n",
+                    mode, kFirst, kAnimatedFrames - 1, all.mean, all.stdError, combinedReference.mean,
+                    combinedReference.stdError, 100.0 * (all.mean / combinedReference.mean - 1.0),
+                    (all.mean - combinedReference.mean) / se, temporalSamples, previousBytes);
+        for (uint32_t f = kFirst; f < kAnimatedFrames; ++f) {
+            const std::string what = std::string("previousVolume ") + mode + ", frame " + std::to_string(f);
+            if (exact) expectSameMean(sampleStats(perFrame[f]), reference[f - kFirst], what);
+            else {
+                const SampleStats a = sampleStats(perFrame[f]);
+                const SampleStats& b = reference[f - kFirst];
+                std::printf("[ stats    ] %s: ReSTIR %.5f +- %.5f, PathTracer %.5f +- %.5f, bias %+.2f%% (z = %.2f)\n",
+                            what.c_str(), a.mean, a.stdError, b.mean, b.stdError, 100.0 * (a.mean / b.mean - 1.0),
+                            (a.mean - b.mean) / std::sqrt(a.stdError * a.stdError + b.stdError * b.stdError));
+            }
+        }
+        if (exact) {
+            expectSameMean(all, combinedReference, "previousVolume exact, frames 2-5");
+            expectSameBlocks(blockStats(runImages), blockStats(referenceAverage), "previousVolume exact per block");
+        }
+    }
 }
 
 // A case where reuse must help (ALGORITHMS.md section 6): a volume lit by a small, bright quad light, where a

@@ -57,7 +57,8 @@ std::unique_ptr<Scene> loadGpuScene(const fs::path& file, uint32_t width, uint32
     return scene;
 }
 
-GraphRender renderGraph(Scene& scene, graph::RenderGraph& g, const std::string& output, uint32_t frames, uint32_t seed) {
+GraphRender renderGraph(Scene& scene, graph::RenderGraph& g, const std::string& output, uint32_t frames, uint32_t seed,
+                        const FrameTime& timeOf) {
     graph::GraphRunner runner(gpuDevice(), g);
     const uint32_t w = uint32_t(scene.camera().gpuData().resolution.x), h = uint32_t(scene.camera().gpuData().resolution.y);
     runner.setResolution(w, h);
@@ -65,7 +66,7 @@ GraphRender renderGraph(Scene& scene, graph::RenderGraph& g, const std::string& 
     runner.setSeed(seed);
     GraphRender r;
     for (uint32_t f = 0; f < frames; ++f) {
-        scene.gpu()->update(scene.update(0.0, f));
+        scene.gpu()->update(scene.update(timeOf ? timeOf(f) : 0.0, f));
         runner.renderFrame();
         r.frames.push_back(runner.readOutput(output));
     }
@@ -75,12 +76,12 @@ GraphRender renderGraph(Scene& scene, graph::RenderGraph& g, const std::string& 
     return r;
 }
 
-RenderResult renderPathTracer(Scene& scene, const Properties& props, uint32_t frames, uint32_t seed) {
+RenderResult renderPathTracer(Scene& scene, const Properties& props, uint32_t frames, uint32_t seed, double time) {
     passes::registerBuiltinPasses();
     graph::RenderGraph g("pathtracer_test");
     g.addPass("PT", "PathTracer", props);
     g.markOutput("PT.color");
-    GraphRender gr = renderGraph(scene, g, "PT.color", frames, seed);
+    GraphRender gr = renderGraph(scene, g, "PT.color", frames, seed, [time](uint32_t) { return time; });
     RenderResult r;
     r.frames = std::move(gr.frames);
     r.discardedPaths = gr.metrics["PT.discardedPaths"];

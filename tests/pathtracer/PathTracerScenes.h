@@ -39,16 +39,20 @@ struct RenderResult {
     double discardedPaths = 0, majorantViolations = 0;
     double truncatedPaths = 0;  // paths a safety limit or the driver's loop limit cut short (shaders/limits.glsl)
 };
-RenderResult renderPathTracer(Scene& scene, const Properties& props, uint32_t frames, uint32_t seed = 1);
+// `time`: the scene time of every frame (an animated scene held still).
+RenderResult renderPathTracer(Scene& scene, const Properties& props, uint32_t frames, uint32_t seed = 1, double time = 0.0);
 
-// Renders `frames` frames of any graph (static scene time 0) and returns every frame of `output`, every marked
-// output after the last frame, and the metrics of every pass after the last frame, as "<Pass>.<metric>".
+// Renders `frames` frames of any graph and returns every frame of `output`, every marked output after the last
+// frame, and the metrics of every pass after the last frame, as "<Pass>.<metric>". Frame f is rendered at scene
+// time timeOf(f) (no function: time 0, a static scene), so camera keyframes and volume sequences play.
 struct GraphRender {
     std::vector<Image> frames;
     std::map<std::string, Image> lastOutputs;
     std::map<std::string, double> metrics;
 };
-GraphRender renderGraph(Scene& scene, graph::RenderGraph& g, const std::string& output, uint32_t frames, uint32_t seed = 1);
+using FrameTime = std::function<double(uint32_t frame)>;
+GraphRender renderGraph(Scene& scene, graph::RenderGraph& g, const std::string& output, uint32_t frames, uint32_t seed = 1,
+                        const FrameTime& timeOf = {});
 
 // Calls fn for every shipped scene (scenes/*.json) the path sampler takes (one volume or none), loaded at
 // width x height, with a SCOPED_TRACE naming it.

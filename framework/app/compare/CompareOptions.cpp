@@ -29,6 +29,9 @@ void declareOptions(Cli& cli, CompareOptions& o) {
         .option("--cache", o.cacheDir, "DIR", "where auto references are cached (default <build>/reference-cache)")
         .option("--set", o.sets, "PASS.PROPERTY=VALUE",
                 "set a property in every method graph that has the pass (repeatable)")
+        .option("--reference-set", o.referenceSets, "PASS.PROPERTY=VALUE",
+                "set a property of the auto reference's graph, graphs/reference.json (repeatable; part of the "
+                "cache key): e.g. PathTracer.maxBounces=1 when the methods render fewer bounces than the scene")
         .option("--exposure", o.exposure, "STOPS",
                 "exposure of every PNG in the report (ACES tone curve, sRGB; default 0)")
         .option("--seed", o.seed, "N", "random seed of the methods (the reference uses another stream)")
@@ -52,6 +55,10 @@ std::vector<PropertyOverride> checkOptions(CompareOptions& o, const Cli& cli) {
     }
     std::vector<PropertyOverride> overrides;
     for (const auto& s : o.sets) overrides.push_back(parsePropertyOverride(s));
+    if (!o.referenceSets.empty() && o.reference != "auto")
+        fail("option --reference-set: only an auto reference has a graph to set (--reference is '", o.reference, "')");
+    o.referenceOverrides.clear();
+    for (const auto& s : o.referenceSets) o.referenceOverrides.push_back(parsePropertyOverride(s, "--reference-set"));
     return overrides;
 }
 

@@ -24,6 +24,8 @@ struct CompareOptions {
     uint32_t referenceSpp = 256;                  // paths per pixel of an auto reference
     std::string cacheDir;                         // where auto references are kept (default <build>/reference-cache)
     std::vector<std::string> sets;                // --set PASS.PROPERTY=VALUE (method graphs)
+    std::vector<std::string> referenceSets;       // --reference-set PASS.PROPERTY=VALUE (graphs/reference.json)
+    std::vector<PropertyOverride> referenceOverrides;  // parsed from referenceSets by checkOptions
     std::string outDir;
     uint32_t seed = 0;
     float exposure = 0.f;  // stops, for every PNG of the report (ACES tone curve, sRGB, as the ToneMapper)

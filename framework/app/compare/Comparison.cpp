@@ -23,6 +23,23 @@ std::vector<std::string> samplerPasses(graph::RenderGraph& g) {
     return names;
 }
 
+// What a reader of the numbers must know about a method on a scene: today, that the Baseline renders single
+// scattering only (issue 11) while the reference renders the scene's bounces.
+// `bounces`: the reference's bounce limit (a --reference-set maxBounces, else the scene's).
+std::vector<std::string> methodNotes(graph::RenderGraph& g, uint32_t bounces) {
+    std::vector<std::string> notes;
+    for (const auto& node : g.passes()) {
+        if (node.type != "GhostReSTIR-Initial") continue;
+        const Properties p = g.currentProperties(node);
+        if (p.get<std::string>("method", "ghost") != "baseline") continue;
+        if (bounces > 1)
+            notes.push_back("renders single scattering only (the Baseline's multiple scattering is not built yet); the "
+                            "reference renders up to " + std::to_string(bounces) +
+                            " bounces, so its error includes the missing multiply scattered light");
+    }
+    return notes;
+}
+
 std::string frameName(uint32_t f) {
     char buf[32];
     std::snprintf(buf, sizeof(buf), "frame_%03u.exr", f);
@@ -62,10 +79,19 @@ void Comparison::prepare() {
     desc.nameFilter = mOptions.deviceName;
     mDevice = gpu::Device::create(desc);
     std::fprintf(stderr, "ghost-compare: device %s\n", mDevice->info().name.c_str());
+    const fs::path referenceGraph = fs::path(GHOST_SOURCE_DIR) / "graphs/reference.json";
     if (mOptions.reference != "auto")
         loadReferenceFile(mOptions.reference, mOptions.res);
     else
-        graph::loadGraph(fs::path(GHOST_SOURCE_DIR) / "graphs/reference.json");
+        app::loadConfiguredGraph(referenceGraph, 0, mOptions.referenceOverrides);  // a --reference-set to no pass fails
+    // A method rendering other bounces than the reference measures missing light, not noise: say so.
+    bool methodBounces = false, referenceBounces = false;
+    for (const auto& ov : mOverrides) methodBounces |= ov.property == "maxBounces";
+    for (const auto& ov : mOptions.referenceOverrides) referenceBounces |= ov.property == "maxBounces";
+    if (methodBounces && !referenceBounces && mOptions.reference == "auto")
+        std::fprintf(stderr,
+                     "ghost-compare: warning: --set changes maxBounces of a method but the reference renders the "
+                     "scene's (add --reference-set PathTracer.maxBounces=N to match)\n");
     // Compiling every graph on every scene builds the passes: a property a pass refuses fails here.
     for (const auto& file : mOptions.scenes) {
         auto scene = app::loadSceneOnDevice(mDevice, file, &mOptions.res);
@@ -75,6 +101,13 @@ void Comparison::prepare() {
             runner.setResolution(mOptions.res.width, mOptions.res.height);
             runner.setScene(scene.get());
             measuredOutput(runner.compile(), g);
+        }
+        if (mOptions.reference == "auto" && !mOptions.referenceOverrides.empty()) {
+            graph::RenderGraph g = app::loadConfiguredGraph(referenceGraph, 0, mOptions.referenceOverrides);
+            graph::GraphRunner runner(mDevice, g);  // a --reference-set value the pass refuses fails here
+            runner.setResolution(mOptions.res.width, mOptions.res.height);
+            runner.setScene(scene.get());
+            runner.compile();
         }
     }
     mEvaluator = std::make_unique<Evaluator>(mDevice, mOptions.res, mOptions.exposure);
@@ -121,6 +154,11 @@ MethodResult Comparison::renderMethod(SceneResult& sr, Scene& scene, const Metho
     mr.graphFile = m.file.string();
     mr.spp = spp;
     graph::RenderGraph g = methodGraph(m, spp);
+    uint32_t referenceBounces = scene.desc().render.maxBounces;
+    for (const auto& ov : mOptions.referenceOverrides)
+        if (ov.property == "maxBounces" && ov.value.is_number_unsigned()) referenceBounces = ov.value.get<uint32_t>();
+    mr.notes = methodNotes(g, referenceBounces);
+    for (const std::string& note : mr.notes) std::fprintf(stderr, "  %s/%s: note: %s\n", sr.name.c_str(), m.name.c_str(), note.c_str());
     GraphRunRequest req;
     req.times = sr.times;
     req.seed = mOptions.seed;
@@ -163,6 +201,7 @@ std::vector<SceneResult> Comparison::run() {
     rs.spp = mOptions.referenceSpp;
     rs.seed = mOptions.seed + 1000003;  // independent of the methods' streams
     rs.res = mOptions.res;
+    rs.overrides = mOptions.referenceOverrides;
     for (size_t si = 0; si < mOptions.scenes.size(); ++si) {
         const std::string& file = mOptions.scenes[si];
         SceneResult sr;

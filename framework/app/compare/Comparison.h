@@ -34,6 +34,7 @@ struct MethodResult {
     double medianGpuMs = 0, medianWallMs = 0, meanMape = 0, meanRelMse = 0;
     std::map<std::string, double> passMedianMs;
     std::map<std::string, double> metrics;    // the passes' own metrics after the last frame
+    std::vector<std::string> notes;           // what a reader must know (e.g. fewer bounces than the reference)
     Evaluation last;                          // the last frame's measurement and images
     std::vector<std::filesystem::path> exrs;  // per frame, relative to the output folder
 };

@@ -1,6 +1,8 @@
 #include "Reference.h"
 
+#include <algorithm>
 #include <cstdio>
+#include <map>
 #include <nlohmann/json.hpp>
 
 #include "GraphRun.h"
@@ -8,18 +10,42 @@
 #include "core/Error.h"
 #include "core/File.h"
 #include "core/Hash.h"
+#include "graph/GraphFile.h"
 
 namespace ghost::compare {
 
 namespace fs = std::filesystem;
 
+const std::string& ReferenceCache::codeHash(const fs::path& graphFile) {
+    static std::map<std::string, std::string> hashes;
+    std::string& hash = hashes[graphFile.string()];
+    if (!hash.empty()) return hash;
+    const fs::path source(GHOST_SOURCE_DIR);
+    std::vector<fs::path> dirs = {source / "shaders"};
+    const graph::RenderGraph g = graph::loadGraph(graphFile);
+    for (const auto& node : g.passes()) dirs.push_back(source / "passes" / node.type);
+    std::vector<fs::path> files;
+    for (const fs::path& dir : dirs) {
+        if (!fs::is_directory(dir)) continue;
+        for (const auto& e : fs::recursive_directory_iterator(dir))
+            if (e.is_regular_file()) files.push_back(e.path());
+    }
+    std::sort(files.begin(), files.end());
+    files.erase(std::unique(files.begin(), files.end()), files.end());
+    Hasher h;
+    for (const fs::path& f : files) h.add(fs::relative(f, source).generic_string()).add(readTextFile(f));
+    return hash = h.hex();
+}
+
 std::string ReferenceCache::key(const std::string& sceneHash, const ReferenceSettings& s, double time) {
     char timeText[32];
     std::snprintf(timeText, sizeof(timeText), "%.6f", time);
     Hasher h;
-    h.add(std::string_view("ghost-compare reference v1"));
+    h.add(std::string_view("ghost-compare reference v2"));
     h.add(sceneHash).add(readTextFile(s.graphFile)).add(uint64_t(s.spp)).add(uint64_t(s.seed));
     h.add(uint64_t(s.res.width)).add(uint64_t(s.res.height)).add(std::string_view(timeText));
+    for (const PropertyOverride& o : s.overrides) h.add(o.pass).add(o.property).add(o.value.dump());
+    h.add(codeHash(s.graphFile));
     return h.hex();
 }
 
@@ -49,6 +75,11 @@ Reference ReferenceCache::get(const gpu::DevicePtr& device, Scene& scene, const 
                            {"spp", ref.spp},
                            {"resolution", {settings.res.width, settings.res.height}},
                            {"graph", settings.graphFile.string()},
+                           {"set", [&] {
+                                std::vector<std::string> sets;
+                                for (const auto& o : settings.overrides) sets.push_back(o.option);
+                                return sets;
+                            }()},
                            {"seed", settings.seed}};
     writeTextFile(meta, info.dump(2) + "\n");
     return ref;
@@ -56,7 +87,7 @@ Reference ReferenceCache::get(const gpu::DevicePtr& device, Scene& scene, const 
 
 Image renderReference(const gpu::DevicePtr& device, Scene& scene, const ReferenceSettings& settings, double time,
                       const std::string& label, uint32_t& spp) {
-    graph::RenderGraph graph = app::loadConfiguredGraph(settings.graphFile, 0, {});
+    graph::RenderGraph graph = app::loadConfiguredGraph(settings.graphFile, 0, settings.overrides);
     // The graph's own paths per pixel per frame (fewer when fewer are asked for), over as many frames as needed.
     uint32_t perFrame = 0;
     for (const auto& node : graph.passes()) {

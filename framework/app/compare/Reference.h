@@ -1,7 +1,10 @@
 // Reference: the converged image a method's frame is measured against. `auto` renders graphs/reference.json at
 // the frame's scene time to a stated number of paths per pixel, and keeps it in a cache keyed by a hash of
-// the scene file and every asset it reads, the resolution, the time, the reference graph file's content, the
-// path count and the seed: a changed asset or setting renders anew. Otherwise an EXR given on the command line
+// the scene file and every asset it reads, the resolution, the time, the reference graph file's content and its
+// --reference-set overrides, the path count, the seed, and the source of the code that renders it (every file
+// under shaders/ and under passes/<Type>/ of each pass type in the reference graph): a changed asset, setting or
+// kernel renders anew. (Host code elsewhere, e.g. scene loading, is not in the key: clear the cache after such
+// changes.) Otherwise an EXR given on the command line
 // is the reference of every frame.
 #pragma once
 
@@ -11,6 +14,7 @@
 
 #include "core/Cli.h"
 #include "core/Image.h"
+#include "core/PropertyOverride.h"
 #include "gpu/Gpu.h"
 #include "scene/Scene.h"
 
@@ -18,6 +22,7 @@ namespace ghost::compare {
 
 struct ReferenceSettings {
     std::filesystem::path graphFile;  // graphs/reference.json
+    std::vector<PropertyOverride> overrides;  // --reference-set
     uint32_t spp = 256;               // paths per pixel asked for
     uint32_t seed = 0;
     Resolution res;
@@ -37,6 +42,8 @@ public:
     explicit ReferenceCache(std::filesystem::path dir) : mDir(std::move(dir)) {}
     // The key of a reference of a scene (its content hash, SceneAssets.h) at a time.
     static std::string key(const std::string& sceneHash, const ReferenceSettings& settings, double time);
+    // A hash of the source files that render the reference graph (see above), computed once per process.
+    static const std::string& codeHash(const std::filesystem::path& graphFile);
     // The cached reference of `key`, or one rendered now and stored.
     Reference get(const gpu::DevicePtr& device, Scene& scene, const ReferenceSettings& settings,
                   const std::string& sceneHash, double time, const std::string& label);

@@ -139,6 +139,8 @@ void writeScene(std::ostringstream& os, const fs::path& dir, const SceneResult& 
        << (s.references.front().spp ? std::to_string(s.references.front().spp) + " paths per pixel" : "given EXR");
     if (!s.equalTime.matched.empty()) os << "; equal time: " << escape(equalTimeSentence(s));
     os << "</p>\n";
+    for (const auto& m : s.methods)
+        for (const auto& note : m.notes) os << "<p class=\"note\"><b>" << escape(m.name) << "</b>: " << escape(note) << "</p>\n";
     writeTable(os, s);
 
     // Image grid: every method, then the reference, with their crops; the last frame.

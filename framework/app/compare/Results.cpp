@@ -80,7 +80,8 @@ nlohmann::json resultsJson(const CompareOptions& o, const RunInfo& info, const s
                                  {"gpu_ms_median", m.medianGpuMs},
                                  {"wall_ms_median", m.medianWallMs},
                                  {"pass_gpu_ms_median", m.passMedianMs},
-                                 {"metrics", m.metrics}};
+                                 {"metrics", m.metrics},
+                                 {"notes", m.notes}};
             if (m.spp) jm["spp"] = m.spp;
             jm["frames"] = nlohmann::json::array();
             for (size_t f = 0; f < m.frames.size(); ++f) {
@@ -123,7 +124,7 @@ std::string summaryTable(const std::vector<SceneResult>& scenes, const std::stri
         for (size_t i = 0; i < s.methods.size(); ++i) {
             const auto& m = s.methods[i];
             auto mark = [&](size_t best, const std::string& text) { return i == best ? marker + text + marker : text; };
-            os << "| " << s.name << " | " << m.name << " | " << sppText(m) << " | "
+            os << "| " << s.name << " | " << m.name << (m.notes.empty() ? "" : " (note)") << " | " << sppText(m) << " | "
                << mark(bMape, fmt("%.4f", m.meanMape)) << " | " << mark(bRel, fmt("%.4f", m.meanRelMse)) << " | "
                << mark(bMs, fmt("%.2f", m.medianGpuMs)) << " |\n";
         }
@@ -162,6 +163,8 @@ std::string reportMarkdown(const CompareOptions& o, const RunInfo& info, const s
             os << "- reference at t = " << fmt("%.3f", r.time) << " s: " << (r.spp ? std::to_string(r.spp) : "?")
                << " paths per pixel" << (r.cached ? " (cached)" : "") << "\n";
         if (!s.equalTime.matched.empty()) os << "- equal time: " << equalTimeSentence(s) << "\n";
+        for (const auto& m : s.methods)
+            for (const auto& note : m.notes) os << "- **" << m.name << "**: " << note << "\n";
         os << "\n![MAPE per frame](" << s.name << "/mape_per_frame.png) ![MAPE vs time](" << s.name
            << "/mape_vs_time.png)\n\n";
     }

@@ -1,0 +1,158 @@
+// ghost-bench-restir: per-pass GPU time of the three methods side by side in one run (ALGORITHMS.md section 5:
+// where the paper says the difference shows). For every scene and graph (default: ghost_restir, baseline,
+// null_scattering on cloud, explosion, plume, street_smoke, cloud_128, cloud_512) it renders `--frames` frames
+// at `--res` (default 256x144) after the first frame (kernel compilation and history build-up), and prints
+// the median GPU ms of every pass and of the frame, then the ratios measured in this run: Ghost / Baseline per
+// scene, and per method the 512^3 cloud over the 128^3 one (the same cloud at 64x the voxels: null-scattering
+// cost should stay nearly flat, the Baseline's regular tracking should grow). Frames render at time 0 (the
+// scene's first frame) unless --fps is given. Not run by CI.
+//
+//   ghost-bench-restir [--res 256x144] [--frames 8] [--scenes a,b] [--graphs a,b] [--json FILE] [--device NAME]
+#include <algorithm>
+#include <cstdio>
+#include <filesystem>
+#include <map>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "GraphRun.h"
+#include "PassLibrary.h"
+#include "app/common/RenderSetup.h"
+#include "core/Cli.h"
+#include "core/Error.h"
+#include "core/File.h"
+#include "graph/GraphFile.h"
+
+using namespace ghost;
+namespace fs = std::filesystem;
+
+namespace {
+
+std::vector<std::string> splitList(const std::string& s) {
+    std::vector<std::string> out;
+    std::istringstream in(s);
+    for (std::string item; std::getline(in, item, ',');)
+        if (!item.empty()) out.push_back(item);
+    return out;
+}
+
+std::string oneDecimal(double v) {
+    char buf[32];
+    std::snprintf(buf, sizeof(buf), "%.1f", v);
+    return buf;
+}
+
+struct Run {
+    double frameMs = 0;
+    std::vector<std::pair<std::string, double>> passMs;  // in graph order
+};
+
+Run benchGraph(const gpu::DevicePtr& device, const fs::path& sceneFile, const fs::path& graphFile, Resolution res,
+               uint32_t frames, float fps) {
+    auto scene = app::loadSceneOnDevice(device, sceneFile, &res);
+    graph::RenderGraph g = graph::loadGraph(graphFile);
+    compare::GraphRunRequest req;
+    for (uint32_t f = 0; f <= frames; ++f) req.times.push_back(fps > 0.f ? double(f) / double(fps) : 0.0);
+    req.readEveryFrame = false;
+    req.label = sceneFile.stem().string() + "/" + graphFile.stem().string();
+    const auto r = compare::runGraph(device, *scene, g, res, req);
+    Run run;
+    run.frameMs = compare::medianGpuMs(r.timings);  // leaves the first frame out
+    for (const auto& node : g.passes())
+        if (r.timings.front().passMs.count(node.name))
+            run.passMs.emplace_back(node.name, compare::medianPassMs(r.timings, node.name));
+    return run;
+}
+
+int run(int argc, char** argv) {
+    Resolution res{256, 144};
+    uint32_t frames = 8;
+    float fps = 0.f;
+    std::string scenes = "cloud,explosion,plume,street_smoke,cloud_128,cloud_512";
+    std::string graphs = "ghost_restir,baseline,null_scattering";
+    std::string jsonFile, deviceName;
+    Cli cli("ghost-bench-restir", "Per-pass GPU time of Ghost ReSTIR, the Baseline and Null-Scattering, side by side.");
+    cli.option("--res", res, "WxH", "resolution (default 256x144)")
+        .option("--frames", frames, "N", "frames measured after the first (default 8)")
+        .option("--fps", fps, "N", "frame f at scene time f / fps (default: every frame at time 0)")
+        .option("--scenes", scenes, "A,B", "scene names in scenes/ (default " + scenes + ")")
+        .option("--graphs", graphs, "A,B", "graph names in graphs/ (default " + graphs + ")")
+        .option("--json", jsonFile, "FILE", "also write the figures as JSON")
+        .option("--device", deviceName, "NAME", "the device whose name contains NAME");
+    if (!cli.parse(argc, argv)) return 0;
+    if (frames == 0) fail("option --frames: expected a positive integer, got 0");
+    const fs::path source(GHOST_SOURCE_DIR);
+    std::vector<fs::path> sceneFiles, graphFiles;
+    for (const auto& s : splitList(scenes)) {
+        sceneFiles.push_back(source / "scenes" / (s + ".json"));
+        if (!fs::is_regular_file(sceneFiles.back()))
+            fail("option --scenes: no scene '", s, "' (", sceneFiles.back().string(), " not found)");
+    }
+    for (const auto& g : splitList(graphs)) {
+        graphFiles.push_back(source / "graphs" / (g + ".json"));
+        if (!fs::is_regular_file(graphFiles.back()))
+            fail("option --graphs: no graph '", g, "' (", graphFiles.back().string(), " not found)");
+    }
+    if (sceneFiles.empty() || graphFiles.empty()) fail("options --scenes and --graphs: expected at least one name each");
+
+    gpu::DeviceDesc desc;
+    desc.nameFilter = deviceName;
+    gpu::DevicePtr device = gpu::Device::create(desc);
+    passes::registerBuiltinPasses();
+    std::printf("device: %s (%s %s); %ux%u, median of %u frames after the first, GPU ms\n\n", device->info().name.c_str(),
+                device->info().driverName.c_str(), device->info().driverInfo.c_str(), res.width, res.height, frames);
+
+    std::map<std::string, std::map<std::string, Run>> results;  // scene -> graph -> run
+    nlohmann::json json = {{"device", device->info().name}, {"resolution", {res.width, res.height}}, {"frames", frames}};
+    std::printf("| scene | graph | frame | passes |\n|---|---|---|---|\n");
+    for (const fs::path& sf : sceneFiles)
+        for (const fs::path& gf : graphFiles) {
+            const std::string scene = sf.stem().string(), graph = gf.stem().string();
+            try {
+                Run r = benchGraph(device, sf, gf, res, frames, fps);
+                std::string passes;
+                nlohmann::json jp = nlohmann::json::object();
+                for (const auto& [name, ms] : r.passMs) {
+                    passes += (passes.empty() ? "" : ", ") + name + " " + oneDecimal(ms);
+                    jp[name] = ms;
+                }
+                std::printf("| %s | %s | %.1f | %s |\n", scene.c_str(), graph.c_str(), r.frameMs, passes.c_str());
+                json["runs"].push_back({{"scene", scene}, {"graph", graph}, {"frame_ms", r.frameMs}, {"pass_ms", jp}});
+                results[scene][graph] = r;
+            } catch (const Error& e) {
+                std::printf("| %s | %s | failed: %s | |\n", scene.c_str(), graph.c_str(), e.what());
+            }
+            std::fflush(stdout);
+        }
+
+    auto have = [&](const std::string& s, const std::string& g) { return results.count(s) && results[s].count(g); };
+    std::printf("\n| scene | Ghost ms | Baseline ms | Ghost / Baseline |\n|---|---|---|---|\n");
+    for (const auto& [scene, byGraph] : results)
+        if (have(scene, "ghost_restir") && have(scene, "baseline")) {
+            const double a = results[scene]["ghost_restir"].frameMs, b = results[scene]["baseline"].frameMs;
+            std::printf("| %s | %.1f | %.1f | %.2fx |\n", scene.c_str(), a, b, a / b);
+        }
+    std::printf("\n| graph | cloud_128 ms | cloud_512 ms | 512 / 128 |\n|---|---|---|---|\n");
+    for (const fs::path& gf : graphFiles) {
+        const std::string graph = gf.stem().string();
+        if (!have("cloud_128", graph) || !have("cloud_512", graph)) continue;
+        const double a = results["cloud_128"][graph].frameMs, b = results["cloud_512"][graph].frameMs;
+        std::printf("| %s | %.1f | %.1f | %.2fx |\n", graph.c_str(), a, b, b / a);
+    }
+    if (!jsonFile.empty()) writeTextFile(jsonFile, json.dump(2) + "\n");
+    return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    try {
+        return run(argc, argv);
+    } catch (const std::exception& e) {
+        std::fprintf(stderr, "ghost-bench-restir: %s\n", e.what());
+        return 1;
+    }
+}
