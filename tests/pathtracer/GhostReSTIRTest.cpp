@@ -1,6 +1,6 @@
 // GhostReSTIRTest: Ghost ReSTIR (passes/GhostReSTIR) is right (ALGORITHMS.md section 6):
-// - unbiased: the image mean of spatial-only reuse, and of temporal + spatial reuse on a static scene, equals the
-//   Null-Scattering PathTracer's mean on a heterogeneous anisotropic medium under a quad light and under a sky,
+// - unbiased: the image mean of Initial alone, of spatial-only reuse, and of temporal + spatial reuse on a static
+//   scene, equals the Null-Scattering PathTracer's mean on a heterogeneous anisotropic medium under a quad light and under a sky,
 //   per 4x4 block too; and under camera motion with a medium that changes every frame, against the PathTracer at
 //   each frame's time;
 // - a partition of unity: the resampling MIS weights (shaders/restir/ResamplingMis.glsl) of all techniques sum to
@@ -53,21 +53,23 @@ const char* kQuadLight =
 // moves too (about one pixel per frame at 16x16). Frame f is shown at time (f + 0.5) / 24.
 constexpr uint32_t kAnimatedFrames = 6;
 double animatedTime(uint32_t f) { return (double(f) + 0.5) / 24.0; }
-std::string animatedScene() {
+std::string animatedScene(bool cameraMoves = true, bool mediumMoves = true) {
     for (uint32_t f = 0; f < kAnimatedFrames; ++f) {
         char name[64];
-        std::snprintf(name, sizeof(name), "restir_anim_%04u.vdb", f);
-        writeVdb(name, {"density"}, 16, [f](const std::string&, int i, int j, int k) {
-            const float dx = float(i) - 5.0f - float(f), dy = float(j) - 7.5f, dz = float(k) - 7.5f;
+        std::snprintf(name, sizeof(name), "restir_anim%d_%04u.vdb", int(mediumMoves), f);
+        const uint32_t shift = mediumMoves ? f : 0u;
+        writeVdb(name, {"density"}, 16, [shift](const std::string&, int i, int j, int k) {
+            const float dx = float(i) - 5.0f - float(shift), dy = float(j) - 7.5f, dz = float(k) - 7.5f;
             if (dx * dx + dy * dy + dz * dz > 5.5f * 5.5f) return 0.0f;
-            return 0.5f + 0.45f * std::sin(0.7f * float(i) + 0.4f * float(f)) * std::cos(0.5f * float(j)) *
+            return 0.5f + 0.45f * std::sin(0.7f * float(i) + 0.4f * float(shift)) * std::cos(0.5f * float(j)) *
                               std::sin(0.9f * float(k) + 0.3f);
         });
     }
-    const std::string pattern = (testFolder() / "restir_anim_####.vdb").string();
+    const std::string pattern = (testFolder() / ("restir_anim" + std::to_string(int(mediumMoves)) + "_####.vdb")).string();
+    const std::string end = cameraMoves ? "[0.5, 0.45, 2.5], \"target\": [0.05, 0.0, 0.0]" : "[0.0, 0.3, 2.6], \"target\": [0.0, 0.0, 0.0]";
     return "{\"camera\": {\"position\": [0.0, 0.3, 2.6], \"target\": [0.0, 0.0, 0.0], \"fovY\": 28,\n"
            "  \"keyframes\": [{\"time\": 0.0, \"position\": [0.0, 0.3, 2.6], \"target\": [0.0, 0.0, 0.0]},\n"
-           "                {\"time\": 0.25, \"position\": [0.5, 0.45, 2.5], \"target\": [0.05, 0.0, 0.0]}]},\n"
+           "                {\"time\": 0.25, \"position\": " + end + "}]},\n"
            "\"volumes\": [{\"name\": \"blob\", \"file\": \"" + pattern +
            "\", \"firstFrame\": 0, \"lastFrame\": " + std::to_string(kAnimatedFrames - 1) +
            ", \"fps\": 24, \"loop\": false, \"transform\": {\"scale\": 0.0625, \"translate\": [-0.46875, -0.46875, -0.46875]},"
@@ -232,6 +234,28 @@ TEST_F(GhostReSTIRTest, ResamplingWeightsAreAPartitionOfUnity) {
     EXPECT_LT(worst[1], 1e-5);
 }
 
+// Initial alone (no reuse: RIS over one path's events, W = wSum / p_hat): every frame is an independent estimate;
+// its mean and every 4x4 block match the PathTracer's, under a quad light and under a sky.
+TEST_F(GhostReSTIRTest, InitialAloneIsUnbiased) {
+    struct Case {
+        const char* name;
+        std::string lighting;
+    } cases[] = {{"quad light", kQuadLight}, {"sky", R"("environment": {"color": [0.6, 0.7, 1.0]})"}};
+    for (const Case& c : cases) {
+        SCOPED_TRACE(c.name);
+        auto scene = loadGpuScene(writeScene(std::string("restir_initial_") + c.name[0] + ".json", restirScene(c.lighting)), kRes, kRes);
+        const PathTracerRun reference = pathTracerRun(*scene, 96);
+        graph::RenderGraph g = ghostGraph(false, false, false);
+        GraphRender r = renderGraph(*scene, g, "Shade.color", 192, 11);
+        expectNoTrouble(r.metrics);
+        EXPECT_EQ(r.metrics["Spatial.neighbourShifts"], 0.0) << "spatial reuse was meant to be off";
+        std::vector<double> means;
+        for (const Image& img : r.frames) means.push_back(imageMean(img));
+        expectSameMean(sampleStats(means), reference.mean, std::string("Initial alone, ") + c.name);
+        expectSameBlocks(blockStats(r.frames), reference.blocks, std::string("Initial alone per block, ") + c.name);
+    }
+}
+
 // Spatial reuse only: every frame is an independent estimate of the image.
 TEST_F(GhostReSTIRTest, SpatialReuseIsUnbiased) {
     struct Case {
@@ -294,12 +318,14 @@ TEST_F(GhostReSTIRTest, TemporalAndSpatialReuseIsUnbiasedOnAStaticScene) {
 }
 
 // Temporal + spatial reuse while the camera moves and the medium changes every frame (animatedScene: voxels fill
-// and empty). Reference: the PathTracer at each frame's time (24 frames of 8 spp each). With previousVolume: exact
+// and empty). Reference: the PathTracer at each frame's time (48 frames of 8 spp each). The per-run means are
+// heavy-tailed (rare bright samples with large W), so a run's mean is more often below the true mean than above
+// and the standard errors are rough; 4 se is a loose bound here. With previousVolume: exact
 // (the default: the previous domain is evaluated with last frame's volume, SceneGpu::bindPrevious) the estimate
 // is unbiased: over 24 runs, the mean of frames 2-5 and each of those frames agree with the reference within 4 se
 // (plus 1e-3), and every 4x4 block of the runs' average image of frames 2-5 within 4.5 se. previousVolume:
-// current (this frame's volume stands in for last frame's, the paper's open option) is measured and printed, not
-// asserted: its MIS weights are a partition of unity but can give the previous frame weight for paths it could
+// current (this frame's volume stands in for last frame's, the paper's open option) is measured over the first 12
+// seeds and printed, not asserted: its MIS weights are a partition of unity but can give the previous frame weight for paths it could
 // not produce (Temporal.comp).
 TEST_F(GhostReSTIRTest, TemporalReuseIsUnbiasedUnderCameraMotionAndAChangingMedium) {
     auto scene = loadGpuScene(writeScene("restir_motion.json", animatedScene()), kRes, kRes);
@@ -309,7 +335,7 @@ TEST_F(GhostReSTIRTest, TemporalReuseIsUnbiasedUnderCameraMotionAndAChangingMedi
     std::vector<Image> referenceAverage;
     for (uint32_t f = kFirst; f < kAnimatedFrames; ++f) {
         std::vector<Image> images;
-        reference.push_back(pathTracerRun(*scene, 24, animatedTime(f), &images).mean);
+        reference.push_back(pathTracerRun(*scene, 48, animatedTime(f), &images).mean);
         if (referenceAverage.empty()) referenceAverage = images;
         else
             for (size_t j = 0; j < images.size(); ++j)
@@ -326,6 +352,7 @@ TEST_F(GhostReSTIRTest, TemporalReuseIsUnbiasedUnderCameraMotionAndAChangingMedi
     combinedReference.stdError = std::sqrt(combinedReference.stdError);
     combinedReference.n = reference[0].n;
 
+    std::vector<double> exactRuns;  // per seed, for the paired difference of the two modes (same seeds)
     for (const char* mode : {"exact", "current"}) {
         SCOPED_TRACE(mode);
         const bool exact = std::string(mode) == "exact";
@@ -333,7 +360,9 @@ TEST_F(GhostReSTIRTest, TemporalReuseIsUnbiasedUnderCameraMotionAndAChangingMedi
         std::vector<double> runs;
         std::vector<Image> runImages;
         double temporalSamples = 0, changedFrames = 0, previousBytes = 0;
-        for (uint32_t seed = 0; seed < kRuns; ++seed) {
+        // current is a measurement: half the runs, the first seeds of exact's, for the paired difference.
+        const uint32_t runCount = exact ? kRuns : kRuns / 2;
+        for (uint32_t seed = 0; seed < runCount; ++seed) {
             graph::RenderGraph g = ghostGraph(true, true, false, "hybrid", mode);
             GraphRender r = renderGraph(*scene, g, "Shade.color", kAnimatedFrames, 300 + seed, animatedTime);
             expectNoTrouble(r.metrics);
@@ -345,7 +374,7 @@ TEST_F(GhostReSTIRTest, TemporalReuseIsUnbiasedUnderCameraMotionAndAChangingMedi
             runs.push_back(imageMean(runImages.back()));
         }
         EXPECT_GT(temporalSamples, 0.0);
-        EXPECT_GE(changedFrames, double(kRuns * (kAnimatedFrames - 1))) << "the medium did not change every frame";
+        EXPECT_GE(changedFrames, double(runCount * (kAnimatedFrames - 1))) << "the medium did not change every frame";
         EXPECT_GT(previousBytes, 0.0) << "no previous volume was kept";
         const SampleStats all = sampleStats(runs);
         const double se = std::sqrt(all.stdError * all.stdError + combinedReference.stdError * combinedReference.stdError);
@@ -368,6 +397,17 @@ TEST_F(GhostReSTIRTest, TemporalReuseIsUnbiasedUnderCameraMotionAndAChangingMedi
         if (exact) {
             expectSameMean(all, combinedReference, "previousVolume exact, frames 2-5");
             expectSameBlocks(blockStats(runImages), blockStats(referenceAverage), "previousVolume exact per block");
+            exactRuns = runs;
+        } else {
+            // Both modes draw the same canonical samples (same seeds): their paired difference shows what evaluating
+            // the previous domain with this frame's volume changes, with less noise than either against the reference.
+            std::vector<double> d;
+            for (size_t i = 0; i < runs.size() && i < exactRuns.size(); ++i) d.push_back(runs[i] - exactRuns[i]);
+            const SampleStats ds = sampleStats(d);
+            std::printf("[ stats    ] previousVolume current - exact, paired over %zu seeds, frames %u-%u: %+.5f +- %.5f "
+                        "(%+.2f%% of the reference, z = %.2f)\n",
+                        d.size(), kFirst, kAnimatedFrames - 1, ds.mean, ds.stdError, 100.0 * ds.mean / combinedReference.mean,
+                        ds.stdError > 0 ? ds.mean / ds.stdError : 0.0);
         }
     }
 }
@@ -443,3 +483,4 @@ TEST_F(GhostReSTIRTest, StoredTargetsMatchReplayOnShippedScenes) {
         expectFiniteAndLit(r.frames);
     });
 }
+
