@@ -2,10 +2,78 @@
 #include "core/JsonReader.h"
 
 #include <cmath>
+#include <string>
+#include <vector>
 
 #include "core/Error.h"
 
 namespace ghost {
+
+namespace {
+
+// SAX events that only track the key path of the value being read; parse_error records it.
+struct PathTracker {
+    struct Frame {
+        bool array = false;
+        size_t index = 0;
+        std::string key;
+    };
+    std::vector<Frame> stack;
+    std::string errorPath, errorToken, errorMessage;
+
+    std::string path() const {
+        std::string p;
+        for (const Frame& f : stack) {
+            if (f.array) p += "[" + std::to_string(f.index) + "]";
+            else if (!f.key.empty()) p += (p.empty() ? "" : ".") + f.key;
+        }
+        return p.empty() ? "top level" : p;
+    }
+    bool value() {
+        if (!stack.empty() && stack.back().array) ++stack.back().index;
+        return true;
+    }
+    bool null() { return value(); }
+    bool boolean(bool) { return value(); }
+    bool number_integer(nlohmann::json::number_integer_t) { return value(); }
+    bool number_unsigned(nlohmann::json::number_unsigned_t) { return value(); }
+    bool number_float(nlohmann::json::number_float_t, const std::string&) { return value(); }
+    bool string(std::string&) { return value(); }
+    bool binary(nlohmann::json::binary_t&) { return value(); }
+    bool start_object(std::size_t) {
+        stack.push_back({false, 0, ""});
+        return true;
+    }
+    bool key(std::string& k) {
+        stack.back().key = k;
+        return true;
+    }
+    bool end_object() {
+        stack.pop_back();
+        return value();
+    }
+    bool start_array(std::size_t) {
+        stack.push_back({true, 0, ""});
+        return true;
+    }
+    bool end_array() {
+        stack.pop_back();
+        return value();
+    }
+    bool parse_error(std::size_t, const std::string& token, const nlohmann::detail::exception& e) {
+        errorPath = path(), errorToken = token, errorMessage = e.what();
+        return false;
+    }
+};
+
+}  // namespace
+
+std::string describeJsonOutOfRange(const std::string& text) {
+    PathTracker t;
+    nlohmann::json::sax_parse(text, &t);
+    if (t.errorPath.empty()) return "a number is out of range";
+    return t.errorPath + ": the number '" + t.errorToken + "' is out of range (a double holds at most about 1.8e308)";
+}
 
 JsonReader::JsonReader(const nlohmann::json& object, std::string context, std::string path)
     : mObject(object), mContext(std::move(context)), mPath(std::move(path)) {

@@ -13,6 +13,12 @@
 
 namespace ghost {
 
+// nlohmann's parser throws json::out_of_range (not parse_error) for a number too large for a double, such as
+// 1e400, and says nothing of where. This re-reads `text` and describes it with its key path:
+// "camera.fovY: the number '1e400' is out of range (a double holds at most about 1.8e308)". Loaders catch
+// json::out_of_range and fail with their file's context and this.
+std::string describeJsonOutOfRange(const std::string& text);
+
 class JsonReader {
 public:
     // `context` names the file ("scene 'scenes/cloud.json'"); `path` is this object's key path ("" at the root).

@@ -20,6 +20,8 @@ PropertyOverride parsePropertyOverride(const std::string& text, const std::strin
     if (value.empty()) fail("option ", o.option, ": expected a value after '=' (JSON, or a bare word)");
     try {
         o.value = nlohmann::json::parse(value);
+    } catch (const nlohmann::json::out_of_range&) {
+        fail("option ", o.option, ": the number '", value, "' is out of range (a double holds at most about 1.8e308)");
     } catch (const nlohmann::json::parse_error& e) {
         // Text that starts like a JSON array, object or string must be one; anything else is a bare word.
         if (value.front() == '[' || value.front() == '{' || value.front() == '"')

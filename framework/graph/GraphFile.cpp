@@ -53,6 +53,8 @@ RenderGraph loadGraph(const fs::path& path) {
         j = json::parse(readTextFile(path));
     } catch (const json::parse_error& e) {
         fail("graph '", path.string(), "': invalid JSON: ", e.what());
+    } catch (const json::out_of_range&) {
+        fail("graph '", path.string(), "': ", describeJsonOutOfRange(readTextFile(path)));
     }
     return graphFromJson(j, path.string());
 }

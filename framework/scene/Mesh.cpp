@@ -8,6 +8,7 @@
 
 #include "core/Error.h"
 #include "core/File.h"
+#include "core/JsonReader.h"
 #include "core/Log.h"
 #include "scene/TinyGltf.h"
 
@@ -51,6 +52,8 @@ void checkExternalBuffers(const fs::path& path, const std::string& pre) {
         j = nlohmann::json::parse(readTextFile(path));
     } catch (const nlohmann::json::parse_error& e) {
         fail(pre, "glTF '", path.string(), "': not valid JSON (", e.what(), ")");
+    } catch (const nlohmann::json::out_of_range&) {
+        fail(pre, "glTF '", path.string(), "': ", describeJsonOutOfRange(readTextFile(path)));
     }
     if (!j.is_object() || !j.contains("buffers") || !j["buffers"].is_array()) return;
     for (size_t i = 0; i < j["buffers"].size(); ++i) {

@@ -250,6 +250,8 @@ SceneDesc parseSceneJson(const std::string& text, const fs::path& path, const Sc
         j = nlohmann::json::parse(text);
     } catch (const nlohmann::json::parse_error& e) {
         fail(context, ": not valid JSON (", e.what(), ")");
+    } catch (const nlohmann::json::out_of_range&) {
+        fail(context, ": ", describeJsonOutOfRange(text));
     }
     Parser p;
     p.baseDir = path.has_parent_path() ? path.parent_path() : fs::path(".");

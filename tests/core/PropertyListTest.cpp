@@ -211,4 +211,5 @@ TEST(PropertyOverride, BadTextNamesTheOption) {
         EXPECT_NE(error(t).find("PASS.PROPERTY=VALUE"), std::string::npos) << t;
     EXPECT_NE(error("P.spp=").find("--set P.spp=: expected a value"), std::string::npos);
     EXPECT_NE(error("P.list=[1,").find("not valid JSON"), std::string::npos);
+    EXPECT_NE(error("P.spp=1e400").find("--set P.spp=1e400: the number '1e400' is out of range"), std::string::npos);
 }

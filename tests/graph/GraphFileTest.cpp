@@ -116,6 +116,8 @@ TEST(GraphFile, ErrorsNameTheFileAndTheKey) {
     contains(e, "outputs[0]");
     e = loadError(R"({"name": "x", "passes": [)");
     contains(e, "invalid JSON");
+    e = loadError(R"({"name": "x", "passes": [{"name": "P", "type": "PathTracer", "properties": {"spp": 1e400}}]})");
+    contains(e, "passes[0].properties.spp: the number '1e400' is out of range");
     try {
         loadGraph("/nonexistent/graph.json");
         ADD_FAILURE();

@@ -79,6 +79,10 @@ TEST(GhostRender, BadInputFailsWithAMessage) {
     r = run("--graph /nonexistent.json");
     EXPECT_NE(r.code, 0);
     EXPECT_NE(r.output.find("/nonexistent.json"), std::string::npos) << r.output;
+    // --spp 0 is refused as "spp": 0 in a graph file is (it rendered 1 spp before).
+    r = run("--graph " + graphPath("test_pattern.json") + " --spp 0 --out " + dir.string());
+    EXPECT_NE(r.code, 0);
+    EXPECT_NE(r.output.find("option --spp: expected a positive number"), std::string::npos) << r.output;
 }
 
 TEST(GhostRender, ListsPassTypes) {

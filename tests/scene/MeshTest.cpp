@@ -101,6 +101,8 @@ TEST(Mesh, OtherBadInput) {
     fs::path dir = tempDir("gltf_bad");
     writeTextFile(dir / "broken.gltf", "{ not json");
     EXPECT_CONTAINS(errorOf([&] { loadGltf(dir / "broken.gltf"); }), "not valid JSON");
+    writeTextFile(dir / "huge.gltf", R"({"asset": {"version": "2.0"}, "accessors": [{"count": 1, "max": [1e400]}]})");
+    EXPECT_CONTAINS(errorOf([&] { loadGltf(dir / "huge.gltf"); }), "accessors[0].max[0]: the number '1e400' is out of range");
     writeTextFile(dir / "broken.glb", "glTF but not really");
     EXPECT_CONTAINS(errorOf([&] { loadGltf(dir / "broken.glb"); }), "glTF '" + (dir / "broken.glb").string() + "': cannot load");
     fs::path oob = editedCornell("oob", [](nlohmann::json& j) { j["accessors"][0]["count"] = 100000; }, true);

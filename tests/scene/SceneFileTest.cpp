@@ -136,5 +136,10 @@ TEST(SceneFile, ErrorsNameFileKeyAndExpectation) {
                     "camera.keyframes[1].time: expected keyframe times in increasing order");
     EXPECT_CONTAINS(parseError(R"({"volumes": {"file": "a.vdb"}})"), "volumes: expected an array");
     EXPECT_CONTAINS(parseError("{\"volumes\": [}"), "scene 'scenes/test.json': not valid JSON");
+    // A number too large for a double (nlohmann throws out_of_range, not parse_error): named with its key path.
+    EXPECT_CONTAINS(parseError(R"({"camera": {"fovY": 1e400}})"),
+                    "scene 'scenes/test.json': camera.fovY: the number '1e400' is out of range");
+    EXPECT_CONTAINS(parseError(R"({"volumes": [{"file": "a.vdb"}, {"file": "b.vdb", "albedo": [0.5, -1e999, 0.5]}]})"),
+                    "volumes[1].albedo[1]: the number '-1e999' is out of range");
     EXPECT_EQ(errorOf([] { loadSceneFile("no/such/scene.json"); }), "scene 'no/such/scene.json': file not found");
 }

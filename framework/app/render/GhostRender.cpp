@@ -179,6 +179,9 @@ int main(int argc, char** argv) {
         o.warmupGiven = cli.given("--warmup");
         o.timeGiven = cli.given("--time");
         o.resGiven = cli.given("--res");
+        // 0 is the "not given" value; given, it must be what a graph file's "spp" accepts (0 is refused there too).
+        if (cli.given("--spp") && o.spp == 0)
+            fail("option --spp: expected a positive number of samples per pixel (1 or more), got 0");
         return run(o);
     } catch (const Error& e) {
         std::fprintf(stderr, "ghost-render: %s\n", e.what());
