@@ -16,6 +16,9 @@ T parseNumber(const std::string& option, const std::string& text, const char* ex
     T value{};
     const char* end = text.data() + text.size();
     auto [ptr, ec] = std::from_chars(text.data(), end, value);
+    if (ec == std::errc::result_out_of_range && ptr == end)
+        fail("option ", option, ": '", text, "' is out of range (expected ", expected, " of at most ",
+             std::numeric_limits<T>::max(), ")");
     if (ec != std::errc() || ptr != end || text.empty())
         fail("option ", option, ": expected ", expected, ", got '", text, "'");
     return value;
@@ -101,7 +104,7 @@ bool Cli::parse(int argc, const char* const* argv) {
         Opt* opt = nullptr;
         for (auto& o : mOpts)
             if (o.name == arg) opt = &o;
-        if (!opt) fail(mProgram, ": unknown option '", arg, "' (see --help)");
+        if (!opt) fail("unknown option '", arg, "' (see ", mProgram, " --help)");
         if (opt->isFlag) {
             if (hasInlineValue) fail("option ", arg, " takes no value");
         } else if (!hasInlineValue) {

@@ -58,5 +58,22 @@ TEST(Cli, BadInputNamesTheOption) {
         FAIL();
     } catch (const Error& e) {
         EXPECT_NE(std::string(e.what()).find("unknown option '--nope'"), std::string::npos) << e.what();
+        // The program's main prefixes its name; the message must not repeat it.
+        EXPECT_EQ(std::string(e.what()).rfind("prog:", 0), std::string::npos) << e.what();
+    }
+    // A number beyond the type's range is "out of range", not "expected an integer".
+    uint32_t count = 0;
+    float scale = 0;
+    Cli big("prog", "test");
+    big.option("--count", count, "N", "").option("--scale", scale, "X", "");
+    for (const auto& [args, text] : {std::pair<std::vector<const char*>, const char*>{{"--count", "99999999999999999999"},
+                                                                                     "'99999999999999999999' is out of range"},
+                                     {{"--scale", "1e400"}, "'1e400' is out of range"}}) {
+        try {
+            run(big, args);
+            ADD_FAILURE() << "expected an error for " << args[1];
+        } catch (const Error& e) {
+            EXPECT_NE(std::string(e.what()).find(text), std::string::npos) << e.what();
+        }
     }
 }
