@@ -2,6 +2,7 @@
 #include "core/JsonReader.h"
 
 #include <cmath>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -103,6 +104,9 @@ float JsonReader::getFloat(const std::string& key, float fallback) {
     const nlohmann::json* v = find(key);
     if (!v) return fallback;
     check(v->is_number() && std::isfinite(v->get<double>()), key, "a number");
+    // What reaches the GPU is a float: a double beyond float's range would become infinite there.
+    check(std::abs(v->get<double>()) <= double(std::numeric_limits<float>::max()), key,
+          "a number within float's range (magnitude at most about 3.4e38)");
     return v->get<float>();
 }
 
@@ -148,6 +152,9 @@ bool JsonReader::readFloat3(const std::string& key, float out[3]) {
     bool ok = v->is_array() && v->size() == 3;
     for (size_t i = 0; ok && i < 3; ++i) ok = (*v)[i].is_number() && std::isfinite((*v)[i].get<double>());
     check(ok, key, "an array of 3 numbers");
+    for (size_t i = 0; i < 3; ++i)
+        check(std::abs((*v)[i].get<double>()) <= double(std::numeric_limits<float>::max()), key,
+              "an array of 3 numbers within float's range (magnitude at most about 3.4e38)");
     for (int i = 0; i < 3; ++i) out[i] = (*v)[i].get<float>();
     return true;
 }

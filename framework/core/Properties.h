@@ -3,6 +3,9 @@
 // (a typo in a graph file is an error, not a silent default).
 #pragma once
 
+#include <cmath>
+#include <limits>
+
 #include <nlohmann/json.hpp>
 
 #include <set>
@@ -60,14 +63,24 @@ T Properties::convert(const std::string& key, const nlohmann::json& v) {
         if (!v.is_boolean()) typeError(key, "true or false", v);
         return v.get<bool>();
     } else if constexpr (std::is_integral_v<T> && std::is_unsigned_v<T>) {
-        if (!v.is_number_integer() || (v.is_number_integer() && v.get<int64_t>() < 0))
+        if (!v.is_number_integer() || (!v.is_number_unsigned() && v.get<int64_t>() < 0))
             typeError(key, "a non-negative integer", v);
+        // Beyond T's range get<T>() would wrap silently.
+        if (v.get<uint64_t>() > uint64_t(std::numeric_limits<T>::max()))
+            typeError(key, "a non-negative integer within range", v);
         return v.get<T>();
     } else if constexpr (std::is_integral_v<T>) {
         if (!v.is_number_integer()) typeError(key, "an integer", v);
+        const bool fits = v.is_number_unsigned() ? v.get<uint64_t>() <= uint64_t(std::numeric_limits<T>::max())
+                                                 : v.get<int64_t>() >= int64_t(std::numeric_limits<T>::min()) &&
+                                                       v.get<int64_t>() <= int64_t(std::numeric_limits<T>::max());
+        if (!fits) typeError(key, "an integer within range", v);
         return v.get<T>();
     } else if constexpr (std::is_floating_point_v<T>) {
         if (!v.is_number()) typeError(key, "a number", v);
+        // A float property beyond float's range would become infinite (what reaches the GPU is a float).
+        if (!(std::abs(v.get<double>()) <= double(std::numeric_limits<T>::max())))
+            typeError(key, "a number within float's range (magnitude at most about 3.4e38)", v);
         return v.get<T>();
     } else if constexpr (std::is_same_v<T, std::string>) {
         if (!v.is_string()) typeError(key, "a string", v);

@@ -132,6 +132,12 @@ TEST(PropertyList, BadValuesNameThePropertyAndWhatWasExpected) {
     EXPECT_EQ(readError({{"offset", 9}}), "property 'offset': expected -8 to 8, got 9");
     EXPECT_EQ(readError({{"maxBounces", 2000}}), "property 'maxBounces': expected at most 1024, got 2000");
     EXPECT_EQ(readError({{"frames", 0}}), "property 'frames': expected a positive integer, got 0");
+    // Beyond the member's type: a uint32 would wrap, a float would become infinite on the GPU.
+    EXPECT_EQ(readError({{"spp", 4294967297ull}}),
+              "property 'spp': expected a non-negative integer within range, got 4294967297");
+    EXPECT_EQ(readError({{"offset", 3000000000ll}}), "property 'offset': expected an integer within range, got 3000000000");
+    EXPECT_EQ(readError({{"scale", 1e39}}),
+              "property 'scale': expected a number within float's range (magnitude at most about 3.4e38), got 1e+39");
 }
 
 TEST(PropertyList, UnknownKeysAreRejectedListingTheDeclaredNames) {

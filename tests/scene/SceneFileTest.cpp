@@ -141,5 +141,10 @@ TEST(SceneFile, ErrorsNameFileKeyAndExpectation) {
                     "scene 'scenes/test.json': camera.fovY: the number '1e400' is out of range");
     EXPECT_CONTAINS(parseError(R"({"volumes": [{"file": "a.vdb"}, {"file": "b.vdb", "albedo": [0.5, -1e999, 0.5]}]})"),
                     "volumes[1].albedo[1]: the number '-1e999' is out of range");
+    // A double that is infinite as a float (what the GPU gets).
+    EXPECT_CONTAINS(parseError(R"({"volumes": [{"file": "a.vdb", "densityScale": 1e39}]})"),
+                    "volumes[0].densityScale: expected a number within float's range");
+    EXPECT_CONTAINS(parseError(R"({"camera": {"position": [0, 1e39, 0]}})"),
+                    "camera.position: expected an array of 3 numbers within float's range");
     EXPECT_EQ(errorOf([] { loadSceneFile("no/such/scene.json"); }), "scene 'no/such/scene.json': file not found");
 }
