@@ -79,6 +79,11 @@ TEST(GhostRender, BadInputFailsWithAMessage) {
     r = run("--graph /nonexistent.json");
     EXPECT_NE(r.code, 0);
     EXPECT_NE(r.output.find("/nonexistent.json"), std::string::npos) << r.output;
+    // An --out that is a file is refused before rendering.
+    writeTextFile(dir / "a_file", "x");
+    r = run("--graph " + graphPath("test_pattern.json") + " --out " + (dir / "a_file").string());
+    EXPECT_NE(r.code, 0);
+    EXPECT_NE(r.output.find("option --out: '" + (dir / "a_file").string() + "' is a file"), std::string::npos) << r.output;
     // --spp 0 is refused as "spp": 0 in a graph file is (it rendered 1 spp before).
     r = run("--graph " + graphPath("test_pattern.json") + " --spp 0 --out " + dir.string());
     EXPECT_NE(r.code, 0);

@@ -40,7 +40,10 @@ int run(const Options& o) {
             std::printf("  %-16s %s\n", p.type.c_str(), p.description.c_str());
         return 0;
     }
-    if (o.graphFile.empty()) fail("ghost-render: --graph FILE is required (see --help)");
+    if (o.graphFile.empty()) fail("--graph FILE is required (see --help)");
+    // Checked before anything renders, not after the last frame.
+    if (fs::exists(o.outDir) && !fs::is_directory(o.outDir))
+        fail("option --out: '", o.outDir, "' is a file; expected a directory (or a path to create)");
     if (o.frames == 0) fail("option --frames: expected a positive integer, got 0");
     if (!(o.fps > 0.f)) fail("option --fps: expected a positive number, got ", o.fps);
     if (o.timeGiven && !(o.time >= 0.f)) fail("option --time: expected a non-negative number of seconds, got ", o.time);
