@@ -35,6 +35,12 @@ void openFile(openvdb::io::File& file, const fs::path& path, const std::string& 
     } catch (const std::exception& e) {
         fail(pre, "VDB '", path.string(), "': not a readable OpenVDB file (", e.what(), ")");
     }
+    // The magic number followed by junk opens with a nonsense version and no grids (OpenVDB only warns): say so,
+    // rather than "grid not found (grids: none)".
+    if (file.fileVersion() > openvdb::OPENVDB_FILE_VERSION)
+        fail(pre, "VDB '", path.string(), "': not a readable OpenVDB file (its header gives file format version ",
+             file.fileVersion(), "; this OpenVDB reads versions up to ", openvdb::OPENVDB_FILE_VERSION,
+             ": the file is damaged or not a VDB file)");
 }
 
 std::vector<std::string> gridNamesOf(openvdb::io::File& file) {

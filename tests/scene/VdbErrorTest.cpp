@@ -27,6 +27,14 @@ TEST(VdbErrors, NotAVdbFile) {
     std::string e = errorOf([&] { loadVdbGrids(p, {"density"}); });
     EXPECT_CONTAINS(e, "VDB '" + p.string() + "': not a readable OpenVDB file");
     EXPECT_CONTAINS(errorOf([&] { readVdbFileInfo(p); }), "not a readable OpenVDB file");
+    // The VDB magic number followed by junk: OpenVDB opens it with a nonsense version and no grids.
+    fs::path junk = tempDir("vdb") / "junk.vdb";
+    std::vector<uint8_t> bytes = {0x20, 0x42, 0x44, 0x56, 0, 0, 0, 0};
+    for (int i = 0; i < 200; ++i) bytes.push_back(uint8_t((i * 73 + 11) & 0xff));
+    writeBinaryFileAtomic(junk, bytes.data(), bytes.size());
+    e = errorOf([&] { loadVdbGrids(junk, {"density"}); });
+    EXPECT_CONTAINS(e, "VDB '" + junk.string() + "': not a readable OpenVDB file (its header gives file format version");
+    EXPECT_EQ(e.find("not found"), std::string::npos) << e;
 }
 
 TEST(VdbErrors, TruncatedFile) {
