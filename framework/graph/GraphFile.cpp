@@ -48,13 +48,14 @@ RenderGraph graphFromJson(const json& j, const std::string& file) {
 
 RenderGraph loadGraph(const fs::path& path) {
     if (!fs::exists(path)) fail("graph '", path.string(), "': file not found");
+    const std::string text = readTextFile(path);
     json j;
     try {
-        j = json::parse(readTextFile(path));
+        j = json::parse(text);
     } catch (const json::parse_error& e) {
         fail("graph '", path.string(), "': invalid JSON: ", e.what());
     } catch (const json::out_of_range&) {
-        fail("graph '", path.string(), "': ", describeJsonOutOfRange(readTextFile(path)));
+        fail("graph '", path.string(), "': ", describeJsonOutOfRange(text));
     }
     return graphFromJson(j, path.string());
 }

@@ -47,13 +47,14 @@ bool skipImage(tinygltf::Image*, const int, std::string*, std::string*, int, int
 
 // Buffers of a .gltf that point to files must exist; say which one is missing before tinygltf does.
 void checkExternalBuffers(const fs::path& path, const std::string& pre) {
+    const std::string text = readTextFile(path);
     nlohmann::json j;
     try {
-        j = nlohmann::json::parse(readTextFile(path));
+        j = nlohmann::json::parse(text);
     } catch (const nlohmann::json::parse_error& e) {
         fail(pre, "glTF '", path.string(), "': not valid JSON (", e.what(), ")");
     } catch (const nlohmann::json::out_of_range&) {
-        fail(pre, "glTF '", path.string(), "': ", describeJsonOutOfRange(readTextFile(path)));
+        fail(pre, "glTF '", path.string(), "': ", describeJsonOutOfRange(text));
     }
     if (!j.is_object() || !j.contains("buffers") || !j["buffers"].is_array()) return;
     for (size_t i = 0; i < j["buffers"].size(); ++i) {

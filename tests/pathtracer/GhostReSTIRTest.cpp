@@ -184,7 +184,25 @@ PathTracerRun pathTracerRun(Scene& scene, uint32_t frames, double time = 0.0, st
     for (const Image& img : pt.frames) means.push_back(imageMean(img));
     return {sampleStats(means), blockStats(pt.frames)};
 }
-SampleStats pathTracerMean(Scene& scene, uint32_t frames) { return pathTracerRun(scene, frames).mean; }
+
+// The two lightings of the unbiasedness tests, and the test scene under one of them at kRes x kRes.
+struct Lighting {
+    const char* name;
+    const char* json;
+};
+const Lighting kLightings[] = {{"quad light", kQuadLight}, {"sky", R"("environment": {"color": [0.6, 0.7, 1.0]})"}};
+std::unique_ptr<Scene> lightingScene(const std::string& prefix, const Lighting& l) {
+    return loadGpuScene(writeScene(prefix + l.name[0] + ".json", restirScene(l.json)), kRes, kRes);
+}
+
+// Independent frames (no temporal reuse) against a PathTracer run: the mean of the frames' image means, and
+// every block.
+void expectUnbiasedFrames(const std::vector<Image>& frames, const PathTracerRun& reference, const std::string& what) {
+    std::vector<double> means;
+    for (const Image& img : frames) means.push_back(imageMean(img));
+    expectSameMean(sampleStats(means), reference.mean, what);
+    expectSameBlocks(blockStats(frames), reference.blocks, what + ", per block");
+}
 
 // MAPE of one frame against a reference, |x - r| / (r + 0.01) over pixels and channels (the ErrorMeasure pass's
 // definition).
@@ -237,34 +255,23 @@ TEST_F(GhostReSTIRTest, ResamplingWeightsAreAPartitionOfUnity) {
 // Initial alone (no reuse: RIS over one path's events, W = wSum / p_hat): every frame is an independent estimate;
 // its mean and every 4x4 block match the PathTracer's, under a quad light and under a sky.
 TEST_F(GhostReSTIRTest, InitialAloneIsUnbiased) {
-    struct Case {
-        const char* name;
-        std::string lighting;
-    } cases[] = {{"quad light", kQuadLight}, {"sky", R"("environment": {"color": [0.6, 0.7, 1.0]})"}};
-    for (const Case& c : cases) {
+    for (const Lighting& c : kLightings) {
         SCOPED_TRACE(c.name);
-        auto scene = loadGpuScene(writeScene(std::string("restir_initial_") + c.name[0] + ".json", restirScene(c.lighting)), kRes, kRes);
+        auto scene = lightingScene("restir_initial_", c);
         const PathTracerRun reference = pathTracerRun(*scene, 96);
         graph::RenderGraph g = ghostGraph(false, false, false);
         GraphRender r = renderGraph(*scene, g, "Shade.color", 192, 11);
         expectNoTrouble(r.metrics);
         EXPECT_EQ(r.metrics["Spatial.neighbourShifts"], 0.0) << "spatial reuse was meant to be off";
-        std::vector<double> means;
-        for (const Image& img : r.frames) means.push_back(imageMean(img));
-        expectSameMean(sampleStats(means), reference.mean, std::string("Initial alone, ") + c.name);
-        expectSameBlocks(blockStats(r.frames), reference.blocks, std::string("Initial alone per block, ") + c.name);
+        expectUnbiasedFrames(r.frames, reference, std::string("Initial alone, ") + c.name);
     }
 }
 
 // Spatial reuse only: every frame is an independent estimate of the image.
 TEST_F(GhostReSTIRTest, SpatialReuseIsUnbiased) {
-    struct Case {
-        const char* name;
-        std::string lighting;
-    } cases[] = {{"quad light", kQuadLight}, {"sky", R"("environment": {"color": [0.6, 0.7, 1.0]})"}};
-    for (const Case& c : cases) {
+    for (const Lighting& c : kLightings) {
         SCOPED_TRACE(c.name);
-        auto scene = loadGpuScene(writeScene(std::string("restir_spatial_") + c.name[0] + ".json", restirScene(c.lighting)), kRes, kRes);
+        auto scene = lightingScene("restir_spatial_", c);
         const PathTracerRun reference = pathTracerRun(*scene, 24);
         // The hybrid shift (the default; in this all-rough medium it reconnects at x_2 wherever the segment is
         // longer than the near-field bound, as the `reconnection` shift would).
@@ -277,10 +284,7 @@ TEST_F(GhostReSTIRTest, SpatialReuseIsUnbiased) {
             std::printf("[ stats    ] %s, %s: %.0f neighbour shifts, %.0f of them reconnect, %.0f failed\n", c.name, shift,
                         r.metrics["Spatial.neighbourShifts"], r.metrics["Spatial.reconnectionShifts"],
                         r.metrics["Spatial.failedShifts"]);
-            std::vector<double> means;
-            for (const Image& img : r.frames) means.push_back(imageMean(img));
-            expectSameMean(sampleStats(means), reference.mean, std::string("spatial reuse, ") + c.name + ", " + shift + " shift");
-            expectSameBlocks(blockStats(r.frames), reference.blocks, std::string("spatial reuse per block, ") + c.name);
+            expectUnbiasedFrames(r.frames, reference, std::string("spatial reuse, ") + c.name + ", " + shift + " shift");
         }
     }
 }
