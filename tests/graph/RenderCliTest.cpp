@@ -171,3 +171,33 @@ TEST(GhostRender, AnimatedSceneKeepsHistoryUntilASequenceLoops) {
     ASSERT_EQ(r.code, 0) << r.output;
     EXPECT_NE(r.output.find("Acc.frames = 3\n"), std::string::npos) << "frames 8, 9, 10 after the loop\n" << r.output;
 }
+
+TEST(GhostRender, PathsCutShortByALimitAreAWarning) {
+    // The default scene's fog blob at densityScale 1e5 (was 8): on lavapipe a quarter of the paths through it take
+    // more tentative collisions than the driver's loop limit lets one path run, and end early. The image was then
+    // too dark with nothing said but a metric; now each pass whose paths were cut short gets a warning line.
+    fs::path dir = test::tempDir("render_dense");
+    std::string text = readTextFile(fs::path(GHOST_SOURCE_DIR) / "scenes/default.json");
+    const std::string from = "\"densityScale\": 8.0";
+    ASSERT_NE(text.find(from), std::string::npos);
+    text.replace(text.find(from), from.size(), "\"densityScale\": 1e5");
+    writeTextFile(dir / "dense.json", text);
+    auto r = run("--graph " + graphPath("null_scattering.json") + " --scene " + (dir / "dense.json").string() +
+                 " --res 16x16 --spp 1 --out " + dir.string());
+    ASSERT_EQ(r.code, 0) << r.output;
+    const std::string key = "PathTracer.truncatedPaths = ";
+    const size_t at = r.output.find(key);
+    ASSERT_NE(at, std::string::npos) << r.output;
+    const double truncated = std::stod(r.output.substr(at + key.size()));
+    if (r.output.find("llvmpipe") != std::string::npos) {
+        EXPECT_GT(truncated, 0.0) << "lavapipe's loop limit cuts paths through this medium\n" << r.output;
+    }
+    if (truncated > 0) {
+        EXPECT_NE(r.output.find("ghost-render: warning: PathTracer: "), std::string::npos) << r.output;
+        EXPECT_NE(r.output.find("paths ("), std::string::npos) << r.output;
+        EXPECT_NE(r.output.find("were cut short by the driver's loop limit"), std::string::npos) << r.output;
+        EXPECT_NE(r.output.find("the image is biased"), std::string::npos) << r.output;
+    } else {
+        EXPECT_EQ(r.output.find("warning: PathTracer"), std::string::npos) << r.output;
+    }
+}

@@ -1,5 +1,8 @@
 #include "app/common/RenderSetup.h"
 
+#include <cctype>
+#include <cstdio>
+
 #include "core/Log.h"
 #include "graph/GraphFile.h"
 #include "scene/SceneGpu.h"
@@ -54,6 +57,47 @@ std::map<std::string, double> planMetrics(graph::ExecutionPlan& plan) {
     for (const auto& pp : plan.passes())
         for (const auto& [key, value] : pp.pass->metrics()) metrics[pp.name + "." + key] = value;
     return metrics;
+}
+
+std::vector<std::string> truncationWarnings(const std::map<std::string, double>& metrics) {
+    static const std::pair<const char*, const char*> kReasons[] = {
+        {"cutByDriverLoopLimit", "the driver's loop limit (lavapipe ends a path after about 65535 loop iterations)"},
+        {"cutTentativeCollisions", "the tentative-collision limit of one segment"},
+        {"cutMajorantWalk", "the majorant-cell limit of one flight"},
+        {"cutPathSegments", "the segment limit of one path"},
+        {"cutRegularSteps", "the voxel-step limit of regular tracking"}};
+    std::vector<std::string> warnings;
+    for (const auto& [key, value] : metrics) {
+        const size_t dot = key.find('.');
+        if (dot == std::string::npos || key.compare(dot + 1, 9, "truncated") != 0 || !(value > 0)) continue;
+        const std::string pass = key.substr(0, dot);
+        std::string what = key.substr(dot + 10);
+        for (char& c : what) c = char(std::tolower(static_cast<unsigned char>(c)));
+        char line[512];
+        auto total = metrics.find(pass + "." + what);
+        if (total != metrics.end() && total->second > 0)
+            std::snprintf(line, sizeof line, "%s: %.0f of %.0f %s (%.2f%%) were cut short by", pass.c_str(), value,
+                          total->second, what.c_str(), 100.0 * value / total->second);
+        else
+            std::snprintf(line, sizeof line, "%s: %.0f %s were cut short by", pass.c_str(), value, what.c_str());
+        std::string w = line;
+        bool first = true;
+        for (const auto& [reason, text] : kReasons) {
+            auto r = metrics.find(pass + "." + reason);
+            if (r == metrics.end() || !(r->second > 0)) continue;
+            std::snprintf(line, sizeof line, "%s %s (%s %.0f)", first ? "" : ";", text, reason, r->second);
+            w += line;
+            first = false;
+        }
+        w += ": they end early, so the image is biased (too dark where they were cut).";
+        auto loop = metrics.find(pass + ".cutByDriverLoopLimit");
+        if (loop != metrics.end() && loop->second > 0)
+            w += " The medium takes too many tentative collisions per path for this device (a very large "
+                 "densityScale against its majorant grid: each collision costs about 10-50 loop iterations); lower "
+                 "densityScale, or render on a GPU device, which has no such limit.";
+        warnings.push_back(w);
+    }
+    return warnings;
 }
 
 std::map<std::string, std::vector<double>> passGpuTimes(const Profiler& profiler, graph::ExecutionPlan& plan) {

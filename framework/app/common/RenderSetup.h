@@ -45,6 +45,11 @@ private:
 
 // Every pass's metrics of the last frame, as "Pass.metric" (waits for the GPU).
 std::map<std::string, double> planMetrics(graph::ExecutionPlan& plan);
+// One warning per metric "Pass.truncated<What>" that is not zero: how many of the pass's paths (or pixels,
+// replays) a safety limit or the driver's loop limit cut short, which limits, and what that does to the image.
+// Such paths end early, so the image is biased (too dark) and a user must be told (ghost-render and
+// ghost-compare print these to stderr).
+std::vector<std::string> truncationWarnings(const std::map<std::string, double>& metrics);
 // The GPU time of every pass in a plan, by pass name, one value per captured frame.
 std::map<std::string, std::vector<double>> passGpuTimes(const Profiler& profiler, graph::ExecutionPlan& plan);
 

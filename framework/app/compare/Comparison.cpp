@@ -165,6 +165,8 @@ MethodResult Comparison::renderMethod(SceneResult& sr, Scene& scene, const Metho
     req.label = sr.name + "/" + m.name;
     auto run = runGraph(mDevice, scene, g, mOptions.res, req);
     mr.metrics = run.metrics;
+    // Paths a limit cut short bias the image: the report says so beside the method (runGraph printed them).
+    for (const std::string& w : app::truncationWarnings(run.metrics)) mr.notes.push_back("warning: " + w);
     const fs::path dir = fs::path(sr.name) / "methods" / m.name;
     ensureDirectory(fs::path(mOptions.outDir) / dir);
     for (uint32_t f = 0; f < run.images.size(); ++f) {

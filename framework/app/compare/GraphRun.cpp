@@ -44,6 +44,8 @@ GraphRunResult runGraph(const gpu::DevicePtr& device, Scene& scene, graph::Rende
     }
     runner.finish();
     result.metrics = app::planMetrics(*runner.plan());
+    for (const std::string& w : app::truncationWarnings(result.metrics))
+        std::fprintf(stderr, "  %s: warning: %s\n", request.label.c_str(), w.c_str());
 
     const auto passTimes = app::passGpuTimes(profiler, *runner.plan());
     result.timings.resize(n);

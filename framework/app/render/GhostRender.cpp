@@ -116,6 +116,8 @@ int run(const Options& o) {
         std::printf("%s = %.6g\n", key.c_str(), value);
     }
     if (!metrics.empty()) profiler.setMetadata("metrics", metrics);
+    for (const std::string& w : app::truncationWarnings(app::planMetrics(*runner.plan())))
+        std::fprintf(stderr, "ghost-render: warning: %s\n", w.c_str());
 
     ensureDirectory(o.outDir);
     const auto& outputs = runner.plan()->outputs();
