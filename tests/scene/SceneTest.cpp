@@ -138,6 +138,31 @@ TEST(Scene, ErrorsNameTheSceneAndEntry) {
     EXPECT_CONTAINS(errorOf([&] { Scene::load(dir / "big.json", small); }), "limit of 1 MiB (maxStorageBufferRange)");
 }
 
+TEST(Scene, ACameraBeyondFloatPrecisionOfTheSceneIsRefused) {
+    // A camera at 1e38 rendered noise 50x slower with no word. Float resolves a position D along a ray to about
+    // D * 2^-24: more than 1.7e6 scene sizes away that error exceeds a tenth of the scene, and the file is refused.
+    fs::path dir = tempDir("scenes_far");
+    auto sceneWith = [&](const std::string& name, const std::string& camera, bool light) {
+        writeTextFile(dir / name, R"({"camera": )" + camera + R"(, "lights": [)" +
+                                      std::string(light ? R"({"type": "quad", "position": [0, 0, 0], "u": [1, 0, 0],
+                                      "v": [0, 0, 1], "radiance": [1, 1, 1]})" : "") +
+                                      R"(], "environment": {"color": [0.1, 0.1, 0.1]}})");
+        return dir / name;
+    };
+    const fs::path far = sceneWith("far.json", R"({"position": [0, 0, 1e38], "target": [0, 0, 0]})", true);
+    const std::string e = errorOf([&] { Scene::load(far); });
+    EXPECT_CONTAINS(e, "scene '" + far.string() + "': camera.position: [0, 0, 1e+38] is 1e+38 from the scene's bounds");
+    EXPECT_CONTAINS(e, "expected the camera within 1677721 scene sizes of the scene");
+    const fs::path key = sceneWith("far_key.json", R"({"position": [0, 0, 5], "target": [0, 0, 0], "keyframes": [
+        {"time": 0, "position": [0, 0, 5], "target": [0, 0, 0]}, {"time": 1, "position": [0, 4e6, 0], "target": [0, 0, 0]}]})",
+                                   true);
+    EXPECT_CONTAINS(errorOf([&] { Scene::load(key); }), "camera.keyframes[1].position: [0, 4e+06, 0]");
+    // Far but within the bound (a warning), near, and an environment-only scene (only directions matter) load.
+    EXPECT_NO_THROW(Scene::load(sceneWith("warn.json", R"({"position": [0, 0, 1e5], "target": [0, 0, 0]})", true)));
+    EXPECT_NO_THROW(Scene::load(sceneWith("near.json", R"({"position": [0, 0, 5], "target": [0, 0, 0]})", true)));
+    EXPECT_NO_THROW(Scene::load(sceneWith("sky.json", R"({"position": [0, 0, 1e38], "target": [0, 0, 0]})", false)));
+}
+
 TEST(Scene, UpdateAdvancesCameraAndVolumes) {
     SceneLoadOptions o;
     o.volume.waitForFrames = true;
