@@ -38,22 +38,33 @@ Buffer::Buffer(std::shared_ptr<Device> device, const BufferDesc& desc) : Resourc
     VkMemoryRequirements req;
     vkGetBufferMemoryRequirements(dev, mBuffer, &req);
     const std::string what = "buffer '" + desc.name + "'";
-    switch (desc.memory) {
-        case MemoryType::DeviceLocal:
-            mMemory = allocate(*mDevice, req, VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT, 0, what);
-            break;
-        case MemoryType::Upload:
-            mMemory = allocate(*mDevice, req, VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT | VK_MEMORY_PROPERTY_HOST_COHERENT_BIT,
-                               VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT | VK_MEMORY_PROPERTY_HOST_COHERENT_BIT, what);
-            break;
-        case MemoryType::Readback:
-            mMemory = allocate(*mDevice, req,
-                               VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT | VK_MEMORY_PROPERTY_HOST_COHERENT_BIT |
-                                   VK_MEMORY_PROPERTY_HOST_CACHED_BIT,
-                               VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT | VK_MEMORY_PROPERTY_HOST_COHERENT_BIT, what);
-            break;
+    try {
+        switch (desc.memory) {
+            case MemoryType::DeviceLocal:
+                mMemory = allocate(*mDevice, req, VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT, 0, what);
+                break;
+            case MemoryType::Upload:
+                mMemory = allocate(*mDevice, req, VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT | VK_MEMORY_PROPERTY_HOST_COHERENT_BIT,
+                                   VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT | VK_MEMORY_PROPERTY_HOST_COHERENT_BIT, what);
+                break;
+            case MemoryType::Readback:
+                mMemory = allocate(*mDevice, req,
+                                   VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT | VK_MEMORY_PROPERTY_HOST_COHERENT_BIT |
+                                       VK_MEMORY_PROPERTY_HOST_CACHED_BIT,
+                                   VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT | VK_MEMORY_PROPERTY_HOST_COHERENT_BIT, what);
+                break;
+        }
+    } catch (...) {  // the destructor does not run for a constructor that throws
+        vkDestroyBuffer(dev, mBuffer, nullptr);
+        throw;
     }
-    VK_CHECK(vkBindBufferMemory(dev, mBuffer, mMemory, 0));
+    if (VkResult r = vkBindBufferMemory(dev, mBuffer, mMemory, 0); r != VK_SUCCESS) {
+        vkDestroyBuffer(dev, mBuffer, nullptr);
+        vkFreeMemory(dev, mMemory, nullptr);
+        mBuffer = VK_NULL_HANDLE, mMemory = VK_NULL_HANDLE;
+        fail("buffer '", desc.name, "': cannot bind ", desc.size, " bytes (", double(desc.size) / 1048576.0,
+             " MiB) of device memory: ", vkResultName(r));
+    }
     if (desc.memory != MemoryType::DeviceLocal) VK_CHECK(vkMapMemory(dev, mMemory, 0, VK_WHOLE_SIZE, 0, &mMapped));
     mDevice->setObjectName(uint64_t(mBuffer), VK_OBJECT_TYPE_BUFFER, desc.name);
 }
@@ -99,8 +110,20 @@ Texture::Texture(std::shared_ptr<Device> device, const TextureDesc& desc)
              formatName(desc.format), " image (", vkResultName(r), ")");
     VkMemoryRequirements req;
     vkGetImageMemoryRequirements(dev, mImage, &req);
-    mMemory = allocate(*mDevice, req, VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT, 0, "texture '" + desc.name + "'");
-    VK_CHECK(vkBindImageMemory(dev, mImage, mMemory, 0));
+    try {
+        mMemory = allocate(*mDevice, req, VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT, 0, "texture '" + desc.name + "'");
+    } catch (...) {  // the destructor does not run for a constructor that throws
+        vkDestroyImage(dev, mImage, nullptr);
+        throw;
+    }
+    if (VkResult br = vkBindImageMemory(dev, mImage, mMemory, 0); br != VK_SUCCESS) {
+        vkDestroyImage(dev, mImage, nullptr);
+        vkFreeMemory(dev, mMemory, nullptr);
+        mImage = VK_NULL_HANDLE, mMemory = VK_NULL_HANDLE;
+        fail("texture '", desc.name, "': cannot bind ", req.size, " bytes (", double(req.size) / 1048576.0,
+             " MiB) of device memory for a ", mDesc.width, "x", mDesc.height, "x", mDesc.depth, " ",
+             formatName(desc.format), " image: ", vkResultName(br));
+    }
     VkImageViewCreateInfo vi{VK_STRUCTURE_TYPE_IMAGE_VIEW_CREATE_INFO};
     vi.image = mImage;
     vi.viewType = desc.type == TextureType::Texture3D ? VK_IMAGE_VIEW_TYPE_3D : VK_IMAGE_VIEW_TYPE_2D;

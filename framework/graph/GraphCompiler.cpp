@@ -289,7 +289,15 @@ private:
                                f.isOutput() || f.visibility() == Visibility::Internal};
                 pp.bindings.push_back(b);
             }
-            pp.pass->compile(cd);
+            try {
+                pp.pass->compile(cd);  // passes allocate their own buffers here (reservoirs, statistics)
+            } catch (const gpu::ShaderCompileError&) {
+                throw;
+            } catch (const Error& e) {
+                std::string msg = e.what();
+                if (msg.rfind(mGraph.label(), 0) == 0) throw;
+                fail(where(node.name), " (", node.type, ") at ", mOptions.width, "x", mOptions.height, ": ", msg);
+            }
             plan.mPasses.push_back(std::move(pp));
         }
         for (const auto& d : deferred) {
@@ -309,24 +317,46 @@ private:
             plan.mOutputNames.push_back(o.str());
             plan.mOutputResources.push_back(res);
         }
-        // GPU memory: history resources get a pair.
+        // GPU memory: history resources get a pair. An allocation that fails names the resource, the pass that
+        // writes it and what the whole graph asks for at this resolution.
+        auto bytesOf = [](const PlannedResource& r) {
+            return r.kind == ResourceKind::Buffer
+                       ? r.extent.bytes
+                       : uint64_t(r.extent.width) * r.extent.height * r.extent.depth * gpu::formatBytes(r.format);
+        };
+        uint64_t totalBytes = 0;
+        for (const auto& r : plan.mResources) totalBytes += bytesOf(r) * (r.history ? 2 : 1);
         for (auto& r : plan.mResources) {
             for (int i = 0; i < (r.history ? 2 : 1); ++i) {
                 const std::string name = r.name + (i ? ".history" : "");
-                if (r.kind == ResourceKind::Buffer) {
-                    r.buffers[i] = mDevice->createBuffer({r.extent.bytes, gpu::MemoryType::DeviceLocal, name});
-                } else {
-                    gpu::TextureDesc td;
-                    td.type = r.kind == ResourceKind::Texture3D ? gpu::TextureType::Texture3D : gpu::TextureType::Texture2D;
-                    td.width = r.extent.width;
-                    td.height = r.extent.height;
-                    td.depth = r.extent.depth;
-                    td.format = r.format;
-                    td.name = name;
-                    r.textures[i] = mDevice->createTexture(td);
+                try {
+                    allocateResource(r, i, name);
+                } catch (const Error& e) {
+                    char sizes[200];
+                    std::snprintf(sizes, sizeof sizes, "%.1f MiB of the %.1f MiB", double(bytesOf(r)) / 1048576.0,
+                                  double(totalBytes) / 1048576.0);
+                    const std::string pass = r.name.substr(0, r.name.find('.'));
+                    fail(where(pass), ": cannot allocate its output '", name, "' (", sizes, " this graph's ",
+                         plan.mResources.size(), " resources need at ", mOptions.width, "x", mOptions.height, "): ",
+                         e.what(), "; try a smaller --res");
                 }
             }
         }
+    }
+
+    void allocateResource(PlannedResource& r, int i, const std::string& name) {
+        if (r.kind == ResourceKind::Buffer) {
+            r.buffers[i] = mDevice->createBuffer({r.extent.bytes, gpu::MemoryType::DeviceLocal, name});
+            return;
+        }
+        gpu::TextureDesc td;
+        td.type = r.kind == ResourceKind::Texture3D ? gpu::TextureType::Texture3D : gpu::TextureType::Texture2D;
+        td.width = r.extent.width;
+        td.height = r.extent.height;
+        td.depth = r.extent.depth;
+        td.format = r.format;
+        td.name = name;
+        r.textures[i] = mDevice->createTexture(td);
     }
 
     // Stage 7: where barriers will be needed between passes (the command list inserts them with exact access

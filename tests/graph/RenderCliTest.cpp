@@ -172,6 +172,25 @@ TEST(GhostRender, AnimatedSceneKeepsHistoryUntilASequenceLoops) {
     EXPECT_NE(r.output.find("Acc.frames = 3\n"), std::string::npos) << "frames 8, 9, 10 after the loop\n" << r.output;
 }
 
+TEST(GhostRender, OutOfDeviceMemoryNamesThePassTheResourceAndTheSize) {
+    // 16384x16384 RGBA32F is 4 GiB per texture. Under an 8 GiB address-space limit (the shell's ulimit -v, so the
+    // test does not depend on how much memory the machine has) lavapipe's allocation fails; the message used to
+    // be "Vulkan call failed: vkBindImageMemory(...) returned VK_ERROR_OUT_OF_DEVICE_MEMORY".
+    fs::path dir = test::tempDir("render_oom");
+    auto r = test::runProgram("ulimit -v 8000000; " + std::string(GHOST_RENDER_BIN),
+                              "--graph " + graphPath("null_scattering.json") + " --scene " + std::string(GHOST_SOURCE_DIR) +
+                                  "/scenes/default.json --res 16384x16384 --out " + dir.string());
+    ASSERT_EQ(r.code, 1) << r.output;
+    EXPECT_NE(r.output.find("ghost-render: graph '" + graphPath("null_scattering.json") + "': pass '"),
+              std::string::npos) << r.output;
+    EXPECT_NE(r.output.find("cannot allocate its output '"), std::string::npos) << r.output;
+    EXPECT_NE(r.output.find(" MiB this graph's "), std::string::npos) << r.output;
+    EXPECT_NE(r.output.find(" resources need at 16384x16384)"), std::string::npos) << r.output;
+    EXPECT_NE(r.output.find("bytes (4096 MiB) of device memory for a 16384x16384x1 rgba32f image"), std::string::npos)
+        << r.output;
+    EXPECT_NE(r.output.find("try a smaller --res"), std::string::npos) << r.output;
+}
+
 TEST(GhostRender, PathsCutShortByALimitAreAWarning) {
     // The default scene's fog blob at densityScale 1e5 (was 8): on lavapipe a quarter of the paths through it take
     // more tentative collisions than the driver's loop limit lets one path run, and end early. The image was then
