@@ -14,7 +14,7 @@ PACKAGES=(
   # volumes
   libopenvdb-dev libnanovdb-dev libboost-dev libboost-iostreams-dev libtbb-dev libblosc-dev zlib1g-dev
   # surfaces, images, JSON
-  libtinygltf-dev nlohmann-json3-dev libopenexr-dev libimath-dev libstb-dev libpng-dev
+  libtinygltf-dev libmeshoptimizer-dev nlohmann-json3-dev libopenexr-dev libimath-dev libstb-dev libpng-dev
   # editor
   libglfw3-dev libimgui-dev
   # tests (GoogleTest, a virtual display for the editor tests)

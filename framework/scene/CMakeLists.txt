@@ -1,6 +1,7 @@
 # ghost_scene: scene files, volumes (OpenVDB -> NanoVDB, majorant grids), glTF meshes, BVH, lights, environment
 # maps and cameras, all on the CPU. GPU upload lives with framework/gpu; these structs are laid out for std430.
 find_package(OpenVDB REQUIRED)
+find_package(meshoptimizer CONFIG REQUIRED)  # EXT_meshopt_compression decoding (Debian: libmeshoptimizer-dev)
 
 add_library(ghost_scene STATIC
   Blackbody.cpp
@@ -10,6 +11,7 @@ add_library(ghost_scene STATIC
   EnvMap.cpp
   Lights.cpp
   MajorantGrid.cpp
+  GltfMeshopt.cpp
   Mesh.cpp
   NanoGrid.cpp
   Scene.cpp
@@ -27,7 +29,7 @@ target_compile_definitions(ghost_scene PUBLIC GHOST_GENERATED_DIR="${GHOST_GENER
 # only material factors are read, so Debian's libtinygltf.so is not linked.
 target_link_libraries(ghost_scene
   PUBLIC ghost_core Threads::Threads
-  PRIVATE ghost_warnings OpenVDB::openvdb)
+  PRIVATE ghost_warnings OpenVDB::openvdb meshoptimizer::meshoptimizer)
 
 # Procedural assets for the shipped scenes and the tests, written into the build tree (never into git).
 add_executable(ghost-scene-gen

@@ -10,6 +10,7 @@
 #include "core/File.h"
 #include "core/JsonReader.h"
 #include "core/Log.h"
+#include "scene/GltfMeshopt.h"
 #include "scene/TinyGltf.h"
 
 namespace ghost {
@@ -33,8 +34,11 @@ void TriangleMesh::append(const TriangleMesh& o) {
 
 const std::vector<std::string>& supportedGltfExtensions() {
     // Material extensions whose absence changes only shading details; emissive strength is applied.
+    // EXT_meshopt_compression is decoded before tinygltf reads the file (scene/GltfMeshopt.h); KHR_mesh_quantization
+    // allows integer positions, normals and texture coordinates, which the loader converts.
     static const std::vector<std::string> kSupported = {"KHR_materials_emissive_strength", "KHR_materials_ior",
-                                                        "KHR_materials_specular"};
+                                                        "KHR_materials_specular", "KHR_mesh_quantization",
+                                                        "EXT_meshopt_compression"};
     return kSupported;
 }
 
@@ -46,16 +50,7 @@ bool skipImage(tinygltf::Image*, const int, std::string*, std::string*, int, int
 }
 
 // Buffers of a .gltf that point to files must exist; say which one is missing before tinygltf does.
-void checkExternalBuffers(const fs::path& path, const std::string& pre) {
-    const std::string text = readTextFile(path);
-    nlohmann::json j;
-    try {
-        j = nlohmann::json::parse(text);
-    } catch (const nlohmann::json::parse_error& e) {
-        fail(pre, "glTF '", path.string(), "': not valid JSON (", e.what(), ")");
-    } catch (const nlohmann::json::out_of_range&) {
-        fail(pre, "glTF '", path.string(), "': ", describeJsonOutOfRange(text));
-    }
+void checkExternalBuffers(const nlohmann::json& j, const fs::path& path, const std::string& pre) {
     if (!j.is_object() || !j.contains("buffers") || !j["buffers"].is_array()) return;
     for (size_t i = 0; i < j["buffers"].size(); ++i) {
         const auto& b = j["buffers"][i];
@@ -93,6 +88,7 @@ float4x4 nodeMatrix(const tinygltf::Node& n) {
 struct Loader {
     const tinygltf::Model& model;
     std::string where;  // "glTF 'file'"
+    bool quantized;     // KHR_mesh_quantization in extensionsUsed: integer attribute types are allowed
     TriangleMesh out;
 
     // Byte pointer and stride of an accessor's elements, checked against its buffer.
@@ -116,24 +112,70 @@ struct Loader {
         return buffer.data.data() + begin;
     }
 
-    std::vector<float3> readVec3(int index, const char* what) const {
-        const tinygltf::Accessor& a = model.accessors.at(size_t(index));
-        if (a.componentType != TINYGLTF_COMPONENT_TYPE_FLOAT || a.type != TINYGLTF_TYPE_VEC3)
-            fail(where, ": accessor ", index, " (", what, ") must hold float VEC3 values");
+    // An attribute of `components` floats per element: float, or under KHR_mesh_quantization signed or unsigned
+    // byte or short, normalized (to [-1, 1] or [0, 1]) or not (node transforms then carry the dequantization).
+    // (TEXCOORD may also be normalized unsigned byte or short in core glTF: `coreNormalized`.)
+    std::vector<float> readAttribute(int index, int components, const char* what, bool coreNormalized = false) const {
+        if (index < 0 || size_t(index) >= model.accessors.size()) fail(where, ": accessor ", index, " does not exist");
+        const tinygltf::Accessor& a = model.accessors[size_t(index)];
+        const int type = components == 2 ? TINYGLTF_TYPE_VEC2 : TINYGLTF_TYPE_VEC3;
+        const int ct = a.componentType;
+        const size_t size = ct == TINYGLTF_COMPONENT_TYPE_FLOAT ? 4
+                            : ct == TINYGLTF_COMPONENT_TYPE_SHORT || ct == TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT ? 2
+                            : ct == TINYGLTF_COMPONENT_TYPE_BYTE || ct == TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE   ? 1
+                                                                                                                  : 0;
+        const bool coreOk = coreNormalized && a.normalized &&
+                            (ct == TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE || ct == TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT);
+        if (a.type != type || size == 0 || (size != 4 && !quantized && !coreOk))
+            fail(where, ": accessor ", index, " (", what, ") must hold float VEC", components, " values",
+                 quantized ? " or byte / short ones (KHR_mesh_quantization)"
+                           : " (byte and short components need KHR_mesh_quantization, which the file does not use)");
         size_t stride, count;
-        const uint8_t* p = accessorData(index, 12, stride, count);
-        std::vector<float3> v(count);
-        for (size_t i = 0; i < count; ++i) std::memcpy(&v[i], p + i * stride, 12);
+        const uint8_t* p = accessorData(index, size * size_t(components), stride, count);
+        std::vector<float> v(count * size_t(components));
+        for (size_t i = 0; i < count; ++i)
+            for (int c = 0; c < components; ++c) {
+                const uint8_t* e = p + i * stride + size_t(c) * size;
+                float x;
+                switch (ct) {
+                    case TINYGLTF_COMPONENT_TYPE_FLOAT: std::memcpy(&x, e, 4); break;
+                    case TINYGLTF_COMPONENT_TYPE_BYTE: {
+                        int8_t b;
+                        std::memcpy(&b, e, 1);
+                        x = a.normalized ? std::max(float(b) / 127.f, -1.f) : float(b);
+                        break;
+                    }
+                    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE: x = a.normalized ? float(e[0]) / 255.f : float(e[0]); break;
+                    case TINYGLTF_COMPONENT_TYPE_SHORT: {
+                        int16_t h;
+                        std::memcpy(&h, e, 2);
+                        x = a.normalized ? std::max(float(h) / 32767.f, -1.f) : float(h);
+                        break;
+                    }
+                    default: {
+                        uint16_t h;
+                        std::memcpy(&h, e, 2);
+                        x = a.normalized ? float(h) / 65535.f : float(h);
+                    }
+                }
+                v[i * size_t(components) + size_t(c)] = x;
+            }
+        return v;
+    }
+
+    std::vector<float3> readVec3(int index, const char* what) const {
+        const std::vector<float> f = readAttribute(index, 3, what);
+        std::vector<float3> v(f.size() / 3);
+        for (size_t i = 0; i < v.size(); ++i) v[i] = {f[3 * i], f[3 * i + 1], f[3 * i + 2]};
         return v;
     }
 
     std::vector<float2> readUv(int index) const {
         const tinygltf::Accessor& a = model.accessors.at(size_t(index));
-        if (a.componentType != TINYGLTF_COMPONENT_TYPE_FLOAT || a.type != TINYGLTF_TYPE_VEC2) return {};
-        size_t stride, count;
-        const uint8_t* p = accessorData(index, 8, stride, count);
-        std::vector<float2> v(count);
-        for (size_t i = 0; i < count; ++i) std::memcpy(&v[i], p + i * stride, 8);
+        if (a.type != TINYGLTF_TYPE_VEC2) return {};
+        const std::vector<float> f = readAttribute(index, 2, "TEXCOORD_0", true);
+        std::vector<float2> v(f.size() / 2);
+        for (size_t i = 0; i < v.size(); ++i) v[i] = {f[2 * i], f[2 * i + 1]};
         return v;
     }
 
@@ -257,30 +299,47 @@ TriangleMesh loadGltf(const fs::path& path, const float4x4& transform, const std
     std::string ext = path.extension().string();
     std::transform(ext.begin(), ext.end(), ext.begin(), ::tolower);
     if (ext != ".gltf" && ext != ".glb") fail(where, ": expected a .gltf or .glb file");
-    if (ext == ".gltf") checkExternalBuffers(path, pre);
+    // Our own read of the container and the JSON first: numbers beyond a double, missing external buffers and a
+    // damaged GLB are named here, and meshopt-compressed files are decoded into an in-memory GLB.
+    const bool glb = ext == ".glb";
+    const GltfSource source = readGltfSource(path, glb, where);
+    if (!glb) checkExternalBuffers(source.json, path, pre);
+
+    // Required extensions change how the data must be read: refuse those this loader does not implement, before
+    // tinygltf reads buffers (it would fail on them with a message about byte lengths).
+    if (source.json.is_object() && source.json.contains("extensionsRequired") && source.json["extensionsRequired"].is_array()) {
+        for (const auto& required : source.json["extensionsRequired"]) {
+            const std::string e = required.is_string() ? required.get<std::string>() : required.dump();
+            const auto& supported = supportedGltfExtensions();
+            if (std::find(supported.begin(), supported.end(), e) == supported.end()) {
+                std::string list;
+                for (const auto& name : supported) list += (list.empty() ? "" : ", ") + name;
+                fail(where, ": requires extension '", e, "', which this loader does not support (supported: ", list, ")");
+            }
+        }
+    }
 
     tinygltf::TinyGLTF gltf;
     gltf.SetImageLoader(&skipImage, nullptr);
     tinygltf::Model model;
     std::string err, warn;
-    const bool ok = ext == ".glb" ? gltf.LoadBinaryFromFile(&model, &err, &warn, path.string())
-                                  : gltf.LoadASCIIFromFile(&model, &err, &warn, path.string());
+    bool ok;
+    if (usesMeshoptCompression(source.json)) {
+        const std::vector<uint8_t> decoded = decodeMeshoptToGlb(source, path.parent_path(), where);
+        ok = gltf.LoadBinaryFromMemory(&model, &err, &warn, decoded.data(), unsigned(decoded.size()),
+                                       path.parent_path().string());
+    } else {
+        ok = glb ? gltf.LoadBinaryFromFile(&model, &err, &warn, path.string())
+                 : gltf.LoadASCIIFromFile(&model, &err, &warn, path.string());
+    }
     if (!ok) {
         while (!err.empty() && err.back() == '\n') err.pop_back();
         fail(where, ": cannot load (", err.empty() ? "unknown error" : err, ")");
     }
 
-    // Required extensions change how the data must be read: refuse those this loader does not implement.
-    for (const std::string& e : model.extensionsRequired) {
-        const auto& supported = supportedGltfExtensions();
-        if (std::find(supported.begin(), supported.end(), e) == supported.end()) {
-            std::string list;
-            for (const auto& s : supported) list += (list.empty() ? "" : ", ") + s;
-            fail(where, ": requires extension '", e, "', which this loader does not support (supported: ", list, ")");
-        }
-    }
-
-    Loader loader{model, where, {}};
+    const bool quantized = std::find(model.extensionsUsed.begin(), model.extensionsUsed.end(), "KHR_mesh_quantization") !=
+                           model.extensionsUsed.end();
+    Loader loader{model, where, quantized, {}};
     loader.readMaterials();
     if (!model.scenes.empty()) {
         const size_t s = model.defaultScene >= 0 && size_t(model.defaultScene) < model.scenes.size() ? size_t(model.defaultScene) : 0;

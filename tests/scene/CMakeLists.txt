@@ -9,6 +9,7 @@ add_executable(test_scene
   LightsTest.cpp
   MajorantGridTest.cpp
   MeshTest.cpp
+  MeshoptTest.cpp
   SceneFileTest.cpp
   SceneTest.cpp
   VdbAssetTest.cpp
@@ -16,6 +17,8 @@ add_executable(test_scene
   VolumeSequenceTest.cpp
 )
 target_include_directories(test_scene PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(test_scene PRIVATE ghost_scene ghost_core ghost_warnings OpenVDB::openvdb GTest::gtest_main)
+find_package(meshoptimizer CONFIG REQUIRED)
+target_link_libraries(test_scene PRIVATE ghost_scene ghost_core ghost_warnings OpenVDB::openvdb meshoptimizer::meshoptimizer
+  GTest::gtest_main)
 add_dependencies(test_scene ghost-scene-assets)
 gtest_discover_tests(test_scene DISCOVERY_TIMEOUT 60)

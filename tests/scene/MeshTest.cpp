@@ -83,7 +83,7 @@ TEST(Mesh, MissingBufferNamesTheFile) {
 }
 
 TEST(Mesh, UnsupportedRequiredExtensionIsNamed) {
-    for (const char* ext : {"EXT_meshopt_compression", "KHR_draco_mesh_compression"}) {
+    for (const char* ext : {"EXT_mesh_gpu_instancing", "KHR_draco_mesh_compression"}) {
         fs::path p = editedCornell(ext, [&](nlohmann::json& j) {
             j["extensionsUsed"].push_back(ext);
             j["extensionsRequired"] = {ext};
@@ -94,6 +94,13 @@ TEST(Mesh, UnsupportedRequiredExtensionIsNamed) {
     // A required extension the loader does handle is fine.
     fs::path ok = editedCornell("strength", [](nlohmann::json& j) { j["extensionsRequired"] = {"KHR_materials_emissive_strength"}; }, true);
     EXPECT_EQ(loadGltf(ok).triangleCount(), 32u);
+    // EXT_meshopt_compression is decoded (tests/scene/MeshoptTest.cpp); listed with no compressed view, every
+    // view is copied through and the file loads as it would without it.
+    fs::path meshopt = editedCornell("meshopt", [](nlohmann::json& j) {
+        j["extensionsUsed"].push_back("EXT_meshopt_compression");
+        j["extensionsRequired"] = {"EXT_meshopt_compression"};
+    }, true);
+    EXPECT_EQ(loadGltf(meshopt).triangleCount(), 32u);
 }
 
 TEST(Mesh, OtherBadInput) {
@@ -104,7 +111,7 @@ TEST(Mesh, OtherBadInput) {
     writeTextFile(dir / "huge.gltf", R"({"asset": {"version": "2.0"}, "accessors": [{"count": 1, "max": [1e400]}]})");
     EXPECT_CONTAINS(errorOf([&] { loadGltf(dir / "huge.gltf"); }), "accessors[0].max[0]: the number '1e400' is out of range");
     writeTextFile(dir / "broken.glb", "glTF but not really");
-    EXPECT_CONTAINS(errorOf([&] { loadGltf(dir / "broken.glb"); }), "glTF '" + (dir / "broken.glb").string() + "': cannot load");
+    EXPECT_CONTAINS(errorOf([&] { loadGltf(dir / "broken.glb"); }), "glTF '" + (dir / "broken.glb").string() + "': not a GLB file");
     fs::path oob = editedCornell("oob", [](nlohmann::json& j) { j["accessors"][0]["count"] = 100000; }, true);
     EXPECT_CONTAINS(errorOf([&] { loadGltf(oob); }), "reads past the end of buffer");
 }
