@@ -9,12 +9,16 @@ if(NOT GHOST_GIT_COMMIT)
 endif()
 
 # What the headless programs share: graph and scene set-up, scene animation, metrics, previews.
-add_library(ghost_app_render STATIC common/RenderSetup.cpp)
+add_library(ghost_app_render STATIC common/PartialRender.cpp common/RenderSetup.cpp)
 target_link_libraries(ghost_app_render PUBLIC ghost_graph ghost_scene_gpu PRIVATE ghost_warnings)
 
 add_executable(ghost-render render/GhostRender.cpp)
 target_link_libraries(ghost-render PRIVATE ghost_app_render ghost_passes ghost_graph ghost_warnings)
 target_compile_definitions(ghost-render PRIVATE GHOST_GIT_COMMIT="${GHOST_GIT_COMMIT}")
+
+# ghost-merge: partial renders (ghost-render --sample-range) into one mean.
+add_executable(ghost-merge merge/GhostMerge.cpp)
+target_link_libraries(ghost-merge PRIVATE ghost_app_render ghost_warnings)
 
 # ghost-compare: methods side by side against a reference, and the report. Its parts are a library the tests use.
 add_library(ghost_compare STATIC

@@ -87,6 +87,13 @@ Resolution Cli::parseResolution(const std::string& option, const std::string& te
     return r;
 }
 
+Cli& Cli::positional(std::vector<std::string>& target, const std::string& metavar, const std::string& help) {
+    mPositional = &target;
+    mPositionalMetavar = metavar;
+    mPositionalHelp = help;
+    return *this;
+}
+
 bool Cli::parse(int argc, const char* const* argv) {
     for (int i = 1; i < argc; ++i) {
         std::string arg = argv[i];
@@ -101,9 +108,15 @@ bool Cli::parse(int argc, const char* const* argv) {
             arg = arg.substr(0, eq);
             hasInlineValue = true;
         }
+        if (mPositional && !arg.empty() && arg[0] != '-') {
+            mPositional->push_back(arg);
+            continue;
+        }
         Opt* opt = nullptr;
         for (auto& o : mOpts)
             if (o.name == arg) opt = &o;
+        if (!opt && !arg.empty() && arg[0] != '-')
+            fail("unexpected argument '", arg, "' (options start with --; see ", mProgram, " --help)");
         if (!opt) fail("unknown option '", arg, "' (see ", mProgram, " --help)");
         if (opt->isFlag) {
             if (hasInlineValue) fail("option ", arg, " takes no value");
@@ -125,7 +138,10 @@ bool Cli::given(const std::string& name) const {
 
 std::string Cli::usage() const {
     std::ostringstream os;
-    os << "usage: " << mProgram << " [options]\n" << mDescription << "\n\noptions:\n";
+    os << "usage: " << mProgram << " [options]" << (mPositional ? " " + mPositionalMetavar + " ..." : "") << "\n"
+       << mDescription << "\n\n";
+    if (mPositional) os << "  " << mPositionalMetavar << " ...  " << mPositionalHelp << "\n\n";
+    os << "options:\n";
     auto line = [&os](const std::string& left, const std::string& help) {
         os << left;
         for (size_t n = left.size(); n < 28; ++n) os << ' ';

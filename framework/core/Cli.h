@@ -34,6 +34,9 @@ public:
     Cli& option(const std::string& name, std::vector<std::string>& target, const std::string& metavar,
                 const std::string& help);
 
+    // Arguments that are not options (e.g. input files), in order. Without it such an argument is an error.
+    Cli& positional(std::vector<std::string>& target, const std::string& metavar, const std::string& help);
+
     // Returns false when --help was given (usage printed to stdout). Throws ghost::Error on bad input.
     bool parse(int argc, const char* const* argv);
     // Whether an option was given on the command line (after parse).
@@ -52,6 +55,8 @@ private:
     Opt& add(const std::string& name, const std::string& metavar, const std::string& help, bool isFlag);
     std::string mProgram, mDescription;
     std::vector<Opt> mOpts;
+    std::vector<std::string>* mPositional = nullptr;
+    std::string mPositionalMetavar, mPositionalHelp;
 };
 
 }  // namespace ghost

@@ -5,6 +5,7 @@
 #include <ImfHeader.h>
 #include <ImfInputFile.h>
 #include <ImfOutputFile.h>
+#include <ImfStringAttribute.h>
 #include <Imath/half.h>
 #include <png.h>
 
@@ -35,11 +36,12 @@ std::pair<std::string, std::string> splitChannel(const std::string& full) {
 
 }  // namespace
 
-void writeExr(const fs::path& path, const Image& image, ExrPixelType type) {
-    writeExr(path, std::vector<ExrLayer>{{"", &image}}, type);
+void writeExr(const fs::path& path, const Image& image, ExrPixelType type, const ExrAttributes& attributes) {
+    writeExr(path, std::vector<ExrLayer>{{"", &image}}, type, attributes);
 }
 
-void writeExr(const fs::path& path, const std::vector<ExrLayer>& layers, ExrPixelType type) {
+void writeExr(const fs::path& path, const std::vector<ExrLayer>& layers, ExrPixelType type,
+              const ExrAttributes& attributes) {
     if (layers.empty() || !layers[0].image) fail("EXR '", path.string(), "': nothing to write");
     const uint32_t w = layers[0].image->width, h = layers[0].image->height;
     if (w == 0 || h == 0) fail("EXR '", path.string(), "': image is empty");
@@ -53,6 +55,7 @@ void writeExr(const fs::path& path, const std::vector<ExrLayer>& layers, ExrPixe
     std::vector<std::vector<Imath::half>> halves;
     Imf::Header header(static_cast<int>(w), static_cast<int>(h));
     header.compression() = Imf::ZIP_COMPRESSION;
+    for (const auto& [name, value] : attributes) header.insert(name, Imf::StringAttribute(value));
     Imf::FrameBuffer fb;
     static const char* kChannels[] = {"R", "G", "B", "A"};
     for (const auto& l : layers) {
@@ -76,6 +79,19 @@ void writeExr(const fs::path& path, const std::vector<ExrLayer>& layers, ExrPixe
         out.writePixels(static_cast<int>(h));
     } catch (const std::exception& e) {
         fail("cannot write EXR '", path.string(), "': ", e.what());
+    }
+}
+
+ExrAttributes readExrAttributes(const fs::path& path) {
+    if (!fs::exists(path)) fail("EXR '", path.string(), "': file not found");
+    try {
+        Imf::InputFile in(path.c_str());
+        ExrAttributes out;
+        for (auto it = in.header().begin(); it != in.header().end(); ++it)
+            if (const auto* s = dynamic_cast<const Imf::StringAttribute*>(&it.attribute())) out[it.name()] = s->value();
+        return out;
+    } catch (const std::exception& e) {
+        fail("EXR '", path.string(), "': not a readable OpenEXR file (", e.what(), ")");
     }
 }
 

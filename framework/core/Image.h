@@ -4,6 +4,7 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -28,11 +29,17 @@ struct ExrLayer {
     const Image* image = nullptr;
 };
 
+// String attributes of an EXR header (ours are named "ghost.*"; e.g. a partial render's sample range).
+using ExrAttributes = std::map<std::string, std::string>;
+
 // Writes one image as the default layer.
-void writeExr(const std::filesystem::path& path, const Image& image, ExrPixelType type = ExrPixelType::Float);
+void writeExr(const std::filesystem::path& path, const Image& image, ExrPixelType type = ExrPixelType::Float,
+              const ExrAttributes& attributes = {});
 // Writes several images of the same size as named layers of one file.
 void writeExr(const std::filesystem::path& path, const std::vector<ExrLayer>& layers,
-              ExrPixelType type = ExrPixelType::Float);
+              ExrPixelType type = ExrPixelType::Float, const ExrAttributes& attributes = {});
+// The string attributes of a file's header (other attribute types are left out).
+ExrAttributes readExrAttributes(const std::filesystem::path& path);
 // Reads a layer's R, G, B (and A, 1 when absent) as float. A single-channel layer (Y or a lone channel) is
 // replicated to RGB. Errors name the file and, for a missing layer, list the layers the file has.
 Image readExr(const std::filesystem::path& path, const std::string& layer = "");

@@ -54,7 +54,7 @@ void ExecutionPlan::beginFrameResources(gpu::CommandList& cmd) {
 void ExecutionPlan::execute(RenderContext& ctx, Profiler* profiler) {
     gpu::CommandList& cmd = *ctx.cmd;
     beginFrameResources(cmd);
-    ctx.frame = mFrame;
+    ctx.frame += mFrame;  // the caller's frame offset (0 unless set) plus this plan's frames
     mTimer->beginFrame(cmd);
     mTimerFrameToGlobal[mTimerFrames % kFrameRing] = ctx.globalFrame;
     mTimerFrameCpuStartUs[mTimerFrames % kFrameRing] = profiler ? profiler->nowUs() : 0.0;

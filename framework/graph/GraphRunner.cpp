@@ -76,6 +76,7 @@ void GraphRunner::record(gpu::CommandList& cmd) {
     ctx.time = mTime;
     ctx.scene = mScene;
     ctx.restartAccumulation = mRestartAccumulation;
+    ctx.frame = mFrameOffset;  // execute() adds the plan's own frame count
     mRestartAccumulation = false;
     mPlan->execute(ctx, mProfiler);
 }

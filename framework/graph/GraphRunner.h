@@ -23,6 +23,9 @@ public:
     void setScene(Scene* scene);
     void setSeed(uint32_t seed) { mSeed = seed; }
     void setTime(double seconds) { mTime = seconds; }
+    // Frame k after a compile or reset draws the random numbers of frame `offset + k`: a render of frames [A, B)
+    // of a sequence (ghost-render --sample-range) gives exactly what frames A .. B-1 of a full render would.
+    void setFrameOffset(uint64_t offset) { mFrameOffset = offset; }
     // A discontinuity (camera cut, scene jump, graph switch): the next frame starts with invalid history, so
     // temporal passes drop last frame's data and accumulation restarts.
     void resetHistory();
@@ -68,6 +71,7 @@ private:
     uint32_t mSeed = 0;
     double mTime = 0;
     uint64_t mGlobalFrame = 0;
+    uint64_t mFrameOffset = 0;
     bool mRestartAccumulation = false;
     FrameCpuTimes mLastTimes;
     bool mExternalLists = false;

@@ -31,7 +31,8 @@ struct CompileData {
 struct RenderContext {
     gpu::DevicePtr device;
     gpu::CommandList* cmd = nullptr;
-    uint64_t frame = 0;       // frames executed by this plan since it was compiled or reset
+    uint64_t frame = 0;       // frames executed by this plan since it was compiled or reset, plus the runner's
+                              // frame offset (GraphRunner::setFrameOffset): passes seed their random streams with it
     uint64_t globalFrame = 0; // frames rendered by the runner, across recompiles
     uint32_t seed = 0;        // the run's seed (ghost-render --seed); passes mix it into their random streams
     double time = 0.0;        // scene time in seconds

@@ -6,8 +6,14 @@
 #include <cstdio>
 #include <filesystem>
 
+#include <nlohmann/json.hpp>
+#include <optional>
+
 #include "PassLibrary.h"
+#include "app/common/PartialRender.h"
 #include "app/common/RenderSetup.h"
+#include "core/Hash.h"
+#include "graph/GraphFile.h"
 #include "core/Cli.h"
 #include "core/Error.h"
 #include "core/File.h"
@@ -23,15 +29,72 @@ namespace fs = std::filesystem;
 namespace {
 
 struct Options {
-    std::string graphFile, sceneFile, outDir = "out", profileFile, traceFile, deviceName;
+    std::string graphFile, sceneFile, outDir = "out", profileFile, traceFile, deviceName, sampleRange;
     std::vector<std::string> sets;  // --set PASS.PROPERTY=VALUE
     uint32_t frames = 1, spp = 0, seed = 0, warmup = 0;
     float fps = 24.f;
     float time = -1.f;  // --time: one fixed instant for every frame
     Resolution res{256, 256};
     bool validation = false, listPasses = false, dumpPlan = false, warmupGiven = false, resGiven = false,
-         timeGiven = false;
+         timeGiven = false, framesGiven = false;
 };
+
+int finishRun(const Options& o, graph::GraphRunner& runner, Profiler& profiler, const graph::RenderGraph& graph,
+              gpu::Device& device);
+
+// The marked outputs a partial render writes: those an Accumulate pass produces (a sum over the range's frames
+// is their mean times the count). Refused before rendering: a graph with temporal history (its frames depend on
+// the frames before the range) or with no accumulated output.
+std::vector<std::string> partialRenderOutputs(graph::ExecutionPlan& plan, const graph::RenderGraph& graph) {
+    if (!plan.historyEdges().empty())
+        fail("option --sample-range: ", graph.label(), " carries history between frames (", plan.historyEdges().front().from,
+             " -> ", plan.historyEdges().front().to, "), so frames A .. B-1 alone differ from those of a full render; "
+             "expected a graph without history edges, such as graphs/reference.json");
+    std::vector<std::string> out;
+    for (const std::string& name : plan.outputs()) {
+        const std::string pass = name.substr(0, name.find('.'));
+        for (const auto& pp : plan.passes())
+            if (pp.name == pass && pp.type == "Accumulate") out.push_back(name);
+    }
+    if (out.empty())
+        fail("option --sample-range: ", graph.label(), " marks no output of an Accumulate pass; expected a graph that "
+             "averages its frames, such as graphs/reference.json");
+    return out;
+}
+
+// What partials of one run share (ghost-merge refuses to mix runs): the graph as configured (after --set and
+// --spp), the scene file's name and text (not its path: hosts of one job keep the checkout in different places),
+// seed, scene time and resolution.
+std::string partialRunIdentity(const Options& o, const graph::RenderGraph& graph, Resolution res) {
+    nlohmann::json id;
+    id["graph"] = graph.name();
+    id["graphHash"] = Hasher().add(graph::graphToText(graph)).hex();
+    id["scene"] = o.sceneFile.empty() ? "" : fs::path(o.sceneFile).filename().string();  // hosts' paths differ
+    id["sceneHash"] = o.sceneFile.empty() ? "" : Hasher().add(readTextFile(o.sceneFile)).hex();
+    id["seed"] = o.seed;
+    id["time"] = o.timeGiven ? double(o.time) : 0.0;
+    id["resolution"] = {res.width, res.height};
+    return id.dump();
+}
+
+void writePartials(graph::GraphRunner& runner, const std::vector<std::string>& outputs, const app::SampleRange& range,
+                   const std::string& run, const std::string& outDir) {
+    for (const std::string& name : outputs) {
+        const std::string frames = name.substr(0, name.find('.')) + ".frames";
+        const auto metrics = app::planMetrics(*runner.plan());
+        if (auto it = metrics.find(frames); it != metrics.end() && uint64_t(it->second) != range.count())
+            fail("option --sample-range: ", name, " averaged ", it->second, " frames, not the range's ", range.count(),
+                 " (an Accumulate pass in 'fixed' mode stops early; use 'infinite')");
+        Image sum = runner.readOutput(name);
+        for (float& v : sum.rgba) v *= float(range.count());
+        nlohmann::json withOutput = nlohmann::json::parse(run);
+        withOutput["output"] = name;
+        const fs::path exr = fs::path(outDir) / (name + ".exr");
+        writeExr(exr, sum, ExrPixelType::Float, app::partialAttributes(range, "sum", withOutput.dump()));
+        std::printf("wrote %s (the sum over frames %s; merge partials with ghost-merge)\n", exr.string().c_str(),
+                    range.str().c_str());
+    }
+}
 
 int run(const Options& o) {
     if (o.listPasses) {
@@ -50,6 +113,13 @@ int run(const Options& o) {
     std::vector<PropertyOverride> overrides;
     for (const auto& s : o.sets) overrides.push_back(parsePropertyOverride(s));
     graph::RenderGraph graph = app::loadConfiguredGraph(o.graphFile, o.spp, overrides);
+    // --sample-range A:B: frames A .. B-1 of the sequence, at one scene time, written as partial sums.
+    std::optional<app::SampleRange> range;
+    if (!o.sampleRange.empty()) {
+        range = app::parseSampleRange(o.sampleRange, "option --sample-range");
+        if (o.framesGiven) fail("option --sample-range sets the frames (", range->count(), "); drop --frames");
+    }
+    const uint32_t frames = range ? uint32_t(range->count()) : o.frames;
 
     gpu::DeviceDesc desc;
     desc.nameFilter = o.deviceName;
@@ -80,34 +150,39 @@ int run(const Options& o) {
     runner.setResolution(res.width, res.height);
     if (scene) runner.setScene(scene.get());
     runner.setSeed(o.seed);
+    if (range) runner.setFrameOffset(range->begin);
     auto& plan = runner.compile();
+    std::vector<std::string> partialOutputs;  // accumulated outputs, written as partial sums
+    if (range) partialOutputs = partialRenderOutputs(plan, graph);
     if (o.dumpPlan) std::fputs(plan.describe().c_str(), stdout);
-    std::fprintf(stderr, "rendering '%s' at %ux%u, %u frame%s, %zu passes\n", graph.name().c_str(), res.width,
-                 res.height, o.frames, o.frames == 1 ? "" : "s", plan.passes().size());
+    std::fprintf(stderr, "rendering '%s' at %ux%u, %u frame%s%s, %zu passes\n", graph.name().c_str(), res.width,
+                 res.height, frames, frames == 1 ? "" : "s",
+                 range ? (" (frames " + range->str() + " of the sequence)").c_str() : "", plan.passes().size());
 
     const bool tty = ::isatty(STDERR_FILENO);
     auto start = std::chrono::steady_clock::now();
     app::SceneAnimator animator;
-    for (uint32_t f = 0; f < o.frames; ++f) {
+    for (uint32_t f = 0; f < frames; ++f) {
         auto t0 = std::chrono::steady_clock::now();
         if (scene) {
             // Accumulating passes average over every frame they see: an animated scene accumulates across its
             // motion unless --time fixes the instant, and temporal history follows the motion. Only a cut (a
             // sequence looping back) resets history, and with it accumulation.
-            animator.advance(*scene, runner, o.timeGiven ? double(o.time) : double(f) / double(o.fps), f);
+            const double t = o.timeGiven ? double(o.time) : range ? 0.0 : double(f) / double(o.fps);
+            animator.advance(*scene, runner, t, f);
         }
         runner.renderFrame();
         double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
-        const bool milestone = o.frames <= 20 || (f + 1) % std::max(1u, o.frames / 10) == 0 || f + 1 == o.frames;
+        const bool milestone = frames <= 20 || (f + 1) % std::max(1u, frames / 10) == 0 || f + 1 == frames;
         if (tty)
-            std::fprintf(stderr, "\rframe %u/%u  %.1f ms/frame   ", f + 1, o.frames, ms);
+            std::fprintf(stderr, "\rframe %u/%u  %.1f ms/frame   ", f + 1, frames, ms);
         else if (milestone)
-            std::fprintf(stderr, "frame %u/%u  %.1f ms/frame (CPU, GPU runs behind)\n", f + 1, o.frames, ms);
+            std::fprintf(stderr, "frame %u/%u  %.1f ms/frame (CPU, GPU runs behind)\n", f + 1, frames, ms);
     }
     runner.finish();
     double totalMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
     if (tty) std::fprintf(stderr, "\n");
-    std::fprintf(stderr, "done: %u frames in %.1f ms (%.2f ms/frame)\n", o.frames, totalMs, totalMs / o.frames);
+    std::fprintf(stderr, "done: %u frames in %.1f ms (%.2f ms/frame)\n", frames, totalMs, totalMs / frames);
 
     // Measurements (e.g. ErrorMeasure's MAPE) of the last frame.
     nlohmann::json metrics = nlohmann::json::object();
@@ -120,6 +195,10 @@ int run(const Options& o) {
         std::fprintf(stderr, "ghost-render: warning: %s\n", w.c_str());
 
     ensureDirectory(o.outDir);
+    if (range) {
+        writePartials(runner, partialOutputs, *range, partialRunIdentity(o, graph, res), o.outDir);
+        return finishRun(o, runner, profiler, graph, *device);
+    }
     const auto& outputs = runner.plan()->outputs();
     for (size_t i = 0; i < outputs.size(); ++i) {
         Image img = runner.readOutput(outputs[i]);
@@ -132,6 +211,11 @@ int run(const Options& o) {
             std::printf("wrote %s\n", png.string().c_str());
         }
     }
+    return finishRun(o, runner, profiler, graph, *device);
+}
+
+int finishRun(const Options& o, graph::GraphRunner& runner, Profiler& profiler, const graph::RenderGraph& graph,
+              gpu::Device& device) {
     if (!o.profileFile.empty()) {
         profiler.writeCapture(o.profileFile);
         std::printf("wrote %s\n", o.profileFile.c_str());
@@ -145,9 +229,9 @@ int run(const Options& o) {
         profiler.writeTrace(o.traceFile);
         std::printf("wrote %s\n", o.traceFile.c_str());
     }
-    if (o.validation && device->validationMessageCount() > 0) {
+    if (o.validation && device.validationMessageCount() > 0) {
         std::fprintf(stderr, "ghost-render: %llu validation messages\n",
-                     static_cast<unsigned long long>(device->validationMessageCount()));
+                     static_cast<unsigned long long>(device.validationMessageCount()));
         return 2;
     }
     return 0;
@@ -169,6 +253,9 @@ int main(int argc, char** argv) {
                     "set a pass property (repeatable; VALUE is JSON or a bare word, e.g. --set Blur.radius=4)")
             .option("--res", o.res, "WxH", "output resolution (default: the scene's render.resolution, else 256x256)")
             .option("--fps", o.fps, "N", "frames per second of scene time: frame f renders time f / fps (default 24)")
+            .option("--sample-range", o.sampleRange, "A:B",
+                    "render frames A .. B-1 of the frame sequence at one time (--time, default 0) and write each\n"
+                    "                             accumulated output as a partial sum for ghost-merge (split references)")
             .option("--time", o.time, "SECONDS",
                     "render every frame at this scene time (references of animated scenes)")
             .option("--seed", o.seed, "N", "random seed; the same seed and device give the same images")
@@ -184,6 +271,7 @@ int main(int argc, char** argv) {
         o.warmupGiven = cli.given("--warmup");
         o.timeGiven = cli.given("--time");
         o.resGiven = cli.given("--res");
+        o.framesGiven = cli.given("--frames");
         // 0 is the "not given" value; given, it must be what a graph file's "spp" accepts (0 is refused there too).
         if (cli.given("--spp") && o.spp == 0)
             fail("option --spp: expected a positive number of samples per pixel (1 or more), got 0");
