@@ -77,3 +77,24 @@ TEST(Cli, BadInputNamesTheOption) {
         }
     }
 }
+
+TEST(Cli, PositionalArgumentsAreCollectedWhereDeclared) {
+    std::string out;
+    std::vector<std::string> inputs;
+    Cli cli("prog", "test");
+    cli.option("--out", out, "FILE", "").positional(inputs, "INPUT", "files");
+    run(cli, {"a.exr", "--out", "m.exr", "b.exr"});
+    EXPECT_EQ(inputs, (std::vector<std::string>{"a.exr", "b.exr"}));
+    EXPECT_EQ(out, "m.exr");
+    EXPECT_NE(cli.usage().find("usage: prog [options] INPUT ..."), std::string::npos) << cli.usage();
+    // Without a positional declaration a bare word is an error that says what options look like.
+    Cli strict("prog", "test");
+    strict.option("--out", out, "FILE", "");
+    try {
+        run(strict, {"stray"});
+        FAIL() << "expected an error";
+    } catch (const Error& e) {
+        EXPECT_NE(std::string(e.what()).find("unexpected argument 'stray' (options start with --"), std::string::npos)
+            << e.what();
+    }
+}
