@@ -156,6 +156,44 @@ TEST(GhostCompare, EqualTimeMatchesTheOtherMethodsGpuTime) {
     EXPECT_NE(r.output.find("equal time with four_spp"), std::string::npos) << r.output;
 }
 
+TEST(GhostCompare, EqualTimeMatchesEachOtherMethodWhenThereAreSeveral) {
+    // Two stand-ins of known cost (2 and 6 paths per pixel): null_scattering runs once per method, each entry
+    // at about that method's paths per pixel (noisy timings on a shared CPU: a factor 2 either way).
+    const fs::path dir = test::tempDir("compare_equal_time_each"), out = dir / "out";
+    const std::string base = readTextFile(std::string(GHOST_SOURCE_DIR) + "/graphs/null_scattering.json");
+    for (const auto& [name, spp] : {std::pair<std::string, int>{"two_spp", 2}, {"six_spp", 6}}) {
+        std::string graph = base;
+        graph.replace(graph.find("\"spp\": 1"), 8, "\"spp\": " + std::to_string(spp));
+        graph.replace(graph.find("\"name\": \"null_scattering\""), 25, "\"name\": \"" + name + "\"");
+        writeTextFile(dir / (name + ".json"), graph);
+    }
+    const fs::path ref = test::writeGreyReference(dir, 32, 0.25f);
+    auto r = test::runCompare("--scene " + test::defaultScene() + " --graphs " + (dir / "two_spp.json").string() + "," +
+                              (dir / "six_spp.json").string() + ",null_scattering --res 32x32 --frames 4 --reference " +
+                              ref.string() + " --out " + out.string());
+    ASSERT_EQ(r.code, 0) << r.output;
+    auto j = test::readResults(out);
+    const auto& methods = j["scenes"][0]["methods"];
+    ASSERT_EQ(methods.size(), 4u) << methods;
+    EXPECT_EQ(methods[2]["name"], "null_scattering@two_spp");
+    EXPECT_EQ(methods[3]["name"], "null_scattering@six_spp");
+    EXPECT_EQ(methods[2]["equal_time_with"], "two_spp");
+    EXPECT_EQ(methods[3]["equal_time_with"], "six_spp");
+    const auto& times = j["scenes"][0]["equal_times"];
+    ASSERT_EQ(times.size(), 2u) << times;
+    const uint32_t two = times[0]["spp"], six = times[1]["spp"];
+    EXPECT_GE(two, 1u) << times;
+    EXPECT_LE(two, 4u) << times;
+    EXPECT_GE(six, 3u) << times;
+    EXPECT_LE(six, 12u) << times;
+    EXPECT_GT(six, two) << "the costlier method buys Null-Scattering more paths\n" << times;
+    EXPECT_EQ(methods[3]["spp"], six);
+    EXPECT_NE(r.output.find("null_scattering@six_spp: equal time with six_spp"), std::string::npos) << r.output;
+    const std::string md = readTextFile(out / "report.md");
+    EXPECT_NE(md.find("null_scattering@two_spp at "), std::string::npos) << md;
+    EXPECT_NE(md.find("null_scattering@six_spp at "), std::string::npos) << md;
+}
+
 TEST(GhostCompare, AutoReferenceIsCachedAndInvalidatedBySceneAndAssetChanges) {
     const fs::path dir = test::tempDir("compare_cache"), cache = dir / "cache";
     fs::remove_all(cache);

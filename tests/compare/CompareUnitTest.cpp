@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "CompareOptions.h"
+#include "Comparison.h"
 #include "EqualTime.h"
 #include "Reference.h"
 #include "ReportImages.h"
@@ -108,4 +109,22 @@ TEST(CompareOptions, UnknownGraphListsTheAvailableOnes) {
     auto m = resolveGraphs("null_scattering,reference", dir);
     ASSERT_EQ(m.size(), 2u);
     EXPECT_EQ(m[1].name, "reference");
+}
+
+TEST(CompareUnit, EqualTimeExpandsNullScatteringPerOtherMethod) {
+    using compare::Comparison;
+    using compare::MethodSpec;
+    const std::vector<MethodSpec> three = {{"ghost_restir", "g.json", ""}, {"null_scattering", "n.json", ""},
+                                           {"baseline", "b.json", ""}};
+    auto e = Comparison::expandEqualTime(three, true);
+    ASSERT_EQ(e.size(), 4u);
+    EXPECT_EQ(e[1].name, "null_scattering@ghost_restir");
+    EXPECT_EQ(e[1].matchTo, "ghost_restir");
+    EXPECT_EQ(e[2].name, "null_scattering@baseline");
+    EXPECT_EQ(e[2].file, "n.json");
+    EXPECT_TRUE(Comparison::isNullScattering(e[2]));
+    EXPECT_EQ(e[3].name, "baseline");
+    // Equal frames, or one other method: unchanged.
+    EXPECT_EQ(Comparison::expandEqualTime(three, false).size(), 3u);
+    EXPECT_EQ(Comparison::expandEqualTime({three[0], three[1]}, true)[1].name, "null_scattering");
 }

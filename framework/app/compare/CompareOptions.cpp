@@ -18,7 +18,7 @@ void declareOptions(Cli& cli, CompareOptions& o) {
         .option("--res", o.res, "WxH", "resolution (default 160x90)")
         .option("--frames", o.frames, "N", "frames every method renders (default 8)")
         .flag("--equal-time", o.equalTime,
-              "null_scattering gets the paths per pixel that match the first other method's GPU time (default)")
+              "null_scattering gets the paths per pixel that match another method's GPU time, once per method (default)")
         .flag("--equal-frames", o.equalFrames,
               "every method renders the same frames, null_scattering at 1 path per pixel")
         .option("--time", o.time, "SECONDS", "render every frame at this scene time (default: frame f at f / fps)")

@@ -39,6 +39,9 @@ struct CompareOptions {
 struct MethodSpec {
     std::string name;
     std::filesystem::path file;
+    // Equal time: the method whose GPU time a Null-Scattering entry matches ("": the first other method). With
+    // two or more other methods, null_scattering is run once per method as "null_scattering@<method>".
+    std::string matchTo;
 };
 
 // Declares every option on the parser (targets in `o`).

@@ -49,7 +49,29 @@ std::string frameName(uint32_t f) {
 }  // namespace
 
 Comparison::Comparison(CompareOptions options, std::vector<MethodSpec> methods, std::vector<PropertyOverride> overrides)
-    : mOptions(std::move(options)), mMethods(std::move(methods)), mOverrides(std::move(overrides)) {}
+    : mOptions(std::move(options)), mMethods(expandEqualTime(std::move(methods), mOptions.equalTimeMode())),
+      mOverrides(std::move(overrides)) {}
+
+std::vector<MethodSpec> Comparison::expandEqualTime(std::vector<MethodSpec> methods, bool equalTime) {
+    std::vector<std::string> others;
+    for (const auto& m : methods)
+        if (!isNullScattering(m)) others.push_back(m.name);
+    if (!equalTime || others.size() < 2) return methods;
+    std::vector<MethodSpec> out;
+    for (const auto& m : methods) {
+        if (!isNullScattering(m) || !m.matchTo.empty()) {
+            out.push_back(m);
+            continue;
+        }
+        for (const auto& other : others) {
+            MethodSpec e = m;
+            e.name = m.name + "@" + other;
+            e.matchTo = other;
+            out.push_back(e);
+        }
+    }
+    return out;
+}
 
 Comparison::~Comparison() = default;
 
@@ -113,10 +135,10 @@ void Comparison::prepare() {
     mEvaluator = std::make_unique<Evaluator>(mDevice, mOptions.res, mOptions.exposure);
 }
 
-uint32_t Comparison::chooseEqualTimeSpp(SceneResult& sr, Scene& scene, const MethodSpec& m) {
-    EqualTimeChoice& choice = sr.equalTime;
+EqualTimeChoice Comparison::chooseEqualTimeSpp(SceneResult& sr, Scene& scene, const MethodSpec& m) {
+    EqualTimeChoice choice;
     for (const auto& other : sr.methods)
-        if (other.name != m.name && other.medianGpuMs > 0) {
+        if (!isNullScattering(MethodSpec{other.name, {}, {}}) && (m.matchTo.empty() || other.name == m.matchTo)) {
             choice.matched = other.name;
             choice.targetMs = other.medianGpuMs;
             break;
@@ -124,7 +146,8 @@ uint32_t Comparison::chooseEqualTimeSpp(SceneResult& sr, Scene& scene, const Met
     if (choice.matched.empty()) {
         std::fprintf(stderr, "  %s/%s: no other method to match in time: 1 path per pixel\n", sr.name.c_str(),
                      m.name.c_str());
-        return choice.spp = 1;
+        choice.spp = 1;
+        return choice;
     }
     auto calibrate = [&](uint32_t spp) {
         graph::RenderGraph g = methodGraph(m, spp);
@@ -145,7 +168,8 @@ uint32_t Comparison::chooseEqualTimeSpp(SceneResult& sr, Scene& scene, const Met
     }
     std::fprintf(stderr, "  %s/%s: equal time with %s (%.2f ms GPU per frame): %u paths per pixel\n", sr.name.c_str(),
                  m.name.c_str(), choice.matched.c_str(), choice.targetMs, n);
-    return choice.spp = n;
+    choice.spp = n;
+    return choice;
 }
 
 MethodResult Comparison::renderMethod(SceneResult& sr, Scene& scene, const MethodSpec& m, uint32_t spp) {
@@ -239,8 +263,14 @@ std::vector<SceneResult> Comparison::run() {
                 if (isNullScattering(m) != (pass == 1)) continue;
                 std::fprintf(stderr, "ghost-compare: %s: method %s\n", sr.name.c_str(), m.name.c_str());
                 uint32_t spp = 0;
-                if (isNullScattering(m)) spp = mOptions.equalTimeMode() ? chooseEqualTimeSpp(sr, *scene, m) : 1;
+                EqualTimeChoice choice;
+                if (isNullScattering(m)) {
+                    if (mOptions.equalTimeMode()) choice = chooseEqualTimeSpp(sr, *scene, m);
+                    spp = mOptions.equalTimeMode() ? choice.spp : 1;
+                }
                 byIndex[i] = renderMethod(sr, *scene, m, spp);
+                byIndex[i].equalTime = choice;
+                if (!choice.matched.empty() && sr.equalTime.matched.empty()) sr.equalTime = choice;
                 sr.methods.push_back(byIndex[i]);
             }
         sr.methods = std::move(byIndex);

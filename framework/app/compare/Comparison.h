@@ -37,6 +37,7 @@ struct MethodResult {
     std::vector<std::string> notes;           // what a reader must know (e.g. fewer bounces than the reference)
     Evaluation last;                          // the last frame's measurement and images
     std::vector<std::filesystem::path> exrs;  // per frame, relative to the output folder
+    EqualTimeChoice equalTime;                // a Null-Scattering entry at equal time: what it matched
 };
 
 struct SceneResult {
@@ -46,7 +47,7 @@ struct SceneResult {
     std::vector<std::filesystem::path> referenceExrs;  // relative to the output folder
     Image referenceDisplay;                            // the last frame's reference, tone-mapped
     std::vector<MethodResult> methods;
-    EqualTimeChoice equalTime;
+    EqualTimeChoice equalTime;  // the first Null-Scattering entry's (each entry keeps its own in MethodResult)
 };
 
 class Comparison {
@@ -57,12 +58,18 @@ public:
     std::vector<SceneResult> run();
     const CompareOptions& options() const { return mOptions; }
     const gpu::Device& device() const { return *mDevice; }
-    static bool isNullScattering(const MethodSpec& m) { return m.name == "null_scattering"; }
+    static bool isNullScattering(const MethodSpec& m) {
+        return m.name == "null_scattering" || m.name.rfind("null_scattering@", 0) == 0;
+    }
+    // Equal time with two or more other methods: null_scattering becomes one entry per method it matches
+    // ("null_scattering@ghost_restir", "null_scattering@baseline"), each at the paths per pixel of that method's
+    // time. Otherwise the list is unchanged.
+    static std::vector<MethodSpec> expandEqualTime(std::vector<MethodSpec> methods, bool equalTime);
 
 private:
     graph::RenderGraph methodGraph(const MethodSpec& m, uint32_t spp) const;
     MethodResult renderMethod(SceneResult& scene, Scene& loaded, const MethodSpec& m, uint32_t spp);
-    uint32_t chooseEqualTimeSpp(SceneResult& scene, Scene& loaded, const MethodSpec& m);
+    EqualTimeChoice chooseEqualTimeSpp(SceneResult& scene, Scene& loaded, const MethodSpec& m);
 
     CompareOptions mOptions;
     std::vector<MethodSpec> mMethods;

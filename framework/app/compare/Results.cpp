@@ -60,17 +60,21 @@ nlohmann::json resultsJson(const CompareOptions& o, const RunInfo& info, const s
                                         {"cached", s.references[r].cached},
                                         {"key", s.references[r].key},
                                         {"exr", s.referenceExrs[r].string()}});
-        if (!s.equalTime.matched.empty()) {
+        auto choiceJson = [](const EqualTimeChoice& e, const MethodResult& m) {
             nlohmann::json cal = nlohmann::json::array();
-            for (const auto& c : s.equalTime.calibrations)
+            for (const auto& c : e.calibrations)
                 cal.push_back({{"spp", c.spp}, {"sampler_ms", c.samplerMs}, {"overhead_ms", c.overheadMs}});
-            js["equal_time"] = {{"matched", s.equalTime.matched},
-                                {"target_gpu_ms", s.equalTime.targetMs},
-                                {"calibrations", cal},
-                                {"spp", s.equalTime.spp}};
-            for (const auto& m : s.methods)
-                if (m.name == "null_scattering") js["equal_time"]["measured_gpu_ms"] = m.medianGpuMs;
-        }
+            return nlohmann::json{{"method", m.name},      {"matched", e.matched},         {"target_gpu_ms", e.targetMs},
+                                  {"calibrations", cal},   {"spp", e.spp},                 {"measured_gpu_ms", m.medianGpuMs}};
+        };
+        // "equal_time": the first Null-Scattering entry's choice; "equal_times": every entry's (one per method
+        // matched when there are several).
+        js["equal_times"] = nlohmann::json::array();
+        for (const auto& m : s.methods)
+            if (!m.equalTime.matched.empty()) {
+                js["equal_times"].push_back(choiceJson(m.equalTime, m));
+                if (!js.contains("equal_time")) js["equal_time"] = js["equal_times"].back();
+            }
         js["methods"] = nlohmann::json::array();
         for (const auto& m : s.methods) {
             nlohmann::json jm = {{"name", m.name},
@@ -83,6 +87,7 @@ nlohmann::json resultsJson(const CompareOptions& o, const RunInfo& info, const s
                                  {"metrics", m.metrics},
                                  {"notes", m.notes}};
             if (m.spp) jm["spp"] = m.spp;
+            if (!m.equalTime.matched.empty()) jm["equal_time_with"] = m.equalTime.matched;
             jm["frames"] = nlohmann::json::array();
             for (size_t f = 0; f < m.frames.size(); ++f) {
                 const auto& fr = m.frames[f];
@@ -132,19 +137,26 @@ std::string summaryTable(const std::vector<SceneResult>& scenes, const std::stri
     return os.str();
 }
 
-std::string equalTimeSentence(const SceneResult& s) {
-    const EqualTimeChoice& e = s.equalTime;
+std::string equalTimeSentence(const MethodResult& m) {
+    const EqualTimeChoice& e = m.equalTime;
     if (e.matched.empty()) return "";
-    std::string text = "null_scattering at " + std::to_string(e.spp) + " paths per pixel matches " + e.matched + " (" +
+    std::string text = m.name + " at " + std::to_string(e.spp) + " paths per pixel matches " + e.matched + " (" +
                        fmt("%.2f", e.targetMs) + " ms GPU per frame";
-    for (const auto& m : s.methods)
-        if (m.name == "null_scattering" && e.targetMs > 0)
-            text +=
-                "; measured " + fmt("%.2f", m.medianGpuMs) + " ms, " + fmt("%.2f", m.medianGpuMs / e.targetMs) + "x";
+    if (e.targetMs > 0)
+        text += "; measured " + fmt("%.2f", m.medianGpuMs) + " ms, " + fmt("%.2f", m.medianGpuMs / e.targetMs) + "x";
     text += "); calibrations:";
     for (const auto& c : e.calibrations)
         text += " " + std::to_string(c.spp) + " spp -> sampler " + fmt("%.2f", c.samplerMs) + " ms + other " +
                 fmt("%.2f", c.overheadMs) + " ms;";
+    return text;
+}
+
+std::string equalTimeSentence(const SceneResult& s) {
+    std::string text;
+    for (const auto& m : s.methods) {
+        const std::string one = equalTimeSentence(m);
+        if (!one.empty()) text += (text.empty() ? "" : " ") + one;
+    }
     return text;
 }
 

@@ -27,7 +27,9 @@ double meanMapeOf(const MethodResult& m);
 double meanRelMseOf(const MethodResult& m);
 double gpuMsOf(const MethodResult& m);
 // "null_scattering at 6 paths per pixel matches ghost_restir (41.2 ms GPU per frame; measured 40.1 ms, 0.97x)",
-// or "" when the scene had no equal-time choice.
+// or "" when the method had no equal-time choice.
+std::string equalTimeSentence(const MethodResult& m);
+// Every Null-Scattering entry's sentence (one per method matched), or "".
 std::string equalTimeSentence(const SceneResult& s);
 std::string reportMarkdown(const CompareOptions& o, const RunInfo& info, const std::vector<SceneResult>& scenes);
 
