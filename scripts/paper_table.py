@@ -1,0 +1,55 @@
+#!/usr/bin/env python3
+"""Formats ghost-compare's results.json as the README's Results table: per scene, each method's mean MAPE and
+relMSE over the frames and its median GPU ms per frame, the best MAPE in bold, then Ghost ReSTIR's speed against
+the Baseline and what the paper reports (Ghost lowest MAPE everywhere; 1.10x faster than the Baseline on the bunny
+cloud, 1.26x on Bistro smoke, slightly slower on the small plume).
+
+  usage: scripts/paper_table.py RESULTS.json
+"""
+import json
+import sys
+
+PAPER = {
+    "cloud": "bunny cloud: Ghost 1.10x faster than Baseline, lowest MAPE",
+    "street_smoke": "Bistro smoke: Ghost 1.26x faster, lowest MAPE",
+    "plume": "small plume: Ghost slightly slower, lowest MAPE",
+}
+
+
+def main():
+    if len(sys.argv) != 2:
+        sys.exit(__doc__)
+    try:
+        with open(sys.argv[1]) as f:
+            results = json.load(f)
+    except (OSError, json.JSONDecodeError) as e:
+        sys.exit(f"paper_table: '{sys.argv[1]}': {e}")
+    print(f"Device: {results.get('device', '?')} ({results.get('driver', '?')}), mode {results.get('mode', '?')}, "
+          f"{results.get('frames', '?')} frames at {results.get('resolution', '?')}.\n")
+    print("| scene | method | MAPE | relMSE | GPU ms/frame | paths/px |")
+    print("|---|---|---|---|---|---|")
+    ratios = []
+    for s in results["scenes"]:
+        methods = s["methods"]
+        best = min(m["mape"] for m in methods)
+        for i, m in enumerate(methods):
+            mape = f"{m['mape']:.4f}"
+            if m["mape"] == best:
+                mape = f"**{mape}**"
+            spp = str(m.get("spp", "")) if m["name"].startswith("null_scattering") else ""
+            note = " (note)" if m.get("notes") else ""
+            print(f"| {s['name'] if i == 0 else ''} | {m['name']}{note} | {mape} | {m['relmse']:.4f} | "
+                  f"{m['gpu_ms_median']:.1f} | {spp} |")
+        by = {m["name"]: m for m in methods}
+        if "ghost_restir" in by and "baseline" in by and by["ghost_restir"]["gpu_ms_median"] > 0:
+            ratios.append((s["name"], by["baseline"]["gpu_ms_median"] / by["ghost_restir"]["gpu_ms_median"],
+                           by["ghost_restir"]["mape"], by["baseline"]["mape"], best))
+    print("\n| scene | Ghost speed vs Baseline (Baseline ms / Ghost ms) | Ghost MAPE lowest? | paper |")
+    print("|---|---|---|---|")
+    for name, ratio, ghost, baseline, best in ratios:
+        lowest = "yes" if ghost == best else f"no ({ghost:.4f} vs best {best:.4f})"
+        print(f"| {name} | {ratio:.2f}x | {lowest} | {PAPER.get(name, '')} |")
+
+
+if __name__ == "__main__":
+    main()
