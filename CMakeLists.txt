@@ -5,6 +5,7 @@ option(GHOST_BUILD_TESTS "Build the GoogleTest suites" ON)
 option(GHOST_BUILD_EDITOR "Build the GLFW + ImGui editor" ON)
 option(GHOST_BUILD_BENCHMARKS "Build the benchmark programs (not run by CI)" ON)
 option(GHOST_SANITIZE "Build with address and undefined-behaviour sanitizers" OFF)
+option(GHOST_BUILD_FUZZERS "Build the libFuzzer targets in fuzz/ (clang only; never built by CI)" OFF)
 
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "Build type" FORCE)
@@ -34,6 +35,16 @@ if(GHOST_SANITIZE)
   target_link_options(ghost_warnings INTERFACE -fsanitize=address,undefined)
 endif()
 
+# Fuzzing (fuzz/, scripts/run-fuzzers.sh): everything in this build is sanitized and instrumented for libFuzzer's
+# coverage, so the loaders in the libraries the fuzz targets link are what the fuzzer explores.
+if(GHOST_BUILD_FUZZERS)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "GHOST_BUILD_FUZZERS needs clang (libFuzzer): configure with -DCMAKE_CXX_COMPILER=clang++")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
 # Where the programs find shaders/, passes/, graphs/ and scenes/ at run time, and where the SPIR-V cache lives.
 set(GHOST_SOURCE_DIR ${CMAKE_SOURCE_DIR})
 set(GHOST_SHADER_CACHE_DIR ${CMAKE_BINARY_DIR}/shader-cache)
@@ -58,4 +69,7 @@ if(GHOST_BUILD_TESTS)
 endif()
 if(GHOST_BUILD_BENCHMARKS AND EXISTS ${CMAKE_SOURCE_DIR}/bench/CMakeLists.txt)
   add_subdirectory(bench)
+endif()
+if(GHOST_BUILD_FUZZERS)
+  add_subdirectory(fuzz)
 endif()
