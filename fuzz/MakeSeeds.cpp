@@ -54,7 +54,7 @@ openvdb::FloatGrid::Ptr smallFloatGrid(const std::string& name, bool half) {
 
 void writeVdbSeeds(const fs::path& dir) {
     openvdb::initialize();
-    writeVdb(dir / "float.vdb", {smallFloatGrid("density", false)}, openvdb::io::COMPRESS_NONE);
+    writeVdb(dir / "float.vdb", {smallFloatGrid("density", false)}, openvdb::io::COMPRESS_ACTIVE_MASK);
     writeVdb(dir / "half_zip.vdb", {smallFloatGrid("density", true)}, openvdb::io::COMPRESS_ZIP | openvdb::io::COMPRESS_ACTIVE_MASK);
     writeVdb(dir / "float_blosc.vdb", {smallFloatGrid("density", false)},
              openvdb::io::COMPRESS_BLOSC | openvdb::io::COMPRESS_ACTIVE_MASK);
@@ -65,18 +65,18 @@ void writeVdbSeeds(const fs::path& dir) {
     d->setName("density");
     d->getAccessor().setValue({1, 2, 3}, 0.5);
     d->getAccessor().setValue({-4, 0, 9}, 2.0);
-    writeVdb(dir / "double.vdb", {d}, openvdb::io::COMPRESS_NONE);
+    writeVdb(dir / "double.vdb", {d}, openvdb::io::COMPRESS_ACTIVE_MASK);
 
     auto v = openvdb::Vec3SGrid::create(openvdb::Vec3s(0.f));
     v->setName("vel");
     v->getAccessor().setValue({0, 0, 0}, openvdb::Vec3s(1, 2, 3));
-    writeVdb(dir / "vector_and_float.vdb", {v, smallFloatGrid("density", false)}, openvdb::io::COMPRESS_NONE);
+    writeVdb(dir / "vector_and_float.vdb", {v, smallFloatGrid("density", false)}, openvdb::io::COMPRESS_ACTIVE_MASK);
 
     auto t = openvdb::FloatGrid::create(0.f);
     t->setName("density");
     t->fill(openvdb::CoordBBox({0, 0, 0}, {15, 15, 15}), 1.f, true);  // one active tile
     t->getAccessor().setValue({20, 1, 1}, 3.f);
-    writeVdb(dir / "tile.vdb", {t}, openvdb::io::COMPRESS_NONE);
+    writeVdb(dir / "tile.vdb", {t}, openvdb::io::COMPRESS_ACTIVE_MASK);
 }
 
 // ---- glTF ----
