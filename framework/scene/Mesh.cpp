@@ -95,10 +95,16 @@ struct Loader {
     std::string where;  // "glTF 'file'"
     TriangleMesh out;
 
-    // Byte pointer and stride of an accessor's elements, checked against its buffer.
+    const tinygltf::Accessor& accessor(int index, const char* what) const {
+        if (index < 0 || size_t(index) >= model.accessors.size())
+            fail(where, ": accessor ", index, " (", what, ") does not exist (the file has ", model.accessors.size(), ")");
+        return model.accessors[size_t(index)];
+    }
+
+    // Byte pointer and stride of an accessor's elements, checked against its buffer view and buffer (without
+    // overflow: offsets and counts come from the file).
     const uint8_t* accessorData(int index, size_t elementSize, size_t& stride, size_t& count) const {
-        if (index < 0 || size_t(index) >= model.accessors.size()) fail(where, ": accessor ", index, " does not exist");
-        const tinygltf::Accessor& a = model.accessors[size_t(index)];
+        const tinygltf::Accessor& a = accessor(index, "data");
         if (a.sparse.isSparse) fail(where, ": accessor ", index, " is sparse; sparse accessors are not supported");
         if (a.bufferView < 0 || size_t(a.bufferView) >= model.bufferViews.size())
             fail(where, ": accessor ", index, " has no buffer view");
@@ -108,16 +114,19 @@ struct Loader {
         const tinygltf::Buffer& buffer = model.buffers[size_t(view.buffer)];
         stride = view.byteStride ? view.byteStride : elementSize;
         count = a.count;
-        const size_t begin = view.byteOffset + a.byteOffset;
-        const size_t end = count == 0 ? begin : begin + stride * (count - 1) + elementSize;
-        if (end > view.byteOffset + view.byteLength || end > buffer.data.size())
-            fail(where, ": accessor ", index, " reads past the end of buffer ", view.buffer, " (", buffer.data.size(),
-                 " bytes)");
-        return buffer.data.data() + begin;
+        const size_t size = buffer.data.size();
+        if (view.byteOffset > size || view.byteLength > size - view.byteOffset)
+            fail(where, ": buffer view ", a.bufferView, " (bytes ", view.byteOffset, " + ", view.byteLength,
+                 ") reaches past the end of buffer ", view.buffer, " (", size, " bytes)");
+        const size_t avail = a.byteOffset <= view.byteLength ? view.byteLength - a.byteOffset : 0;
+        if (a.byteOffset > view.byteLength ||
+            (count > 0 && (elementSize > avail || (count - 1) > (avail - elementSize) / stride)))
+            fail(where, ": accessor ", index, " reads past the end of buffer ", view.buffer, " (", size, " bytes)");
+        return buffer.data.data() + view.byteOffset + a.byteOffset;
     }
 
     std::vector<float3> readVec3(int index, const char* what) const {
-        const tinygltf::Accessor& a = model.accessors.at(size_t(index));
+        const tinygltf::Accessor& a = accessor(index, what);
         if (a.componentType != TINYGLTF_COMPONENT_TYPE_FLOAT || a.type != TINYGLTF_TYPE_VEC3)
             fail(where, ": accessor ", index, " (", what, ") must hold float VEC3 values");
         size_t stride, count;
@@ -128,7 +137,7 @@ struct Loader {
     }
 
     std::vector<float2> readUv(int index) const {
-        const tinygltf::Accessor& a = model.accessors.at(size_t(index));
+        const tinygltf::Accessor& a = accessor(index, "TEXCOORD_0");
         if (a.componentType != TINYGLTF_COMPONENT_TYPE_FLOAT || a.type != TINYGLTF_TYPE_VEC2) return {};
         size_t stride, count;
         const uint8_t* p = accessorData(index, 8, stride, count);
@@ -138,7 +147,7 @@ struct Loader {
     }
 
     std::vector<uint32_t> readIndices(int index) const {
-        const tinygltf::Accessor& a = model.accessors.at(size_t(index));
+        const tinygltf::Accessor& a = accessor(index, "indices");
         size_t size = a.componentType == TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE    ? 1
                       : a.componentType == TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT ? 2
                       : a.componentType == TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT   ? 4

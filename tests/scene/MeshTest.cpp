@@ -108,3 +108,23 @@ TEST(Mesh, OtherBadInput) {
     fs::path oob = editedCornell("oob", [](nlohmann::json& j) { j["accessors"][0]["count"] = 100000; }, true);
     EXPECT_CONTAINS(errorOf([&] { loadGltf(oob); }), "reads past the end of buffer");
 }
+
+// Indices and sizes the file gets wrong are errors naming the accessor, not std::out_of_range, a length_error or a
+// wrapped-around bounds check (found by fuzzing, see fuzz/).
+TEST(Mesh, AccessorIndicesAndSizesFromTheFileAreChecked) {
+    auto errorWith = [](const std::string& name, const std::function<void(nlohmann::json&)>& edit) {
+        fs::path p = editedCornell(name, edit, true);
+        return errorOf([&] { loadGltf(p); });
+    };
+    EXPECT_CONTAINS(errorWith("position99", [](nlohmann::json& j) { j["meshes"][0]["primitives"][0]["attributes"]["POSITION"] = 99; }),
+                    "accessor 99 (POSITION) does not exist");
+    EXPECT_CONTAINS(errorWith("normal99", [](nlohmann::json& j) { j["meshes"][0]["primitives"][0]["attributes"]["NORMAL"] = 99; }),
+                    "accessor 99 (NORMAL) does not exist");
+    EXPECT_CONTAINS(errorWith("indices99", [](nlohmann::json& j) { j["meshes"][0]["primitives"][0]["indices"] = 99; }),
+                    "accessor 99 (indices) does not exist");
+    // count * stride wraps around 2^64: the old end-of-data check passed and std::vector(count) threw length_error.
+    EXPECT_CONTAINS(errorWith("count2p62", [](nlohmann::json& j) { j["accessors"][0]["count"] = uint64_t(1) << 62; }),
+                    "accessor 0 reads past the end of buffer 0");
+    EXPECT_CONTAINS(errorWith("viewoffset", [](nlohmann::json& j) { j["bufferViews"][0]["byteOffset"] = uint64_t(1) << 63; }),
+                    "buffer view 0 (bytes 9223372036854775808 + ");
+}
