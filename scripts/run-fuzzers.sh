@@ -54,7 +54,10 @@ run_one() {
     # metadata, transform type) and allocates it before reading: a damaged length costs up to 4 GiB for a moment,
     # then the read fails and loadVdbGrids reports it as a ghost::Error. libFuzzer's 2 GiB default would call that
     # an out-of-memory finding we cannot fix in our code, so this target alone gets room for it.
-    fuzz_vdb) extra=(-rss_limit_mb=10240 -malloc_limit_mb=4608) ;;
+    # It also sizes decompression buffers from 64-bit lengths in the file (io::bloscFromStream): outside the
+    # sanitizers an absurd one throws std::bad_alloc (a ghost::Error again), while ASan aborts on it. So this target
+    # runs in fork mode and carries on past crashes; each saved input is then triaged (README: Fuzzing).
+    fuzz_vdb) extra=(-rss_limit_mb=10240 -malloc_limit_mb=4608 -fork=1 -ignore_crashes=1 -ignore_ooms=1) ;;
   esac
   touch "$BUILD_DIR/fuzz-logs/$t.start"
   start=$(date +%s)
@@ -79,16 +82,16 @@ status=0
 printf '\n%-16s %12s %8s %8s  %s\n' target executions seconds crashes "crash inputs"
 for t in $TARGETS; do
   log="$BUILD_DIR/fuzz-logs/$t.log"
-  execs=$(grep -o 'stat::number_of_executed_units: [0-9]*' "$log" | awk '{print $2}' | tail -1)
-  if [ -z "$execs" ]; then  # killed before printing its final stats: the last status line
-    execs=$(grep -o '^#[0-9]*' "$log" | tail -1 | tr -d '#')
+  execs=$( (grep -o 'stat::number_of_executed_units: [0-9]*' "$log" || true) | awk '{print $2}' | tail -1)
+  if [ -z "$execs" ]; then  # fork mode (or killed before its final stats): the last status line
+    execs=$( (grep -o '^#[0-9]*' "$log" || true) | tail -1 | tr -d '#')
   fi
   # Inputs saved by this run (crash-, leak-, timeout-, oom-); slow-unit- files are not failures.
   crashes=$(find "$BUILD_DIR/fuzz-crashes/$t" -type f -newer "$BUILD_DIR/fuzz-logs/$t.start" \
             \( -name 'crash-*' -o -name 'leak-*' -o -name 'timeout-*' -o -name 'oom-*' \) | wc -l)
   where="-"
   [ "$crashes" -gt 0 ] && where="$BUILD_DIR/fuzz-crashes/$t/" && status=1
-  printf '%-16s %12s %8s %8s  %s\n' "$t" "${execs:-?}" "$(cat "$BUILD_DIR/fuzz-logs/$t.seconds")" "$crashes" "$where"
+  printf '%-16s %12s %8s %8s  %s\n' "$t" "${execs:-?}" "$(cat "$BUILD_DIR/fuzz-logs/$t.seconds" 2>/dev/null || echo '?')" "$crashes" "$where"
 done
 echo "logs: $BUILD_DIR/fuzz-logs/"
 exit "$status"
