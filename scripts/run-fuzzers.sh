@@ -68,7 +68,7 @@ run_one() {
   echo "$((end - start))" >"$BUILD_DIR/fuzz-logs/$t.seconds"
 }
 
-export LSAN_OPTIONS="suppressions=$PWD/fuzz/lsan-suppressions.txt${LSAN_OPTIONS:+:$LSAN_OPTIONS}"
+export LSAN_OPTIONS="suppressions=$PWD/tests/lsan-suppressions.txt${LSAN_OPTIONS:+:$LSAN_OPTIONS}"
 echo "fuzzing: $TARGETS ($MAX_TIME s or $RUNS executions each, $PARALLEL at a time)"
 running=0
 for t in $TARGETS; do
