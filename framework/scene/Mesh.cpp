@@ -91,10 +91,16 @@ struct Loader {
     bool quantized;     // KHR_mesh_quantization in extensionsUsed: integer attribute types are allowed
     TriangleMesh out;
 
-    // Byte pointer and stride of an accessor's elements, checked against its buffer.
+    const tinygltf::Accessor& accessor(int index, const char* what) const {
+        if (index < 0 || size_t(index) >= model.accessors.size())
+            fail(where, ": accessor ", index, " (", what, ") does not exist (the file has ", model.accessors.size(), ")");
+        return model.accessors[size_t(index)];
+    }
+
+    // Byte pointer and stride of an accessor's elements, checked against its buffer view and buffer (without
+    // overflow: offsets and counts come from the file).
     const uint8_t* accessorData(int index, size_t elementSize, size_t& stride, size_t& count) const {
-        if (index < 0 || size_t(index) >= model.accessors.size()) fail(where, ": accessor ", index, " does not exist");
-        const tinygltf::Accessor& a = model.accessors[size_t(index)];
+        const tinygltf::Accessor& a = accessor(index, "data");
         if (a.sparse.isSparse) fail(where, ": accessor ", index, " is sparse; sparse accessors are not supported");
         if (a.bufferView < 0 || size_t(a.bufferView) >= model.bufferViews.size())
             fail(where, ": accessor ", index, " has no buffer view");
@@ -104,20 +110,22 @@ struct Loader {
         const tinygltf::Buffer& buffer = model.buffers[size_t(view.buffer)];
         stride = view.byteStride ? view.byteStride : elementSize;
         count = a.count;
-        const size_t begin = view.byteOffset + a.byteOffset;
-        const size_t end = count == 0 ? begin : begin + stride * (count - 1) + elementSize;
-        if (end > view.byteOffset + view.byteLength || end > buffer.data.size())
-            fail(where, ": accessor ", index, " reads past the end of buffer ", view.buffer, " (", buffer.data.size(),
-                 " bytes)");
-        return buffer.data.data() + begin;
+        const size_t size = buffer.data.size();
+        if (view.byteOffset > size || view.byteLength > size - view.byteOffset)
+            fail(where, ": buffer view ", a.bufferView, " (bytes ", view.byteOffset, " + ", view.byteLength,
+                 ") reaches past the end of buffer ", view.buffer, " (", size, " bytes)");
+        const size_t avail = a.byteOffset <= view.byteLength ? view.byteLength - a.byteOffset : 0;
+        if (a.byteOffset > view.byteLength ||
+            (count > 0 && (elementSize > avail || (count - 1) > (avail - elementSize) / stride)))
+            fail(where, ": accessor ", index, " reads past the end of buffer ", view.buffer, " (", size, " bytes)");
+        return buffer.data.data() + view.byteOffset + a.byteOffset;
     }
 
     // An attribute of `components` floats per element: float, or under KHR_mesh_quantization signed or unsigned
     // byte or short, normalized (to [-1, 1] or [0, 1]) or not (node transforms then carry the dequantization).
     // (TEXCOORD may also be normalized unsigned byte or short in core glTF: `coreNormalized`.)
     std::vector<float> readAttribute(int index, int components, const char* what, bool coreNormalized = false) const {
-        if (index < 0 || size_t(index) >= model.accessors.size()) fail(where, ": accessor ", index, " does not exist");
-        const tinygltf::Accessor& a = model.accessors[size_t(index)];
+        const tinygltf::Accessor& a = accessor(index, what);
         const int type = components == 2 ? TINYGLTF_TYPE_VEC2 : TINYGLTF_TYPE_VEC3;
         const int ct = a.componentType;
         const size_t size = ct == TINYGLTF_COMPONENT_TYPE_FLOAT ? 4
@@ -171,7 +179,7 @@ struct Loader {
     }
 
     std::vector<float2> readUv(int index) const {
-        const tinygltf::Accessor& a = model.accessors.at(size_t(index));
+        const tinygltf::Accessor& a = accessor(index, "TEXCOORD_0");
         if (a.type != TINYGLTF_TYPE_VEC2) return {};
         const std::vector<float> f = readAttribute(index, 2, "TEXCOORD_0", true);
         std::vector<float2> v(f.size() / 2);
@@ -180,7 +188,7 @@ struct Loader {
     }
 
     std::vector<uint32_t> readIndices(int index) const {
-        const tinygltf::Accessor& a = model.accessors.at(size_t(index));
+        const tinygltf::Accessor& a = accessor(index, "indices");
         size_t size = a.componentType == TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE    ? 1
                       : a.componentType == TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT ? 2
                       : a.componentType == TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT   ? 4
