@@ -29,6 +29,8 @@ ghost_add_fuzzer(fuzz_envmap FuzzEnvMap.cpp ghost_scene)
 
 # Writes small seed inputs (tiny VDBs, glTF/GLB, EXRs in several compressions) into a corpus folder.
 add_executable(ghost-fuzz-seeds MakeSeeds.cpp)
-target_link_libraries(ghost-fuzz-seeds PRIVATE ghost_core ghost_warnings OpenVDB::openvdb OpenEXR::OpenEXR Threads::Threads)
+find_package(meshoptimizer CONFIG REQUIRED)
+target_link_libraries(ghost-fuzz-seeds PRIVATE ghost_core ghost_warnings OpenVDB::openvdb OpenEXR::OpenEXR Threads::Threads
+  meshoptimizer::meshoptimizer)
 
 add_custom_target(ghost-fuzzers DEPENDS fuzz_scene_file fuzz_graph_file fuzz_vdb fuzz_gltf fuzz_envmap ghost-fuzz-seeds)

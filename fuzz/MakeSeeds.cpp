@@ -4,6 +4,7 @@
 // to a self-contained .gltf and a .glb, and 8x4 EXRs in every OpenEXR compression, scanline and tiled, with an
 // offset data window, a luminance-only file and a two-layer file. Small seeds keep the fuzzer's executions fast;
 // the shared assets themselves are copied next to these by scripts/run-fuzzers.sh.
+#include <meshoptimizer.h>
 #include <ImfChannelList.h>
 #include <ImfFrameBuffer.h>
 #include <ImfHeader.h>
@@ -104,8 +105,8 @@ void append(std::vector<uint8_t>& bytes, const std::vector<T>& values) {
     while (bytes.size() % 4) bytes.push_back(0);
 }
 
-void writeGlb(const fs::path& path, json j, const std::vector<uint8_t>& bin) {
-    j["buffers"] = json::array({{{"byteLength", bin.size()}}});
+// Writes j (its "buffers" as given) and bin as a GLB.
+void writeGlbWithBuffers(const fs::path& path, const json& j, const std::vector<uint8_t>& bin) {
     std::string text = j.dump();
     while (text.size() % 4) text += ' ';
     std::vector<uint8_t> body = bin;
@@ -126,10 +127,69 @@ void writeGlb(const fs::path& path, json j, const std::vector<uint8_t>& bin) {
     ghost::writeBinaryFileAtomic(path, out.data(), out.size());
 }
 
+void writeGlb(const fs::path& path, json j, const std::vector<uint8_t>& bin) {
+    j["buffers"] = json::array({{{"byteLength", bin.size()}}});
+    writeGlbWithBuffers(path, j, bin);
+}
+
 void writeEmbeddedGltf(const fs::path& path, json j, const std::vector<uint8_t>& bin) {
     j["buffers"] = json::array(
         {{{"byteLength", bin.size()}, {"uri", "data:application/octet-stream;base64," + base64(bin)}}});
     ghost::writeTextFile(path, j.dump(1));
+}
+
+// The quad as gltfpack -cc writes it: EXT_meshopt_compression streams in the GLB chunk (uint16 positions under
+// KHR_mesh_quantization, octahedral 8-bit normals, TRIANGLES indices) and an empty fallback buffer.
+void writeMeshoptSeed(const fs::path& path) {
+    const std::vector<uint16_t> pos = {0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 1, 1, 0, 0};  // 4 x (xyz + pad)
+    std::vector<float> n4 = {0, 0, 1, 0, 0, 0, 1, 0, 0, 0, 1, 0, 0, 0, 1, 0};
+    std::vector<int8_t> nrm(16);
+    meshopt_encodeFilterOct(nrm.data(), 4, 4, 8, n4.data());
+    const std::vector<uint16_t> idx = {0, 1, 2, 2, 1, 3};
+    std::vector<uint8_t> bin;
+    json views = json::array();
+    size_t fallback = 0;
+    auto add = [&](const void* raw, size_t count, size_t stride, const char* mode, const char* filter) {
+        std::vector<uint8_t> enc;
+        if (std::string(mode) == "ATTRIBUTES") {
+            enc.resize(meshopt_encodeVertexBufferBound(count, stride));
+            enc.resize(meshopt_encodeVertexBuffer(enc.data(), enc.size(), raw, count, stride));
+        } else {
+            enc.resize(meshopt_encodeIndexBufferBound(count, 4));
+            enc.resize(meshopt_encodeIndexBuffer(enc.data(), enc.size(), static_cast<const uint16_t*>(raw), count));
+        }
+        while (bin.size() % 4) bin.push_back(0);
+        json ext = {{"buffer", 0}, {"byteOffset", bin.size()}, {"byteLength", enc.size()}, {"byteStride", stride},
+                    {"count", count}, {"mode", mode}};
+        if (filter) ext["filter"] = filter;
+        bin.insert(bin.end(), enc.begin(), enc.end());
+        json v = {{"buffer", 1}, {"byteOffset", fallback}, {"byteLength", count * stride},
+                  {"extensions", {{"EXT_meshopt_compression", ext}}}};
+        if (std::string(mode) == "ATTRIBUTES") v["byteStride"] = stride;
+        fallback += (count * stride + 3) & ~size_t(3);
+        views.push_back(v);
+    };
+    add(pos.data(), 4, 8, "ATTRIBUTES", nullptr);
+    add(nrm.data(), 4, 4, "ATTRIBUTES", "OCTAHEDRAL");
+    add(idx.data(), 6, 2, "TRIANGLES", nullptr);
+    json j = {
+        {"asset", {{"version", "2.0"}}},
+        {"extensionsUsed", {"EXT_meshopt_compression", "KHR_mesh_quantization"}},
+        {"extensionsRequired", {"EXT_meshopt_compression", "KHR_mesh_quantization"}},
+        {"scene", 0},
+        {"scenes", {{{"nodes", {0}}}}},
+        {"nodes", {{{"mesh", 0}, {"scale", {0.5, 0.5, 0.5}}}}},
+        {"meshes", {{{"primitives", {{{"attributes", {{"POSITION", 0}, {"NORMAL", 1}}}, {"indices", 2}}}}}}},
+        {"accessors",
+         {{{"bufferView", 0}, {"componentType", 5123}, {"count", 4}, {"type", "VEC3"}, {"min", {0, 0, 0}}, {"max", {1, 1, 0}}},
+          {{"bufferView", 1}, {"componentType", 5120}, {"normalized", true}, {"count", 4}, {"type", "VEC3"}},
+          {{"bufferView", 2}, {"componentType", 5123}, {"count", 6}, {"type", "SCALAR"}}}},
+        {"bufferViews", views},
+    };
+    // The chunk, and the empty fallback the views nominally point into.
+    j["buffers"] = json::array({{{"byteLength", bin.size()}},
+                                {{"byteLength", fallback}, {"extensions", {{"EXT_meshopt_compression", {{"fallback", true}}}}}}});
+    writeGlbWithBuffers(path, j, bin);
 }
 
 void writeGltfSeeds(const fs::path& dir, const fs::path& shared) {
@@ -169,6 +229,7 @@ void writeGltfSeeds(const fs::path& dir, const fs::path& shared) {
     };
     writeEmbeddedGltf(dir / "quad.gltf", j, bin);
     writeGlb(dir / "quad.glb", j, bin);
+    writeMeshoptSeed(dir / "quad_meshopt.glb");
 
     // The shared Cornell box, its external .bin folded in.
     const fs::path box = shared / "gltf/cornell_box_007renderer/cornell_box.gltf";

@@ -121,3 +121,25 @@ TEST(VdbErrors, GridOverTheStorageBufferLimitIsRefused) {
     EXPECT_CONTAINS(e, "grid 'density' in '");
     EXPECT_CONTAINS(e, "over the device's storage-buffer limit of 1 MiB (maxStorageBufferRange)");
 }
+
+TEST(VdbErrors, FilesThatCrashedOpenVdbUnderTheFuzzerAreErrors) {
+    // Inputs fuzz_vdb (fuzz/FuzzVdb.cpp) found from our generated seeds: under ASan, OpenVDB 10 made allocations
+    // sized by values it never read (blosc) or leaked nodes when a read threw. Outside the sanitizers each must end
+    // as a ghost::Error naming the file (or load), never as another exception.
+    const fs::path dir = fs::path(GHOST_SOURCE_DIR) / "tests/scene/data/fuzz_vdb";
+    size_t files = 0;
+    for (const auto& entry : fs::directory_iterator(dir)) {
+        ++files;
+        const fs::path path = entry.path();
+        VdbLoadOptions options;
+        options.maxGridBytes = uint64_t(64) << 20;
+        try {
+            (void)loadVdbGrids(path, {"density"}, options);
+        } catch (const Error& e) {
+            EXPECT_NE(std::string(e.what()).find(path.string()), std::string::npos) << e.what();
+        } catch (const std::exception& e) {
+            ADD_FAILURE() << path << ": not a ghost::Error: " << e.what();
+        }
+    }
+    EXPECT_EQ(files, 4u);
+}
