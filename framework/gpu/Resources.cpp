@@ -24,6 +24,18 @@ VkDeviceMemory allocate(Device& device, const VkMemoryRequirements& req, VkMemor
     return memory;
 }
 
+// A failed vkBind*Memory: frees the memory, destroys the object (`destroy`; the destructor does not run for a
+// constructor that throws) and fails naming the resource, the bytes asked for and `detail`.
+template <class Destroy>
+[[noreturn]] void failBind(VkDevice dev, VkDeviceMemory& memory, Destroy destroy, const std::string& what,
+                           uint64_t bytes, const std::string& detail, VkResult r) {
+    destroy();
+    vkFreeMemory(dev, memory, nullptr);
+    memory = VK_NULL_HANDLE;
+    fail(what, ": cannot bind ", bytes, " bytes (", double(bytes) / 1048576.0, " MiB) of device memory", detail, ": ",
+         vkResultName(r));
+}
+
 }  // namespace
 
 Buffer::Buffer(std::shared_ptr<Device> device, const BufferDesc& desc) : Resource(std::move(device), desc.name), mDesc(desc) {
@@ -58,13 +70,8 @@ Buffer::Buffer(std::shared_ptr<Device> device, const BufferDesc& desc) : Resourc
         vkDestroyBuffer(dev, mBuffer, nullptr);
         throw;
     }
-    if (VkResult r = vkBindBufferMemory(dev, mBuffer, mMemory, 0); r != VK_SUCCESS) {
-        vkDestroyBuffer(dev, mBuffer, nullptr);
-        vkFreeMemory(dev, mMemory, nullptr);
-        mBuffer = VK_NULL_HANDLE, mMemory = VK_NULL_HANDLE;
-        fail("buffer '", desc.name, "': cannot bind ", desc.size, " bytes (", double(desc.size) / 1048576.0,
-             " MiB) of device memory: ", vkResultName(r));
-    }
+    if (VkResult r = vkBindBufferMemory(dev, mBuffer, mMemory, 0); r != VK_SUCCESS)
+        failBind(dev, mMemory, [&] { vkDestroyBuffer(dev, mBuffer, nullptr); }, what, desc.size, "", r);
     if (desc.memory != MemoryType::DeviceLocal) VK_CHECK(vkMapMemory(dev, mMemory, 0, VK_WHOLE_SIZE, 0, &mMapped));
     mDevice->setObjectName(uint64_t(mBuffer), VK_OBJECT_TYPE_BUFFER, desc.name);
 }
@@ -116,14 +123,11 @@ Texture::Texture(std::shared_ptr<Device> device, const TextureDesc& desc)
         vkDestroyImage(dev, mImage, nullptr);
         throw;
     }
-    if (VkResult br = vkBindImageMemory(dev, mImage, mMemory, 0); br != VK_SUCCESS) {
-        vkDestroyImage(dev, mImage, nullptr);
-        vkFreeMemory(dev, mMemory, nullptr);
-        mImage = VK_NULL_HANDLE, mMemory = VK_NULL_HANDLE;
-        fail("texture '", desc.name, "': cannot bind ", req.size, " bytes (", double(req.size) / 1048576.0,
-             " MiB) of device memory for a ", mDesc.width, "x", mDesc.height, "x", mDesc.depth, " ",
-             formatName(desc.format), " image: ", vkResultName(br));
-    }
+    if (VkResult br = vkBindImageMemory(dev, mImage, mMemory, 0); br != VK_SUCCESS)
+        failBind(dev, mMemory, [&] { vkDestroyImage(dev, mImage, nullptr); }, "texture '" + desc.name + "'", req.size,
+                 " for a " + std::to_string(mDesc.width) + "x" + std::to_string(mDesc.height) + "x" +
+                     std::to_string(mDesc.depth) + " " + formatName(desc.format) + " image",
+                 br);
     VkImageViewCreateInfo vi{VK_STRUCTURE_TYPE_IMAGE_VIEW_CREATE_INFO};
     vi.image = mImage;
     vi.viewType = desc.type == TextureType::Texture3D ? VK_IMAGE_VIEW_TYPE_3D : VK_IMAGE_VIEW_TYPE_2D;
