@@ -17,6 +17,10 @@ PARALLEL="${FUZZ_PARALLEL:-2}"
 TARGETS="${FUZZ_TARGETS:-fuzz_scene_file fuzz_graph_file fuzz_vdb fuzz_gltf fuzz_envmap}"
 SHARED_ASSETS="${GHOST_SHARED_DIR:-../shared}/assets"
 
+if ! command -v clang++ >/dev/null; then
+  echo "run-fuzzers: needs clang (libFuzzer): apt-get install clang (not in scripts/install-deps.sh: CI does not fuzz)" >&2
+  exit 1
+fi
 generator=()
 command -v ninja >/dev/null && generator=(-G Ninja)
 if [ ! -f "$BUILD_DIR/CMakeCache.txt" ]; then
