@@ -171,7 +171,8 @@ void eraseName(nlohmann::json& j, const char* list, const std::string& name) {
 GltfSource readGltfSource(const fs::path& path, bool glb, const std::string& where) {
     GltfSource s;
     s.glb = glb;
-    const std::string bytes = readTextFile(path);
+    s.bytes = readTextFile(path);
+    const std::string& bytes = s.bytes;
     if (!glb) {
         s.json = parseJson(bytes, where);
         return s;

@@ -14,8 +14,9 @@
 
 namespace ghost {
 
-// A glTF file as read from disk: its JSON and, for a .glb, the binary chunk.
+// A glTF file as read from disk (once: tinygltf is handed `bytes`): its JSON and, for a .glb, the binary chunk.
 struct GltfSource {
+    std::string bytes;  // the whole file
     nlohmann::json json;
     std::vector<uint8_t> bin;  // .glb only: the BIN chunk (empty when the file has none)
     bool glb = false;

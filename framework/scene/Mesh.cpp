@@ -85,6 +85,19 @@ float4x4 nodeMatrix(const tinygltf::Node& n) {
     return T * R * S;
 }
 
+// Bytes of one component of an accessor's type (0 for a type glTF does not define).
+size_t componentBytes(int componentType) {
+    switch (componentType) {
+        case TINYGLTF_COMPONENT_TYPE_BYTE:
+        case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE: return 1;
+        case TINYGLTF_COMPONENT_TYPE_SHORT:
+        case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT: return 2;
+        case TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT:
+        case TINYGLTF_COMPONENT_TYPE_FLOAT: return 4;
+        default: return 0;
+    }
+}
+
 struct Loader {
     const tinygltf::Model& model;
     std::string where;  // "glTF 'file'"
@@ -128,10 +141,7 @@ struct Loader {
         const tinygltf::Accessor& a = accessor(index, what);
         const int type = components == 2 ? TINYGLTF_TYPE_VEC2 : TINYGLTF_TYPE_VEC3;
         const int ct = a.componentType;
-        const size_t size = ct == TINYGLTF_COMPONENT_TYPE_FLOAT ? 4
-                            : ct == TINYGLTF_COMPONENT_TYPE_SHORT || ct == TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT ? 2
-                            : ct == TINYGLTF_COMPONENT_TYPE_BYTE || ct == TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE   ? 1
-                                                                                                                  : 0;
+        const size_t size = ct == TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT ? 0 : componentBytes(ct);
         const bool coreOk = coreNormalized && a.normalized &&
                             (ct == TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE || ct == TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT);
         if (a.type != type || size == 0 || (size != 4 && !quantized && !coreOk))
@@ -189,11 +199,11 @@ struct Loader {
 
     std::vector<uint32_t> readIndices(int index) const {
         const tinygltf::Accessor& a = accessor(index, "indices");
-        size_t size = a.componentType == TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE    ? 1
-                      : a.componentType == TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT ? 2
-                      : a.componentType == TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT   ? 4
-                                                                                  : 0;
-        if (size == 0 || a.type != TINYGLTF_TYPE_SCALAR)
+        const bool isUnsigned = a.componentType == TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE ||
+                                a.componentType == TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT ||
+                                a.componentType == TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT;
+        const size_t size = componentBytes(a.componentType);
+        if (!isUnsigned || a.type != TINYGLTF_TYPE_SCALAR)
             fail(where, ": accessor ", index, " (indices) must hold unsigned byte, short or int scalars");
         size_t stride, count;
         const uint8_t* p = accessorData(index, size, stride, count);
@@ -336,9 +346,12 @@ TriangleMesh loadGltf(const fs::path& path, const float4x4& transform, const std
         const std::vector<uint8_t> decoded = decodeMeshoptToGlb(source, path.parent_path(), where);
         ok = gltf.LoadBinaryFromMemory(&model, &err, &warn, decoded.data(), unsigned(decoded.size()),
                                        path.parent_path().string());
-    } else {
-        ok = glb ? gltf.LoadBinaryFromFile(&model, &err, &warn, path.string())
-                 : gltf.LoadASCIIFromFile(&model, &err, &warn, path.string());
+    } else {  // the bytes readGltfSource holds: the file is read once
+        const auto* data = reinterpret_cast<const unsigned char*>(source.bytes.data());
+        ok = glb ? gltf.LoadBinaryFromMemory(&model, &err, &warn, data, unsigned(source.bytes.size()),
+                                             path.parent_path().string())
+                 : gltf.LoadASCIIFromString(&model, &err, &warn, source.bytes.data(), unsigned(source.bytes.size()),
+                                            path.parent_path().string());
     }
     if (!ok) {
         while (!err.empty() && err.back() == '\n') err.pop_back();
