@@ -138,7 +138,7 @@ void Comparison::prepare() {
 EqualTimeChoice Comparison::chooseEqualTimeSpp(SceneResult& sr, Scene& scene, const MethodSpec& m) {
     EqualTimeChoice choice;
     for (const auto& other : sr.methods)
-        if (!isNullScattering(MethodSpec{other.name, {}, {}}) && (m.matchTo.empty() || other.name == m.matchTo)) {
+        if (!isNullScattering(other.name) && (m.matchTo.empty() || other.name == m.matchTo)) {
             choice.matched = other.name;
             choice.targetMs = other.medianGpuMs;
             break;
@@ -190,7 +190,7 @@ MethodResult Comparison::renderMethod(SceneResult& sr, Scene& scene, const Metho
     auto run = runGraph(mDevice, scene, g, mOptions.res, req);
     mr.metrics = run.metrics;
     // Paths a limit cut short bias the image: the report says so beside the method (runGraph printed them).
-    for (const std::string& w : app::truncationWarnings(run.metrics)) mr.notes.push_back("warning: " + w);
+    for (const std::string& w : run.warnings) mr.notes.push_back("warning: " + w);
     const fs::path dir = fs::path(sr.name) / "methods" / m.name;
     ensureDirectory(fs::path(mOptions.outDir) / dir);
     for (uint32_t f = 0; f < run.images.size(); ++f) {
@@ -266,7 +266,7 @@ std::vector<SceneResult> Comparison::run() {
                 EqualTimeChoice choice;
                 if (isNullScattering(m)) {
                     if (mOptions.equalTimeMode()) choice = chooseEqualTimeSpp(sr, *scene, m);
-                    spp = mOptions.equalTimeMode() ? choice.spp : 1;
+                    spp = choice.spp;  // 1 at equal frames (EqualTimeChoice's default)
                 }
                 byIndex[i] = renderMethod(sr, *scene, m, spp);
                 byIndex[i].equalTime = choice;

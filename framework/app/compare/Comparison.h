@@ -58,9 +58,10 @@ public:
     std::vector<SceneResult> run();
     const CompareOptions& options() const { return mOptions; }
     const gpu::Device& device() const { return *mDevice; }
-    static bool isNullScattering(const MethodSpec& m) {
-        return m.name == "null_scattering" || m.name.rfind("null_scattering@", 0) == 0;
+    static bool isNullScattering(const std::string& name) {
+        return name == "null_scattering" || name.rfind("null_scattering@", 0) == 0;
     }
+    static bool isNullScattering(const MethodSpec& m) { return isNullScattering(m.name); }
     // Equal time with two or more other methods: null_scattering becomes one entry per method it matches
     // ("null_scattering@ghost_restir", "null_scattering@baseline"), each at the paths per pixel of that method's
     // time. Otherwise the list is unchanged.

@@ -44,7 +44,8 @@ GraphRunResult runGraph(const gpu::DevicePtr& device, Scene& scene, graph::Rende
     }
     runner.finish();
     result.metrics = app::planMetrics(*runner.plan());
-    for (const std::string& w : app::truncationWarnings(result.metrics))
+    result.warnings = app::truncationWarnings(result.metrics);
+    for (const std::string& w : result.warnings)
         std::fprintf(stderr, "  %s: warning: %s\n", request.label.c_str(), w.c_str());
 
     const auto passTimes = app::passGpuTimes(profiler, *runner.plan());

@@ -34,6 +34,7 @@ struct GraphRunResult {
     std::vector<Image> images;  // per frame (or only the last)
     std::vector<FrameTiming> timings;
     std::map<std::string, double> metrics;  // the passes' metrics after the last frame ("Pass.metric")
+    std::vector<std::string> warnings;      // app::truncationWarnings of those metrics (printed by runGraph)
 };
 
 GraphRunResult runGraph(const gpu::DevicePtr& device, Scene& scene, graph::RenderGraph& graph, Resolution res,

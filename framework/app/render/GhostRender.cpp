@@ -5,9 +5,10 @@
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
+#include <map>
+#include <optional>
 
 #include <nlohmann/json.hpp>
-#include <optional>
 
 #include "PassLibrary.h"
 #include "app/common/PartialRender.h"
@@ -65,7 +66,7 @@ std::vector<std::string> partialRenderOutputs(graph::ExecutionPlan& plan, const 
 // What partials of one run share (ghost-merge refuses to mix runs): the graph as configured (after --set and
 // --spp), the scene file's name and text (not its path: hosts of one job keep the checkout in different places),
 // seed, scene time and resolution.
-std::string partialRunIdentity(const Options& o, const graph::RenderGraph& graph, Resolution res) {
+nlohmann::json partialRunIdentity(const Options& o, const graph::RenderGraph& graph, Resolution res) {
     nlohmann::json id;
     id["graph"] = graph.name();
     id["graphHash"] = Hasher().add(graph::graphToText(graph)).hex();
@@ -74,23 +75,22 @@ std::string partialRunIdentity(const Options& o, const graph::RenderGraph& graph
     id["seed"] = o.seed;
     id["time"] = o.timeGiven ? double(o.time) : 0.0;
     id["resolution"] = {res.width, res.height};
-    return id.dump();
+    return id;
 }
 
-void writePartials(graph::GraphRunner& runner, const std::vector<std::string>& outputs, const app::SampleRange& range,
-                   const std::string& run, const std::string& outDir) {
+void writePartials(graph::GraphRunner& runner, const std::map<std::string, double>& metrics,
+                   const std::vector<std::string>& outputs, const app::SampleRange& range, nlohmann::json run,
+                   const std::string& outDir) {
     for (const std::string& name : outputs) {
         const std::string frames = name.substr(0, name.find('.')) + ".frames";
-        const auto metrics = app::planMetrics(*runner.plan());
         if (auto it = metrics.find(frames); it != metrics.end() && uint64_t(it->second) != range.count())
             fail("option --sample-range: ", name, " averaged ", it->second, " frames, not the range's ", range.count(),
                  " (an Accumulate pass in 'fixed' mode stops early; use 'infinite')");
         Image sum = runner.readOutput(name);
         for (float& v : sum.rgba) v *= float(range.count());
-        nlohmann::json withOutput = nlohmann::json::parse(run);
-        withOutput["output"] = name;
+        run["output"] = name;
         const fs::path exr = fs::path(outDir) / (name + ".exr");
-        writeExr(exr, sum, ExrPixelType::Float, app::partialAttributes(range, "sum", withOutput.dump()));
+        writeExr(exr, sum, ExrPixelType::Float, app::partialAttributes(range, "sum", run.dump()));
         std::printf("wrote %s (the sum over frames %s; merge partials with ghost-merge)\n", exr.string().c_str(),
                     range.str().c_str());
     }
@@ -185,18 +185,19 @@ int run(const Options& o) {
     std::fprintf(stderr, "done: %u frames in %.1f ms (%.2f ms/frame)\n", frames, totalMs, totalMs / frames);
 
     // Measurements (e.g. ErrorMeasure's MAPE) of the last frame.
+    const std::map<std::string, double> planned = app::planMetrics(*runner.plan());
     nlohmann::json metrics = nlohmann::json::object();
-    for (const auto& [key, value] : app::planMetrics(*runner.plan())) {
+    for (const auto& [key, value] : planned) {
         metrics[key] = value;
         std::printf("%s = %.6g\n", key.c_str(), value);
     }
     if (!metrics.empty()) profiler.setMetadata("metrics", metrics);
-    for (const std::string& w : app::truncationWarnings(app::planMetrics(*runner.plan())))
+    for (const std::string& w : app::truncationWarnings(planned))
         std::fprintf(stderr, "ghost-render: warning: %s\n", w.c_str());
 
     ensureDirectory(o.outDir);
     if (range) {
-        writePartials(runner, partialOutputs, *range, partialRunIdentity(o, graph, res), o.outDir);
+        writePartials(runner, planned, partialOutputs, *range, partialRunIdentity(o, graph, res), o.outDir);
         return finishRun(o, runner, profiler, graph, *device);
     }
     const auto& outputs = runner.plan()->outputs();
