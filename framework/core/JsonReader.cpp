@@ -76,6 +76,16 @@ std::string describeJsonOutOfRange(const std::string& text) {
     return t.errorPath + ": the number '" + t.errorToken + "' is out of range (a double holds at most about 1.8e308)";
 }
 
+nlohmann::json parseJsonText(const std::string& text, const std::string& context) {
+    try {
+        return nlohmann::json::parse(text);
+    } catch (const nlohmann::json::parse_error& e) {
+        fail(context, ": not valid JSON (", e.what(), ")");
+    } catch (const nlohmann::json::out_of_range&) {
+        fail(context, ": ", describeJsonOutOfRange(text));
+    }
+}
+
 JsonReader::JsonReader(const nlohmann::json& object, std::string context, std::string path)
     : mObject(object), mContext(std::move(context)), mPath(std::move(path)) {
     if (!mObject.is_object()) fail(mContext, ": ", mPath.empty() ? "top level" : mPath, ": expected an object");

@@ -18,6 +18,9 @@ namespace ghost {
 // "camera.fovY: the number '1e400' is out of range (a double holds at most about 1.8e308)". Loaders catch
 // json::out_of_range and fail with their file's context and this.
 std::string describeJsonOutOfRange(const std::string& text);
+// Parses a file's JSON text; fails "<context>: not valid JSON (...)" or, for a number beyond a double, with
+// describeJsonOutOfRange's key path. `context` names the file ("scene 'scenes/cloud.json'").
+nlohmann::json parseJsonText(const std::string& text, const std::string& context);
 
 class JsonReader {
 public:

@@ -28,16 +28,6 @@ uint32_t readU32(const std::string& bytes, size_t at) {
     return v;
 }
 
-nlohmann::json parseJson(const std::string& text, const std::string& where) {
-    try {
-        return nlohmann::json::parse(text);
-    } catch (const nlohmann::json::parse_error& e) {
-        fail(where, ": not valid JSON (", e.what(), ")");
-    } catch (const nlohmann::json::out_of_range&) {
-        fail(where, ": ", describeJsonOutOfRange(text));
-    }
-}
-
 // A non-negative integer member of `object` (or `fallback` when absent), named by its key path in messages.
 uint64_t uintAt(const nlohmann::json& object, const char* key, const std::string& path, const std::string& where,
                 int64_t fallback = -1) {
@@ -174,7 +164,7 @@ GltfSource readGltfSource(const fs::path& path, bool glb, const std::string& whe
     s.bytes = readTextFile(path);
     const std::string& bytes = s.bytes;
     if (!glb) {
-        s.json = parseJson(bytes, where);
+        s.json = parseJsonText(bytes, where);
         return s;
     }
     if (bytes.size() < 20 || readU32(bytes, 0) != kGlbMagic)
@@ -189,7 +179,7 @@ GltfSource readGltfSource(const fs::path& path, bool glb, const std::string& whe
             fail(where, ": GLB chunk at byte ", at, " has length ", length, ", past the end of the file (", total, " bytes)");
         if (!haveJson) {
             if (type != kChunkJson) fail(where, ": the first GLB chunk is not JSON");
-            s.json = parseJson(bytes.substr(size_t(at + 8), size_t(length)), where);
+            s.json = parseJsonText(bytes.substr(size_t(at + 8), size_t(length)), where);
             haveJson = true;
         } else if (type == kChunkBin && s.bin.empty()) {
             s.bin.assign(bytes.begin() + std::ptrdiff_t(at + 8), bytes.begin() + std::ptrdiff_t(at + 8 + length));

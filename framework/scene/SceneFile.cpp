@@ -245,14 +245,7 @@ struct Parser {
 
 SceneDesc parseSceneJson(const std::string& text, const fs::path& path, const SceneFileOptions& options) {
     const std::string context = "scene '" + path.string() + "'";
-    nlohmann::json j;
-    try {
-        j = nlohmann::json::parse(text);
-    } catch (const nlohmann::json::parse_error& e) {
-        fail(context, ": not valid JSON (", e.what(), ")");
-    } catch (const nlohmann::json::out_of_range&) {
-        fail(context, ": ", describeJsonOutOfRange(text));
-    }
+    const nlohmann::json j = parseJsonText(text, context);
     Parser p;
     p.baseDir = path.has_parent_path() ? path.parent_path() : fs::path(".");
     p.generatedDir = options.generatedDir.empty() ? defaultGeneratedDir() : options.generatedDir;
