@@ -119,7 +119,8 @@ private:
                      gpu::formatName(*dst.declaredFormat()));
             if (src.kind() == ResourceKind::Buffer && src.elementSize() != dst.elementSize())
                 fail(where(e.toPass), ": ", ctx, ": buffer element size mismatch: ", src.elementSize(), " vs ",
-                     dst.elementSize(), " bytes");
+                     dst.elementSize(), " bytes ('", e.from(), "' has ", src.elementSize(), "-byte elements, '", e.to(),
+                     "' expects ", dst.elementSize(), "; the properties that size them must agree)");
             auto [it, inserted] = into.try_emplace(e.to(), &e);
             if (!inserted)
                 fail(where(e.toPass), ": input '", e.to(), "' has two edges into it: from '", it->second->from(),
@@ -346,6 +347,12 @@ private:
 
     void allocateResource(PlannedResource& r, int i, const std::string& name) {
         if (r.kind == ResourceKind::Buffer) {
+            // A kernel binds a buffer whole: past the device's binding limit it would read a truncated range.
+            const uint64_t limit = mDevice->info().maxStorageBufferRange;
+            if (limit && r.extent.bytes > limit)
+                fail("buffer '", name, "': ", r.extent.bytes, " bytes (", r.extent.bytes / 1048576, " MiB) is more than one "
+                     "storage buffer binding may hold on '", mDevice->info().name, "' (maxStorageBufferRange = ",
+                     limit / 1048576, " MiB)");
             r.buffers[i] = mDevice->createBuffer({r.extent.bytes, gpu::MemoryType::DeviceLocal, name});
             return;
         }

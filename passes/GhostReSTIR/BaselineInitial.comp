@@ -11,10 +11,21 @@
 // where S's shadow ray uses T~ on level pc.neeLevel at pc.neeStep voxels (the release's lighting options). After
 // the weighted reservoir sampling over the candidates, p_hat is re-evaluated with the reuse stages' T~ (level
 // pc.tildeLevel, pc.tildeStep) and wSum *= p_hat_new / p_hat_old, which leaves W unchanged.
+//
+// Multiple scattering (pc.maxBounces B > 1; the release's ComputeInitialSample with MAX_BOUNCES > 1): each of the
+// candidates' vertices continues its path for up to B - 1 extra bounces: a direction from the phase function or
+// BSDF (rounded to what the reservoir stores), one distance sample with pdf sigma_t* T* on the next coarser
+// conservative level (the release's useCoarserGridForIndirectBounce) or the ray's surface with probability T*
+// there, and Russian roulette from the third vertex on in the medium (continue with probability max albedo).
+// Every vertex of the path is a candidate as the first is (emission vs its light sample by RIS) with
+//   p_hat = lum(T* products x scale x f along the path x the end term),  p = the path's pdf x the choice
+// so a traversal adds one candidate per vertex to the same reservoir (M = pc.candidates, one per traversal: each
+// traversal is a path tracer's estimate of all path lengths, so RIS over them is unbiased). After a bounce only
+// emission no light sample reaches counts (NEE only, as the release: no phase/NEE MIS). A path that leaves to the
+// environment or a light after a bounce ends (NEE already counted them).
 #include "restir/BaselineTarget.glsl"
 
 layout(local_size_x = 8, local_size_y = 8) in;
-layout(set = 0, binding = 0, std430) writeonly buffer Reservoirs { BaselineReservoir r[]; } gReservoirs;
 // [0] pixels, [1] candidates, [2] non-finite candidates discarded, [3] samples the retargeting lost (T~ = 0),
 // [4] walks truncated, [5 + b] pixels with a cut of limits.glsl reason bit b.
 layout(set = 0, binding = 1, std430) buffer Stats { uint counters[5 + kCutCount]; } gStats;
@@ -28,18 +39,32 @@ layout(push_constant) uniform Push {
     float neeStep;    // and step in voxels of that level
     uint tildeLevel;  // reuse stages' T~ level
     float tildeStep;  // and step
+    uint maxBounces;  // B: scattering vertices per path (the reservoirs hold B - 1 extra bounces)
+    uint indirectLevel;  // T* and distance sampling after a bounce: conservative level
+    uint roulette;    // Russian roulette from the third vertex on
 } pc;
+BASELINE_RESERVOIRS(0, Reservoirs, gReservoirs, pc.maxBounces)
+// The bounces of the path being traced (the head is unused): a chosen candidate copies its prefix from here.
+BASELINE_RESERVOIRS(2, PathScratch, gPath, pc.maxBounces)
+
+const uint kSourceReservoirs = 0u, kSourcePath = 1u;
+uvec3 baselineBounceWords(uint source, uint index, uint j) {
+    return source == kSourcePath ? gPathBounceWords(index, j) : gReservoirsBounceWords(index, j);
+}
 
 void main() {
     uvec2 p = gl_GlobalInvocationID.xy;
     if (any(greaterThanEqual(p, pc.size))) return;
+    uint index = p.y * pc.size.x + p.x;
     Ray cam = baselineCameraRay(p, pc.size, pc.frame, pc.seed, false);
     BaselineRayEnd end = baselineRayEnd(cam);
     Rng rng = rngSegment(pathStreamSalted(p, pc.frame, 1u, pc.seed, kSaltBaseline), 0u);
     BaselineTr neeTr = baselineTTilde(pc.neeLevel, pc.neeStep, kPyramidDensity);
     Ray toEnd = cam;
     toEnd.tMax = end.t;
-    uint truncations = 0u, discarded = 0u;
+    uint truncations = 0u, discarded = 0u, candidates = 0u;
+    SceneVolume vol;
+    if (gScene.volumeCount > 0u) vol = sceneVolume(0u);
 
     ReservoirStream s = ReservoirStream(0.0, 0.0);
     BaselineReservoir chosen = emptyBaselineReservoir();
@@ -51,48 +76,100 @@ void main() {
         d.t = vec4(end.t), d.pdf = vec4(1.0), d.T = vec4(1.0), d.count = count, d.escaped = 0xfu, d.truncated = false;
         if (gScene.volumeCount > 0u) d = approxSampleDistances(0u, toEnd, pc.starLevel, kPyramidConservative, count, rng);
         truncations += d.truncated ? 1u : 0u;
-        for (uint k = 0u; k < count; ++k) {
-            bool atEnd = (d.escaped & (1u << k)) != 0u;
-            vec2 uLight = rngNext2(rng);
-            float uChoice = rngNext(rng), uKeep = rngNext(rng), uIndex = rngNext(rng);
-            // The vertex: emission term E and the scale of the light term (sigma_s at a volume vertex).
-            vec3 E = end.emission, scatter = vec3(1.0);
-            bool lit = end.surface;
+        for (uint c = 0u; c < count; ++c) {
+            bool atEnd = (d.escaped & (1u << c)) != 0u;
+            float depth = atEnd ? kBaselineNoVertex : d.t[c];
+            // The first vertex: what scattering there multiplies by (scale), its emission E, whether it scatters.
+            vec3 E = end.emission, scale = vec3(1.0);
+            bool scatters = end.surface;
             ScatterVertex v = end.vertex;
             if (!atEnd) {  // (only with a volume)
-                SceneVolume vol = sceneVolume(0u);
-                vec3 albedo = vol.params.albedo, x = cam.o + d.t[k] * cam.d;
+                vec3 x = cam.o + d.t[c] * cam.d;
                 float sigma_t = baselineSigmaT(x, kPyramidDensity);
                 if (!(sigma_t > 0.0)) continue;  // no density at full resolution: a candidate of weight 0
-                E = (1.0 - albedo) * sigma_t * volumeEmission(vol, x);
-                scatter = albedo * sigma_t;
+                E = (1.0 - vol.params.albedo) * sigma_t * volumeEmission(vol, x);
+                scale = vol.params.albedo * sigma_t;
                 v = mediumVertex(x, cam.d, vol.params.anisotropy);
-                lit = true;
+                scatters = true;
             }
-            // One light sample.
-            uint light = kBaselineSelfEmission;
-            vec3 S = vec3(0.0);
-            if (lit && gScene.lightCount > 0u) {
-                float pmf;
-                light = sampleLightIndex(uIndex, pmf);
-                S = scatter * baselineLightTerm(v, light, uLight, neeTr, truncations);
-            }
-            // Emission vs in-scattering by RIS.
-            float lumE = luminance(E), lumS = luminance(S);
-            float r = lumE + lumS > 0.0 ? lumE / (lumE + lumS) : 0.0;
-            bool emission = uChoice < r;
-            float pHat = d.T[k] * (emission ? lumE : lumS);
-            float pdf = d.pdf[k] * (emission ? r : 1.0 - r);
-            float w = pdf > 0.0 ? pHat / pdf : 0.0;
-            if (isinf(w) || isnan(w)) {
-                discarded++;
-                continue;
-            }
-            if (streamCandidate(s, w, uKeep)) {
-                chosen.depth = atEnd ? kBaselineNoVertex : d.t[k];
-                chosen.light = emission ? kBaselineSelfEmission : light;
-                chosen.lightU = uLight;
-                chosen.pHat = pHat;
+            // The path's throughput with T* (beta) and its pdf so far.
+            vec3 beta = vec3(d.T[c]);
+            float pathPdf = d.pdf[c];
+            [[dont_unroll]] for (uint bounce = 0u; bounce < pc.maxBounces; ++bounce) {
+                // One light sample at the vertex, then emission vs in-scattering by RIS.
+                vec2 uLight = rngNext2(rng);
+                float uChoice = rngNext(rng), uKeep = rngNext(rng), uIndex = rngNext(rng);
+                uint light = kBaselineSelfEmission;
+                vec3 S = vec3(0.0);
+                if (scatters && gScene.lightCount > 0u) {
+                    float pmf;
+                    light = sampleLightIndex(uIndex, pmf);
+                    S = scale * baselineLightTerm(v, light, uLight, neeTr, truncations);
+                }
+                vec3 bE = beta * E, bS = beta * S;
+                float lumE = luminance(bE), lumS = luminance(bS);
+                float r = lumE + lumS > 0.0 ? lumE / (lumE + lumS) : 0.0;
+                bool emission = uChoice < r;
+                float pHat = emission ? lumE : lumS;
+                float pdf = pathPdf * (emission ? r : 1.0 - r);
+                float w = pdf > 0.0 ? pHat / pdf : 0.0;
+                candidates++;
+                if (isinf(w) || isnan(w)) {
+                    discarded++;
+                } else if (streamCandidate(s, w, uKeep)) {
+                    chosen.depth = depth;
+                    chosen.light = emission ? kBaselineSelfEmission : light;
+                    chosen.lightU = uLight;
+                    chosen.pHat = pHat;
+                    setBaselineExtraBounces(chosen, bounce);
+                    gReservoirsCopyBounces(index, bounce, kSourcePath, index);
+                }
+                if (!scatters || bounce + 1u >= pc.maxBounces) break;
+
+                // The next direction (rounded as the reservoir stores it) and Russian roulette.
+                vec3 u = vec3(rngNext(rng), rngNext2(rng));
+                float uRoulette = rngNext(rng);
+                vec3 wi, weight;
+                float pdfDir;
+                if (!scatterSample(v, u, wi, pdfDir, weight)) break;
+                vec2 oct = baselineOctEncode(wi);
+                wi = baselineOctDecode(oct);  // the direction F will read back
+                float dist = kBaselineNoVertex;
+                vec3 f = scatterEval(v, wi);
+                if (f == vec3(0.0) || !(pdfDir > 0.0)) break;
+                beta *= scale * f;
+                pathPdf *= pdfDir;
+                if (pc.roulette != 0u && bounce >= 2u && !v.surface) {
+                    float q = min(1.0, maxComponent(vol.params.albedo));
+                    if (!(uRoulette < q)) break;
+                    pathPdf *= q;
+                }
+                // The next vertex: one distance sample on the coarser level, or the ray's end.
+                Ray ray = makeRay(scatterRayOrigin(v, wi), wi, 0.0, kInf);
+                BaselineRayEnd e = baselineRayEnd(ray);
+                ray.tMax = e.t;
+                DistanceSamples dn;
+                dn.t = vec4(e.t), dn.pdf = vec4(1.0), dn.T = vec4(1.0), dn.count = 1u, dn.escaped = 1u, dn.truncated = false;
+                if (gScene.volumeCount > 0u) dn = approxSampleDistances(0u, ray, pc.indirectLevel, kPyramidConservative, 1u, rng);
+                truncations += dn.truncated ? 1u : 0u;
+                beta *= dn.T[0];
+                pathPdf *= dn.pdf[0];
+                if ((dn.escaped & 1u) != 0u) {
+                    // The ray's end: a surface scatters on; the environment or a light ends the path (NEE counted it).
+                    if (!e.surface) break;
+                    v = e.vertex, scale = vec3(1.0), scatters = true;
+                    E = e.emitterIsLight ? vec3(0.0) : e.emission;
+                } else {
+                    vec3 x = ray.o + dn.t[0] * wi;
+                    float sigma_t = baselineSigmaT(x, kPyramidDensity);
+                    if (!(sigma_t > 0.0)) break;  // empty at full resolution: the path has no vertex here
+                    E = (1.0 - vol.params.albedo) * sigma_t * volumeEmission(vol, x);
+                    scale = vol.params.albedo * sigma_t;
+                    v = mediumVertex(x, wi, vol.params.anisotropy);
+                    scatters = true;
+                    dist = dn.t[0];
+                }
+                gPathStoreBounceWords(index, bounce + 1u, uvec3(floatBitsToUint(oct.x), floatBitsToUint(oct.y), floatBitsToUint(dist)));
             }
         }
     }
@@ -100,7 +177,8 @@ void main() {
     // Retarget to T~ of the reuse stages: wSum *= p_hat_new / p_hat_old (W unchanged).
     uint lost = 0u;
     if (baselineValid(out_)) {
-        vec3 F = baselineContribution(out_, cam, baselineTTilde(pc.tildeLevel, pc.tildeStep, kPyramidDensity), truncations);
+        vec3 F = baselineContribution(out_, uvec2(kSourceReservoirs, index), cam,
+                                      baselineTTilde(pc.tildeLevel, pc.tildeStep, kPyramidDensity), truncations);
         float pHat = baselineTarget(F);
         if (pHat > 0.0 && isFiniteVec(F)) {
             out_.wSum *= pHat / out_.pHat;
@@ -110,10 +188,10 @@ void main() {
             out_ = baselineFinish(out_, 0.0, out_.M);
         }
     }
-    gReservoirs.r[p.y * pc.size.x + p.x] = out_;
+    gReservoirsStore(index, out_);
 
     atomicAdd(gStats.counters[0], 1u);
-    atomicAdd(gStats.counters[1], pc.candidates);
+    atomicAdd(gStats.counters[1], candidates);
     if (discarded > 0u) atomicAdd(gStats.counters[2], discarded);
     if (lost > 0u) atomicAdd(gStats.counters[3], lost);
     if (truncations > 0u) atomicAdd(gStats.counters[4], truncations);

@@ -7,6 +7,10 @@
 //   method      (string, "ghost")  ghost | baseline
 //   tildeLevel  (uint, 1)          T~ of the reuse stages: pyramid level (release mSpatialVisibilityMipLevel)
 //   tildeStep   (float, 1)         and step in voxels of that level (release tStepScale 1 at mip 1)
+//   maxBounces  (uint, the scene's render.maxBounces, else 8)  Temporal, Spatial, Shade: scattering vertices
+//                                  per path, B; the Initial pass has its own (its path settings'). It sizes the
+//                                  reservoirs (32 + 12 (B - 1) bytes), so the four passes must agree: leave it
+//                                  unset to follow the scene, or set the same value on all four.
 // The Initial pass adds its candidate settings (GhostReSTIRInitial.h).
 #pragma once
 
@@ -20,20 +24,27 @@
 
 namespace ghost {
 class DensityPyramid;
+class Scene;
 class SceneGpu;
 }  // namespace ghost
 
 namespace ghost::passes::restir {
 
-constexpr uint32_t kBaselineReservoirBytes = 32;  // BaselineReservoir, std430 (shaders/restir/BaselineReservoir.glsl)
+// BaselineReservoir, std430 (shaders/restir/BaselineReservoir.glsl): the head, then 12 bytes per extra bounce.
+constexpr uint32_t kBaselineReservoirBytes = 32, kBaselineBounceBytes = 12;
 
 struct BaselineSettings {
     std::string method = "ghost";
     std::optional<uint32_t> tildeLevel;
     std::optional<float> tildeStep;
+    std::optional<uint32_t> maxBounces;
+    // Where B comes from: maxBounces, or the Initial pass's path settings; the scene for the default.
+    const std::optional<uint32_t>* bounceSource = &maxBounces;
+    Scene* const* scene = nullptr;
 
-    // Adds `method`; with `tilde`, also tildeLevel and tildeStep.
-    void declare(PropertyList& list, bool tilde);
+    // Adds `method`; with `tilde`, also tildeLevel and tildeStep; with `bounces`, maxBounces. `sceneOf` is where
+    // the pass keeps its scene.
+    void declare(PropertyList& list, bool tilde, Scene* const* sceneOf, bool bounces = true);
     // Adds a Baseline setting that is unset by default (the editor shows `fallback`, the release's value) and shown
     // only for method baseline.
     PropertyList::Property& option(PropertyList& list, const char* name, std::optional<uint32_t>& value,
@@ -41,7 +52,11 @@ struct BaselineSettings {
     PropertyList::Property& option(PropertyList& list, const char* name, std::optional<float>& value, float fallback,
                                    const char* description) const;
     bool baseline() const { return method == "baseline"; }
-    // The reservoir element size of the method (GhostReservoir or BaselineReservoir).
+    // B, scattering vertices per path of method baseline (the set value, else the scene's, else 8).
+    uint32_t bounces() const;
+    // Method baseline: throws naming `pass` when B is 0 (a Baseline sample has at least its first vertex).
+    void check(const std::string& pass, const std::string& type) const;
+    // The reservoir element size of the method (GhostReservoir, or BaselineReservoir with B - 1 bounces).
     uint32_t reservoirBytes() const;
     uint32_t level() const { return tildeLevel.value_or(1); }
     float step() const { return tildeStep.value_or(1.f); }

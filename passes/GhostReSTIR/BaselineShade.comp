@@ -8,7 +8,6 @@
 #include "restir/BaselineTarget.glsl"
 
 layout(local_size_x = 8, local_size_y = 8) in;
-layout(set = 0, binding = 0, std430) readonly buffer Reservoirs { BaselineReservoir r[]; } gReservoirs;
 layout(set = 0, binding = 1, rgba32f) uniform writeonly image2D gColor;
 layout(set = 0, binding = 2, rgba32f) uniform writeonly image2D gDebugM;
 layout(set = 0, binding = 3, rgba32f) uniform writeonly image2D gDebugW;
@@ -21,18 +20,22 @@ layout(push_constant) uniform Push {
     uvec2 size;
     uint frame;
     uint seed;
+    uint maxBounces;  // the reservoirs' B (their stride)
 } pc;
+BASELINE_RESERVOIRS(0, Reservoirs, gReservoirs, pc.maxBounces)
+uvec3 baselineBounceWords(uint source, uint index, uint j) { return gReservoirsBounceWords(index, j); }
 
 void main() {
     uvec2 p = gl_GlobalInvocationID.xy;
     if (any(greaterThanEqual(p, pc.size))) return;
-    BaselineReservoir r = gReservoirs.r[p.y * pc.size.x + p.x];
+    uint index = p.y * pc.size.x + p.x;
+    BaselineReservoir r = gReservoirsLoad(index);
     uint truncations = 0u;
     float W = baselineW(r);
     vec3 L = vec3(0.0);
     if (W > 0.0) {
         Ray cam = baselineCameraRay(p, pc.size, pc.frame, pc.seed, false);
-        L = baselineContribution(r, cam, baselineTExact(kPyramidDensity), truncations) * W;
+        L = baselineContribution(r, uvec2(0u, index), cam, baselineTExact(kPyramidDensity), truncations) * W;
     }
     if (!isFiniteVec(L)) {
         L = vec3(0.0);

@@ -13,8 +13,6 @@
 #include "restir/BaselineTarget.glsl"
 
 layout(local_size_x = 8, local_size_y = 8) in;
-layout(set = 0, binding = 0, std430) readonly buffer Input { BaselineReservoir r[]; } gInput;
-layout(set = 0, binding = 1, std430) buffer Output { BaselineReservoir r[]; } gOutput;
 layout(set = 0, binding = 2, std430) buffer State { vec4 s[]; } gState;
 layout(set = 0, binding = 3) uniform sampler2D gPosW;
 // [0] neighbour samples shifted here, [1] of them failed, [2] walks truncated, [3 + b] cuts (limits.glsl).
@@ -29,7 +27,14 @@ layout(push_constant) uniform Push {
     uint phase;       // the tap whose sample this dispatch weighs
     uint tildeLevel;
     float tildeStep;
+    uint maxBounces;  // the reservoirs' B (their stride)
 } pc;
+BASELINE_RESERVOIRS(0, Input, gInput, pc.maxBounces)
+BASELINE_RESERVOIRS(1, Output, gOutput, pc.maxBounces)
+const uint kSourceInput = 0u, kSourceOutput = 1u;
+uvec3 baselineBounceWords(uint source, uint index, uint j) {
+    return source == kSourceOutput ? gOutputBounceWords(index, j) : gInputBounceWords(index, j);
+}
 
 const uint kMaxTaps = 9u;
 
@@ -61,8 +66,11 @@ void main() {
     uint taps = min(pc.neighbours + 1u, kMaxTaps);
     bool last = pc.phase + 1u == taps;
     if (isBackground(p, baselineCameraRay(p, pc.size, pc.frame, pc.seed, false))) {
-        BaselineReservoir c = gInput.r[index];
-        if (last) gOutput.r[index] = c;
+        BaselineReservoir c = gInputLoad(index);
+        if (last) {
+            gOutputStore(index, c);
+            gOutputCopyBounces(index, baselineExtraBounces(c), kSourceInput, index);
+        }
         return;
     }
     // The taps' pixels and confidences (every dispatch finds the same ones).
@@ -70,7 +78,7 @@ void main() {
     float M[kMaxTaps];
     float M_sum = 0.0;
     for (uint j = 0u; j < taps; ++j) {
-        M[j] = tapPixel(p, j, t[j]) ? gInput.r[t[j].y * pc.size.x + t[j].x].M : 0.0;
+        M[j] = tapPixel(p, j, t[j]) ? gInputLoad(t[j].y * pc.size.x + t[j].x).M : 0.0;
         M_sum += M[j];
     }
     vec4 state = pc.phase == 0u ? vec4(0.0) : gState.s[index];
@@ -79,13 +87,14 @@ void main() {
 
     // Tap i's sample in every tap's domain: the Talbot weight's denominator and its target here (p_0).
     uint i = pc.phase;
-    BaselineReservoir y = gInput.r[t[i].y * pc.size.x + t[i].x];
+    uint yIndex = t[i].y * pc.size.x + t[i].x;
+    BaselineReservoir y = gInputLoad(yIndex);
     if (M[i] > 0.0 && baselineValid(y)) {
         float denominator = M[i] * y.pHat, p0 = i == 0u ? y.pHat : 0.0;
         [[dont_unroll]] for (uint j = 0u; j < taps; ++j) {
             if (j == i || !(M[j] > 0.0)) continue;
             Ray cam = baselineCameraRay(t[j], pc.size, pc.frame, pc.seed, false);
-            vec3 F = baselineContribution(y, cam, baselineTTilde(pc.tildeLevel, pc.tildeStep, kPyramidDensity), truncations);
+            vec3 F = baselineContribution(y, uvec2(kSourceInput, yIndex), cam, baselineTTilde(pc.tildeLevel, pc.tildeStep, kPyramidDensity), truncations);
             float pj = isFiniteVec(F) ? baselineTarget(F) : 0.0;
             denominator += M[j] * pj;
             if (j == 0u) p0 = pj;
@@ -95,7 +104,8 @@ void main() {
         if (streamCandidate(s, m * p0 * baselineW(y), rngNext(choice))) {
             BaselineReservoir chosen = y;
             chosen.pHat = p0;
-            gOutput.r[index] = chosen;
+            gOutputStore(index, chosen);
+            gOutputCopyBounces(index, baselineExtraBounces(y), kSourceInput, yIndex);
         }
         if (i > 0u) {
             atomicAdd(gStats.counters[0], 1u);
@@ -105,8 +115,8 @@ void main() {
     state.x = s.wSum;
     if (last) {
         BaselineReservoir chosen = emptyBaselineReservoir();
-        if (state.x > 0.0) chosen = gOutput.r[index];
-        gOutput.r[index] = baselineFinish(chosen, state.x, M_sum);
+        if (state.x > 0.0) chosen = gOutputLoad(index);
+        gOutputStore(index, baselineFinish(chosen, state.x, M_sum));
     } else {
         gState.s[index] = state;
     }

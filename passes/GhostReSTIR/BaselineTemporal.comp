@@ -13,8 +13,6 @@
 #include "restir/ResamplingMis.glsl"
 
 layout(local_size_x = 8, local_size_y = 8) in;
-layout(set = 0, binding = 0, std430) buffer Current { BaselineReservoir r[]; } gCurrent;
-layout(set = 0, binding = 1, std430) readonly buffer Previous { BaselineReservoir r[]; } gPrevious;
 layout(set = 0, binding = 3) uniform sampler2D gMotion;
 // [0] pixels with a previous sample, [1] shifts of the previous sample that failed, [2] walks truncated,
 // [3 + b] pixels with a cut of limits.glsl reason bit b.
@@ -27,9 +25,17 @@ layout(push_constant) uniform Push {
     float maxHistory;
     uint tildeLevel;
     float tildeStep;
+    uint maxBounces;  // the reservoirs' B (their stride)
 } pc;
+BASELINE_RESERVOIRS(0, Current, gCurrent, pc.maxBounces)
+BASELINE_RESERVOIRS(1, Previous, gPrevious, pc.maxBounces)
+const uint kSourceCurrent = 0u, kSourcePrevious = 1u;
+uvec3 baselineBounceWords(uint source, uint index, uint j) {
+    return source == kSourcePrevious ? gPreviousBounceWords(index, j) : gCurrentBounceWords(index, j);
+}
 
-// The distance from `origin` of the vertex of sample r on camera ray `from` (no vertex: none).
+// The distance from `origin` of the first vertex of sample r on camera ray `from` (no vertex: none); its extra
+// bounces are copied as they are.
 float baselineDepthFrom(BaselineReservoir r, Ray from, vec3 origin) {
     return baselineHasVertex(r) ? length(from.o + r.depth * from.d - origin) : kBaselineNoVertex;
 }
@@ -38,7 +44,7 @@ void main() {
     uvec2 p = gl_GlobalInvocationID.xy;
     if (any(greaterThanEqual(p, pc.size)) || pc.historyValid == 0u) return;
     uint index = p.y * pc.size.x + p.x;
-    BaselineReservoir c = gCurrent.r[index];
+    BaselineReservoir c = gCurrentLoad(index);
     Ray camC = baselineCameraRay(p, pc.size, pc.frame, pc.seed, false);
 
     // Reproject the first vertex (or follow the motion vector).
@@ -53,7 +59,8 @@ void main() {
     }
     ivec2 q = ivec2(floor(prevPos));
     if (any(lessThan(q, ivec2(0))) || any(greaterThanEqual(q, ivec2(pc.size)))) return;
-    BaselineReservoir prev = gPrevious.r[uint(q.y) * pc.size.x + uint(q.x)];
+    uint prevIndex = uint(q.y) * pc.size.x + uint(q.x);
+    BaselineReservoir prev = gPreviousLoad(prevIndex);
     Ray camP = baselineCameraRay(uvec2(q), pc.size, pc.frame - 1u, pc.seed, true);
     float M_c = c.M, M_p = min(prev.M, pc.maxHistory * c.M);
     bool curValid = baselineValid(c), prevValid = baselineValid(prev);
@@ -67,7 +74,8 @@ void main() {
     [[dont_unroll]] for (uint job = 0u; job < 2u; ++job) {
         if (!(job == 0u ? prevValid : curValid)) continue;
         BaselineTr m = baselineTTilde(pc.tildeLevel, pc.tildeStep, job == 0u ? kPyramidDensity : kPyramidPreviousDensity);
-        vec3 F = baselineContribution(job == 0u ? yp : yc, job == 0u ? camC : camP, m, truncations);
+        uvec2 ref = job == 0u ? uvec2(kSourcePrevious, prevIndex) : uvec2(kSourceCurrent, index);
+        vec3 F = baselineContribution(job == 0u ? yp : yc, ref, job == 0u ? camC : camP, m, truncations);
         float t = isFiniteVec(F) ? baselineTarget(F) : 0.0;
         if (job == 0u) pc_yp = t;
         else pp_yc = t;
@@ -80,14 +88,16 @@ void main() {
     ReservoirStream s = ReservoirStream(0.0, 0.0);
     BaselineReservoir chosen = c;
     streamCandidate(s, w_c, rngNext(choice));
-    if (streamCandidate(s, w_p, rngNext(choice))) {
+    bool tookPrevious = streamCandidate(s, w_p, rngNext(choice));
+    if (tookPrevious) {
         chosen = yp;
         chosen.pHat = pc_yp;
     }
     BaselineReservoir out_ = baselineFinish(chosen, s.wSum, M_c + M_p);
     bool failed = prevValid && !(pc_yp > 0.0);
     setBaselineFlag(out_, kBaselineShiftFailed, failed);
-    gCurrent.r[index] = out_;
+    if (tookPrevious) gCurrentCopyBounces(index, baselineExtraBounces(yp), kSourcePrevious, prevIndex);
+    gCurrentStore(index, out_);
 
     if (prevValid) atomicAdd(gStats.counters[0], 1u);
     if (failed) atomicAdd(gStats.counters[1], 1u);

@@ -34,6 +34,7 @@ SceneGpu& GhostPass::beginFrame(graph::RenderContext& ctx, bool* restarted) {
 }
 
 gpu::ShaderVars GhostPass::baselineVars(graph::RenderContext& ctx, SceneGpu& scene, const char* file, uint32_t levels) {
+    mBaseline.check(name(), type());
     if (!mBaselineKernel) mBaselineKernel = createGhostKernel(mDevice, file);
     mPyramid = updatedPyramid(mDevice, scene, *ctx.cmd, ctx.globalFrame, levels);
     gpu::ShaderVars vars(mBaselineKernel);
@@ -42,6 +43,7 @@ gpu::ShaderVars GhostPass::baselineVars(graph::RenderContext& ctx, SceneGpu& sce
     vars["Stats"] = mStats.buffer();
     vars["pc"]["frame"] = uint32_t(ctx.frame);
     vars["pc"]["seed"] = ctx.seed;
+    vars["pc"]["maxBounces"] = mBaseline.bounces();
     return vars;
 }
 

@@ -1,5 +1,7 @@
 #include "GhostReSTIRInitial.h"
 
+#include <algorithm>
+
 #include "core/Error.h"
 #include "scene/DensityPyramid.h"
 #include "scene/Scene.h"
@@ -9,6 +11,7 @@ namespace ghost::passes {
 
 namespace {
 const char* kReservoirs = "reservoirs";
+const char* kPathScratch = "baselinePath";
 constexpr uint32_t kStatsCount = 5 + kCutReasons;
 }  // namespace
 
@@ -25,7 +28,8 @@ GhostReSTIRInitial::GhostReSTIRInitial(gpu::DevicePtr device, const Properties& 
     mProperties.add("maxAnisotropy", mMaxAbsG, "a medium vertex is rough when |g| is at most this").range(0.0f, 1.0f);
     mProperties.add("minRoughness", mMinRough, "a glossy surface vertex is rough from this roughness on (diffuse: always)")
         .range(0.0f, 1.0f);
-    mBaseline.declare(mProperties, true);
+    mBaseline.declare(mProperties, true, &mScene, false);
+    mBaseline.bounceSource = &mPath.maxBounces;
     mBaseline.option(mProperties, "candidates", mCandidates, 4, "Baseline: distance samples per pixel (release: 4)")
         .range(1, 16);
     mBaseline
@@ -42,28 +46,36 @@ GhostReSTIRInitial::GhostReSTIRInitial(gpu::DevicePtr device, const Properties& 
     mBaseline
         .option(mProperties, "pyramidLevels", mPyramidLevels, 4, "Baseline: density pyramid levels (release: 4 to 7)")
         .range(1, 8);
+    mProperties
+        .add("indirectLevel", mIndirectLevel,
+             "Baseline: T* and distance sampling after a bounce, conservative level (default: starLevel + 1)")
+        .range(0, 7)
+        .shownAs([this] { return double(indirectLevel()); })
+        .visibleIf([this] { return mBaseline.baseline(); });
+    mProperties.add("roulette", mRoulette, "Baseline: Russian roulette from the third vertex on (release: on)")
+        .visibleIf([this] { return mBaseline.baseline(); });
     mProperties.read(props);
-    checkBaselineBounces();
     mKernel = restir::createGhostKernel(mDevice, "Initial.comp");
-}
-
-void GhostReSTIRInitial::checkBaselineBounces() const {
-    if (mBaseline.baseline() && mPath.maxBounces && *mPath.maxBounces != 1)
-        fail("pass '", name(),
-             "' (GhostReSTIR-Initial): property 'maxBounces': method baseline renders single scattering "
-             "only (the release's default, 1); expected 1 or unset, got ",
-             *mPath.maxBounces);
 }
 
 graph::RenderPassReflection GhostReSTIRInitial::reflect(const graph::CompileData&) const {
     graph::RenderPassReflection r;
     r.addOutput(kReservoirs, "one reservoir per pixel (GhostReservoir or BaselineReservoir): this frame's candidate")
         .buffer(mBaseline.reservoirBytes());
+    if (mBaseline.baseline())  // the bounces of the path being traced (BaselineReservoir's stride; head unused)
+        r.addInternal(kPathScratch, "method baseline: per pixel, the bounces of the path being traced")
+            .buffer(mBaseline.reservoirBytes());
     return r;
 }
 
 uint32_t GhostReSTIRInitial::maxBounces() const {
-    return mBaseline.baseline() ? 1u : mPath.maxBouncesFor(mScene);
+    return mBaseline.baseline() ? mBaseline.bounces() : mPath.maxBouncesFor(mScene);
+}
+
+uint32_t GhostReSTIRInitial::indirectLevel() const {
+    if (mIndirectLevel) return *mIndirectLevel;
+    const uint32_t levels = mPyramidLevels.value_or(4), star = mStarLevel.value_or(1);
+    return std::max(star, std::min(star + 1, levels - 1));
 }
 
 uint32_t GhostReSTIRInitial::shiftMode() const {
@@ -98,10 +110,12 @@ void GhostReSTIRInitial::execute(graph::RenderContext& ctx, const graph::RenderD
 }
 
 void GhostReSTIRInitial::executeBaseline(graph::RenderContext& ctx, const graph::RenderData& data) {
-    checkBaselineBounces();
     SceneGpu& sceneGpu = beginFrame(ctx);
     gpu::ShaderVars vars = baselineVars(ctx, sceneGpu, "BaselineInitial.comp", mPyramidLevels.value_or(4));
     vars["Reservoirs"] = data.buffer(kReservoirs);
+    vars["PathScratch"] = data.buffer(kPathScratch);
+    vars["pc"]["indirectLevel"] = indirectLevel();
+    vars["pc"]["roulette"] = mRoulette ? 1u : 0u;
     vars["pc"]["candidates"] = mCandidates.value_or(4);
     vars["pc"]["starLevel"] = mStarLevel.value_or(1);
     vars["pc"]["neeLevel"] = mNeeLevel.value_or(2);
@@ -119,7 +133,9 @@ std::map<std::string, double> GhostReSTIRInitial::metrics() {
                                            {"candidates", double(v[1])},
                                            {"discardedCandidates", double(v[2])},
                                            {"retargetLost", double(v[3])},
-                                           {"truncatedWalks", double(v[4])}};
+                                           {"truncatedWalks", double(v[4])},
+                                           {"maxBounces", double(mBaseline.bounces())},
+                                           {"reservoirBytesPerPixel", double(mBaseline.reservoirBytes())}};
         addCutMetrics(m, "Pixels", &v[5]);
         if (mPyramid)
             for (const auto& [k, x] : mPyramid->metrics()) m[k] = x;

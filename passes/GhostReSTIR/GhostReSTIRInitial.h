@@ -23,8 +23,13 @@
 //             neeStep       (float, 1.5)   and step in voxels of that level (release scale 2 at mip 2)
 //             tildeLevel, tildeStep (1, 1) T~ of the retargeting after RIS (BaselineSettings.h)
 //             pyramidLevels (uint, 4)      levels of the density pyramid (release scripts: 4 to 7)
-//   Single scattering only (the release's default mMaxBounces = 1): maxBounces must be unset or 1; mis is unused
-//   (the Baseline samples lights only). The reservoir is a BaselineReservoir (32 bytes).
+//             indirectLevel (uint, starLevel + 1 within the pyramid)  T* and distance sampling after a bounce
+//                                          (the release's useCoarserGridForIndirectBounce, on by default)
+//             roulette      (bool, true)   Russian roulette from the third vertex on (release: on)
+//   maxBounces is B, as for the Ghost method (unset: the scene's render.maxBounces; the release ran 1, and 2 on
+//   its explosion), and sizes the reservoirs: a BaselineReservoir of 32 + 12 (B - 1) bytes, so the Temporal,
+//   Spatial and Shade passes must have the same B (BaselineSettings.h). mis is unused (the Baseline samples
+//   lights only, NEE at every vertex).
 // Random streams: salted kSaltReSTIRInitial (pathStreams.glsl), so a PathTracer in the same graph is independent.
 // Metrics: paths, discardedCandidates (non-finite), majorantViolations, collisionsPerPath, truncatedPaths and
 //          per reason cut* (shaders/limits.glsl), since the last compile. Baseline: pixels, candidates,
@@ -51,14 +56,15 @@ public:
 
 private:
     void executeBaseline(graph::RenderContext& ctx, const graph::RenderData& data);
-    void checkBaselineBounces() const;
 
     PathSettings mPath;  // maxBounces, mis: stored in every reservoir for its replays
     std::string mShift = "hybrid";
     std::optional<float> mNearField;
     float mMaxAbsG = 0.9f;
     float mMinRough = 0.3f;
-    std::optional<uint32_t> mCandidates, mStarLevel, mNeeLevel, mPyramidLevels;
+    std::optional<uint32_t> mCandidates, mStarLevel, mNeeLevel, mPyramidLevels, mIndirectLevel;
+    bool mRoulette = true;
+    uint32_t indirectLevel() const;  // method baseline: mIndirectLevel, else starLevel + 1 within the pyramid
     std::optional<float> mNeeStep;
 };
 

@@ -28,7 +28,7 @@ GhostReSTIRShade::GhostReSTIRShade(gpu::DevicePtr device, const Properties& prop
     mProperties.add("verifyOffsetX", mVerifyOffsetX, "the round trip's pixel offset in x (wrapped into the image)")
         .range(-64, 64);
     mProperties.add("verifyOffsetY", mVerifyOffsetY, "the round trip's pixel offset in y").range(-64, 64);
-    mBaseline.declare(mProperties, false);
+    mBaseline.declare(mProperties, false, &mScene);
     mProperties.read(props);
     mKernel = restir::createGhostKernel(mDevice, "Shade.comp");
 }

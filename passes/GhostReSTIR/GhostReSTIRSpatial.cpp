@@ -20,7 +20,7 @@ GhostReSTIRSpatial::GhostReSTIRSpatial(gpu::DevicePtr device, const Properties& 
     mProperties.add("neighbours", mNeighbours, "neighbours per pixel and round").range(1, 8);
     mProperties.add("radius", mRadius, "neighbourhood radius in pixels").range(1.f, 256.f).slider(1.f, 64.f);
     mProperties.add("rounds", mRounds, "rounds of spatial reuse").range(1, 2);
-    mBaseline.declare(mProperties, true);
+    mBaseline.declare(mProperties, true, &mScene);
     mProperties.read(props);
     mKernel = restir::createGhostKernel(mDevice, "Spatial.comp");
 }

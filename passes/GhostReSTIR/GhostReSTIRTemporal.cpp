@@ -20,7 +20,7 @@ GhostReSTIRTemporal::GhostReSTIRTemporal(gpu::DevicePtr device, const Properties
     mProperties.add("previousVolume", mPreviousVolume, {"exact", "current"},
                     "the volume the previous frame's domain is evaluated with when the medium changed: last frame's "
                     "(exact) or this frame's (the paper's open option)");
-    mBaseline.declare(mProperties, true);
+    mBaseline.declare(mProperties, true, &mScene);
     mProperties.read(props);
     mKernel = restir::createGhostKernel(mDevice, "Temporal.comp");
 }

@@ -39,12 +39,14 @@ struct BaselineRayEnd {
     float t;               // +inf: the environment
     bool surface;          // a mesh surface (it reflects light samples)
     vec3 emission;         // radiance the end sends back along the ray
+    bool emitterIsLight;   // that emission is a light's (light samples reach it): the environment, a quad, a triangle light
     ScatterVertex vertex;  // the surface vertex (surface only)
 };
 
 BaselineRayEnd baselineRayEnd(Ray ray) {
     BaselineRayEnd e;
     e.t = kInf, e.surface = false, e.emission = vec3(0.0), e.vertex = mediumVertex(vec3(0.0), ray.d, 0.0);
+    e.emitterIsLight = true;
     TriangleHit hit;
     bool onSurface;
     uint quad;
@@ -65,7 +67,7 @@ BaselineRayEnd baselineRayEnd(Ray ray) {
         PackedLight l = gSceneLights.lights[li];
         e.emission = areaLightRadiance(l, normalize(cross(l.e1, l.e2)), -ray.d);
     } else {
-        e.emission = m.emission;
+        e.emission = m.emission, e.emitterIsLight = false;
     }
     e.t = hit.t, e.surface = true;
     e.vertex = surfaceVertex(sh.position, ray.d, sh.shadingNormal, sh.geometricNormal, m);
@@ -113,35 +115,60 @@ vec3 baselineLightTerm(ScatterVertex v, uint li, vec2 u, BaselineTr m, inout uin
 // The medium at a volume vertex: sigma_t at full resolution (trilinear) of the domain's density copy.
 float baselineSigmaT(vec3 x, uint copy) { return gScene.volumeCount > 0u ? pyramidSigmaT(0u, x, 0u, copy, true) : 0.0; }
 
-// F of a sample (depth, light, lightU of r) in the domain with camera ray `cam` and transmittance m.
-vec3 baselineContribution(BaselineReservoir r, Ray cam, BaselineTr m, inout uint truncations) {
-    BaselineRayEnd e = baselineRayEnd(cam);
-    Ray seg = cam;
-    if (baselineHasVertex(r)) {
-        // A volume vertex: it must lie before this domain's surface, in the medium.
-        if (!(r.depth < e.t) || gScene.volumeCount == 0u) return vec3(0.0);
-        vec3 x = cam.o + r.depth * cam.d;
+// Arrives at a vertex of a sample: at distance t along `ray` (a volume vertex; it must lie before the ray's end, at
+// full-resolution density above 0) or, for t = kBaselineNoVertex, where the ray ends. F is multiplied by the
+// segment's transmittance; v is the vertex, `scale` what scattering there multiplies by besides f (albedo sigma_t
+// in the medium, 1 on a surface), E the emission the sample may end with there (at the first vertex whatever the
+// camera ray ends on; after a bounce only emission no light sample reaches: volume emission, emissive surfaces
+// outside the light list) and `scatters` whether a bounce or light sample may leave it. False: no vertex there.
+bool baselineArrive(Ray ray, float t, bool first, BaselineTr m, inout vec3 F, out ScatterVertex v, out vec3 scale,
+                    out vec3 E, out bool scatters, inout uint truncations) {
+    BaselineRayEnd e = baselineRayEnd(ray);
+    Ray seg = ray;
+    v = e.vertex, scale = vec3(1.0), E = vec3(0.0), scatters = false;
+    if (t < kBaselineNoVertex) {
+        if (!(t < e.t) || gScene.volumeCount == 0u) return false;
+        vec3 x = ray.o + t * ray.d;
         float sigma_t = baselineSigmaT(x, m.copy);
-        if (!(sigma_t > 0.0)) return vec3(0.0);
+        if (!(sigma_t > 0.0)) return false;
         SceneVolume vol = sceneVolume(0u);
-        vec3 albedo = vol.params.albedo;
-        seg.tMax = r.depth;
-        vec3 F;
-        if (r.light == kBaselineSelfEmission) {
-            F = (1.0 - albedo) * sigma_t * volumeEmission(vol, x);
-        } else {
-            F = albedo * sigma_t * baselineLightTerm(mediumVertex(x, cam.d, vol.params.anisotropy), r.light, r.lightU, m, truncations);
-        }
-        if (F == vec3(0.0)) return F;
-        return F * baselineTransmittance(m, seg, truncations);
+        v = mediumVertex(x, ray.d, vol.params.anisotropy);
+        scale = vol.params.albedo * sigma_t;
+        E = (1.0 - vol.params.albedo) * sigma_t * volumeEmission(vol, x);
+        scatters = true;
+        seg.tMax = t;
+    } else {
+        E = first || !e.emitterIsLight ? e.emission : vec3(0.0);
+        scatters = e.surface;
+        seg.tMax = e.t;
     }
-    // The camera ray's end.
-    vec3 F;
-    if (r.light == kBaselineSelfEmission) F = e.emission;
-    else F = e.surface ? baselineLightTerm(e.vertex, r.light, r.lightU, m, truncations) : vec3(0.0);
-    if (F == vec3(0.0)) return F;
-    seg.tMax = e.t;
-    return F * baselineTransmittance(m, seg, truncations);
+    F *= baselineTransmittance(m, seg, truncations);
+    return true;
+}
+
+// F of a sample in the domain with camera ray `cam` and transmittance m: the first vertex at r.depth on the camera
+// ray, then its k extra bounces (read from `ref` = (source, index), baselineBounceWords), each scattering vertex
+// contributing scale * f (f_p, or f_s |cos| on a surface), every segment its transmittance, and the last vertex
+// its emission or the light sample (light, lightU of r). A sample whose path cannot be followed in this domain
+// (a vertex behind a surface or in empty space, a direction below a surface) has F = 0.
+vec3 baselineContribution(BaselineReservoir r, uvec2 ref, Ray cam, BaselineTr m, inout uint truncations) {
+    vec3 F = vec3(1.0), scale, E;
+    ScatterVertex v;
+    bool scatters;
+    if (!baselineArrive(cam, r.depth, true, m, F, v, scale, E, scatters, truncations)) return vec3(0.0);
+    uint k = baselineExtraBounces(r);
+    for (uint j = 1u; j <= k; ++j) {
+        if (!scatters || F == vec3(0.0)) return vec3(0.0);
+        BaselineBounce b = baselineBounceOf(baselineBounceWords(ref.x, ref.y, j));
+        vec3 f = scatterEval(v, b.dir);
+        if (f == vec3(0.0)) return vec3(0.0);
+        F *= scale * f;
+        Ray ray = makeRay(scatterRayOrigin(v, b.dir), b.dir, 0.0, kInf);
+        if (!baselineArrive(ray, b.dist, false, m, F, v, scale, E, scatters, truncations)) return vec3(0.0);
+    }
+    if (r.light == kBaselineSelfEmission) return F * E;
+    if (!scatters || F == vec3(0.0)) return vec3(0.0);
+    return F * scale * baselineLightTerm(v, r.light, r.lightU, m, truncations);
 }
 
 float baselineTarget(vec3 F) { return luminance(F); }

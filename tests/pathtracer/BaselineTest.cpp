@@ -2,8 +2,10 @@
 // ALGORITHMS.md sections 3 and 6):
 // - without reuse (temporal and spatial off) it is unbiased: RIS with the approximate target T* and the retargeting
 //   to T~ leave W an unbiased contribution weight, and Shade evaluates F with the exact T. Its mean matches the
-//   Null-Scattering PathTracer's at one bounce (the Baseline renders single scattering) in every 8x8 block, on the
-//   default scene (surfaces, a quad light, a sky) and on an emissive volume;
+//   Null-Scattering PathTracer's at the same bounce limit in every 8x8 block, on the default scene (surfaces, a
+//   quad light, a sky) and on an emissive volume, in single scattering and with multiple scattering (every vertex
+//   of a candidate path a candidate; paths stored as directions and distances);
+// - passes that disagree on maxBounces (the reservoir's size) are refused with both sizes named;
 // - the conservative grid works: two one-voxel sheets at grid positions where the normal mip 1 would be zero over
 //   the outer eighth of their trilinear optical depth still receive all their light (a non-conservative T* would
 //   lose about 12.5% there, far outside the test's interval);
@@ -14,11 +16,13 @@
 // 99.994% per block for normal means; 99.9% for 16 blocks together) plus 1e-4 relative. Seeds are fixed.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "GpuTestEnv.h"
 #include "PassLibrary.h"
 #include "PathTracerScenes.h"
+#include "core/Error.h"
 #include "graph/GraphRunner.h"
 #include "scene/SceneGpu.h"
 
@@ -29,13 +33,16 @@ namespace fs = std::filesystem;
 namespace {
 
 constexpr uint32_t kRes = 32, kBlock = 8;
+constexpr uint32_t kBiasBounces = 4;
 
-// The Baseline graph of graphs/baseline.json without accumulation (output: Shade.color).
-graph::RenderGraph baselineGraph(bool temporal, bool spatial) {
+// The Baseline graph of graphs/baseline.json without accumulation (output: Shade.color), with `bounces`
+// scattering vertices per path on all four passes.
+graph::RenderGraph baselineGraph(bool temporal, bool spatial, uint32_t bounces) {
     passes::registerBuiltinPasses();
     graph::RenderGraph g("baseline_test");
     Properties method;
     method.set("method", std::string("baseline"));
+    method.set("maxBounces", bounces);
     g.addPass("GBuffer", "GBuffer", Properties());
     g.addPass("Initial", "GhostReSTIR-Initial", method);
     Properties tp = method;
@@ -111,19 +118,19 @@ void expectBlocksMatch(const std::vector<Image>& baseline, const std::vector<Ima
         a[worstBlock].mean, a[worstBlock].stdError, b[worstBlock].mean, b[worstBlock].stdError);
 }
 
-// The PathTracer at one bounce (the Baseline's single scattering), `frames` frames of 8 paths per pixel.
-std::vector<Image> singleScatteringReference(Scene& scene, uint32_t frames) {
+// The PathTracer at `bounces` scattering vertices, `frames` frames of 8 paths per pixel.
+std::vector<Image> pathTracerReference(Scene& scene, uint32_t frames, uint32_t bounces = 1) {
     Properties p;
     p.set("spp", 8u);
-    p.set("maxBounces", 1u);
+    p.set("maxBounces", bounces);
     RenderResult pt = renderPathTracer(scene, p, frames, 91);
     EXPECT_EQ(pt.truncatedPaths, 0.0);
     return pt.frames;
 }
 
 // A Baseline render without reuse: every frame independent.
-std::vector<Image> baselineWithoutReuse(Scene& scene, uint32_t frames, uint32_t seed) {
-    graph::RenderGraph g = baselineGraph(false, false);
+std::vector<Image> baselineWithoutReuse(Scene& scene, uint32_t frames, uint32_t seed, uint32_t bounces = 1) {
+    graph::RenderGraph g = baselineGraph(false, false, bounces);
     GraphRender r = renderGraph(scene, g, "Shade.color", frames, seed);
     expectNoTrouble(r.metrics);
     EXPECT_EQ(r.metrics["Initial.pixels"], double(frames * kRes * kRes));
@@ -140,6 +147,20 @@ fs::path emissiveBlob() {
             return 0.4f + 0.4f * std::cos(0.9f * float(j) + 0.4f * float(k));
         });
     return p;
+}
+
+// The emissive blob under a sky, seen from the front, at `bounces` scattering vertices (the scene's maxBounces).
+fs::path emissiveBlobScene(uint32_t bounces) {
+    const std::string json =
+        "{\"camera\": {\"position\": [0.0, 0.2, 2.4], \"target\": [0.0, 0.0, 0.0], \"fovY\": 30},\n"
+        "\"volumes\": [{\"name\": \"blob\", \"file\": \"" +
+        emissiveBlob().string() +
+        "\", \"emissionGrid\": \"emission\", \"emissionScale\": 3.0, \"emissionColor\": [1.0, 0.6, 0.3], "
+        "\"transform\": {\"scale\": 0.0625, \"translate\": [-0.5, -0.5, -0.5]}, \"densityScale\": 6.0, "
+        "\"albedo\": [0.7, 0.7, 0.7], \"anisotropy\": 0.4}],\n"
+        "\"environment\": {\"color\": [0.3, 0.4, 0.6]},\n\"render\": {\"resolution\": [32, 32], \"maxBounces\": " +
+        std::to_string(bounces) + "}\n}\n";
+    return writeScene("baseline_emissive_" + std::to_string(bounces) + ".json", json);
 }
 
 // Two one-voxel sheets (x index 1 and 12, so the padded level 0 starts at x = 0 and each sheet's trilinear tent
@@ -161,23 +182,62 @@ TEST_F(BaselineTest, WithoutReuseMatchesThePathTracerPerBlock) {
     {
         SCOPED_TRACE("default scene");
         auto scene = loadGpuScene(fs::path(GHOST_SOURCE_DIR) / "scenes/default.json", kRes, kRes);
-        expectBlocksMatch(baselineWithoutReuse(*scene, 256, 5), singleScatteringReference(*scene, 96),
+        expectBlocksMatch(baselineWithoutReuse(*scene, 256, 5), pathTracerReference(*scene, 96),
                           "default scene, no reuse");
     }
     {
         SCOPED_TRACE("emissive volume");
-        const std::string json =
-            "{\"camera\": {\"position\": [0.0, 0.2, 2.4], \"target\": [0.0, 0.0, 0.0], \"fovY\": 30},\n"
-            "\"volumes\": [{\"name\": \"blob\", \"file\": \"" +
-            emissiveBlob().string() +
-            "\", \"emissionGrid\": \"emission\", \"emissionScale\": 3.0, \"emissionColor\": [1.0, 0.6, 0.3], "
-            "\"transform\": {\"scale\": 0.0625, \"translate\": [-0.5, -0.5, -0.5]}, \"densityScale\": 6.0, "
-            "\"albedo\": [0.7, 0.7, 0.7], \"anisotropy\": 0.4}],\n"
-            "\"environment\": {\"color\": [0.3, 0.4, 0.6]},\n\"render\": {\"resolution\": [32, 32], \"maxBounces\": "
-            "1}\n}\n";
-        auto scene = loadGpuScene(writeScene("baseline_emissive.json", json), kRes, kRes);
-        expectBlocksMatch(baselineWithoutReuse(*scene, 256, 6), singleScatteringReference(*scene, 96),
+        auto scene = loadGpuScene(emissiveBlobScene(1), kRes, kRes);
+        expectBlocksMatch(baselineWithoutReuse(*scene, 256, 6), pathTracerReference(*scene, 96),
                           "emissive volume, no reuse");
+    }
+}
+
+// With multiple scattering and no reuse the Baseline is still unbiased: every vertex of a candidate path is a
+// candidate (its emission or its light sample), each traversal estimating all path lengths. The default scene at 3
+// vertices (fog bounced off the floor and the objects, surface to surface, the quad light and sky by NEE only) and
+// the emissive blob at 4 (emission seen after bounces, Russian roulette at the third vertex with albedo 0.7).
+TEST_F(BaselineTest, MultipleScatteringWithoutReuseMatchesThePathTracerPerBlock) {
+    {
+        SCOPED_TRACE("default scene, 3 bounces");
+        auto scene = loadGpuScene(fs::path(GHOST_SOURCE_DIR) / "scenes/default.json", kRes, kRes);
+        expectBlocksMatch(baselineWithoutReuse(*scene, 256, 15, 3), pathTracerReference(*scene, 96, 3),
+                          "default scene, 3 bounces, no reuse");
+    }
+    {
+        SCOPED_TRACE("emissive volume, 4 bounces");
+        auto scene = loadGpuScene(emissiveBlobScene(4), kRes, kRes);
+        std::vector<Image> single = pathTracerReference(*scene, 24, 1), reference = pathTracerReference(*scene, 96, 4);
+        expectBlocksMatch(baselineWithoutReuse(*scene, 256, 16, 4), reference, "emissive volume, 4 bounces, no reuse");
+        // The test sees multiple scattering: the longer paths add more than 4 standard errors of the mean.
+        std::vector<double> a, b;
+        for (const Image& img : single) a.push_back(regionMean(img, 0, 0, kRes, kRes));
+        for (const Image& img : reference) b.push_back(regionMean(img, 0, 0, kRes, kRes));
+        const SampleStats sa = sampleStats(a), sb = sampleStats(b);
+        EXPECT_GT(sb.mean - sa.mean, 4.0 * std::sqrt(sa.stdError * sa.stdError + sb.stdError * sb.stdError))
+            << "1 bounce " << sa.mean << ", 4 bounces " << sb.mean;
+    }
+}
+
+// The reservoirs hold 12 bytes per extra bounce, so the four passes must agree on maxBounces: a graph where they do
+// not is refused before anything renders, naming both fields and their sizes.
+TEST_F(BaselineTest, PassesThatDisagreeOnMaxBouncesAreRefused) {
+    auto scene = loadGpuScene(fs::path(GHOST_SOURCE_DIR) / "scenes/default.json", kRes, kRes);
+    graph::RenderGraph g = baselineGraph(true, true, 3);
+    Properties initial;
+    initial.set("method", std::string("baseline"));
+    initial.set("maxBounces", 5u);
+    g.setPassProperties("Initial", initial);
+    graph::GraphRunner runner(gpuDevice(), g);
+    runner.setResolution(kRes, kRes);
+    runner.setScene(scene.get());
+    try {
+        runner.renderFrame();
+        FAIL() << "a graph whose passes disagree on maxBounces compiled";
+    } catch (const Error& e) {
+        const std::string msg = e.what();
+        EXPECT_NE(msg.find("'Initial.reservoirs' has 80-byte elements"), std::string::npos) << msg;
+        EXPECT_NE(msg.find("'Temporal.reservoirs' expects 56"), std::string::npos) << msg;
     }
 }
 
@@ -195,7 +255,7 @@ TEST_F(BaselineTest, ConservativeGridKeepsThinFeaturesLit) {
         "1}\n}\n";
     auto scene = loadGpuScene(writeScene("baseline_sheets.json", json), kRes, kRes);
     std::vector<Image> baseline = baselineWithoutReuse(*scene, 256, 8),
-                       reference = singleScatteringReference(*scene, 96);
+                       reference = pathTracerReference(*scene, 96);
     expectBlocksMatch(baseline, reference, "thin sheets, no reuse");
     // The scattered light alone (the sky seen through the sheets is subtracted: T = exp(-tau) is the same for
     // both), over the central 16x16 pixels where the sheets cover the view.
@@ -218,14 +278,16 @@ TEST_F(BaselineTest, ConservativeGridKeepsThinFeaturesLit) {
     EXPECT_LT(4.0 * se, 0.125 * scattered) << "the test could not see a non-conservative grid's loss";
 }
 
-// With temporal and spatial reuse the Baseline's bias against the PathTracer (one bounce) is measured on every
-// shipped scene and printed; only cleanliness is asserted. At 16x16 (the suite's time), runs: 6 independent runs
+// With temporal and spatial reuse the Baseline's bias against the PathTracer (the same bounces: the scene's, at
+// most kBiasBounces for the suite's time) is measured on every shipped scene and printed; only cleanliness is
+// asserted. At 16x16 (the suite's time), runs: 6 independent runs
 // (seeds; one runner, history reset between runs, so the kernels are built once) of 6 frames, the statistic of a
 // run the mean of its last 4 frames (the first two build up history); the PathTracer 12 frames of 8 paths.
 TEST_F(BaselineTest, ReuseBiasIsMeasuredOnShippedScenes) {
     constexpr uint32_t res = 16, runs = 6, frames = 6;
     forEachShippedScene(res, res, [](Scene& scene) {
-        graph::RenderGraph g = baselineGraph(true, true);
+        const uint32_t bounces = std::min(scene.desc().render.maxBounces, kBiasBounces);
+        graph::RenderGraph g = baselineGraph(true, true, bounces);
         graph::GraphRunner runner(gpuDevice(), g);
         runner.setResolution(res, res);
         runner.setScene(&scene);
@@ -249,11 +311,11 @@ TEST_F(BaselineTest, ReuseBiasIsMeasuredOnShippedScenes) {
         expectNoTrouble(metrics);
         EXPECT_GT(metrics["Spatial.neighbourShifts"], 0.0);
         std::vector<double> ref;
-        for (const Image& img : singleScatteringReference(scene, 12)) ref.push_back(regionMean(img, 0, 0, res, res));
+        for (const Image& img : pathTracerReference(scene, 12, bounces)) ref.push_back(regionMean(img, 0, 0, res, res));
         const SampleStats a = sampleStats(means), b = sampleStats(ref);
-        std::printf("[ bias     ] %s: Baseline with reuse %.5f +- %.5f (%zu runs), PathTracer %.5f +- %.5f, bias %+.2f%%, "
+        std::printf("[ bias     ] %s, %u bounces: Baseline with reuse %.5f +- %.5f (%zu runs), PathTracer %.5f +- %.5f, bias %+.2f%%, "
                     "z = %.2f (temporal samples %.0f, neighbour shifts %.0f)\n",
-                    scene.desc().sourceFile.filename().string().c_str(), a.mean, a.stdError, a.n, b.mean, b.stdError,
+                    scene.desc().sourceFile.filename().string().c_str(), bounces, a.mean, a.stdError, a.n, b.mean, b.stdError,
                     b.mean > 0 ? 100.0 * (a.mean - b.mean) / b.mean : 0.0, zScore(a, b), metrics["Temporal.temporalSamples"],
                     metrics["Spatial.neighbourShifts"]);
         std::fflush(stdout);

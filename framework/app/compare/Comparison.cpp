@@ -23,19 +23,20 @@ std::vector<std::string> samplerPasses(graph::RenderGraph& g) {
     return names;
 }
 
-// What a reader of the numbers must know about a method on a scene: today, that the Baseline renders single
-// scattering only (issue 11) while the reference renders the scene's bounces.
-// `bounces`: the reference's bounce limit (a --reference-set maxBounces, else the scene's).
-std::vector<std::string> methodNotes(graph::RenderGraph& g, uint32_t bounces) {
+// What a reader of the numbers must know about a method on a scene: that a ReSTIR method renders fewer bounces than
+// the reference (its maxBounces set below the reference's), so its error includes the missing light.
+// `sceneBounces`: the scene's render.maxBounces (what an unset maxBounces means); `bounces`: the reference's limit
+// (a --reference-set maxBounces, else the scene's).
+std::vector<std::string> methodNotes(graph::RenderGraph& g, uint32_t sceneBounces, uint32_t bounces) {
     std::vector<std::string> notes;
     for (const auto& node : g.passes()) {
         if (node.type != "GhostReSTIR-Initial") continue;
         const Properties p = g.currentProperties(node);
-        if (p.get<std::string>("method", "ghost") != "baseline") continue;
-        if (bounces > 1)
-            notes.push_back("renders single scattering only (the Baseline's multiple scattering is not built yet); the "
-                            "reference renders up to " + std::to_string(bounces) +
-                            " bounces, so its error includes the missing multiply scattered light");
+        const uint32_t b = p.has("maxBounces") ? p.get<uint32_t>("maxBounces", sceneBounces) : sceneBounces;
+        if (b < bounces)
+            notes.push_back("renders up to " + std::to_string(b) + " bounces (" + node.name +
+                            ".maxBounces); the reference renders up to " + std::to_string(bounces) +
+                            ", so its error includes the light of the longer paths");
     }
     return notes;
 }
@@ -181,7 +182,7 @@ MethodResult Comparison::renderMethod(SceneResult& sr, Scene& scene, const Metho
     uint32_t referenceBounces = scene.desc().render.maxBounces;
     for (const auto& ov : mOptions.referenceOverrides)
         if (ov.property == "maxBounces" && ov.value.is_number_unsigned()) referenceBounces = ov.value.get<uint32_t>();
-    mr.notes = methodNotes(g, referenceBounces);
+    mr.notes = methodNotes(g, scene.desc().render.maxBounces, referenceBounces);
     for (const std::string& note : mr.notes) std::fprintf(stderr, "  %s/%s: note: %s\n", sr.name.c_str(), m.name.c_str(), note.c_str());
     GraphRunRequest req;
     req.times = sr.times;
