@@ -19,6 +19,7 @@
 // there, and Russian roulette from the third vertex on in the medium (continue with probability max albedo).
 // Every vertex of the path is a candidate as the first is (emission vs its light sample by RIS) with
 //   p_hat = lum(T* products x scale x f along the path x the end term),  p = the path's pdf x the choice
+// (weights from beta / pdf; the chosen sample's p_hat becomes its scale, BaselineReservoir.glsl's logScale)
 // so a traversal adds one candidate per vertex to the same reservoir (M = pc.candidates, one per traversal: each
 // traversal is a path tracer's estimate of all path lengths, so RIS over them is unbiased). After a bounce only
 // emission no light sample reaches counts (NEE only, as the release: no phase/NEE MIS). A path that leaves to the
@@ -92,9 +93,11 @@ void main() {
                 v = mediumVertex(x, cam.d, vol.params.anisotropy);
                 scatters = true;
             }
-            // The path's throughput with T* (beta) and its pdf so far.
-            vec3 beta = vec3(d.T[c]);
-            float pathPdf = d.pdf[c];
+            // The path's throughput with T* over its pdf so far (beta / pdf, near 1) and the log of that pdf: the
+            // candidates' p_hat = lum(beta x term) leaves float range on long paths in dense media, their weights do not.
+            if (!(d.pdf[c] > 0.0)) continue;
+            vec3 ratio = vec3(d.T[c] / d.pdf[c]);
+            float logPdf = log(d.pdf[c]);
             [[dont_unroll]] for (uint bounce = 0u; bounce < pc.maxBounces; ++bounce) {
                 // One light sample at the vertex, then emission vs in-scattering by RIS.
                 vec2 uLight = rngNext2(rng);
@@ -106,13 +109,11 @@ void main() {
                     light = sampleLightIndex(uIndex, pmf);
                     S = scale * baselineLightTerm(v, light, uLight, neeTr, truncations);
                 }
-                vec3 bE = beta * E, bS = beta * S;
-                float lumE = luminance(bE), lumS = luminance(bS);
+                float lumE = luminance(ratio * E), lumS = luminance(ratio * S);  // p_hat / pdf of each end
                 float r = lumE + lumS > 0.0 ? lumE / (lumE + lumS) : 0.0;
                 bool emission = uChoice < r;
-                float pHat = emission ? lumE : lumS;
-                float pdf = pathPdf * (emission ? r : 1.0 - r);
-                float w = pdf > 0.0 ? pHat / pdf : 0.0;
+                float choice = emission ? r : 1.0 - r, pHatOverPdf = emission ? lumE : lumS;
+                float w = choice > 0.0 ? pHatOverPdf / choice : 0.0;
                 candidates++;
                 if (isinf(w) || isnan(w)) {
                     discarded++;
@@ -120,7 +121,9 @@ void main() {
                     chosen.depth = depth;
                     chosen.light = emission ? kBaselineSelfEmission : light;
                     chosen.lightU = uLight;
-                    chosen.pHat = pHat;
+                    // In the sample's own scale (BaselineReservoir.glsl): p_hat / exp(logScale) = 1.
+                    chosen.pHat = 1.0;
+                    chosen.logScale = log(pHatOverPdf) + logPdf;
                     setBaselineExtraBounces(chosen, bounce);
                     gReservoirsCopyBounces(index, bounce, kSourcePath, index);
                 }
@@ -137,12 +140,13 @@ void main() {
                 float dist = kBaselineNoVertex;
                 vec3 f = scatterEval(v, wi);
                 if (f == vec3(0.0) || !(pdfDir > 0.0)) break;
-                beta *= scale * f;
-                pathPdf *= pdfDir;
+                ratio *= scale * f / pdfDir;
+                logPdf += log(pdfDir);
                 if (pc.roulette != 0u && bounce >= 2u && !v.surface) {
                     float q = min(1.0, maxComponent(vol.params.albedo));
                     if (!(uRoulette < q)) break;
-                    pathPdf *= q;
+                    ratio /= q;
+                    logPdf += log(q);
                 }
                 // The next vertex: one distance sample on the coarser level, or the ray's end.
                 Ray ray = makeRay(scatterRayOrigin(v, wi), wi, 0.0, kInf);
@@ -152,8 +156,9 @@ void main() {
                 dn.t = vec4(e.t), dn.pdf = vec4(1.0), dn.T = vec4(1.0), dn.count = 1u, dn.escaped = 1u, dn.truncated = false;
                 if (gScene.volumeCount > 0u) dn = approxSampleDistances(0u, ray, pc.indirectLevel, kPyramidConservative, 1u, rng);
                 truncations += dn.truncated ? 1u : 0u;
-                beta *= dn.T[0];
-                pathPdf *= dn.pdf[0];
+                if (!(dn.pdf[0] > 0.0)) break;
+                ratio *= dn.T[0] / dn.pdf[0];
+                logPdf += log(dn.pdf[0]);
                 if ((dn.escaped & 1u) != 0u) {
                     // The ray's end: a surface scatters on; the environment or a light ends the path (NEE counted it).
                     if (!e.surface) break;

@@ -9,7 +9,7 @@
 //   tildeStep   (float, 1)         and step in voxels of that level (release tStepScale 1 at mip 1)
 //   maxBounces  (uint, the scene's render.maxBounces, else 8)  Temporal, Spatial, Shade: scattering vertices
 //                                  per path, B; the Initial pass has its own (its path settings'). It sizes the
-//                                  reservoirs (32 + 12 (B - 1) bytes), so the four passes must agree: leave it
+//                                  reservoirs (36 + 12 (B - 1) bytes), so the four passes must agree: leave it
 //                                  unset to follow the scene, or set the same value on all four.
 // The Initial pass adds its candidate settings (GhostReSTIRInitial.h).
 #pragma once
@@ -31,7 +31,7 @@ class SceneGpu;
 namespace ghost::passes::restir {
 
 // BaselineReservoir, std430 (shaders/restir/BaselineReservoir.glsl): the head, then 12 bytes per extra bounce.
-constexpr uint32_t kBaselineReservoirBytes = 32, kBaselineBounceBytes = 12;
+constexpr uint32_t kBaselineReservoirBytes = 36, kBaselineBounceBytes = 12;
 
 struct BaselineSettings {
     std::string method = "ghost";

@@ -27,7 +27,7 @@
 //                                          (the release's useCoarserGridForIndirectBounce, on by default)
 //             roulette      (bool, true)   Russian roulette from the third vertex on (release: on)
 //   maxBounces is B, as for the Ghost method (unset: the scene's render.maxBounces; the release ran 1, and 2 on
-//   its explosion), and sizes the reservoirs: a BaselineReservoir of 32 + 12 (B - 1) bytes, so the Temporal,
+//   its explosion), and sizes the reservoirs: a BaselineReservoir of 36 + 12 (B - 1) bytes, so the Temporal,
 //   Spatial and Shade passes must have the same B (BaselineSettings.h). mis is unused (the Baseline samples
 //   lights only, NEE at every vertex).
 // Random streams: salted kSaltReSTIRInitial (pathStreams.glsl), so a PathTracer in the same graph is independent.

@@ -10,10 +10,18 @@
 //
 // With multiple scattering (maxBounces B > 1) a sample may carry k <= B - 1 extra bounces after that first vertex:
 // bounce j (1 .. k) is a direction (octahedral, two floats) and a distance along it (kBaselineNoVertex: where that
-// ray ends, a surface), 12 bytes each, stored after the 32-byte head; the last vertex holds the light sample or its
+// ray ends, a surface), 12 bytes each, stored after the 36-byte head; the last vertex holds the light sample or its
 // own emission, the vertices before it scatter. The shift copies the directions and distances (Jacobian 1).
 //
-// std430 layout, 32 + 12 (B - 1) bytes per pixel (the release's Reservoir, then its ExtraBounceReservoirs):
+// Targets are kept in a per-sample scale: pHat and F of a sample are divided by exp(logScale), logScale the log
+// of its target where the Initial pass drew it. The target of a k-bounce path in the measure the shift copies
+// (dt dw per bounce) grows as (sigma_t f_p)^k and leaves float range on long paths in dense media (the Disney
+// cloud at 128 bounces), while everything the algorithm computes from targets is a ratio of one sample's targets
+// (RIS weights over pdfs, the retargeting, MIS weights across domains, W = wSum / (pHat M) times F), so one factor
+// per sample, copied with it by every shift, cancels exactly.
+//
+// std430 layout, 36 + 12 (B - 1) bytes per pixel (the release's Reservoir with its extraBounceStartId word, then
+// its ExtraBounceReservoirs):
 //   offset  0  float wSum    running sum of resampling weights (release: runningSum)
 //   offset  4  float M       confidence
 //   offset  8  float depth   t of the first vertex on the camera ray; kBaselineNoVertex: the camera ray's end
@@ -22,7 +30,8 @@
 //   offset 24  uint  light   light index (gSceneLights), or kBaselineSelfEmission: the vertex's own emission
 //   offset 28  uint  flags   bit 0 valid, bit 1 debug: the last shift into this pixel failed; bits 20-31: k, the
 //                            extra bounces (the release's encodeMaxIndirectBounces)
-//   offset 32 + 12 (j - 1)   bounce j: vec2 octahedral direction, float distance
+//   offset 32  float logScale  the sample's target scale (natural log)
+//   offset 36 + 12 (j - 1)   bounce j: vec2 octahedral direction, float distance
 #ifndef GHOST_RESTIR_BASELINE_RESERVOIR_GLSL
 #define GHOST_RESTIR_BASELINE_RESERVOIR_GLSL
 
@@ -43,12 +52,13 @@ struct BaselineReservoir {
     vec2 lightU;
     uint light;
     uint flags;
+    float logScale;
 };
 
 BaselineReservoir emptyBaselineReservoir() {
     BaselineReservoir r;
     r.wSum = 0.0, r.M = 0.0, r.depth = kBaselineNoVertex, r.pHat = 0.0, r.lightU = vec2(0.0);
-    r.light = kBaselineSelfEmission, r.flags = 0u;
+    r.light = kBaselineSelfEmission, r.flags = 0u, r.logScale = 0.0;
     return r;
 }
 
@@ -92,7 +102,7 @@ vec3 baselineOctDecode(vec2 p) {
 }
 
 // 32-bit words per pixel for B = maxBounces: the head and B - 1 bounces.
-uint baselineStrideWords(uint maxBounces) { return 8u + 3u * (max(maxBounces, 1u) - 1u); }
+uint baselineStrideWords(uint maxBounces) { return 9u + 3u * (max(maxBounces, 1u) - 1u); }
 
 // A bounce from its stored words (the octahedral direction's two floats and the distance).
 BaselineBounce baselineBounceOf(uvec3 w) {
@@ -115,7 +125,7 @@ uvec3 baselineBounceWords(uint source, uint index, uint j);
         r.wSum = uintBitsToFloat(NAME.w[b]), r.M = uintBitsToFloat(NAME.w[b + 1u]);                             \
         r.depth = uintBitsToFloat(NAME.w[b + 2u]), r.pHat = uintBitsToFloat(NAME.w[b + 3u]);                    \
         r.lightU = vec2(uintBitsToFloat(NAME.w[b + 4u]), uintBitsToFloat(NAME.w[b + 5u]));                      \
-        r.light = NAME.w[b + 6u], r.flags = NAME.w[b + 7u];                                                      \
+        r.light = NAME.w[b + 6u], r.flags = NAME.w[b + 7u], r.logScale = uintBitsToFloat(NAME.w[b + 8u]);        \
         return r;                                                                                                \
     }                                                                                                            \
     void NAME##Store(uint i, BaselineReservoir r) {                                                              \
@@ -123,14 +133,14 @@ uvec3 baselineBounceWords(uint source, uint index, uint j);
         NAME.w[b] = floatBitsToUint(r.wSum), NAME.w[b + 1u] = floatBitsToUint(r.M);                             \
         NAME.w[b + 2u] = floatBitsToUint(r.depth), NAME.w[b + 3u] = floatBitsToUint(r.pHat);                    \
         NAME.w[b + 4u] = floatBitsToUint(r.lightU.x), NAME.w[b + 5u] = floatBitsToUint(r.lightU.y);             \
-        NAME.w[b + 6u] = r.light, NAME.w[b + 7u] = r.flags;                                                      \
+        NAME.w[b + 6u] = r.light, NAME.w[b + 7u] = r.flags, NAME.w[b + 8u] = floatBitsToUint(r.logScale);        \
     }                                                                                                            \
     uvec3 NAME##BounceWords(uint i, uint j) {                                                                    \
-        uint b = i * baselineStrideWords(BOUNCES) + 5u + 3u * j;                                                 \
+        uint b = i * baselineStrideWords(BOUNCES) + 6u + 3u * j;                                                 \
         return uvec3(NAME.w[b], NAME.w[b + 1u], NAME.w[b + 2u]);                                                 \
     }                                                                                                            \
     void NAME##StoreBounceWords(uint i, uint j, uvec3 x) {                                                       \
-        uint b = i * baselineStrideWords(BOUNCES) + 5u + 3u * j;                                                 \
+        uint b = i * baselineStrideWords(BOUNCES) + 6u + 3u * j;                                                 \
         NAME.w[b] = x.x, NAME.w[b + 1u] = x.y, NAME.w[b + 2u] = x.z;                                             \
     }                                                                                                            \
     void NAME##CopyBounces(uint i, uint k, uint from, uint fromIndex) {                                          \

@@ -146,13 +146,23 @@ bool baselineArrive(Ray ray, float t, bool first, BaselineTr m, inout vec3 F, ou
     return true;
 }
 
-// F of a sample in the domain with camera ray `cam` and transmittance m: the first vertex at r.depth on the camera
-// ray, then its k extra bounces (read from `ref` = (source, index), baselineBounceWords), each scattering vertex
-// contributing scale * f (f_p, or f_s |cos| on a surface), every segment its transmittance, and the last vertex
-// its emission or the light sample (light, lightU of r). A sample whose path cannot be followed in this domain
-// (a vertex behind a surface or in empty space, a direction below a surface) has F = 0.
+// Keeps a running product F within float range: F = mantissa * exp(logF), the mantissa's largest component 1.
+void baselineRenormalize(inout vec3 F, inout float logF) {
+    float m = maxComponent(F);
+    if (!(m > 0.0) || isinf(m)) return;
+    F /= m;
+    logF += log(m);
+}
+
+// F of a sample in the domain with camera ray `cam` and transmittance m, in the sample's scale (divided by
+// exp(r.logScale), BaselineReservoir.glsl): the first vertex at r.depth on the camera ray, then its k extra
+// bounces (read from `ref` = (source, index), baselineBounceWords), each scattering vertex contributing scale * f
+// (f_p, or f_s |cos| on a surface), every segment its transmittance, and the last vertex its emission or the light
+// sample (light, lightU of r). A sample whose path cannot be followed in this domain (a vertex behind a surface or
+// in empty space, a direction below a surface) has F = 0.
 vec3 baselineContribution(BaselineReservoir r, uvec2 ref, Ray cam, BaselineTr m, inout uint truncations) {
     vec3 F = vec3(1.0), scale, E;
+    float logF = 0.0;
     ScatterVertex v;
     bool scatters;
     if (!baselineArrive(cam, r.depth, true, m, F, v, scale, E, scatters, truncations)) return vec3(0.0);
@@ -165,10 +175,15 @@ vec3 baselineContribution(BaselineReservoir r, uvec2 ref, Ray cam, BaselineTr m,
         F *= scale * f;
         Ray ray = makeRay(scatterRayOrigin(v, b.dir), b.dir, 0.0, kInf);
         if (!baselineArrive(ray, b.dist, false, m, F, v, scale, E, scatters, truncations)) return vec3(0.0);
+        baselineRenormalize(F, logF);
     }
-    if (r.light == kBaselineSelfEmission) return F * E;
-    if (!scatters || F == vec3(0.0)) return vec3(0.0);
-    return F * scale * baselineLightTerm(v, r.light, r.lightU, m, truncations);
+    if (r.light == kBaselineSelfEmission) {
+        F *= E;
+    } else {
+        if (!scatters || F == vec3(0.0)) return vec3(0.0);
+        F *= scale * baselineLightTerm(v, r.light, r.lightU, m, truncations);
+    }
+    return F == vec3(0.0) ? F : F * exp(logF - r.logScale);
 }
 
 float baselineTarget(vec3 F) { return luminance(F); }

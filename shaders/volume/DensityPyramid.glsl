@@ -83,10 +83,18 @@ float pyramidNanoValue(inout PyramidGrid g, ivec3 c) {
     return max(nanoValue(g.acc, ivec3(g.origin) + c), 0.0);
 }
 
+// A dense level (every level but a level 0 kept in NanoVDB) reads its 8 values without the loop: each is a bounds
+// check and one load, so the inlined code stays small, and a march's step costs lavapipe's loop limiter 1
+// iteration instead of 9 (the Baseline's multiple-scattering paths walk many marches in one kernel loop).
+float pyramidDenseValue(PyramidGrid g, ivec3 c) {
+    if (any(lessThan(c, ivec3(0))) || any(greaterThanEqual(c, g.dims))) return 0.0;
+    return uintBitsToFloat(pyramidWord(g.copy, g.offset + uint(c.x + g.dims.x * (c.y + g.dims.y * c.z))));
+}
+
 // The value of voxel c of the level (0 outside its box).
 float pyramidValue(inout PyramidGrid g, ivec3 c) {
     if (any(lessThan(c, ivec3(0))) || any(greaterThanEqual(c, g.dims))) return 0.0;
-    if (g.dense) return uintBitsToFloat(pyramidWord(g.copy, g.offset + uint(c.x + g.dims.x * (c.y + g.dims.y * c.z))));
+    if (g.dense) return pyramidDenseValue(g, c);
     // Level 0 in NanoVDB: the voxel (n = -1), then, for a zero voxel of the conservative copy, its 3x3x3
     // neighbourhood in DensityPyramidBase.comp's order (3x3 slabs at z - 1, z, z + 1, each y outer, x inner),
     // sum / 27. One lookup site in a loop keeps the inlined code small; lavapipe counts these iterations against
@@ -110,13 +118,21 @@ vec3 pyramidWorldToLevel(PyramidGrid g, vec3 worldPos) { return ((g.worldToIndex
 
 float pyramidNearest(inout PyramidGrid g, vec3 u) { return pyramidValue(g, ivec3(floor(u + 0.5))); }
 
-// Trilinear between the 8 voxel centres around u, weighted as nanoSampleTrilinear (x, then y, then z). One lookup
-// site in a loop keeps the inlined code small (lavapipe then counts 8 iterations per call: see kMaxMarchSteps).
+// Trilinear between the 8 voxel centres around u, weighted as nanoSampleTrilinear (x, then y, then z). On level 0
+// in NanoVDB one lookup site in a loop keeps the inlined code small (lavapipe then counts 8 iterations per call:
+// see kMaxMarchSteps).
 float pyramidTrilinear(inout PyramidGrid g, vec3 u) {
     vec3 b = floor(u), f = u - b;
     ivec3 i = ivec3(b);
     float v[8];
-    [[dont_unroll]] for (int c = 0; c < 8; ++c) v[c] = pyramidValue(g, i + ivec3(c & 1, (c >> 1) & 1, c >> 2));
+    if (g.dense) {
+        v[0] = pyramidDenseValue(g, i), v[1] = pyramidDenseValue(g, i + ivec3(1, 0, 0));
+        v[2] = pyramidDenseValue(g, i + ivec3(0, 1, 0)), v[3] = pyramidDenseValue(g, i + ivec3(1, 1, 0));
+        v[4] = pyramidDenseValue(g, i + ivec3(0, 0, 1)), v[5] = pyramidDenseValue(g, i + ivec3(1, 0, 1));
+        v[6] = pyramidDenseValue(g, i + ivec3(0, 1, 1)), v[7] = pyramidDenseValue(g, i + ivec3(1, 1, 1));
+    } else {
+        [[dont_unroll]] for (int c = 0; c < 8; ++c) v[c] = pyramidValue(g, i + ivec3(c & 1, (c >> 1) & 1, c >> 2));
+    }
     float c00 = v[0] * (1.0 - f.x) + v[1] * f.x, c10 = v[2] * (1.0 - f.x) + v[3] * f.x;
     float c01 = v[4] * (1.0 - f.x) + v[5] * f.x, c11 = v[6] * (1.0 - f.x) + v[7] * f.x;
     return (c00 * (1.0 - f.y) + c10 * f.y) * (1.0 - f.z) + (c01 * (1.0 - f.y) + c11 * f.y) * f.z;

@@ -33,7 +33,7 @@ namespace fs = std::filesystem;
 namespace {
 
 constexpr uint32_t kRes = 32, kBlock = 8;
-constexpr uint32_t kBiasBounces = 4;
+constexpr uint32_t kBiasBounces = 2;  // multiple scattering at the suite's time (4 costs about 2x more)
 
 // The Baseline graph of graphs/baseline.json without accumulation (output: Shade.color), with `bounces`
 // scattering vertices per path on all four passes.
@@ -236,8 +236,8 @@ TEST_F(BaselineTest, PassesThatDisagreeOnMaxBouncesAreRefused) {
         FAIL() << "a graph whose passes disagree on maxBounces compiled";
     } catch (const Error& e) {
         const std::string msg = e.what();
-        EXPECT_NE(msg.find("'Initial.reservoirs' has 80-byte elements"), std::string::npos) << msg;
-        EXPECT_NE(msg.find("'Temporal.reservoirs' expects 56"), std::string::npos) << msg;
+        EXPECT_NE(msg.find("'Initial.reservoirs' has 84-byte elements"), std::string::npos) << msg;
+        EXPECT_NE(msg.find("'Temporal.reservoirs' expects 60"), std::string::npos) << msg;
     }
 }
 

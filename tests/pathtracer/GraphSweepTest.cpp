@@ -1,10 +1,14 @@
 // GraphSweepTest: every graph in graphs/ on every shipped scene the path sampler takes (32x32, 2 frames, validation
 // and synchronization validation on through GpuTest): no validation message, every marked output finite and
 // non-negative, and every pass counter of trouble zero (paths cut short, non-finite samples dropped, majorant
-// violations, stored targets that differ from replayed ones). New graphs and scenes are picked up by themselves.
+// violations, stored targets that differ from replayed ones). New graphs and scenes are picked up by themselves;
+// one test per graph (Graphs/GraphSweep.EveryShippedSceneIsClean/<graph>).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <string>
+#include <vector>
 
 #include "GpuTestEnv.h"
 #include "PassLibrary.h"
@@ -17,32 +21,44 @@ namespace fs = std::filesystem;
 
 namespace {
 
-class GraphSweep : public GpuTest {};
+// The graph files in graphs/, sorted (listed when the test binary starts, so a new graph is a new test).
+std::vector<std::string> graphFiles() {
+    std::vector<std::string> graphs;
+    for (const auto& entry : fs::directory_iterator(fs::path(GHOST_SOURCE_DIR) / "graphs"))
+        if (entry.path().extension() == ".json") graphs.push_back(entry.path().stem().string());
+    std::sort(graphs.begin(), graphs.end());
+    return graphs;
+}
+
+// One test per graph (ctest runs them in parallel, each well within its timeout).
+class GraphSweep : public GpuTest, public ::testing::WithParamInterface<std::string> {};
 
 }  // namespace
 
-TEST_F(GraphSweep, EveryGraphOnEveryShippedSceneIsClean) {
+TEST(GraphSweepList, TheShippedGraphsAreThere) {
+    const std::vector<std::string> graphs = graphFiles();
+    for (const char* name : {"baseline", "ghost_restir", "null_scattering", "reference"})
+        EXPECT_NE(std::find(graphs.begin(), graphs.end(), name), graphs.end()) << name;
+}
+
+TEST_P(GraphSweep, EveryShippedSceneIsClean) {
     passes::registerBuiltinPasses();
-    std::vector<fs::path> graphs;
-    for (const auto& entry : fs::directory_iterator(fs::path(GHOST_SOURCE_DIR) / "graphs"))
-        if (entry.path().extension() == ".json") graphs.push_back(entry.path());
-    std::sort(graphs.begin(), graphs.end());
-    ASSERT_GE(graphs.size(), 4u);
+    const fs::path file = fs::path(GHOST_SOURCE_DIR) / "graphs" / (GetParam() + ".json");
     int runs = 0;
     forEachShippedScene(32, 32, [&](Scene& scene) {
-        for (const fs::path& file : graphs) {
-            SCOPED_TRACE(file.filename().string());
-            graph::RenderGraph g = graph::loadGraph(file);
-            ASSERT_FALSE(g.outputs().empty());
-            GraphRender r = renderGraph(scene, g, g.outputs().front().str(), 2, 3);
-            ++runs;
-            expectNoTrouble(r.metrics);
-            for (const auto& [name, img] : r.lastOutputs) {
-                size_t bad = 0;
-                for (float v : img.rgba) bad += !(std::isfinite(v) && v >= 0.f);
-                EXPECT_EQ(bad, 0u) << name << ": non-finite or negative values";
-            }
+        graph::RenderGraph g = graph::loadGraph(file);
+        ASSERT_FALSE(g.outputs().empty());
+        GraphRender r = renderGraph(scene, g, g.outputs().front().str(), 2, 3);
+        ++runs;
+        expectNoTrouble(r.metrics);
+        for (const auto& [name, img] : r.lastOutputs) {
+            size_t bad = 0;
+            for (float v : img.rgba) bad += !(std::isfinite(v) && v >= 0.f);
+            EXPECT_EQ(bad, 0u) << name << ": non-finite or negative values";
         }
     });
-    std::printf("[ stats    ] %d graph x scene runs\n", runs);
+    std::printf("[ stats    ] %s: %d scenes\n", GetParam().c_str(), runs);
 }
+
+INSTANTIATE_TEST_SUITE_P(Graphs, GraphSweep, ::testing::ValuesIn(graphFiles()),
+                         [](const ::testing::TestParamInfo<std::string>& info) { return info.param; });
