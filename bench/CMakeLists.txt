@@ -43,3 +43,10 @@ if(TARGET ghost_compare)
   target_link_libraries(ghost-bench-restir PRIVATE ghost_compare ghost_warnings)
   add_dependencies(ghost-bench-restir ghost-scene-assets)
 endif()
+
+# Cold start: time to the first frame of the main job's graphs with empty Mesa, SPIR-V and pipeline caches, and warm.
+if(TARGET ghost_passes AND TARGET ghost_scene_gpu)
+  add_executable(ghost-bench-cold-start ColdStartBench.cpp)
+  target_link_libraries(ghost-bench-cold-start PRIVATE ghost_passes ghost_scene_gpu ghost_warnings)
+  add_dependencies(ghost-bench-cold-start ghost-scene-assets)
+endif()

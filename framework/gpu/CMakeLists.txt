@@ -5,6 +5,8 @@ add_library(ghost_gpu STATIC
   Formats.cpp
   GpuReadback.cpp
   GpuTimer.cpp
+  PipelineBatch.cpp
+  PipelineCache.cpp
   ImageReadback.cpp
   Reflection.cpp
   Resources.cpp

@@ -2,7 +2,11 @@
 
 #include <chrono>
 
+#include "core/Hash.h"
+#include "core/Log.h"
 #include "gpu/Device.h"
+#include "gpu/PipelineBatch.h"
+#include "gpu/PipelineCache.h"
 #include "gpu/Vk.h"
 
 namespace ghost::gpu {
@@ -61,17 +65,40 @@ std::shared_ptr<ComputePipeline> ComputePipeline::create(std::shared_ptr<Device>
     mi.codeSize = p->mShader.spirv.size() * 4;
     mi.pCode = p->mShader.spirv.data();
     VK_CHECK(vkCreateShaderModule(dev, &mi, nullptr, &p->mModule));
-    VkComputePipelineCreateInfo ci{VK_STRUCTURE_TYPE_COMPUTE_PIPELINE_CREATE_INFO};
-    ci.stage = {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO};
-    ci.stage.stage = VK_SHADER_STAGE_COMPUTE_BIT;
-    ci.stage.module = p->mModule;
-    ci.stage.pName = "main";
-    ci.layout = p->mLayout;
-    auto t0 = std::chrono::steady_clock::now();
-    VK_CHECK(vkCreateComputePipelines(dev, VK_NULL_HANDLE, 1, &ci, nullptr, &p->mPipeline));
-    p->mCreateMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
-    device->setObjectName(uint64_t(p->mPipeline), VK_OBJECT_TYPE_PIPELINE, p->mName);
+
+    Hasher key;
+    key.add(p->mShader.spirv.data(), p->mShader.spirv.size() * 4).add(uint64_t(range.size));
+    for (const auto& b : refl.bindings) key.add(uint64_t(b.set) << 32 | b.binding).add(uint64_t(b.kind)).add(b.count);
+    p->mKey = key.value();
+
+    if (PipelineBatch* batch = PipelineBatch::current(*device)) {
+        batch->defer(p);
+    } else {
+        const bool isNew = !device->pipelineCache().knows(p->mKey);
+        if (isNew) log::info("compiling 1 kernel (", p->mName, "; first run on this device, cached afterwards)...");
+        p->build();
+        if (isNew) device->pipelineCache().save();
+    }
     return p;
+}
+
+void ComputePipeline::build() const {
+    std::call_once(mBuilt, [this] {
+        VkComputePipelineCreateInfo ci{VK_STRUCTURE_TYPE_COMPUTE_PIPELINE_CREATE_INFO};
+        ci.stage = {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO};
+        ci.stage.stage = VK_SHADER_STAGE_COMPUTE_BIT;
+        ci.stage.module = mModule;
+        ci.stage.pName = "main";
+        ci.layout = mLayout;
+        auto t0 = std::chrono::steady_clock::now();
+        VkResult r = vkCreateComputePipelines(mDevice->vkDevice(), mDevice->pipelineCache().handle(), 1, &ci, nullptr,
+                                              &mPipeline);
+        if (r != VK_SUCCESS)
+            fail("kernel '", mName, "': vkCreateComputePipelines returned ", vkResultName(r));
+        mCreateMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+        mDevice->pipelineCache().remember(mKey);
+        mDevice->setObjectName(uint64_t(mPipeline), VK_OBJECT_TYPE_PIPELINE, mName);
+    });
 }
 
 ComputePipeline::~ComputePipeline() {

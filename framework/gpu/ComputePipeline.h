@@ -1,11 +1,17 @@
 // ComputePipeline: a compiled compute program, its reflection, and the Vulkan pipeline and layouts built from
 // that reflection. Host code never counts bindings: ShaderVars binds by name.
+//
+// The driver's pipeline (vkCreateComputePipelines, through the device's PipelineCache) is built at create(),
+// unless a PipelineBatch is open on the calling thread for the device: then it is built when the batch finishes,
+// with the batch's other pipelines, in parallel (the render graph compiles each plan inside one batch), or at
+// its first use, whichever comes first.
 #pragma once
 
 #include <vulkan/vulkan.h>
 
 #include <array>
 #include <memory>
+#include <mutex>
 #include <string>
 #include <vector>
 
@@ -30,9 +36,17 @@ public:
     std::array<uint32_t, 3> localSize() const { return mReflection.localSize; }
     const CompiledShader& shader() const { return mShader; }
     const ShaderSource& source() const { return mSource; }
+    // Time vkCreateComputePipelines took (0 until the pipeline is built).
     double pipelineCreateMs() const { return mCreateMs; }
+    // Identifies the pipeline's SPIR-V and layout: what the device's PipelineCache remembers.
+    uint64_t cacheKey() const { return mKey; }
+    // Builds the driver's pipeline now if it is still deferred (thread-safe; throws on a driver error).
+    void build() const;
 
-    VkPipeline vkPipeline() const { return mPipeline; }
+    VkPipeline vkPipeline() const {
+        build();
+        return mPipeline;
+    }
     VkPipelineLayout vkLayout() const { return mLayout; }
     const std::vector<VkDescriptorSetLayout>& vkSetLayouts() const { return mSetLayouts; }
 
@@ -43,9 +57,11 @@ private:
     ShaderSource mSource;
     CompiledShader mShader;
     ProgramReflection mReflection;
-    double mCreateMs = 0.0;
+    uint64_t mKey = 0;
+    mutable double mCreateMs = 0.0;
+    mutable std::once_flag mBuilt;
     VkShaderModule mModule = VK_NULL_HANDLE;
-    VkPipeline mPipeline = VK_NULL_HANDLE;
+    mutable VkPipeline mPipeline = VK_NULL_HANDLE;
     VkPipelineLayout mLayout = VK_NULL_HANDLE;
     std::vector<VkDescriptorSetLayout> mSetLayouts;  // index = set number (empty sets get empty layouts)
 };

@@ -4,11 +4,14 @@
 #include <cctype>
 #include <cstdlib>
 #include <cstring>
+#include <filesystem>
 #include <sstream>
 
+#include "core/Hash.h"
 #include "core/Log.h"
 #include "gpu/Buffer.h"
 #include "gpu/CommandList.h"
+#include "gpu/PipelineCache.h"
 #include "gpu/ShaderCompiler.h"
 #include "gpu/Texture.h"
 #include "gpu/Vk.h"
@@ -279,13 +282,24 @@ void Device::init(const DeviceDesc& descIn) {
     VK_CHECK(vkCreateDevice(mPhysicalDevice, &di, nullptr, &mDevice));
     vkGetDeviceQueue(mDevice, mQueueFamily, 0, &mQueue);
 
-    mShaderCompiler = std::make_unique<ShaderCompiler>();
+    mShaderCompiler = std::make_unique<ShaderCompiler>(shaderCacheDir());
+    PipelineCacheIdentity identity;
+    identity.vendorId = p.vendorID;
+    identity.deviceId = p.deviceID;
+    identity.driverVersion = p.driverVersion;
+    std::copy(std::begin(p.pipelineCacheUUID), std::end(p.pipelineCacheUUID), identity.uuid.begin());
+    identity.driverInfoHash = Hasher().add(mInfo.driverName).add(mInfo.driverInfo).value();
+    const std::string cacheDir = shaderCacheDir();
+    mPipelineCache = std::make_unique<PipelineCache>(
+        mDevice, identity, cacheDir.empty() ? std::filesystem::path() : std::filesystem::path(cacheDir) / "pipelines");
     if (!desc.quiet)
         log::info("device: ", mInfo.summary(), mValidation ? " (validation on)" : "");
 }
 
 Device::~Device() {
     if (mDevice) vkDeviceWaitIdle(mDevice);
+    if (mPipelineCache) mPipelineCache->save();
+    mPipelineCache.reset();
     mShaderCompiler.reset();
     if (mDevice) vkDestroyDevice(mDevice, nullptr);
     if (mMessenger) {
@@ -341,6 +355,12 @@ std::unique_ptr<CommandList> Device::createCommandList(const std::string& name) 
     return std::make_unique<CommandList>(shared_from_this(), name);
 }
 ShaderCompiler& Device::shaderCompiler() { return *mShaderCompiler; }
+PipelineCache& Device::pipelineCache() { return *mPipelineCache; }
+
+std::string Device::shaderCacheDir() {
+    if (const char* env = std::getenv("GHOST_SHADER_CACHE")) return env;
+    return GHOST_SHADER_CACHE_DIR;
+}
 
 void Device::submit(CommandList& cmd) {
     std::lock_guard lock(mQueueMutex);

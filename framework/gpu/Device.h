@@ -23,6 +23,7 @@ class Texture;
 class Sampler;
 class CommandList;
 class ShaderCompiler;
+class PipelineCache;
 struct BufferDesc;
 struct TextureDesc;
 struct SamplerDesc;
@@ -82,6 +83,12 @@ public:
     SamplerPtr createSampler(const SamplerDesc& desc);
     std::unique_ptr<CommandList> createCommandList(const std::string& name = "");
     ShaderCompiler& shaderCompiler();
+    // The VkPipelineCache every pipeline is built through, persisted under <shader cache>/pipelines/ (saved when
+    // new pipelines were built and when the device is destroyed).
+    PipelineCache& pipelineCache();
+    // The on-disk shader cache folder: $GHOST_SHADER_CACHE when set (an empty value disables the caches), else
+    // the build's shader-cache/.
+    static std::string shaderCacheDir();
 
     // Submits recorded commands; the list's fence signals on completion (CommandList::wait).
     void submit(CommandList& cmd);
@@ -127,6 +134,7 @@ private:
     bool mValidation = false;
     DeviceInfo mInfo;
     std::unique_ptr<ShaderCompiler> mShaderCompiler;
+    std::unique_ptr<PipelineCache> mPipelineCache;
     std::mutex mQueueMutex;
 
     mutable std::mutex mValidationMutex;

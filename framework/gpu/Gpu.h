@@ -9,6 +9,8 @@
 #include "gpu/GpuReadback.h"
 #include "gpu/GpuTimer.h"
 #include "gpu/ImageReadback.h"
+#include "gpu/PipelineBatch.h"
+#include "gpu/PipelineCache.h"
 #include "gpu/Reflection.h"
 #include "gpu/ShaderCompiler.h"
 #include "gpu/ShaderVars.h"

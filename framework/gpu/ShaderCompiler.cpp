@@ -13,6 +13,7 @@
 #include <regex>
 #include <sstream>
 
+#include "core/ByteStream.h"
 #include "core/File.h"
 #include "core/Hash.h"
 #include "core/Log.h"
@@ -42,6 +43,13 @@ fs::path canonicalOrSelf(const fs::path& p) {
     std::error_code ec;
     fs::path c = fs::weakly_canonical(p, ec);
     return ec ? p : c;
+}
+
+// "passes/PathTracer/PathTracer.comp" for a file of this source tree, the path itself otherwise.
+std::string relativeToSource(const fs::path& file) {
+    const std::string root = canonicalOrSelf(GHOST_SOURCE_DIR).string() + "/";
+    const std::string s = file.string();
+    return s.rfind(root, 0) == 0 ? s.substr(root.size()) : s;
 }
 
 // Resolves #include against the including file's folder (quoted form) and the search paths, recording every
@@ -111,61 +119,6 @@ double msSince(std::chrono::steady_clock::time_point t0) {
     return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
 }
 
-// Minimal binary cache file I/O.
-struct Writer {
-    std::vector<uint8_t> bytes;
-    void u32(uint32_t v) { raw(&v, 4); }
-    void u64(uint64_t v) { raw(&v, 8); }
-    void raw(const void* p, size_t n) {
-        auto* b = static_cast<const uint8_t*>(p);
-        bytes.insert(bytes.end(), b, b + n);
-    }
-    void str(const std::string& s) {
-        u32(uint32_t(s.size()));
-        raw(s.data(), s.size());
-    }
-    void words(const std::vector<uint32_t>& w) {
-        u32(uint32_t(w.size()));
-        raw(w.data(), w.size() * 4);
-    }
-};
-
-struct Reader {
-    const std::vector<uint8_t>& bytes;
-    size_t pos = 0;
-    bool ok = true;
-    bool raw(void* p, size_t n) {
-        if (pos + n > bytes.size()) return ok = false;
-        std::memcpy(p, bytes.data() + pos, n);
-        pos += n;
-        return true;
-    }
-    uint32_t u32() {
-        uint32_t v = 0;
-        raw(&v, 4);
-        return v;
-    }
-    uint64_t u64() {
-        uint64_t v = 0;
-        raw(&v, 8);
-        return v;
-    }
-    std::string str() {
-        uint32_t n = u32();
-        if (!ok || n > bytes.size()) return ok = false, "";
-        std::string s(n, '\0');
-        raw(s.data(), n);
-        return s;
-    }
-    std::vector<uint32_t> words() {
-        uint32_t n = u32();
-        if (!ok || size_t(n) * 4 > bytes.size()) return ok = false, std::vector<uint32_t>{};
-        std::vector<uint32_t> w(n);
-        raw(w.data(), size_t(n) * 4);
-        return w;
-    }
-};
-
 }  // namespace
 
 std::vector<fs::path> ShaderCompiler::defaultSearchPaths() {
@@ -206,6 +159,9 @@ CompiledShader ShaderCompiler::compile(const ShaderSource& sourceIn) {
         return out;
     }
     mStats.cacheMisses++;
+    // A big kernel takes a while (the path tracer: tens of seconds on two cores); say why nothing else happens.
+    if (!cacheFile.empty())
+        log::info("compiling ", relativeToSource(source.file), " to SPIR-V (not in the shader cache yet; cached afterwards)...");
     try {
         out = compileUncached(source);
     } catch (...) {
@@ -295,7 +251,7 @@ bool ShaderCompiler::loadCached(const fs::path& file, uint64_t key, CompiledShad
     } catch (const Error&) {
         return false;
     }
-    Reader r{bytes};
+    ByteReader r{bytes};
     if (r.u32() != kCacheMagic || r.u32() != kCacheFormat || r.u64() != key || !r.ok) return false;
     uint32_t deps = r.u32();
     if (!r.ok || deps > 4096) return false;
@@ -316,7 +272,7 @@ bool ShaderCompiler::loadCached(const fs::path& file, uint64_t key, CompiledShad
 
 void ShaderCompiler::storeCached(const fs::path& file, uint64_t key, const CompiledShader& shader) const {
     ensureDirectory(file.parent_path());
-    Writer w;
+    ByteWriter w;
     w.u32(kCacheMagic);
     w.u32(kCacheFormat);
     w.u64(key);

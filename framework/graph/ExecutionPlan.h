@@ -93,6 +93,8 @@ public:
     std::vector<std::string> mOutputNames;
     std::vector<size_t> mOutputResources;
     std::vector<PlannedHistoryEdge> mHistoryEdges;
+    // The passes' kernels built while compiling (PipelineBatch): how many, how many new to the device, how long.
+    gpu::PipelineBatchStats mKernelBuild;
     void createTimer();
 
 private:

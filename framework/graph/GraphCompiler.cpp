@@ -16,6 +16,8 @@ public:
           mRegistry(options.registry ? *options.registry : PassRegistry::global()) {}
 
     std::unique_ptr<ExecutionPlan> run() {
+        // The passes' kernels are built together once the plan stands, in parallel, before any frame runs.
+        gpu::PipelineBatch kernels(mDevice, mGraph.label());
         resolveTypes();
         reflect();
         validate();
@@ -25,6 +27,7 @@ public:
                                                     mOptions.height);
         allocate(*plan);
         planBarriersAndTimers(*plan);
+        plan->mKernelBuild = kernels.finish();
         return plan;
     }
 
@@ -415,6 +418,7 @@ std::string reloadPasses(RenderGraph& graph, gpu::DevicePtr device, const PassRe
     const PassRegistry& reg = registry ? *registry : PassRegistry::global();
     std::string errors;
     bool any = false;
+    gpu::PipelineBatch kernels(device, graph.label());
     for (auto& node : graph.passes()) {
         if (!node.instance) continue;
         const PassInfo* info = reg.find(node.type);
@@ -428,6 +432,11 @@ std::string reloadPasses(RenderGraph& graph, gpu::DevicePtr device, const PassRe
         } catch (const Error& e) {
             errors += (errors.empty() ? "" : "\n") + std::string("pass '") + node.name + "': " + e.what();
         }
+    }
+    try {
+        kernels.finish();
+    } catch (const Error& e) {
+        errors += (errors.empty() ? "" : "\n") + std::string(e.what());
     }
     if (any) graph.touch();  // recompile: reflection and resources may have changed
     return errors;
