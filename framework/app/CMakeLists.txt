@@ -55,6 +55,7 @@ if(GHOST_BUILD_EDITOR)
     editor/GhostEditor.cpp
     editor/Editor.cpp
     editor/EditorPanels.cpp
+    editor/EditorRenderThread.cpp
     editor/GraphRenderer.cpp
     editor/ImGuiUi.cpp
   )

@@ -38,6 +38,7 @@ Profiler::Profiler() : mEpochNs(steadyNs()) {}
 double Profiler::nowUs() const { return double(steadyNs() - mEpochNs) * 1e-3; }
 
 void Profiler::record(const std::string& event, uint64_t frame, double ms) {
+    std::lock_guard lock(mMutex);
     auto [it, inserted] = mEvents.try_emplace(event);
     if (inserted) mOrder.push_back(event);
     it->second.byFrame[frame] = ms;
@@ -49,18 +50,21 @@ void Profiler::record(const std::string& event, uint64_t frame, double ms) {
 
 void Profiler::traceSpan(const std::string& name, const std::string& track, double startUs, double durationUs,
                          uint64_t frame) {
+    std::lock_guard lock(mMutex);
     if (!mTraceEnabled) return;
     mSpans.push_back({name, track, startUs, durationUs, frame});
     if (mRetain && mSpans.size() > mRetain * 64) mSpans.erase(mSpans.begin(), mSpans.begin() + std::ptrdiff_t(mSpans.size() / 2));
 }
 
 void Profiler::clear() {
+    std::lock_guard lock(mMutex);
     mEvents.clear();
     mOrder.clear();
     mSpans.clear();
 }
 
 std::vector<double> Profiler::records(const std::string& event) const {
+    std::lock_guard lock(mMutex);
     std::vector<double> out;
     auto it = mEvents.find(event);
     if (it == mEvents.end()) return out;
@@ -72,6 +76,7 @@ std::vector<double> Profiler::records(const std::string& event) const {
 TimingStats Profiler::stats(const std::string& event) const { return computeStats(records(event)); }
 
 double Profiler::recentMean(const std::string& event, size_t n) const {
+    std::lock_guard lock(mMutex);
     auto it = mEvents.find(event);
     if (it == mEvents.end() || it->second.recent.empty()) return 0.0;
     const auto& r = it->second.recent;
@@ -80,6 +85,7 @@ double Profiler::recentMean(const std::string& event, size_t n) const {
 }
 
 std::vector<float> Profiler::recentValues(const std::string& event, size_t n) const {
+    std::lock_guard lock(mMutex);
     std::vector<float> out;
     auto it = mEvents.find(event);
     if (it == mEvents.end()) return out;
@@ -90,6 +96,7 @@ std::vector<float> Profiler::recentValues(const std::string& event, size_t n) co
 }
 
 uint64_t Profiler::capturedFrames() const {
+    std::lock_guard lock(mMutex);
     std::set<uint64_t> frames;
     for (const auto& [name, e] : mEvents)
         for (const auto& [frame, ms] : e.byFrame)
@@ -98,6 +105,7 @@ uint64_t Profiler::capturedFrames() const {
 }
 
 nlohmann::json Profiler::captureJson() const {
+    std::lock_guard lock(mMutex);
     nlohmann::json events = nlohmann::json::object();
     for (const auto& name : mOrder) {
         auto recs = records(name);
@@ -112,6 +120,7 @@ nlohmann::json Profiler::captureJson() const {
 }
 
 nlohmann::json Profiler::traceJson() const {
+    std::lock_guard lock(mMutex);
     nlohmann::json events = nlohmann::json::array();
     std::map<std::string, int> tids;
     for (const auto& s : mSpans) {

@@ -3,6 +3,7 @@
 //   "stats": {"min", "max", "mean", "median", "std_dev"}}, ...}, "metadata": {...}}
 // - Chrome trace events (chrome://tracing, Perfetto): complete events ("ph": "X") in microseconds.
 // Data only: the render graph feeds it CPU times as frames run and GPU times when the GPU timer delivers them.
+// Thread-safe: the editor's render thread records while its window thread draws the profiler panel.
 #pragma once
 
 #include <nlohmann/json.hpp>
@@ -10,6 +11,7 @@
 #include <cstdint>
 #include <filesystem>
 #include <map>
+#include <mutex>
 #include <string>
 #include <vector>
 
@@ -26,7 +28,10 @@ public:
     // Events recorded for frames before warmupFrames are kept out of captures (shader JIT, first-touch costs).
     void setWarmupFrames(uint64_t frames) { mWarmup = frames; }
     uint64_t warmupFrames() const { return mWarmup; }
-    void setMetadata(const std::string& key, nlohmann::json value) { mMetadata[key] = std::move(value); }
+    void setMetadata(const std::string& key, nlohmann::json value) {
+        std::lock_guard lock(mMutex);
+        mMetadata[key] = std::move(value);
+    }
     // Bounds memory for long interactive sessions: keep only the last n frames per event and the last n * 64
     // trace spans (0 = keep everything, the default for captures).
     void setRetainedFrames(size_t n) { mRetain = n; }
@@ -44,7 +49,10 @@ public:
     // Drops all events (the set of events is rebuilt when the graph changes).
     void clear();
 
-    std::vector<std::string> eventNames() const { return mOrder; }
+    std::vector<std::string> eventNames() const {
+        std::lock_guard lock(mMutex);
+        return mOrder;
+    }
     // Values for frames >= warmup, in frame order.
     std::vector<double> records(const std::string& event) const;
     TimingStats stats(const std::string& event) const;
@@ -64,6 +72,7 @@ private:
         std::map<uint64_t, double> byFrame;
         std::vector<double> recent;  // ring of recent values
     };
+    mutable std::recursive_mutex mMutex;
     std::map<std::string, Event> mEvents;
     std::vector<std::string> mOrder;
     struct Span {

@@ -9,6 +9,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -101,9 +102,44 @@ int runEditor(const fs::path& dir, const std::string& args, const std::string& l
     return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
 }
 
-// The two scene-free graphs the test switches between.
-const std::string kGraphs = std::string("--graph ") + GHOST_SOURCE_DIR + "/graphs/test_pattern.json --graph " +
+// The two scene-free graphs the test switches between, rendered in the window's loop (--sync), so that each
+// presented frame is a function of its number.
+const std::string kGraphs = std::string("--sync --graph ") + GHOST_SOURCE_DIR + "/graphs/test_pattern.json --graph " +
                             GHOST_SOURCE_DIR + "/graphs/test_pattern_sharp.json ";
+
+// The window's frame intervals and waits from --frame-times, without the first kStartupFrames (window, swapchain
+// and font creation; the render thread making its device and loading the scene). The bound: at least 20 frames a
+// second (median interval at most boundMs), 95% of the intervals within 1.5 x boundMs (the machine's scheduling
+// is not ours), and no frame waiting more than boundMs for the renderer (the render thread's lock, or with --sync
+// the graph's frame). Returns what breaks it ("" when nothing) and prints the distributions.
+constexpr size_t kStartupFrames = 5;
+std::string checkWindowFrameTimes(const nlohmann::json& times, double boundMs, const std::string& label) {
+    std::vector<double> ms = times.at("ui_frame_ms").get<std::vector<double>>();
+    std::vector<double> wait = times.at("ui_wait_ms").get<std::vector<double>>();
+    if (ms.size() <= kStartupFrames + 10 || wait.size() < ms.size())
+        return "only " + std::to_string(ms.size()) + " window frames";
+    ms.erase(ms.begin(), ms.begin() + kStartupFrames);
+    wait.erase(wait.begin(), wait.begin() + kStartupFrames + 1);  // wait[i] belongs to frame i, ms[i] ends it
+    auto quantiles = [](std::vector<double> v) {
+        std::sort(v.begin(), v.end());
+        return [v](double q) { return v[size_t(q * double(v.size() - 1) + 0.5)]; };
+    };
+    const auto interval = quantiles(ms), waited = quantiles(wait);
+    size_t over = 0;
+    for (double v : ms) over += v > boundMs ? 1 : 0;
+    std::printf("%s: %zu window frames, interval ms: min %.1f, median %.1f, p90 %.1f, p95 %.1f, p99 %.1f, max %.1f "
+                "(%zu over %.0f); waited ms: median %.1f, p99 %.1f, max %.1f; renderer: %s frames at %s, median "
+                "%.0f ms\n",
+                label.c_str(), ms.size(), interval(0), interval(0.5), interval(0.9), interval(0.95), interval(0.99),
+                interval(1), over, boundMs, waited(0.5), waited(0.99), waited(1),
+                times.at("render").at("count").dump().c_str(), times.at("render_size").dump().c_str(),
+                times.at("render").at("median").get<double>());
+    std::string why;
+    if (interval(0.5) > boundMs) why += "median interval " + std::to_string(interval(0.5)) + " ms; ";
+    if (interval(0.95) > 1.5 * boundMs) why += "95th percentile interval " + std::to_string(interval(0.95)) + " ms; ";
+    if (waited(1) > boundMs) why += "a frame waited " + std::to_string(waited(1)) + " ms; ";
+    return why;
+}
 
 class EditorXvfb : public ::testing::Test {
 protected:
@@ -263,7 +299,7 @@ TEST_F(EditorXvfb, SetOverridesPropertiesAndBadOnesFail) {
 
 TEST_F(EditorXvfb, ShowsTheDefaultSceneThroughASceneGraph) {
     std::string log;
-    const std::string graph = std::string("--graph ") + GHOST_SOURCE_DIR + "/graphs/scene_debug.json ";
+    const std::string graph = std::string("--sync --graph ") + GHOST_SOURCE_DIR + "/graphs/scene_debug.json ";
     const int status = runEditor(dir, graph + "--validation --res 160x120 --no-vsync --no-ui --frames 3 --screenshot scene.png",
                                  "scene.log", log);
     expectCleanRun(status, log);
@@ -272,4 +308,56 @@ TEST_F(EditorXvfb, ShowsTheDefaultSceneThroughASceneGraph) {
     const Png shot = readPng(dir / "scene.png");
     EXPECT_EQ(shot.width, 160u);
     EXPECT_GT(luminanceStdDev(shot), 10.0) << "the scene rendered flat";
+}
+
+// The default mode: the graphs render on their own thread and device. A run with validation on both devices,
+// a graph switch and panels ends cleanly with frames rendered by both graphs and shown in the window.
+TEST_F(EditorXvfb, RendersOnItsOwnThreadWithoutValidationMessages) {
+    const std::string graphs = std::string("--graph ") + GHOST_SOURCE_DIR + "/graphs/test_pattern.json --graph " +
+                               GHOST_SOURCE_DIR + "/graphs/test_pattern_sharp.json ";
+    std::string log;
+    const int status = runEditor(dir,
+                                 graphs + "--validation --res 320x240 --no-vsync --switch-graph test_pattern_sharp "
+                                          "--at-frame 10 --frames 40 --screenshot last.png --frame-times times.json",
+                                 "async.log", log);
+    expectCleanRun(status, log);
+    EXPECT_NE(log.find("render thread: its own"), std::string::npos) << log;
+    // The render thread applies the switch the window asked for at frame 10 at its next frame.
+    EXPECT_NE(log.find("graph: test_pattern ("), std::string::npos) << log;
+    const size_t sw = log.find("graph: test_pattern_sharp (frame ");
+    ASSERT_NE(sw, std::string::npos) << log;
+    EXPECT_GE(std::stoi(log.substr(sw + 33)), 10) << log;
+    const auto times = nlohmann::json::parse(readFile(dir / "times.json"));
+    EXPECT_TRUE(times.at("render_thread").get<bool>());
+    EXPECT_GT(times.at("render").at("count").get<int>(), 1) << times.dump(1);
+    const Png last = readPng(dir / "last.png");
+    EXPECT_EQ(last.width, 320u);
+    EXPECT_GT(luminanceStdDev(last), 10.0) << "the window did not show the rendered image";
+}
+
+// Goal 3 of issue 13: the window redraws at 20 fps or more at the default 1280x720 while the costliest graph
+// (the reference: 16 paths per pixel a frame) renders, with the render scale chosen automatically. The renderer
+// must finish frames meanwhile (the run ends after 10), so the bound is met while it works, not instead. The same
+// check on a run that renders in the window's loop (--sync, a fixed scale at which a frame takes far over 50 ms)
+// must fail: the bound can fail.
+TEST_F(EditorXvfb, WindowStaysInteractiveWhileTheReferenceGraphRenders) {
+    constexpr double kBoundMs = 50.0;  // 20 frames per second
+    const std::string graph = std::string("--graph ") + GHOST_SOURCE_DIR + "/graphs/reference.json ";
+    std::string log;
+    int status = runEditor(dir, graph + "--render-frames 10 --frame-times async.json", "async.log", log);
+    ASSERT_EQ(status, 0) << log;
+    const auto async = nlohmann::json::parse(readFile(dir / "async.json"));
+    EXPECT_TRUE(async.at("render_thread").get<bool>());
+    EXPECT_EQ(async.at("window"), nlohmann::json({1280, 720}));
+    EXPECT_GE(async.at("render").at("count").get<int>(), 10);
+    const std::string why = checkWindowFrameTimes(async, kBoundMs, "render thread, automatic scale");
+    EXPECT_EQ(why, "") << log;
+    // The automatic scale aimed a frame at about 100 ms.
+    EXPECT_LT(async.at("render_scale").get<double>(), 1.0);
+
+    status = runEditor(dir, graph + "--sync --render-scale 0.0625 --frames 18 --frame-times sync.json", "sync.log", log);
+    ASSERT_EQ(status, 0) << log;
+    const auto sync = nlohmann::json::parse(readFile(dir / "sync.json"));
+    EXPECT_NE(checkWindowFrameTimes(sync, kBoundMs, "window's loop, scale 0.0625"), "")
+        << "a window that waits for every frame of the reference graph passed the bound";
 }

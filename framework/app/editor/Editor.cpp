@@ -23,8 +23,8 @@ namespace fs = std::filesystem;
 
 namespace {
 
-constexpr size_t kNone = size_t(-1);
 constexpr double kAnimationStep = 1.0 / 60.0;  // seconds of animation per rendered frame
+constexpr int kUiLockWaitMs = 15;               // the longest the window waits for the render thread's lock
 
 void glfwErrorCallback(int code, const char* message) {
     log::error("GLFW error ", code, ": ", message);
@@ -69,13 +69,23 @@ Editor::Editor(const EditorOptions& options, std::vector<RendererEntry> renderer
     createDeviceAndPresenter();
     if (!mOptions.noUi) mImGui = std::make_unique<gpu::ImGuiRenderer>(mDevice, *mPresenter, mWindow);
     mTimer = std::make_unique<ScopeTimer>(mDevice, mProfiler);
-    loadScene();
-    mCamera.set(mDefaultCamera);
+    mWindowWidth = mPresenter->width();
+    mWindowHeight = mPresenter->height();
     mProfiler.setMetadata("device", mDevice->info().name);
     mProfiler.setRetainedFrames(4096);  // an interactive session runs for hours
     mProfiler.setTraceEnabled(false);
+    mCamera.set(mDefaultCamera);
     log::info("window: ", mPresenter->width(), "x", mPresenter->height(), " ", mPresenter->formatName(),
               ", present mode ", mPresenter->presentModeName(), mImGui ? "" : ", no UI");
+    if (async()) {
+        startRenderThread();  // makes its device and loads the scene there
+    } else {
+        mRenderDevice = mDevice;
+        mRenderScale = mOptions.renderScale > 0.f ? mOptions.renderScale : 1.f;
+        loadScene(mDevice);
+        mCamera.set(mDefaultCamera);
+        mRenderReady = true;
+    }
 }
 
 // The device must be able to present to this window. Without --device (or GHOST_DEVICE), a device that cannot
@@ -108,13 +118,13 @@ void Editor::createDeviceAndPresenter() {
     fail("no Vulkan device can present to the window: ", firstError);
 }
 
-void Editor::loadScene() {
+void Editor::loadScene(const gpu::DevicePtr& device) {
     if (mOptions.sceneFile.empty()) return;
     SceneLoadOptions lo;
-    lo.volume.maxGridBytes = mDevice->info().maxStorageBufferRange;
+    lo.volume.maxGridBytes = device->info().maxStorageBufferRange;
     mScene = Scene::load(mOptions.sceneFile, lo);
-    mScene->camera().setResolution(mPresenter->width(), mPresenter->height());
-    SceneGpu::attach(mDevice, *mScene);
+    mScene->camera().setResolution(mWindowWidth, mWindowHeight);
+    SceneGpu::attach(device, *mScene);
     // The interactive camera starts where the scene's camera is at time 0.
     const ghost::CameraState c = mScene->camera().stateAt(0.0);
     mDefaultCamera.position = {c.position.x, c.position.y, c.position.z};
@@ -127,11 +137,11 @@ void Editor::loadScene() {
               mScene->mesh().indices.size() / 3, " triangles, ", mScene->lights().size(), " lights)");
 }
 
-void Editor::updateScene(FrameContext& ctx) {
+void Editor::updateScene(FrameContext& ctx, uint32_t width, uint32_t height) {
     if (!mScene) return;
     const double time = ctx.timeSeconds;
     Camera& camera = mScene->camera();
-    camera.setResolution(mPresenter->width(), mPresenter->height());
+    camera.setResolution(width, height);
     if (mUseSceneCamera) {
         camera.setOverride(std::nullopt);
     } else {
@@ -152,10 +162,14 @@ void Editor::updateScene(FrameContext& ctx) {
 }
 
 Editor::~Editor() {
+    stopRenderThread();
+    if (mRenderDevice) mRenderDevice->waitIdle();
     if (mDevice) mDevice->waitIdle();
     mDisplay.reset();
     for (auto& s : mSlots) s.renderer.reset();
     mScene.reset();
+    mRenderDevice.reset();
+    mShown.reset();
     mTimer.reset();
     mImGui.reset();
     mPresenter.reset();
@@ -176,11 +190,13 @@ size_t Editor::indexOf(const std::string& name) const {
 void Editor::select(size_t index) {
     if (index == mActive) return;
     if (mActive != kNone) mSlots[mActive].renderer->finish();  // its late timings land before the clear
-    mTimer->reset();
+    if (!async()) mTimer->reset();  // with a render thread the window's timer holds the window's scopes only
     mProfiler.clear();
+    mScaleSettled = false;  // a new graph, a new cost per pixel
+    mScaleAdjustments = 0;
     Slot& slot = mSlots[index];
     if (!slot.renderer) {
-        slot.renderer = slot.entry.create(mDevice, mScene.get());
+        slot.renderer = slot.entry.create(mRenderDevice, mScene.get());
         if (!slot.renderer) fail("graph '", slot.entry.name, "': its factory returned nothing");
     }
     slot.renderer->activate();
@@ -233,7 +249,7 @@ void Editor::readInput(float dt) {
         if (keyPressed(GLFW_KEY_F12))
             mPendingScreenshots.push_back(
                 (fs::path(mOptions.screenshotDir) / ("ghost-editor-" + std::to_string(mFrame) + ".png")).string());
-        if (keyPressed(GLFW_KEY_F5)) mSlots[mActive].renderer->reload();
+        if (keyPressed(GLFW_KEY_F5) && mActive != kNone) mSlots[mActive].renderer->reload();
         if (keyPressed(GLFW_KEY_ESCAPE)) glfwSetWindowShouldClose(mWindow, GLFW_TRUE);
     }
     if (mCamera.update(in, dt)) mCameraChanged = true;
@@ -257,36 +273,24 @@ void Editor::updateFps() {
     }
 }
 
-// One presented frame. The presenter's frame is open.
-void Editor::renderFrame() {
-    mCpuFrameStart = std::chrono::steady_clock::now();
-    const float dt = std::min(float(msSince(mLastFrameTime) * 1e-3), 0.1f);
-    mLastFrameTime = mCpuFrameStart;
-    gpu::CommandList& cmd = mPresenter->cmd();
-
-    // Graph selection: the schedule, then the UI's request, then the default (first entry).
-    for (const auto& s : mOptions.switches)
-        if (s.frame == mFrame) select(indexOf(s.graph));
-    if (mOptions.pauseAt && *mOptions.pauseAt == mFrame) mPaused = true;
+// The graph's side of a frame; the renderers' state is the caller's (the render thread holds mRenderMutex).
+void Editor::applySelection() {
     if (mPendingSelect) select(*mPendingSelect);
     mPendingSelect.reset();
     if (mActive == kNone) select(0);
+}
 
-    if (mImGui) mImGui->newFrame();
-    readInput(dt);
+void Editor::renderGraphFrame(gpu::CommandList& cmd) {
     Slot& slot = mSlots[mActive];
-    for (uint64_t k : mOptions.reloads)
-        if (k == mFrame) slot.renderer->reload();
-    const uint32_t w = mPresenter->width(), h = mPresenter->height();
+    const auto [w, h] = renderSize();
     if (slot.width != w || slot.height != h) {
-        mDevice->waitIdle();  // renderers may free what earlier frames still use
+        mRenderDevice->waitIdle();  // renderers may free what earlier frames still use
         slot.renderer->resize(w, h);
         slot.width = w;
         slot.height = h;
         mNeedsRender = true;
+        mFramesAtSize = 0;
     }
-
-    mTimer->beginFrame(cmd, mFrame);
     if (!mPaused || mStep || mNeedsRender || !mDisplay) {
         // Time stands still while paused; a switch or resize then renders the same instant again.
         if ((!mPaused || mStep) && mRenderedTotal > 0) mAnimationFrames++;
@@ -297,24 +301,70 @@ void Editor::renderFrame() {
         ctx.camera = mCamera.camera();
         ctx.cameraChanged = mCameraChanged;
         ctx.cut = mCameraCut;
-        updateScene(ctx);
-        ctx.timer = mTimer.get();
+        updateScene(ctx, w, h);
+        ctx.timer = async() ? nullptr : mTimer.get();  // the window's timer lives on the window's device
         ctx.profiler = &mProfiler;
-        mTimer->setPrefix("/frame/" + slot.entry.name + "/");
+        if (!async()) mTimer->setPrefix("/frame/" + slot.entry.name + "/");
         mDisplay = slot.renderer->render(cmd, ctx);
         if (!mDisplay) fail("graph '", slot.entry.name, "' rendered no display texture");
         mRendererFrame++;
         mRenderedTotal++;
+        mFramesAtSize++;
         mStep = mNeedsRender = mCameraChanged = mCameraCut = false;
+    }
+}
+
+// One presented frame. The presenter's frame is open.
+void Editor::renderFrame() {
+    const auto start = std::chrono::steady_clock::now();
+    if (mFrame > 0) mUiFrameMs.push_back(std::chrono::duration<double, std::milli>(start - mCpuFrameStart).count());
+    mCpuFrameStart = start;
+    const float dt = std::min(float(msSince(mLastFrameTime) * 1e-3), 0.1f);
+    mLastFrameTime = mCpuFrameStart;
+    gpu::CommandList& cmd = mPresenter->cmd();
+    if (mImGui) mImGui->newFrame();
+
+    // With a render thread, the shared state is ours only while it is not recording (or compiling).
+    std::unique_lock<std::timed_mutex> lock(mRenderMutex, std::defer_lock);
+    const auto lockStart = std::chrono::steady_clock::now();
+    const bool shared = !async() || lock.try_lock_for(std::chrono::milliseconds(kUiLockWaitMs));
+    double waitedMs = msSince(lockStart);  // for the renderer: its lock, or with --sync its whole frame
+    if (shared) {
+        if (!mRenderError.empty()) fail("render thread: ", mRenderError);
+        if (mWindowWidth != mPresenter->width() || mWindowHeight != mPresenter->height()) {
+            mWindowWidth = mPresenter->width();
+            mWindowHeight = mPresenter->height();
+            mScaleSettled = false;  // the window's size sets the render size: measure again
+            mScaleAdjustments = 0;
+        }
+        // Graph selection: the schedule, then the UI's request, then the default (first entry).
+        for (const auto& s : mOptions.switches)
+            if (s.frame == mFrame) mPendingSelect = indexOf(s.graph);
+        if (mOptions.pauseAt && *mOptions.pauseAt == mFrame) mPaused = true;
+        if (!async()) applySelection();
+        readInput(dt);
+        for (uint64_t k : mOptions.reloads)
+            if (k == mFrame && mActive != kNone) mSlots[mActive].renderer->reload();
+    }
+    mTimer->beginFrame(cmd, mFrame);
+    if (!async()) {
+        const auto renderStart = std::chrono::steady_clock::now();
+        renderGraphFrame(cmd);
+        waitedMs += msSince(renderStart);
+    } else {
+        showLatestImage(cmd);
     }
 
     mTimer->setPrefix("/frame/editor/");
     mTimer->begin(cmd, "present");
-    mPresenter->drawTexture(*mDisplay);
+    mPresenter->drawTexture(async() ? *mShown : *mDisplay);
     if (mImGui) {
-        drawPanels();
+        if (shared) drawPanels();
+        else drawBusyStatus();
         mImGui->render(cmd);
     }
+    if (lock.owns_lock()) lock.unlock();
+    mRenderWake.notify_one();
     mTimer->end(cmd, "present");
     mTimer->endFrame(cmd);
 
@@ -324,7 +374,9 @@ void Editor::renderFrame() {
         if (s.frame == mFrame) shots.push_back(s.path);
     if (!shots.empty()) mPresenter->requestScreenshot();
     mProfiler.record("/frame/editor/cpu_time", mFrame, msSince(mCpuFrameStart));
-    auto image = mPresenter->endFrame();
+    const auto submitStart = std::chrono::steady_clock::now();
+    auto image = mPresenter->endFrame();  // lavapipe runs the submission here, in the calling thread
+    mUiWaitMs.push_back(waitedMs + (async() ? 0.0 : msSince(submitStart)));
     if (image)
         for (const auto& path : shots) saveScreenshot(*image, path);
     mTimer->collect();
@@ -336,7 +388,8 @@ int Editor::run() {
     const std::optional<uint64_t> last = mOptions.lastFrame();
     mFpsStart = mLastFrameTime = std::chrono::steady_clock::now();
     std::vector<ScheduledResize> resizes = mOptions.resizes;
-    while (!glfwWindowShouldClose(mWindow) && !(last && mFrame > *last)) {
+    auto rendererDone = [&] { return mOptions.renderFrames > 0 && mRenderedFinished >= mOptions.renderFrames; };
+    while (!glfwWindowShouldClose(mWindow) && !(last && mFrame > *last) && !rendererDone()) {
         glfwPollEvents();
         // Resizes go in before the frame opens, so the presenter rebuilds the swapchain for it.
         for (auto it = resizes.begin(); it != resizes.end();)
@@ -353,9 +406,12 @@ int Editor::run() {
         }
         renderFrame();
     }
+    stopRenderThread();
+    if (!mRenderError.empty()) fail("render thread: ", mRenderError);
     mDevice->waitIdle();
     mTimer->flush();
     if (mActive != kNone) mSlots[mActive].renderer->finish();
+    if (!mOptions.frameTimesPath.empty()) writeFrameTimes();
     if (mActive != kNone) {
         if (!mOptions.saveGraphPath.empty()) mSlots[mActive].renderer->saveGraph(mOptions.saveGraphPath);
         if (!mOptions.saveOutputsDir.empty()) mSlots[mActive].renderer->saveOutputs(mOptions.saveOutputsDir);
@@ -370,7 +426,8 @@ int Editor::run() {
                 static_cast<unsigned long long>(mFrame), static_cast<unsigned long long>(mRenderedTotal),
                 mActive == kNone ? "" : mSlots[mActive].entry.name.c_str());
     if (mDevice->validationEnabled()) {
-        const uint64_t n = mDevice->validationMessageCount();
+        uint64_t n = mDevice->validationMessageCount();
+        if (mRenderDevice && mRenderDevice != mDevice) n += mRenderDevice->validationMessageCount();
         std::printf("ghost-editor: validation messages: %llu\n", static_cast<unsigned long long>(n));
         if (n > 0) return 1;
     }

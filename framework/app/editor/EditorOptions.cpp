@@ -70,9 +70,19 @@ std::optional<EditorOptions> parseEditorOptions(int argc, const char* const* arg
         .option("--save-graph", o.saveGraphPath, "FILE", "at exit, save the selected graph as JSON")
         .option("--save-outputs", o.saveOutputsDir, "DIR", "at exit, save the selected graph's marked outputs as EXR")
         .option("--profile", o.profilePath, "FILE",
-                "at exit, write the timings since the last graph switch as a capture (Falcor's JSON layout)");
+                "at exit, write the timings since the last graph switch as a capture (Falcor's JSON layout)")
+        .flag("--sync", o.syncRender,
+              "render in the window's loop, one frame per presented frame at scale 1 (deterministic; the window "
+              "waits for each frame)")
+        .option("--render-scale", o.renderScale, "S",
+                "render at S times the window's size, in (0, 1] (default: chosen so a frame takes about 100 ms)")
+        .option("--frame-times", o.frameTimesPath, "FILE",
+                "at exit, write the window's frame intervals and the renderer's frame times (JSON)")
+        .option("--render-frames", o.renderFrames, "N", "exit once the renderer has finished N frames");
     if (!cli.parse(argc, argv)) return std::nullopt;
     if (cli.given("--pause-at")) o.pauseAt = pauseAt;
+    if (cli.given("--render-scale") && !(o.renderScale > 0.f && o.renderScale <= 1.f))
+        fail("option --render-scale: expected a scale in (0, 1], got ", o.renderScale);
     for (const auto& s : sets) o.propertySets.push_back(parsePropertyOverride(s));
 
     if (switchGraphs.size() != atFrames.size())

@@ -12,6 +12,11 @@
 //   --reload-at K                     reload shaders before frame K (as F5 does)
 //   --save-graph FILE                 at exit, save the selected graph as JSON
 //   --save-outputs DIR                at exit, save the selected graph's marked outputs as EXR
+//   --frame-times FILE                at exit, write the window's frame intervals and the renderer's frame times
+//   --render-frames N                 exit once the renderer has finished N frames
+// Rendering: on its own thread and device by default, at --render-scale of the window's size (default: chosen
+// from the device and the graph's measured cost, about 100 ms a frame); --sync renders in the window's loop
+// instead, one frame per presented frame at scale 1, so scripted runs are a function of the frame number.
 // and for every graph offered:
 //   --set PASS.PROPERTY=VALUE         set a pass property before the passes are built (repeatable; applies to
 //                                     every graph with a pass of that name, and fails when no graph has one)
@@ -64,6 +69,10 @@ struct EditorOptions {
     std::vector<uint64_t> reloads;  // --reload-at
     std::string saveGraphPath, saveOutputsDir;
     std::vector<PropertyOverride> propertySets;  // --set, in the order given
+    bool syncRender = false;       // --sync: render in the window's loop (deterministic)
+    float renderScale = 0.f;       // --render-scale; 0: automatic (render thread) or 1 (--sync)
+    std::string frameTimesPath;    // --frame-times
+    uint64_t renderFrames = 0;     // --render-frames: exit after the renderer finished this many (0: no limit)
 
     // The last frame to present, when the run is scripted to end; nullopt: run until the window closes.
     std::optional<uint64_t> lastFrame() const;

@@ -43,9 +43,23 @@ PanelLayout panelLayout(uint32_t windowWidth) {
     return {std::min(320.f, float(windowWidth) * 0.5f - 6.f), 34.f, windowWidth < 640};
 }
 
+// The status line's window at the top-left (pair with ImGui::End()).
+bool beginStatusLine() {
+    ImGui::SetNextWindowPos(ImVec2(4, 4), ImGuiCond_Always);
+    ImGui::SetNextWindowBgAlpha(0.75f);
+    const ImGuiWindowFlags flags = ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_AlwaysAutoResize |
+                                   ImGuiWindowFlags_NoSavedSettings | ImGuiWindowFlags_NoFocusOnAppearing |
+                                   ImGuiWindowFlags_NoNav | ImGuiWindowFlags_NoMove;
+    return ImGui::Begin("##status", nullptr, flags);
+}
+
 }  // namespace
 
 void Editor::drawPanels() {
+    if (mActive == kNone) {  // the render thread has not selected a graph yet
+        drawBusyStatus();
+        return;
+    }
     drawStatus();
     drawGraphPanel();
     drawProfilerPanel();
@@ -54,22 +68,24 @@ void Editor::drawPanels() {
 }
 
 void Editor::drawStatus() {
-    ImGui::SetNextWindowPos(ImVec2(4, 4), ImGuiCond_Always);
-    ImGui::SetNextWindowBgAlpha(0.75f);
-    const ImGuiWindowFlags flags = ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_AlwaysAutoResize |
-                                   ImGuiWindowFlags_NoSavedSettings | ImGuiWindowFlags_NoFocusOnAppearing |
-                                   ImGuiWindowFlags_NoNav | ImGuiWindowFlags_NoMove;
-    if (ImGui::Begin("##status", nullptr, flags)) {
+    if (beginStatusLine()) {
         // The device's short name ("llvmpipe (LLVM ...)" -> "llvmpipe"); the full one in the tooltip.
         const std::string& device = mDevice->info().name;
         const std::string shortDevice = device.substr(0, device.find(" ("));
+        const Slot& slot = mSlots[mActive];
+        const double renderMs = mRenderFrameMs.empty() ? 0.0 : mRenderFrameMs.back();
         ImGui::Text("%s | %ux%u | frame %llu (%llu) | %.1f fps | %s%s", shortDevice.c_str(), mPresenter->width(),
                     mPresenter->height(), static_cast<unsigned long long>(mFrame),
-                    static_cast<unsigned long long>(mRendererFrame), mFps, mSlots[mActive].entry.name.c_str(),
+                    static_cast<unsigned long long>(mRendererFrame), mFps, slot.entry.name.c_str(),
                     mPaused ? " | PAUSED" : "");
+        if (async())
+            ImGui::Text("render %ux%u (scale %.3f%s) | %.0f ms a frame | %llu accumulated", slot.width, slot.height,
+                        double(mRenderScale), mAutoScale ? ", auto" : "", renderMs,
+                        static_cast<unsigned long long>(mRendererFrame));
         if (ImGui::IsWindowHovered())
-            ImGui::SetTooltip("%s\nframe: presented (rendered by this graph)\npresent mode %s",
-                              mDevice->info().summary().c_str(), mPresenter->presentModeName());
+            ImGui::SetTooltip("%s\nframe: presented (rendered by this graph)\npresent mode %s%s",
+                              mDevice->info().summary().c_str(), mPresenter->presentModeName(),
+                              async() ? "\nthe graph renders on its own thread and device" : "");
         if (!mLastMessage.empty()) ImGui::TextUnformatted(mLastMessage.c_str());
         const std::string error = mSlots[mActive].renderer->lastError();
         if (!error.empty()) {
@@ -110,10 +126,31 @@ void Editor::drawGraphPanel() {
             mPendingScreenshots.push_back(
                 (std::filesystem::path(mOptions.screenshotDir) / ("ghost-editor-" + std::to_string(mFrame) + ".png"))
                     .string());
+        drawRenderScale();
         ImGui::Separator();
         ImGuiUi ui;
         mSlots[mActive].renderer->renderUI(ui);
     }
+    ImGui::End();
+}
+
+// The render resolution as a fraction of the window's, automatic (about 100 ms a frame) or fixed here.
+void Editor::drawRenderScale() {
+    if (ImGui::SliderFloat("render scale", &mRenderScale, 1.f / 32.f, 1.f, "%.3f", ImGuiSliderFlags_Logarithmic))
+        mAutoScale = false;
+    if (async() && ImGui::Checkbox("auto scale (about 100 ms a frame)", &mAutoScale) && mAutoScale) {
+        mScaleSettled = false;
+        mScaleAdjustments = 0;
+    }
+}
+
+// While the render thread records or compiles, the window shows the last image and this line alone.
+void Editor::drawBusyStatus() {
+    if (beginStatusLine())
+        ImGui::Text("%ux%u | frame %llu | %.1f fps | %s", mPresenter->width(), mPresenter->height(),
+                    static_cast<unsigned long long>(mFrame), mFps,
+                    mRenderReady ? "the renderer is busy (compiling kernels or the graph)..."
+                                 : "starting the renderer (device, scene)...");
     ImGui::End();
 }
 
