@@ -4,7 +4,8 @@
 // (GHOST_SHADER_CACHE likewise); warm: the same graph again on a new device with the caches the cold run filled.
 // Each run is split into its phases: device creation, scene load and upload, graph compile (SPIR-V, reflection,
 // resources and the driver's vkCreateComputePipelines, the latter reported on its own), and the first frame
-// (record, submit, wait: where a driver that compiles at the first dispatch spends its time).
+// (record, submit, wait: where a driver that compiles at the first dispatch spends its time). A third run, warm
+// again, builds the pipelines on one thread (GHOST_PIPELINE_THREADS=1) to show what building them in parallel buys.
 // Not run by CI. Usage: ghost-bench-cold-start [--graphs a,b,...] [--res WxH] [--scene FILE] [--keep]
 #include <algorithm>
 #include <chrono>
@@ -121,6 +122,10 @@ int main(int argc, char** argv) {
             const fs::path caches = root / fs::path(name).stem();
             printRow(name, "cold", firstFrame(file, sceneFile, res, caches));
             printRow(name, "warm", firstFrame(file, sceneFile, res, caches));
+            // The kernels' pipelines built one at a time instead of on every core.
+            ::setenv("GHOST_PIPELINE_THREADS", "1", 1);
+            printRow(name, "warm, 1 build thread", firstFrame(file, sceneFile, res, caches));
+            ::unsetenv("GHOST_PIPELINE_THREADS");
         }
         if (!keep) fs::remove_all(root);
         else std::printf("\ncaches kept in %s\n", root.c_str());

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <atomic>
 #include <chrono>
+#include <cstdlib>
 #include <exception>
 #include <mutex>
 #include <thread>
@@ -17,6 +18,13 @@ namespace ghost::gpu {
 namespace {
 thread_local PipelineBatch* tInnermost = nullptr;
 thread_local const Device* tInnermostDevice = nullptr;
+// One per CPU core; GHOST_PIPELINE_THREADS=N overrides (ghost-bench-cold-start compares 1 with the default).
+size_t buildThreads() {
+    if (const char* env = std::getenv("GHOST_PIPELINE_THREADS"))
+        if (int n = std::atoi(env); n > 0) return size_t(n);
+    return std::max(1u, std::thread::hardware_concurrency());
+}
+
 }  // namespace
 
 PipelineBatch::PipelineBatch(std::shared_ptr<Device> device, std::string label)
@@ -53,13 +61,17 @@ PipelineBatchStats PipelineBatch::finish() {
     PipelineCache& cache = mDevice->pipelineCache();
     for (const auto& p : pipelines) stats.newToDevice += cache.knows(p->cacheKey()) ? 0 : 1;
     if (stats.newToDevice > 0) {
-        const bool cpu = mDevice->info().type == DeviceType::Cpu;
+        // Measured (ghost-bench-cold-start): lavapipe turns SPIR-V into NIR here and compiles machine code at
+        // the first dispatch, with the LLVM code cached by Mesa (MESA_SHADER_CACHE_DIR), not in the pipeline cache.
+        const bool lavapipe = mDevice->info().driverName.find("llvmpipe") != std::string::npos;
         log::info("compiling ", stats.newToDevice, stats.newToDevice == 1 ? " kernel" : " kernels", " for ", mLabel,
                   " (first run on this device; cached afterwards)",
-                  cpu ? ": a CPU driver compiles each at its first dispatch, so the first frame is slow..." : "...");
+                  lavapipe ? ": lavapipe compiles their machine code at the first dispatch, so the first frame "
+                             "takes longer..."
+                           : "...");
     }
     // vkCreateComputePipelines is thread-safe with a pipeline cache the driver synchronizes (the default).
-    const size_t threads = std::min<size_t>(pipelines.size(), std::max(1u, std::thread::hardware_concurrency()));
+    const size_t threads = std::min<size_t>(pipelines.size(), buildThreads());
     std::atomic<size_t> next{0};
     std::exception_ptr firstError;
     std::mutex errorMutex;

@@ -92,3 +92,22 @@ TEST(EditorOptions, HistoryChangeTellsMotionFromCuts) {
     ctx.frameIndex = 0;
     EXPECT_EQ(historyChange(ctx), HistoryChange::None) << "the first frame after activate() is fresh already";
 }
+
+TEST(EditorOptions, RenderThreadAndScale) {
+    auto o = parse({"--frame-times", "t.json", "--render-frames", "12"});
+    ASSERT_TRUE(o);
+    EXPECT_FALSE(o->syncRender);              // the render thread is the default
+    EXPECT_EQ(o->renderScale, 0.f);           // automatic
+    EXPECT_EQ(o->frameTimesPath, "t.json");
+    EXPECT_EQ(o->renderFrames, 12u);
+    EXPECT_FALSE(o->lastFrame());             // --render-frames is not a frame of the schedule
+    o = parse({"--sync", "--render-scale", "0.25"});
+    ASSERT_TRUE(o);
+    EXPECT_TRUE(o->syncRender);
+    EXPECT_FLOAT_EQ(o->renderScale, 0.25f);
+    for (const char* bad : {"0", "1.5", "-0.5"})
+        EXPECT_NE(errorOf({"--render-scale", bad}).find("option --render-scale: expected a scale in (0, 1]"),
+                  std::string::npos)
+            << bad;
+    EXPECT_NE(errorOf({"--render-scale", "half"}).find("--render-scale"), std::string::npos);
+}
