@@ -56,7 +56,7 @@ TEST(EditorOptions, Errors) {
     EXPECT_NE(errorOf({"--switch-graph", "b"}).find("--at-frame"), std::string::npos);
     EXPECT_NE(errorOf({"--screenshot-at", "x:a.png", "--exit"}).find("--screenshot-at"), std::string::npos);
     EXPECT_NE(errorOf({"--screenshot-at", "3", "--exit"}).find("FRAME:FILE"), std::string::npos);
-    EXPECT_NE(errorOf({"--screenshot", "a.png"}).find("--frames N or --exit"), std::string::npos);
+    EXPECT_NE(errorOf({"--screenshot", "a.png"}).find("--frames N, --exit or --render-frames N"), std::string::npos);
     EXPECT_NE(errorOf({"--frames", "3", "--screenshot-at", "5:a.png"}).find("after the last frame"), std::string::npos);
     EXPECT_NE(errorOf({"--resize-at", "1:0x5", "--exit"}).find("--resize-at"), std::string::npos);
     EXPECT_NE(errorOf({"--bogus"}).find("unknown option '--bogus'"), std::string::npos);
@@ -101,6 +101,10 @@ TEST(EditorOptions, RenderThreadAndScale) {
     EXPECT_EQ(o->frameTimesPath, "t.json");
     EXPECT_EQ(o->renderFrames, 12u);
     EXPECT_FALSE(o->lastFrame());             // --render-frames is not a frame of the schedule
+    o = parse({"--render-frames", "3", "--screenshot", "end.png"});  // taken after the renderer's last frame
+    ASSERT_TRUE(o);
+    EXPECT_TRUE(o->screenshots.empty());
+    EXPECT_EQ(o->finalScreenshot, "end.png");
     o = parse({"--sync", "--render-scale", "0.25"});
     ASSERT_TRUE(o);
     EXPECT_TRUE(o->syncRender);

@@ -337,14 +337,17 @@ void Editor::renderFrame() {
             mScaleSettled = false;  // the window's size sets the render size: measure again
             mScaleAdjustments = 0;
         }
-        // Graph selection: the schedule, then the UI's request, then the default (first entry).
+        // The schedule's events of every frame since the last one that had the lock (with --sync, this frame's).
+        auto due = [&](uint64_t k) { return k >= mScheduleNext && k <= mFrame; };
         for (const auto& s : mOptions.switches)
-            if (s.frame == mFrame) mPendingSelect = indexOf(s.graph);
-        if (mOptions.pauseAt && *mOptions.pauseAt == mFrame) mPaused = true;
+            if (due(s.frame)) mPendingSelect = indexOf(s.graph);
+        if (mOptions.pauseAt && due(*mOptions.pauseAt)) mPaused = true;
+        // Graph selection: the schedule's, then the UI's request, then the default (first entry).
         if (!async()) applySelection();
         readInput(dt);
         for (uint64_t k : mOptions.reloads)
-            if (k == mFrame && mActive != kNone) mSlots[mActive].renderer->reload();
+            if (due(k) && mActive != kNone) mSlots[mActive].renderer->reload();
+        mScheduleNext = mFrame + 1;
     }
     mTimer->beginFrame(cmd, mFrame);
     if (!async()) {
@@ -388,8 +391,16 @@ int Editor::run() {
     const std::optional<uint64_t> last = mOptions.lastFrame();
     mFpsStart = mLastFrameTime = std::chrono::steady_clock::now();
     std::vector<ScheduledResize> resizes = mOptions.resizes;
+    // --render-frames: the run ends once the renderer has finished that many frames; a --screenshot without
+    // --frames or --exit is then taken of the next presented frame.
     auto rendererDone = [&] { return mOptions.renderFrames > 0 && mRenderedFinished >= mOptions.renderFrames; };
-    while (!glfwWindowShouldClose(mWindow) && !(last && mFrame > *last) && !rendererDone()) {
+    bool finalShotPending = !last && !mOptions.finalScreenshot.empty();
+    while (!glfwWindowShouldClose(mWindow) && !(last && mFrame > *last)) {
+        if (rendererDone()) {
+            if (finalShotPending) mPendingScreenshots.push_back(mOptions.finalScreenshot);
+            else if (mPendingScreenshots.empty()) break;
+            finalShotPending = false;
+        }
         glfwPollEvents();
         // Resizes go in before the frame opens, so the presenter rebuilds the swapchain for it.
         for (auto it = resizes.begin(); it != resizes.end();)

@@ -135,6 +135,7 @@ private:
     bool mUseSceneCamera = false;  // follow the scene's keyframes instead of the interactive camera
 
     std::atomic<uint64_t> mFrame{0};  // frames presented (what the schedule counts)
+    uint64_t mScheduleNext = 0;       // the first frame whose scheduled events are not applied yet
     uint64_t mRendererFrame = 0;    // frames the selected renderer rendered since it was selected
     uint64_t mRenderedTotal = 0;    // frames rendered by any renderer
     uint64_t mAnimationFrames = 0;  // animation instant of the last render, in 1/60 s steps (frozen while paused)

@@ -114,8 +114,8 @@ std::optional<EditorOptions> parseEditorOptions(int argc, const char* const* arg
         auto [frame, size] = parseFramePrefixed("--resize-at", r, "WxH");
         o.resizes.push_back({frame, Cli::parseResolution("--resize-at", size)});
     }
-    if (!o.finalScreenshot.empty() && !o.lastFrame())
-        fail("option --screenshot: the last frame is unknown; add --frames N or --exit");
+    if (!o.finalScreenshot.empty() && !o.lastFrame() && o.renderFrames == 0)
+        fail("option --screenshot: the last frame is unknown; add --frames N, --exit or --render-frames N");
     if (const auto last = o.lastFrame()) {
         for (const auto& s : o.switches)
             if (s.frame > *last)
@@ -124,7 +124,7 @@ std::optional<EditorOptions> parseEditorOptions(int argc, const char* const* arg
             if (s.frame > *last)
                 fail("--screenshot-at ", s.frame, ":", s.path, " is after the last frame (", *last, ")");
     }
-    if (!o.finalScreenshot.empty()) o.screenshots.push_back({*o.lastFrame(), o.finalScreenshot});
+    if (!o.finalScreenshot.empty() && o.lastFrame()) o.screenshots.push_back({*o.lastFrame(), o.finalScreenshot});
     return o;
 }
 

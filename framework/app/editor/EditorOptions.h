@@ -13,7 +13,8 @@
 //   --save-graph FILE                 at exit, save the selected graph as JSON
 //   --save-outputs DIR                at exit, save the selected graph's marked outputs as EXR
 //   --frame-times FILE                at exit, write the window's frame intervals and the renderer's frame times
-//   --render-frames N                 exit once the renderer has finished N frames
+//   --render-frames N                 exit once the renderer has finished N frames (a --screenshot without
+//                                     --frames or --exit is of the frame presented after that)
 // Rendering: on its own thread and device by default, at --render-scale of the window's size (default: chosen
 // from the device and the graph's measured cost, about 100 ms a frame); --sync renders in the window's loop
 // instead, one frame per presented frame at scale 1, so scripted runs are a function of the frame number.
