@@ -56,7 +56,7 @@ TEST(EditorOptions, Errors) {
     EXPECT_NE(errorOf({"--switch-graph", "b"}).find("--at-frame"), std::string::npos);
     EXPECT_NE(errorOf({"--screenshot-at", "x:a.png", "--exit"}).find("--screenshot-at"), std::string::npos);
     EXPECT_NE(errorOf({"--screenshot-at", "3", "--exit"}).find("FRAME:FILE"), std::string::npos);
-    EXPECT_NE(errorOf({"--screenshot", "a.png"}).find("--frames N or --exit"), std::string::npos);
+    EXPECT_NE(errorOf({"--screenshot", "a.png"}).find("--frames N, --exit or --render-frames N"), std::string::npos);
     EXPECT_NE(errorOf({"--frames", "3", "--screenshot-at", "5:a.png"}).find("after the last frame"), std::string::npos);
     EXPECT_NE(errorOf({"--resize-at", "1:0x5", "--exit"}).find("--resize-at"), std::string::npos);
     EXPECT_NE(errorOf({"--bogus"}).find("unknown option '--bogus'"), std::string::npos);
@@ -91,4 +91,27 @@ TEST(EditorOptions, HistoryChangeTellsMotionFromCuts) {
     EXPECT_EQ(historyChange(ctx), HistoryChange::Reset);
     ctx.frameIndex = 0;
     EXPECT_EQ(historyChange(ctx), HistoryChange::None) << "the first frame after activate() is fresh already";
+}
+
+TEST(EditorOptions, RenderThreadAndScale) {
+    auto o = parse({"--frame-times", "t.json", "--render-frames", "12"});
+    ASSERT_TRUE(o);
+    EXPECT_FALSE(o->syncRender);              // the render thread is the default
+    EXPECT_EQ(o->renderScale, 0.f);           // automatic
+    EXPECT_EQ(o->frameTimesPath, "t.json");
+    EXPECT_EQ(o->renderFrames, 12u);
+    EXPECT_FALSE(o->lastFrame());             // --render-frames is not a frame of the schedule
+    o = parse({"--render-frames", "3", "--screenshot", "end.png"});  // taken after the renderer's last frame
+    ASSERT_TRUE(o);
+    EXPECT_TRUE(o->screenshots.empty());
+    EXPECT_EQ(o->finalScreenshot, "end.png");
+    o = parse({"--sync", "--render-scale", "0.25"});
+    ASSERT_TRUE(o);
+    EXPECT_TRUE(o->syncRender);
+    EXPECT_FLOAT_EQ(o->renderScale, 0.25f);
+    for (const char* bad : {"0", "1.5", "-0.5"})
+        EXPECT_NE(errorOf({"--render-scale", bad}).find("option --render-scale: expected a scale in (0, 1]"),
+                  std::string::npos)
+            << bad;
+    EXPECT_NE(errorOf({"--render-scale", "half"}).find("--render-scale"), std::string::npos);
 }

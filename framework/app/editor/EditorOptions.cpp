@@ -70,9 +70,19 @@ std::optional<EditorOptions> parseEditorOptions(int argc, const char* const* arg
         .option("--save-graph", o.saveGraphPath, "FILE", "at exit, save the selected graph as JSON")
         .option("--save-outputs", o.saveOutputsDir, "DIR", "at exit, save the selected graph's marked outputs as EXR")
         .option("--profile", o.profilePath, "FILE",
-                "at exit, write the timings since the last graph switch as a capture (Falcor's JSON layout)");
+                "at exit, write the timings since the last graph switch as a capture (Falcor's JSON layout)")
+        .flag("--sync", o.syncRender,
+              "render in the window's loop, one frame per presented frame at scale 1 (deterministic; the window "
+              "waits for each frame)")
+        .option("--render-scale", o.renderScale, "S",
+                "render at S times the window's size, in (0, 1] (default: chosen so a frame takes about 100 ms)")
+        .option("--frame-times", o.frameTimesPath, "FILE",
+                "at exit, write the window's frame intervals and the renderer's frame times (JSON)")
+        .option("--render-frames", o.renderFrames, "N", "exit once the renderer has finished N frames");
     if (!cli.parse(argc, argv)) return std::nullopt;
     if (cli.given("--pause-at")) o.pauseAt = pauseAt;
+    if (cli.given("--render-scale") && !(o.renderScale > 0.f && o.renderScale <= 1.f))
+        fail("option --render-scale: expected a scale in (0, 1], got ", o.renderScale);
     for (const auto& s : sets) o.propertySets.push_back(parsePropertyOverride(s));
 
     if (switchGraphs.size() != atFrames.size())
@@ -104,8 +114,8 @@ std::optional<EditorOptions> parseEditorOptions(int argc, const char* const* arg
         auto [frame, size] = parseFramePrefixed("--resize-at", r, "WxH");
         o.resizes.push_back({frame, Cli::parseResolution("--resize-at", size)});
     }
-    if (!o.finalScreenshot.empty() && !o.lastFrame())
-        fail("option --screenshot: the last frame is unknown; add --frames N or --exit");
+    if (!o.finalScreenshot.empty() && !o.lastFrame() && o.renderFrames == 0)
+        fail("option --screenshot: the last frame is unknown; add --frames N, --exit or --render-frames N");
     if (const auto last = o.lastFrame()) {
         for (const auto& s : o.switches)
             if (s.frame > *last)
@@ -114,7 +124,7 @@ std::optional<EditorOptions> parseEditorOptions(int argc, const char* const* arg
             if (s.frame > *last)
                 fail("--screenshot-at ", s.frame, ":", s.path, " is after the last frame (", *last, ")");
     }
-    if (!o.finalScreenshot.empty()) o.screenshots.push_back({*o.lastFrame(), o.finalScreenshot});
+    if (!o.finalScreenshot.empty() && o.lastFrame()) o.screenshots.push_back({*o.lastFrame(), o.finalScreenshot});
     return o;
 }
 
