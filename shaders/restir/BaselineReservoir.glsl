@@ -1,14 +1,14 @@
 // BaselineReservoir: the reservoir of the Baseline, Lin et al. 2021's volumetric ReSTIR (ALGORITHMS.md section 3,
 // docs/baseline-notes.md section 4), in the release's representation: the running sum of resampling weights, not
-// W, so that W = wSum / (pHat * M) (FinalShading.cs.slang). A sample is a single-scattering path of the pixel's
-// domain, parameterized so that the reuse shift copies it with Jacobian 1: the distance `depth` of its first vertex
-// along the domain's camera ray (kBaselineNoVertex: the vertex is where the camera ray ends, a surface, a light or
-// the environment), and at that vertex either its own emission or one light sample, stored as the light's index and
-// the two uniforms that picked the point on it (the release's lightUV). The two uniforms place the point
+// W, so that W = wSum / (pHat * M) (FinalShading.cs.slang). A sample is a path of the pixel's domain,
+// parameterized so that the reuse shift copies it with Jacobian 1: the distance `depth` of its first vertex along
+// the domain's camera ray (kBaselineNoVertex: the vertex is where the camera ray ends, a surface, a light or the
+// environment), its extra bounces (below), and at its last vertex either its own emission or one light sample,
+// stored as the light's index and the two uniforms that picked the point on it (the release's lightUV). The two uniforms place the point
 // independently of the vertex (area lights are sampled uniformly by area; the environment by its map), so the same
 // light point is reached from any vertex.
 //
-// With multiple scattering (maxBounces B > 1) a sample may carry k <= B - 1 extra bounces after that first vertex:
+// With multiple scattering (maxBounces B > 1) a sample may carry k <= B - 1 extra bounces after the first vertex:
 // bounce j (1 .. k) is a direction (octahedral, two floats) and a distance along it (kBaselineNoVertex: where that
 // ray ends, a surface), 12 bytes each, stored after the 36-byte head; the last vertex holds the light sample or its
 // own emission, the vertices before it scatter. The shift copies the directions and distances (Jacobian 1).

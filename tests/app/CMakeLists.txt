@@ -9,5 +9,6 @@ if(TARGET ghost-editor)
   target_link_libraries(test_editor PRIVATE ghost_core ghost_warnings PNG::PNG GTest::gtest_main)
   target_compile_definitions(test_editor PRIVATE GHOST_EDITOR_BIN="$<TARGET_FILE:ghost-editor>")
   add_dependencies(test_editor ghost-editor)
-  gtest_discover_tests(test_editor DISCOVERY_TIMEOUT 60 PROPERTIES LABELS gpu TIMEOUT 300)
+  # RUN_SERIAL: the window-latency test measures frame times, which other tests on the same cores would distort.
+  gtest_discover_tests(test_editor DISCOVERY_TIMEOUT 60 PROPERTIES LABELS gpu TIMEOUT 300 RUN_SERIAL TRUE)
 endif()
