@@ -16,7 +16,8 @@
 // candidates' vertices continues its path for up to B - 1 extra bounces: a direction from the phase function or
 // BSDF (rounded to what the reservoir stores), one distance sample with pdf sigma_t* T* on the next coarser
 // conservative level (the release's useCoarserGridForIndirectBounce) or the ray's surface with probability T*
-// there, and Russian roulette from the third vertex on in the medium (continue with probability max albedo).
+// there, and Russian roulette in the medium from vertex pc.rouletteFrom on (the release's third; continue with
+// probability max albedo).
 // Every vertex of the path is a candidate as the first is (emission vs its light sample by RIS) with
 //   p_hat = lum(T* products x scale x f along the path x the end term),  p = the path's pdf x the choice
 // (weights from beta / pdf; the chosen sample's p_hat becomes its scale, BaselineReservoir.glsl's logScale)
@@ -42,7 +43,7 @@ layout(push_constant) uniform Push {
     float tildeStep;  // and step
     uint maxBounces;  // B: scattering vertices per path (the reservoirs hold B - 1 extra bounces)
     uint indirectLevel;  // T* and distance sampling after a bounce: conservative level
-    uint roulette;    // Russian roulette from the third vertex on
+    uint rouletteFrom;  // Russian roulette in the medium from this vertex (1-based) on; 0: none
 } pc;
 BASELINE_RESERVOIRS(0, Reservoirs, gReservoirs, pc.maxBounces)
 // The bounces of the path being traced (the head is unused): a chosen candidate copies its prefix from here.
@@ -142,7 +143,7 @@ void main() {
                 if (f == vec3(0.0) || !(pdfDir > 0.0)) break;
                 ratio *= scale * f / pdfDir;
                 logPdf += log(pdfDir);
-                if (pc.roulette != 0u && bounce >= 2u && !v.surface) {
+                if (pc.rouletteFrom != 0u && bounce + 1u >= pc.rouletteFrom && !v.surface) {
                     float q = min(1.0, maxComponent(vol.params.albedo));
                     if (!(uRoulette < q)) break;
                     ratio /= q;

@@ -52,8 +52,10 @@ GhostReSTIRInitial::GhostReSTIRInitial(gpu::DevicePtr device, const Properties& 
         .range(0, 7)
         .shownAs([this] { return double(indirectLevel()); })
         .visibleIf([this] { return mBaseline.baseline(); });
-    mProperties.add("roulette", mRoulette, "Baseline: Russian roulette from the third vertex on (release: on)")
-        .visibleIf([this] { return mBaseline.baseline(); });
+    mBaseline
+        .option(mProperties, "rouletteFrom", mRouletteFrom, 3,
+                "Baseline: Russian roulette in the medium from this vertex on (release: 3; 0: none)")
+        .range(0, 1024);
     mProperties.read(props);
     mKernel = restir::createGhostKernel(mDevice, "Initial.comp");
 }
@@ -115,7 +117,7 @@ void GhostReSTIRInitial::executeBaseline(graph::RenderContext& ctx, const graph:
     vars["Reservoirs"] = data.buffer(kReservoirs);
     vars["PathScratch"] = data.buffer(kPathScratch);
     vars["pc"]["indirectLevel"] = indirectLevel();
-    vars["pc"]["roulette"] = mRoulette ? 1u : 0u;
+    vars["pc"]["rouletteFrom"] = mRouletteFrom.value_or(3);
     vars["pc"]["candidates"] = mCandidates.value_or(4);
     vars["pc"]["starLevel"] = mStarLevel.value_or(1);
     vars["pc"]["neeLevel"] = mNeeLevel.value_or(2);

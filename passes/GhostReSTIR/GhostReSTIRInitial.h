@@ -25,7 +25,7 @@
 //             pyramidLevels (uint, 4)      levels of the density pyramid (release scripts: 4 to 7)
 //             indirectLevel (uint, starLevel + 1 within the pyramid)  T* and distance sampling after a bounce
 //                                          (the release's useCoarserGridForIndirectBounce, on by default)
-//             roulette      (bool, true)   Russian roulette from the third vertex on (release: on)
+//             rouletteFrom  (uint, 3)      Russian roulette in the medium from this vertex on (release: 3; 0 off)
 //   maxBounces is B, as for the Ghost method (unset: the scene's render.maxBounces; the release ran 1, and 2 on
 //   its explosion), and sizes the reservoirs: a BaselineReservoir of 36 + 12 (B - 1) bytes, so the Temporal,
 //   Spatial and Shade passes must have the same B (BaselineSettings.h). mis is unused (the Baseline samples
@@ -62,8 +62,7 @@ private:
     std::optional<float> mNearField;
     float mMaxAbsG = 0.9f;
     float mMinRough = 0.3f;
-    std::optional<uint32_t> mCandidates, mStarLevel, mNeeLevel, mPyramidLevels, mIndirectLevel;
-    bool mRoulette = true;
+    std::optional<uint32_t> mCandidates, mStarLevel, mNeeLevel, mPyramidLevels, mIndirectLevel, mRouletteFrom;
     uint32_t indirectLevel() const;  // method baseline: mIndirectLevel, else starLevel + 1 within the pyramid
     std::optional<float> mNeeStep;
 };
