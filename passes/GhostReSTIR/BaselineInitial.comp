@@ -74,25 +74,19 @@ void main() {
     for (uint round = 0u; round < rounds; ++round) {
         uint count = min(4u, pc.candidates - 4u * round);
         // Distance samples from one traversal of the conservative level (none without a volume: all pass).
-        DistanceSamples d;
-        d.t = vec4(end.t), d.pdf = vec4(1.0), d.T = vec4(1.0), d.count = count, d.escaped = 0xfu, d.truncated = false;
-        if (gScene.volumeCount > 0u) d = approxSampleDistances(0u, toEnd, pc.starLevel, kPyramidConservative, count, rng);
+        DistanceSamples d = baselineDistances(toEnd, pc.starLevel, count, rng);
         truncations += d.truncated ? 1u : 0u;
         for (uint c = 0u; c < count; ++c) {
             bool atEnd = (d.escaped & (1u << c)) != 0u;
             float depth = atEnd ? kBaselineNoVertex : d.t[c];
             // The first vertex: what scattering there multiplies by (scale), its emission E, whether it scatters.
-            vec3 E = end.emission, scale = vec3(1.0);
-            bool scatters = end.surface;
-            ScatterVertex v = end.vertex;
-            if (!atEnd) {  // (only with a volume)
-                vec3 x = cam.o + d.t[c] * cam.d;
-                float sigma_t = baselineSigmaT(x, kPyramidDensity);
-                if (!(sigma_t > 0.0)) continue;  // no density at full resolution: a candidate of weight 0
-                E = (1.0 - vol.params.albedo) * sigma_t * volumeEmission(vol, x);
-                scale = vol.params.albedo * sigma_t;
-                v = mediumVertex(x, cam.d, vol.params.anisotropy);
-                scatters = true;
+            vec3 E, scale;
+            bool scatters = true;
+            ScatterVertex v;
+            if (atEnd) {
+                baselineEndVertex(end, true, v, scale, E, scatters);
+            } else if (!baselineMediumVertex(cam.o + d.t[c] * cam.d, cam.d, kPyramidDensity, v, scale, E)) {
+                continue;  // no density at full resolution: a candidate of weight 0
             }
             // The path's throughput with T* over its pdf so far (beta / pdf, near 1) and the log of that pdf: the
             // candidates' p_hat = lum(beta x term) leaves float range on long paths in dense media, their weights do not.
@@ -153,9 +147,7 @@ void main() {
                 Ray ray = makeRay(scatterRayOrigin(v, wi), wi, 0.0, kInf);
                 BaselineRayEnd e = baselineRayEnd(ray);
                 ray.tMax = e.t;
-                DistanceSamples dn;
-                dn.t = vec4(e.t), dn.pdf = vec4(1.0), dn.T = vec4(1.0), dn.count = 1u, dn.escaped = 1u, dn.truncated = false;
-                if (gScene.volumeCount > 0u) dn = approxSampleDistances(0u, ray, pc.indirectLevel, kPyramidConservative, 1u, rng);
+                DistanceSamples dn = baselineDistances(ray, pc.indirectLevel, 1u, rng);
                 truncations += dn.truncated ? 1u : 0u;
                 if (!(dn.pdf[0] > 0.0)) break;
                 ratio *= dn.T[0] / dn.pdf[0];
@@ -163,16 +155,10 @@ void main() {
                 if ((dn.escaped & 1u) != 0u) {
                     // The ray's end: a surface scatters on; the environment or a light ends the path (NEE counted it).
                     if (!e.surface) break;
-                    v = e.vertex, scale = vec3(1.0), scatters = true;
-                    E = e.emitterIsLight ? vec3(0.0) : e.emission;
+                    baselineEndVertex(e, false, v, scale, E, scatters);
                 } else {
-                    vec3 x = ray.o + dn.t[0] * wi;
-                    float sigma_t = baselineSigmaT(x, kPyramidDensity);
-                    if (!(sigma_t > 0.0)) break;  // empty at full resolution: the path has no vertex here
-                    E = (1.0 - vol.params.albedo) * sigma_t * volumeEmission(vol, x);
-                    scale = vol.params.albedo * sigma_t;
-                    v = mediumVertex(x, wi, vol.params.anisotropy);
-                    scatters = true;
+                    // Empty at full resolution: the path has no vertex here.
+                    if (!baselineMediumVertex(ray.o + dn.t[0] * wi, wi, kPyramidDensity, v, scale, E)) break;
                     dist = dn.t[0];
                 }
                 gPathStoreBounceWords(index, bounce + 1u, uvec3(floatBitsToUint(oct.x), floatBitsToUint(oct.y), floatBitsToUint(dist)));

@@ -115,6 +115,37 @@ vec3 baselineLightTerm(ScatterVertex v, uint li, vec2 u, BaselineTr m, inout uin
 // The medium at a volume vertex: sigma_t at full resolution (trilinear) of the domain's density copy.
 float baselineSigmaT(vec3 x, uint copy) { return gScene.volumeCount > 0u ? pyramidSigmaT(0u, x, 0u, copy, true) : 0.0; }
 
+// A volume vertex at x reached along dIn, with the density of `copy`: false where the full-resolution density is 0
+// (or there is no volume); else the vertex, what scattering there multiplies by besides f_p (albedo sigma_t) and
+// its emission term ((1 - albedo) sigma_t Le).
+bool baselineMediumVertex(vec3 x, vec3 dIn, uint copy, out ScatterVertex v, out vec3 scale, out vec3 E) {
+    v = mediumVertex(x, dIn, 0.0), scale = vec3(1.0), E = vec3(0.0);
+    float sigma_t = baselineSigmaT(x, copy);
+    if (!(sigma_t > 0.0)) return false;
+    SceneVolume vol = sceneVolume(0u);
+    v = mediumVertex(x, dIn, vol.params.anisotropy);
+    scale = vol.params.albedo * sigma_t;
+    E = (1.0 - vol.params.albedo) * sigma_t * volumeEmission(vol, x);
+    return true;
+}
+
+// The vertex where a ray ends (e): a surface scatters (scale 1); its emission counts at the first vertex whatever
+// it is, after a bounce only when no light sample reaches it.
+void baselineEndVertex(BaselineRayEnd e, bool first, out ScatterVertex v, out vec3 scale, out vec3 E, out bool scatters) {
+    v = e.vertex, scale = vec3(1.0), scatters = e.surface;
+    E = first || !e.emitterIsLight ? e.emission : vec3(0.0);
+}
+
+// Distance samples along `ray` (its tMax the ray's end) on a conservative level; without a volume every sample
+// passes the end with probability 1.
+DistanceSamples baselineDistances(Ray ray, uint level, uint count, inout Rng rng) {
+    DistanceSamples d;
+    d.t = vec4(ray.tMax), d.pdf = vec4(1.0), d.T = vec4(1.0), d.count = count, d.escaped = (1u << count) - 1u;
+    d.truncated = false;
+    if (gScene.volumeCount > 0u) d = approxSampleDistances(0u, ray, level, kPyramidConservative, count, rng);
+    return d;
+}
+
 // Arrives at a vertex of a sample: at distance t along `ray` (a volume vertex; it must lie before the ray's end, at
 // full-resolution density above 0) or, for t = kBaselineNoVertex, where the ray ends. F is multiplied by the
 // segment's transmittance; v is the vertex, `scale` what scattering there multiplies by besides f (albedo sigma_t
@@ -125,21 +156,12 @@ bool baselineArrive(Ray ray, float t, bool first, BaselineTr m, inout vec3 F, ou
                     out vec3 E, out bool scatters, inout uint truncations) {
     BaselineRayEnd e = baselineRayEnd(ray);
     Ray seg = ray;
-    v = e.vertex, scale = vec3(1.0), E = vec3(0.0), scatters = false;
     if (t < kBaselineNoVertex) {
-        if (!(t < e.t) || gScene.volumeCount == 0u) return false;
-        vec3 x = ray.o + t * ray.d;
-        float sigma_t = baselineSigmaT(x, m.copy);
-        if (!(sigma_t > 0.0)) return false;
-        SceneVolume vol = sceneVolume(0u);
-        v = mediumVertex(x, ray.d, vol.params.anisotropy);
-        scale = vol.params.albedo * sigma_t;
-        E = (1.0 - vol.params.albedo) * sigma_t * volumeEmission(vol, x);
+        if (!(t < e.t) || !baselineMediumVertex(ray.o + t * ray.d, ray.d, m.copy, v, scale, E)) return false;
         scatters = true;
         seg.tMax = t;
     } else {
-        E = first || !e.emitterIsLight ? e.emission : vec3(0.0);
-        scatters = e.surface;
+        baselineEndVertex(e, first, v, scale, E, scatters);
         seg.tMax = e.t;
     }
     F *= baselineTransmittance(m, seg, truncations);
