@@ -2,7 +2,13 @@
 // and tentative collisions per path at 256x256 (1 path per pixel per frame), after 2 warm-up frames; then the
 // ratio of the same procedural cloud at 512^3 and 128^3 voxels with delta tracking (null scattering: the cost
 // should stay nearly flat) and with regular tracking (a voxel DDA: the cost should grow with resolution).
+// With --levers it instead measures the path tracer's speed levers side by side on the named scenes (default:
+// the benchmark scenes of bench/cycles and the cloud): each variant's ms per frame, the per-pixel variance of one
+// frame's estimate (from the frames themselves) and the efficiency 1 / (variance x time), interleaved over
+// --repeats rounds so that machine noise hits every variant alike.
 // Not run by CI. Usage: ghost-bench-pathtracer [--frames N] [--res WxH] [--spp N] [--only NAME]
+//                       ghost-bench-pathtracer --levers [--frames N] [--res WxH] [--repeats N] [--variants 0,2]
+//                                              [SCENE.json ...]
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -12,6 +18,8 @@
 #include <map>
 #include <string>
 #include <vector>
+
+#include <sys/resource.h>
 
 #include "PassLibrary.h"
 #include "core/Error.h"
@@ -24,13 +32,27 @@ namespace fs = std::filesystem;
 
 namespace {
 
+// CPU time of the whole process (every lavapipe thread), seconds: on a shared machine it moves far less than the
+// wall clock when other work takes the cores.
+double processCpuSeconds() {
+    rusage u{};
+    getrusage(RUSAGE_SELF, &u);
+    return double(u.ru_utime.tv_sec + u.ru_stime.tv_sec) + 1e-6 * double(u.ru_utime.tv_usec + u.ru_stime.tv_usec);
+}
+
 struct Result {
     double msPerFrame = 0, pathsPerSecond = 0, collisionsPerPath = 0;
+    double cpuMsPerFrame = 0;  // process CPU time per frame
+    // With `sampleVariance`: the mean over pixels of the variance of one frame's luminance estimate, and the image
+    // mean of the luminance.
+    double variance = 0, mean = 0;
 };
 
 Result benchScene(const gpu::DevicePtr& device, const fs::path& file, uint32_t w, uint32_t h, uint32_t spp, int frames,
-                  const std::string& tracking = "delta") {
+                  const std::string& tracking = "delta", const Properties& extra = {}, bool sampleVariance = false,
+                  uint32_t majorantBrick = 8) {
     SceneLoadOptions lo;
+    lo.volume.majorantBrickSize = majorantBrick;
     lo.volume.waitForFrames = true;
     lo.volume.maxGridBytes = device->info().maxStorageBufferRange;
     auto scene = Scene::load(file, lo);
@@ -40,6 +62,7 @@ Result benchScene(const gpu::DevicePtr& device, const fs::path& file, uint32_t w
     Properties p;
     p.set("spp", spp);
     p.set("tracking", tracking);
+    for (const auto& [k, v] : extra.json().items()) p.set(k, v);
     g.addPass("PT", "PathTracer", p);
     g.markOutput("PT.color");
     graph::GraphRunner runner(device, g);
@@ -53,15 +76,93 @@ Result benchScene(const gpu::DevicePtr& device, const fs::path& file, uint32_t w
     runner.finish();
     const double before = g.passInstance("PT")->metrics()["paths"];
     const auto t0 = std::chrono::steady_clock::now();
-    for (int f = 2; f < 2 + frames; ++f) frame(f);
+    const double cpu0 = processCpuSeconds();
+    std::vector<double> sum, sumSq;
+    if (sampleVariance) sum.assign(size_t(w) * h, 0.0), sumSq.assign(size_t(w) * h, 0.0);
+    for (int f = 2; f < 2 + frames; ++f) {
+        frame(f);
+        if (!sampleVariance) continue;
+        Image img = runner.readOutput("PT.color");  // waits for the frame: every variant pays it alike
+        for (size_t i = 0; i < sum.size(); ++i) {
+            const float* c = &img.rgba[4 * i];
+            const double y = 0.2126 * c[0] + 0.7152 * c[1] + 0.0722 * c[2];
+            sum[i] += y, sumSq[i] += y * y;
+        }
+    }
     runner.finish();
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    const double cpuSeconds = processCpuSeconds() - cpu0;
     auto m = g.passInstance("PT")->metrics();
     Result r;
     r.msPerFrame = 1000.0 * seconds / frames;
+    r.cpuMsPerFrame = 1000.0 * cpuSeconds / frames;
     r.pathsPerSecond = (m["paths"] - before) / seconds;
     r.collisionsPerPath = m["collisionsPerPath"];
+    if (sampleVariance && frames > 1) {
+        double var = 0, mean = 0;
+        for (size_t i = 0; i < sum.size(); ++i) {
+            const double mu = sum[i] / frames;
+            var += (sumSq[i] - frames * mu * mu) / (frames - 1);
+            mean += mu;
+        }
+        r.variance = var / double(sum.size()), r.mean = mean / double(sum.size());
+    }
     return r;
+}
+
+// The levers, side by side: each a set of PathTracer properties; rounds interleave them.
+int benchLevers(const gpu::DevicePtr& device, std::vector<fs::path> files, uint32_t w, uint32_t h, int frames,
+                int repeats, const std::vector<int>& variants) {
+    struct Lever {
+        std::string name;
+        std::string lookup;
+        uint32_t majorantBrick = 8;  // voxels per majorant cell along each axis (the loader's default: 8)
+    };
+    const std::vector<Lever> all = {{"trilinear (8 fetches), majorant 8^3", "trilinear", 8},
+                                    {"stochastic (1 fetch), majorant 8^3", "stochastic", 8},
+                                    {"stochastic, majorant 4^3", "stochastic", 4},
+                                    {"stochastic, majorant 2^3", "stochastic", 2},
+                                    {"stochastic, majorant 16^3", "stochastic", 16}};
+    std::vector<Lever> levers;
+    for (size_t i = 0; i < all.size(); ++i)
+        if (variants.empty() || std::find(variants.begin(), variants.end(), int(i)) != variants.end()) levers.push_back(all[i]);
+    if (levers.empty()) {
+        std::fprintf(stderr, "ghost-bench-pathtracer: --variants: expected indices in [0, %zu)\n", all.size());
+        return 2;
+    }
+    if (files.empty()) {
+        const fs::path src(GHOST_SOURCE_DIR);
+        for (const char* f : {"bench/cycles/scenes/dragon_sky.json", "bench/cycles/scenes/cloud_sky.json", "scenes/cloud.json"})
+            if (fs::exists(src / f)) files.push_back(src / f);
+    }
+    std::printf("levers: %d frames of 1 path per pixel per variant, %d interleaved rounds; variance = mean over pixels "
+                "of one frame's luminance variance; efficiency = 1 / (variance x CPU ms per frame: the process's CPU time, every "
+                "lavapipe thread, which other load on the machine moves far less than the wall clock), relative to the first\n\n",
+                frames, repeats);
+    std::printf("| scene | variant | ms/frame | CPU ms/frame | collisions/path | image mean | variance | efficiency |\n"
+                "|---|---|---|---|---|---|---|---|\n");
+    for (const fs::path& f : files) {
+        std::vector<Result> sums(levers.size());
+        for (int r = 0; r < repeats; ++r)
+            for (size_t l = 0; l < levers.size(); ++l) {
+                Properties props;
+                props.set("lookup", levers[l].lookup);
+                Result x = benchScene(device, f, w, h, 1, frames, "delta", props, true, levers[l].majorantBrick);
+                sums[l].msPerFrame += x.msPerFrame / repeats, sums[l].pathsPerSecond += x.pathsPerSecond / repeats;
+                sums[l].cpuMsPerFrame += x.cpuMsPerFrame / repeats;
+                sums[l].collisionsPerPath += x.collisionsPerPath / repeats, sums[l].variance += x.variance / repeats;
+                sums[l].mean += x.mean / repeats;
+            }
+        const double e0 = 1.0 / (sums[0].variance * sums[0].cpuMsPerFrame);
+        for (size_t l = 0; l < levers.size(); ++l) {
+            const Result& x = sums[l];
+            std::printf("| %s | %s | %.1f | %.1f | %.1f | %.5f | %.4g | %.2fx |\n", f.stem().string().c_str(),
+                        levers[l].name.c_str(), x.msPerFrame, x.cpuMsPerFrame, x.collisionsPerPath, x.mean,
+                        x.variance, 1.0 / (x.variance * x.cpuMsPerFrame) / e0);
+        }
+        std::fflush(stdout);
+    }
+    return 0;
 }
 
 }  // namespace
@@ -70,6 +171,10 @@ int main(int argc, char** argv) {
     int frames = 8;
     uint32_t w = 256, h = 256, spp = 1;
     std::string only;
+    bool levers = false;
+    int repeats = 2;
+    std::vector<fs::path> leverScenes;
+    std::vector<int> variants;
     for (int i = 1; i < argc; ++i) {
         std::string a = argv[i];
         auto next = [&]() -> std::string {
@@ -79,7 +184,18 @@ int main(int argc, char** argv) {
             }
             return argv[++i];
         };
-        if (a == "--frames") frames = std::atoi(next().c_str());
+        if (a == "--levers") levers = true;
+        else if (a == "--repeats") repeats = std::atoi(next().c_str());
+        else if (a == "--variants") {  // comma-separated indices into the lever list (default: all)
+            std::string v = next();
+            for (size_t p = 0; p < v.size();) {
+                size_t q = v.find(',', p);
+                variants.push_back(std::atoi(v.substr(p, q - p).c_str()));
+                p = q == std::string::npos ? v.size() : q + 1;
+            }
+        }
+        else if (a.size() > 5 && a.substr(a.size() - 5) == ".json") leverScenes.emplace_back(a);
+        else if (a == "--frames") frames = std::atoi(next().c_str());
         else if (a == "--spp") spp = uint32_t(std::atoi(next().c_str()));
         else if (a == "--only") only = next();
         else if (a == "--res") {
@@ -89,17 +205,22 @@ int main(int argc, char** argv) {
                 return 2;
             }
         } else {
-            std::fprintf(stderr, "usage: ghost-bench-pathtracer [--frames N] [--res WxH] [--spp N] [--only NAME]\n");
+            std::fprintf(stderr, "usage: ghost-bench-pathtracer [--frames N] [--res WxH] [--spp N] [--only NAME]\n"
+                                 "       ghost-bench-pathtracer --levers [--frames N] [--res WxH] [--repeats N] [--variants I,J] [SCENE.json ...]\n");
             return 2;
         }
     }
-    if (frames < 1 || spp < 1) {
-        std::fprintf(stderr, "ghost-bench-pathtracer: --frames and --spp must be positive\n");
+    if (frames < 1 || spp < 1 || repeats < 1 || (levers && frames < 2)) {
+        std::fprintf(stderr, "ghost-bench-pathtracer: --frames, --spp and --repeats must be positive (--levers: 2 frames or more)\n");
         return 2;
     }
     try {
         gpu::DevicePtr device = gpu::Device::create({});
         passes::registerBuiltinPasses();
+        if (levers) {
+            std::printf("device: %s; %ux%u\n", device->info().name.c_str(), w, h);
+            return benchLevers(device, leverScenes, w, h, frames, repeats, variants);
+        }
         std::printf("device: %s; %ux%u, %u path(s) per pixel per frame, %d frames after 2 warm-up frames\n\n",
                     device->info().name.c_str(), w, h, spp, frames);
         std::printf("| scene | ms/frame | Mpaths/s | tentative collisions/path |\n|---|---|---|---|\n");

@@ -9,6 +9,7 @@
 #include "rng.glsl"
 
 const uint kCameraStream = 0xfffffff0u;  // the sub-pixel position of the camera ray
+const uint kLookupStream = 0xfffffff1u;  // the PathTracer's stochastic density lookups (volume/Volume.glsl)
 
 // Salts: each pass that draws paths mixes its own constant into its streams, so two passes of one graph never draw
 // correlated numbers. 0 is the PathTracer's (its images are what the reference renders hold).
@@ -23,6 +24,9 @@ Rng pathStream(uvec2 pixel, uint frame, uint sampleIndex, uint seed) {
     return pathStreamSalted(pixel, frame, sampleIndex, seed, kSaltPathTracer);
 }
 Rng cameraStream(Rng path) { return rngSegment(path, kCameraStream); }
+// Stochastic density lookups, one draw each, for the whole path: they choose among voxels, never a decision of
+// the path itself, so no other stream's draws depend on how many lookups a walk made.
+Rng lookupStream(Rng path) { return rngSegment(path, kLookupStream); }
 // Tentative collisions of segment s: two draws each (tau, event).
 Rng segmentStream(Rng path, uint s) { return rngSegment(path, 3u * s); }
 // The vertex ending segment s: light index, light point (2), direction (2, or 3 for a BSDF), roulette.

@@ -40,6 +40,13 @@ uint rngNextUint(inout Rng r) {
     return v;
 }
 
+// Three independent 32-bit words from one hash (one draw of the stream).
+uvec3 rngNextUint3(inout Rng r) {
+    uvec3 v = pcg4d(uvec4(r.key.xyz, r.key.w ^ r.counter)).xyz;
+    r.counter++;
+    return v;
+}
+
 // Uniform in [0, 1): the top 24 bits.
 float rngNext(inout Rng r) { return float(rngNextUint(r) >> 8u) * (1.0 / 16777216.0); }
 vec2 rngNext2(inout Rng r) {

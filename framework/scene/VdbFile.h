@@ -38,7 +38,7 @@ struct VdbLoadOptions {
     uint64_t maxGridBytes = uint64_t(128) << 20;
     // Grid to build the majorant from ("" = none) and its brick size in voxels.
     std::string majorantGrid;
-    uint32_t majorantBrickSize = 8;
+    uint32_t majorantBrickSize = 4;
     // Prefixes error messages ("scene 'x': volume 'cloud'"); the file and grid are always named after it.
     std::string context;
 };

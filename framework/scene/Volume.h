@@ -36,7 +36,7 @@ struct VolumeFrame {
 
 struct VolumeLoadOptions {
     uint64_t maxGridBytes = uint64_t(128) << 20;  // the device's maxStorageBufferRange
-    uint32_t majorantBrickSize = 8;
+    uint32_t majorantBrickSize = 4;  // voxels per majorant cell and axis (ghost-bench-pathtracer --levers: 4 beat 8 and 16)
     int prefetchFrames = 3;     // sequences: frames loaded ahead of the current one
     bool waitForFrames = false; // sequences: block in update() until the exact frame is ready (offline renders)
 };

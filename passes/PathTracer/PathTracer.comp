@@ -37,6 +37,9 @@ void main() {
     PathParams params = pathParams(pc.maxBounces, pc.misMode, pc.regular != 0u, true);
     PathCounters counters = PathCounters(0u, 0u);
     Rng path = pathStreamSalted(p, pc.frame, pc.sampleIndex, pc.seed, kSaltPathTracer);
+#ifdef GHOST_STOCHASTIC_LOOKUP
+    gLookupRng = lookupStream(path);
+#endif
     traceNullScatteringPath(path, pathCameraRay(path, p, pc.size), params, counters);
     vec3 L = gL;
     // Never let NaN or Inf reach an accumulation buffer: drop the path and count it.

@@ -13,6 +13,8 @@ const char* kColor = "color";
 const char* kSpp = "spp";
 const char* kTracking = "tracking";
 const std::vector<std::string> kTrackings = {"delta", "regular"};
+const char* kLookup = "lookup";
+const std::vector<std::string> kLookups = {"stochastic", "trilinear"};
 // Stats words (PathTracer.comp): discarded, violations, paths, collisions (2 words), then one per cut reason.
 constexpr uint32_t kStatsCount = 5 + kCutReasons;
 constexpr uint32_t kMaxSpp = 4096;
@@ -23,8 +25,20 @@ PathTracer::PathTracer(gpu::DevicePtr device, const Properties& props)
     mProperties.add(kSpp, mSpp, "paths per pixel per frame").range(1, kMaxSpp).slider(1, 64);
     mPath.declare(mProperties, &mScene);
     mProperties.add(kTracking, mTracking, kTrackings, "delta: null scattering; regular: the Baseline's voxel DDA");
+    mProperties.add(kLookup, mLookup, kLookups,
+                    "density at tentative collisions: stochastic: one voxel drawn with the trilinear weights "
+                    "(unbiased, 1 fetch); trilinear: the weighted 8 voxels (8 fetches)");
     mProperties.read(props);
-    mKernel = createKernel("PathTracer.comp");
+}
+
+// The kernel for the current lookup (GHOST_STOCHASTIC_LOOKUP: shaders/volume/Tracking.glsl), built when the plan is
+// compiled (with the graph's other kernels) and again whenever the property changed.
+void PathTracer::buildKernel() {
+    if (mKernel && mKernelLookup == mLookup) return;
+    std::vector<gpu::ShaderDefine> defines;
+    if (mLookup == "stochastic") defines.push_back({"GHOST_STOCHASTIC_LOOKUP", ""});
+    mKernel = createKernel("PathTracer.comp", std::move(defines));
+    mKernelLookup = mLookup;
 }
 
 graph::RenderPassReflection PathTracer::reflect(const graph::CompileData&) const {
@@ -33,7 +47,10 @@ graph::RenderPassReflection PathTracer::reflect(const graph::CompileData&) const
     return r;
 }
 
-void PathTracer::compile(const graph::CompileData&) { mResetStats = true; }
+void PathTracer::compile(const graph::CompileData&) {
+    mResetStats = true;
+    buildKernel();
+}
 
 uint32_t PathTracer::maxBounces() const { return mPath.maxBouncesFor(mScene); }
 
@@ -46,6 +63,7 @@ void PathTracer::execute(graph::RenderContext& ctx, const graph::RenderData& dat
         ctx.cmd->fillBuffer(*mStats.buffer(), 0);
         mResetStats = false;
     }
+    buildKernel();
     // One path per pixel per dispatch (see PathTracer.comp: lavapipe's loop limit).
     for (uint32_t s = 0; s < mSpp; ++s) {
         gpu::ShaderVars vars(mKernel);

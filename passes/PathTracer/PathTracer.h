@@ -18,6 +18,13 @@
 //             tracking   (string, "delta")  delta: delta tracking, ratio-tracked shadow rays (null scattering);
 //                                            regular: the Baseline's voxel DDA over the nearest-lookup density
 //                                            (exact optical depths; cost grows with resolution), for comparison
+//             lookup     (string, "stochastic") density at delta / ratio tracking's tentative collisions:
+//                                            stochastic: one of the 8 voxels around the point, drawn with its
+//                                            trilinear weight from a stream of its own (1 NanoVDB fetch; an
+//                                            unbiased estimate of the trilinear density in [0, mu_bar], which is
+//                                            all delta and ratio tracking need); trilinear: the weighted 8
+//                                            (8 fetches). Emission and temperature stay trilinear (the blackbody
+//                                            is not linear in temperature).
 // Random streams: hash(pixel, frame, path, segment, RenderContext::seed) with the plan's frame index.
 // Metrics: discardedPaths (non-finite, dropped), majorantViolations (sigma_t > mu_bar seen), paths,
 //          collisionsPerPath, truncatedPaths and per reason cutMajorantWalk, cutTentativeCollisions,
@@ -59,11 +66,14 @@ private:
     uint32_t mSpp = 1;
     PathSettings mPath;  // maxBounces, mis
     std::string mTracking = "delta";
+    std::string mLookup = "stochastic";
+    std::string mKernelLookup;  // the lookup mKernel was built for
     Scene* mScene = nullptr;
     bool mResetStats = true;
     gpu::ComputePipelinePtr mKernel;
     gpu::GpuReadback<uint32_t> mStats;  // PathTracer.comp's counters
     static Stats statsOf(const std::vector<uint32_t>& words);
+    void buildKernel();
 };
 
 }  // namespace ghost::passes

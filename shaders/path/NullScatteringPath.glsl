@@ -322,7 +322,8 @@ bool pathReconnectSegment(inout PathState s, inout Ray ray, Rng path, uint segme
         Rng er = srng;
         rngSkipTo(er, 2u * n + 1u);
         float e = rngNext(er);
-        float sigma_t = trackSigmaT(vol, X);
+        DensityLookup density = densityLookup(vol);
+        float sigma_t = trackSigmaT(density, X);
         vec3 albedo = vol.params.albedo, sigma_a = (1.0 - albedo) * sigma_t, sigma_s = albedo * sigma_t;
         float pAbsorb = (sigma_a.x + sigma_a.y + sigma_a.z) / (3.0 * mu_bar);
         float pScatter = (sigma_s.x + sigma_s.y + sigma_s.z) / (3.0 * mu_bar);

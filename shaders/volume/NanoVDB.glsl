@@ -83,4 +83,13 @@ float nanoSampleTrilinear(inout NanoAccessor a, vec3 indexPos) {
     return c0 * (1.0 - f.z) + c1 * f.z;
 }
 
+// Stochastic trilinear: one of the 8 voxel centres around the position, corner (dx, dy, dz) drawn with its
+// trilinear weight (per axis: the upper voxel with probability f, from the 24-bit uniforms of `r`), so the
+// expected value is exactly nanoSampleTrilinear's and every value lies within the 8 (below any majorant of them).
+float nanoSampleStochastic(inout NanoAccessor a, vec3 indexPos, uvec3 r) {
+    vec3 base = floor(indexPos);
+    vec3 u = vec3(r >> 8u) * (1.0 / 16777216.0);
+    return nanoValue(a, ivec3(base) + ivec3(lessThan(u, indexPos - base)));
+}
+
 #endif

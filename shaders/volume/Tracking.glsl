@@ -23,8 +23,8 @@ const uint kTrackAbsorbed = 1u;
 const uint kTrackScattered = 2u;
 const uint kTrackNull = 3u;       // (one tentative collision) a null collision: the walk goes on
 
-// The medium at a tentative collision: sigma_t and the RGB albedo.
-float trackSigmaT(SceneVolume vol, vec3 x) { return volumeSigmaT(vol, x); }
+// sigma_t at a tentative collision, through the walk's lookup site (volume/Volume.glsl).
+float trackSigmaT(inout DensityLookup l, vec3 x) { return densityLookupSigmaT(l, x); }
 
 // P_null = sigma_n / mu_bar = 1 - sigma_t / mu_bar at a tentative collision, kept above 1e-7 so that the light
 // strategy's ratio mu_bar / sigma_n stays finite (the same clamp everywhere a null probability is formed).
@@ -37,6 +37,7 @@ struct DeltaTracker {
     MajorantDDA it;
     Ray ray;
     SceneVolume vol;
+    DensityLookup density;
     bool emissive;
     uint collisions;          // tentative collisions so far
 };
@@ -55,6 +56,7 @@ struct TentativeCollision {
 DeltaTracker deltaTrackBegin(uint v, Ray ray) {
     DeltaTracker d;
     d.vol = sceneVolume(v);
+    d.density = densityLookup(d.vol);
     d.ray = ray;
     d.emissive = (d.vol.params.flags & (kVolumeHasEmission | kVolumeHasTemperature)) != 0u;
     d.it = majorantDDABegin(v, ray);
@@ -72,7 +74,7 @@ bool deltaTrackNext(inout DeltaTracker d, inout Rng rng, out TentativeCollision 
     if (!majorantAdvance(d.it, tau, c.t, c.mu_bar)) return false;
     d.collisions++;
     c.x = d.ray.o + c.t * d.ray.d;
-    c.sigma_t = trackSigmaT(d.vol, c.x);
+    c.sigma_t = trackSigmaT(d.density, c.x);
     c.violation = c.sigma_t > c.mu_bar * 1.0001;
     vec3 albedo = d.vol.params.albedo;
     vec3 sigma_a = (1.0 - albedo) * c.sigma_t, sigma_s = albedo * c.sigma_t;
@@ -163,7 +165,7 @@ struct RatioTrackResult {
 RatioTrackResult ratioTrack(uint v, Ray ray, inout Rng rng) {
     RatioTrackResult r;
     r.T = 1.0, r.P_null = 1.0, r.collisions = 0u;
-    SceneVolume vol = sceneVolume(v);
+    DensityLookup density = densityLookup(sceneVolume(v));
     MajorantDDA it = majorantDDABegin(v, ray);
     // One exit at the end (no return inside the loop: keeps the inlined code simple for every compiler).
     bool done = false;
@@ -175,7 +177,7 @@ RatioTrackResult ratioTrack(uint v, Ray ray, inout Rng rng) {
             break;
         }
         r.collisions++;
-        float sigma_t = trackSigmaT(vol, ray.o + t * ray.d);
+        float sigma_t = trackSigmaT(density, ray.o + t * ray.d);
         float P_n = max(1.0 - sigma_t / mu_bar, 0.0);
         r.T *= P_n;
         r.P_null *= P_n;
@@ -189,14 +191,14 @@ RatioTrackResult ratioTrack(uint v, Ray ray, inout Rng rng) {
 
 // Ratio tracking without roulette (tests and references): the product alone.
 float ratioTrackTransmittance(uint v, Ray ray, inout Rng rng) {
-    SceneVolume vol = sceneVolume(v);
+    DensityLookup density = densityLookup(sceneVolume(v));
     MajorantDDA it = majorantDDABegin(v, ray);
     float T = 1.0;
     uint i = 0u;
     for (; i < kMaxTentativeCollisions; ++i) {
         float tau = -log(1.0 - rngNext(rng)), t, mu_bar;
         if (!majorantAdvance(it, tau, t, mu_bar) || !(T > 0.0)) return T;
-        T *= max(1.0 - trackSigmaT(vol, ray.o + t * ray.d) / mu_bar, 0.0);
+        T *= max(1.0 - trackSigmaT(density, ray.o + t * ray.d) / mu_bar, 0.0);
     }
     noteLoopCut(i, kMaxTentativeCollisions, kCutTentative);
     return T;
@@ -252,7 +254,7 @@ ForcedNullResult forcedNullTrack(uint v, Ray ray, inout DepthSequence seq) {
     ForcedNullResult r;
     r.nulls = 0u, r.P_null = 1.0, r.logP_null = 0.0, r.tauToEnd = 0.0, r.tauPastEnd = 0.0, r.crossing = seq.next;
     r.mu_bar = majorantAt(v, ray.o + ray.tMax * ray.d);
-    SceneVolume vol = sceneVolume(v);
+    DensityLookup density = densityLookup(sceneVolume(v));
     MajorantDDA it = majorantDDABegin(v, ray);
     uint i = 0u;
     for (; i < kMaxTentativeCollisions; ++i) {
@@ -264,7 +266,7 @@ ForcedNullResult forcedNullTrack(uint v, Ray ray, inout DepthSequence seq) {
             return r;
         }
         r.nulls++;
-        float P_n = nullProbability(trackSigmaT(vol, ray.o + t * ray.d), mu_bar);
+        float P_n = nullProbability(trackSigmaT(density, ray.o + t * ray.d), mu_bar);
         r.P_null *= P_n;
         r.logP_null += log(P_n);
     }

@@ -7,6 +7,7 @@
 
 #include "math.glsl"
 #include "ray.glsl"
+#include "rng.glsl"
 #include "volume/NanoVDB.glsl"
 
 SceneVolume sceneVolume(uint v) { return gSceneVolumes.volumes[v]; }
@@ -31,6 +32,40 @@ float volumeDensity(SceneVolume vol, vec3 worldPos, bool trilinear) {
 
 // Extinction per world unit (trilinear density).
 float volumeSigmaT(SceneVolume vol, vec3 worldPos) { return vol.params.densityScale * volumeDensity(vol, worldPos, true); }
+
+// A density lookup site kept across the lookups of one walk: its NanoVDB read accessor remembers the last leaf and
+// internal nodes, so the next tentative collision in the same leaf (8^3 voxels) or node skips the descent from the
+// root. Only a cache: every lookup returns what volumeSigmaT would.
+struct DensityLookup {
+    SceneVolume vol;
+    NanoAccessor acc;
+};
+
+DensityLookup densityLookup(SceneVolume vol) {
+    DensityLookup l;
+    l.vol = vol;
+    l.acc = nanoAccessor(vol.densityGrid == kNoGrid ? 0u : vol.densityGrid);
+    return l;
+}
+
+// With GHOST_STOCHASTIC_LOOKUP (the PathTracer's `lookup: stochastic`) a lookup reads one voxel drawn with its
+// trilinear weight from gLookupRng, which the kernel sets (pathStreams.glsl lookupStream): an unbiased estimate of
+// the trilinear sigma_t, bounded by the voxels' maximum. Delta and ratio tracking stay unbiased with it (their
+// estimators are linear in sigma_t at each tentative collision, and the draw is independent of everything else).
+// Kernels that replay paths (ReSTIR) must not define it: their shifts re-evaluate densities deterministically.
+#ifdef GHOST_STOCHASTIC_LOOKUP
+Rng gLookupRng;
+#endif
+
+float densityLookupSigmaT(inout DensityLookup l, vec3 worldPos) {
+    if (l.vol.densityGrid == kNoGrid) return 0.0;
+    vec3 p = volumeWorldToIndex(l.vol, worldPos);
+#ifdef GHOST_STOCHASTIC_LOOKUP
+    return l.vol.params.densityScale * nanoSampleStochastic(l.acc, p, rngNextUint3(gLookupRng));
+#else
+    return l.vol.params.densityScale * nanoSampleTrilinear(l.acc, p);
+#endif
+}
 
 // Blackbody radiance from the scene's table (framework/scene/Blackbody.h), linear between entries, clamped.
 vec3 blackbodyRadiance(float kelvin) {

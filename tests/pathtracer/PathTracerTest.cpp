@@ -160,43 +160,52 @@ TEST_F(PathTracerTest, DeltaAndRatioTrackingMatchTheTransmittance) {
         expected.push_back(integrateRay(*scene, ray, 4096).T);
         expectedNearest.push_back(integrateRay(*scene, ray, 8192, true).T);
     }
-    auto kernel = gpu::ComputePipeline::create(
-        device, {fs::path(GHOST_SOURCE_DIR) / "tests/pathtracer/kernels/Transmittance.comp", {}, {}, true}, "Transmittance");
     auto in = device->createBuffer({rays.size() * sizeof(V4), gpu::MemoryType::DeviceLocal, "rays"});
     device->upload(*in, rays.data(), rays.size() * sizeof(V4));
-    // Batches of 64 streams per dispatch: lavapipe ends a top-level loop after 65535 nested iterations.
-    std::vector<V4> est(count, V4{0, 0, 0, 0});
-    const uint32_t batch = 64;
-    for (uint32_t b = 0; b < samples / batch; ++b) {
-        auto out = device->createBuffer({count * sizeof(V4), gpu::MemoryType::DeviceLocal, "estimates"});
-        gpu::ShaderVars vars(kernel);
-        scene->gpu()->bind(vars);
-        vars["Rays"] = in;
-        vars["Out"] = out;
-        vars["pc"]["count"] = count;
-        vars["pc"]["samples"] = batch;
-        vars["pc"]["seed"] = 3u + b;
-        auto cmd = device->createCommandList("transmittance");
-        cmd->dispatchThreads(vars, count);
-        device->submitAndWait(*cmd);
-        std::vector<uint8_t> bytes = device->readback(*out);
-        std::vector<V4> part(count);
-        std::memcpy(part.data(), bytes.data(), count * sizeof(V4));
-        for (uint32_t i = 0; i < count; ++i)
-            for (int e = 0; e < 4; ++e) (&est[i].x)[e] += (&part[i].x)[e] / float(samples / batch);
+    // The trackers with the trilinear lookup, then with the PathTracer's stochastic one (one voxel drawn with its
+    // trilinear weight per lookup, lookup: stochastic): both must be unbiased for the trilinear medium.
+    for (bool stochastic : {false, true}) {
+        SCOPED_TRACE(stochastic ? "stochastic lookup" : "trilinear lookup");
+        std::vector<gpu::ShaderDefine> defines;
+        if (stochastic) defines.push_back({"GHOST_STOCHASTIC_LOOKUP", ""});
+        auto kernel = gpu::ComputePipeline::create(
+            device, {fs::path(GHOST_SOURCE_DIR) / "tests/pathtracer/kernels/Transmittance.comp", defines, {}, true},
+            stochastic ? "Transmittance (stochastic lookup)" : "Transmittance");
+        // Batches of 64 streams per dispatch: lavapipe ends a top-level loop after 65535 nested iterations.
+        std::vector<V4> est(count, V4{0, 0, 0, 0});
+        const uint32_t batch = 64;
+        for (uint32_t b = 0; b < samples / batch; ++b) {
+            auto out = device->createBuffer({count * sizeof(V4), gpu::MemoryType::DeviceLocal, "estimates"});
+            gpu::ShaderVars vars(kernel);
+            scene->gpu()->bind(vars);
+            vars["Rays"] = in;
+            vars["Out"] = out;
+            vars["pc"]["count"] = count;
+            vars["pc"]["samples"] = batch;
+            vars["pc"]["seed"] = 3u + b;
+            auto cmd = device->createCommandList("transmittance");
+            cmd->dispatchThreads(vars, count);
+            device->submitAndWait(*cmd);
+            std::vector<uint8_t> bytes = device->readback(*out);
+            std::vector<V4> part(count);
+            std::memcpy(part.data(), bytes.data(), count * sizeof(V4));
+            for (uint32_t i = 0; i < count; ++i)
+                for (int e = 0; e < 4; ++e) (&est[i].x)[e] += (&part[i].x)[e] / float(samples / batch);
+        }
+        const char* names[3] = {"delta tracking", "ratio tracking with roulette", "ratio tracking"};
+        for (int e = 0; e < 3; ++e) {
+            std::vector<double> d;
+            for (uint32_t i = 0; i < count; ++i) d.push_back(double((&est[i].x)[e]) - expected[i]);
+            expectZeroMean(d, 1e-3, std::string(names[e]) + (stochastic ? ", stochastic lookup" : ""));
+        }
+        if (stochastic) continue;  // regular tracking reads the nearest voxel either way
+        // Regular tracking is deterministic: the voxel DDA's exp(-sum sigma_t dt) equals the CPU integral of the
+        // nearest-voxel density per ray (tolerance 3e-3: the CPU midpoint rule over step discontinuities).
+        double worst = 0;
+        for (uint32_t i = 0; i < count; ++i) worst = std::max(worst, std::abs(double(est[i].w) - expectedNearest[i]));
+        EXPECT_LT(worst, 3e-3) << "regular tracking transmittance vs the nearest-voxel integral";
+        std::printf("[ stats    ] regular tracking: largest |T - integral| over %u rays %.2e\n", count, worst);
     }
-    const char* names[3] = {"delta tracking", "ratio tracking with roulette", "ratio tracking"};
-    for (int e = 0; e < 3; ++e) {
-        std::vector<double> d;
-        for (uint32_t i = 0; i < count; ++i) d.push_back(double((&est[i].x)[e]) - expected[i]);
-        expectZeroMean(d, 1e-3, names[e]);
-    }
-    // Regular tracking is deterministic: the voxel DDA's exp(-sum sigma_t dt) equals the CPU integral of the
-    // nearest-voxel density per ray (tolerance 3e-3: the CPU midpoint rule over step discontinuities).
-    double worst = 0;
-    for (uint32_t i = 0; i < count; ++i) worst = std::max(worst, std::abs(double(est[i].w) - expectedNearest[i]));
-    EXPECT_LT(worst, 3e-3) << "regular tracking transmittance vs the nearest-voxel integral";
-    std::printf("[ stats    ] regular tracking: largest |T - integral| over %u rays %.2e\n", count, worst);
 }
 
 // (c) An optically thin (tau about 0.04) absorbing, emitting box on black: the emitted radiance is

@@ -231,3 +231,65 @@ TEST_F(TrackingTest, EmissiveBlobMatchesItsCpuTwin) {
 TEST_F(TrackingTest, DefaultFogMatchesItsCpuTwin) {
     checkTrackingTwins(fs::path(GHOST_SOURCE_DIR) / "scenes/default.json", 2048, 12);
 }
+
+// The PathTracer's stochastic lookup (lookup: stochastic; GHOST_STOCHASTIC_LOOKUP) on a grid of independent
+// per-voxel noise, where the 8 voxels around a point differ strongly: at 256 random points (some in the background
+// outside the active voxels), 1024 draws each. Every draw must lie within the 8 voxels' range (so below any majorant
+// of them), and the draws' mean must be the trilinear value: |mean - trilinear| < 5 standard errors at every point
+// (a false failure about 256 x 5.7e-7 = 1.5e-4 of the time for normal means) and the z-scores' sum over the points
+// below 4 sqrt(256). Choosing a corner with the wrong weights (say 1 - f) would be hundreds of errors off here.
+TEST_F(TrackingTest, StochasticLookupIsUnbiasedAndBounded) {
+    const fs::path vdb = writeVdb("lookup_noise.vdb", {"density"}, 16, [](const std::string&, int i, int j, int k) {
+        uint32_t h = uint32_t(i) * 73856093u ^ uint32_t(j) * 19349663u ^ uint32_t(k) * 83492791u;
+        h ^= h >> 13, h *= 0x5bd1e995u, h ^= h >> 15;
+        return float(h & 0xffffu) / 65535.f;
+    });
+    const std::string kBox = R"("transform": {"scale": 0.0625, "translate": [-0.46875, -0.46875, -0.46875]})";
+    auto scene = loadGpuScene(writeScene("lookup_noise.json", "{\"volumes\": [{\"name\": \"noise\", \"file\": \"" + vdb.string() +
+                                                                  "\", " + kBox + ", \"densityScale\": 3.0}]}\n"),
+                              16, 16);
+    const uint32_t count = 256, draws = 1024, stride = 8;
+    std::mt19937 rng(21);
+    std::uniform_real_distribution<float> u(-0.55f, 0.55f);  // the box is about [-0.5, 0.5]^3: some points outside
+    std::vector<Vec4f> points;
+    for (uint32_t i = 0; i < count; ++i) points.push_back({u(rng), u(rng), u(rng), 0.f});
+    auto kernel = gpu::ComputePipeline::create(
+        gpuDevice(), {fs::path(GHOST_SOURCE_DIR) / "tests/pathtracer/kernels/StochasticLookup.comp", {}, {}, true}, "StochasticLookup");
+    auto in = gpuDevice()->createBuffer({points.size() * sizeof(Vec4f), gpu::MemoryType::DeviceLocal, "points"});
+    gpuDevice()->upload(*in, points.data(), points.size() * sizeof(Vec4f));
+    auto out = gpuDevice()->createBuffer({uint64_t(count) * stride * 4, gpu::MemoryType::DeviceLocal, "lookups"});
+    gpu::ShaderVars vars(kernel);
+    scene->gpu()->bind(vars);
+    vars["Points"] = in;
+    vars["Out"] = out;
+    vars["pc"]["count"] = count;
+    vars["pc"]["seed"] = 5u;
+    vars["pc"]["draws"] = draws;
+    auto cmd = gpuDevice()->createCommandList("stochastic lookup");
+    cmd->dispatchThreads(vars, count);
+    gpuDevice()->submitAndWait(*cmd);
+    std::vector<float> g(size_t(count) * stride);
+    std::memcpy(g.data(), gpuDevice()->readback(*out).data(), g.size() * 4);
+
+    double zSum = 0, zMax = 0;
+    int varying = 0, failures = 0;
+    for (uint32_t i = 0; i < count; ++i) {
+        const float* o = &g[size_t(i) * stride];
+        const double tri = o[0], mean = o[1], var = std::max(0.0, double(o[2]) - mean * mean);
+        EXPECT_GE(o[3], o[5] - 1e-6f) << "point " << i << ": a draw below the 8 voxels' smallest";
+        EXPECT_LE(o[4], o[6] + 1e-6f) << "point " << i << ": a draw above the 8 voxels' largest";
+        if (var <= 1e-12) {
+            EXPECT_NEAR(mean, tri, 1e-5 * (1.0 + tri)) << "point " << i << ": constant draws differ from trilinear";
+            continue;
+        }
+        ++varying;
+        const double z = (mean - tri) / std::sqrt(var / (draws - 1));
+        zSum += z, zMax = std::max(zMax, std::abs(z));
+        if (std::abs(z) >= 5.0 && ++failures < 5)
+            ADD_FAILURE() << "point " << i << ": mean of draws " << mean << " vs trilinear " << tri << " (z = " << z << ")";
+    }
+    std::printf("[ stats    ] stochastic lookup: %d of %u points vary, max |z| %.2f, z sum / sqrt(n) %.2f\n", varying, count,
+                zMax, varying ? zSum / std::sqrt(double(varying)) : 0.0);
+    EXPECT_GT(varying, int(count / 2)) << "the draws must actually differ at most points";
+    EXPECT_LT(std::abs(zSum), 4.0 * std::sqrt(double(std::max(varying, 1))));
+}

@@ -3,6 +3,8 @@
 // transmittance estimators from shaders/volume/Tracking.glsl (delta tracking (1 when the ray passes without a
 // real collision), ratio tracking with Russian roulette (ratioTrack) and without (ratioTrackTransmittance)), and
 // regular tracking's exact transmittance of the nearest-lookup density (volume/RegularTracking.glsl).
+// Built with and without GHOST_STOCHASTIC_LOOKUP (the PathTracer's lookup: stochastic): with it, every density
+// lookup of the trackers draws one voxel from the sample's lookup stream.
 #include "pathStreams.glsl"
 #include "volume/RegularTracking.glsl"
 
@@ -22,6 +24,9 @@ void main() {
     for (uint s = 0u; s < pc.samples; ++s) {
         Rng path = pathStream(uvec2(i, 0u), 0u, s, pc.seed);
         Rng a = segmentStream(path, 0u), b = segmentStream(path, 1u), c = segmentStream(path, 2u);
+#ifdef GHOST_STOCHASTIC_LOOKUP
+        gLookupRng = lookupStream(path);
+#endif
         DeltaTrackResult d = deltaTrack(0u, r, a);
         RatioTrackResult rt = ratioTrack(0u, r, b);
         sum += vec4(d.event == kTrackEscaped ? 1.0 : 0.0, rt.T, ratioTrackTransmittance(0u, r, c), regular);
