@@ -1,0 +1,275 @@
+#!/usr/bin/env python3
+"""Cycles comparison benchmark (issue 13, goal 1): our PathTracer against Blender Cycles (CPU) on the same scene,
+cores, samples per pixel, bounces and resolution; prints both times, the ratio and the region means.
+
+Stdlib only on the host. Blender does the image work (blender_side.py: EXR reading, region means, the PNG).
+Set-up: bench/cycles/setup.sh installs Debian's blender. See bench/cycles/README.md for the conventions.
+"""
+
+import argparse
+import json
+import math
+import os
+import re
+import subprocess
+import sys
+import time
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+sys.path.insert(0, HERE)
+import convert  # noqa: E402
+
+REPO = os.path.dirname(os.path.dirname(HERE))
+DEFAULT_SCENES = ["dragon_sky", "cloud_sky"]
+
+
+def cycles_bounces(max_bounces):
+    """Cycles' bounce limit for our maxBounces (scattering vertices per path, each with next-event estimation).
+
+    Cycles counts bounces after the first hit: max_bounces = 0 is direct lighting only, one scattering vertex
+    (Blender manual, Light Paths), so B vertices are Cycles' B - 1. Measured (README): on the cloud at 8 vertices
+    Cycles 7 agrees and Cycles 8 is brighter.
+    """
+    return max_bounces - 1
+
+
+def scene_path(name):
+    if os.path.sep in name or name.endswith(".json"):
+        return os.path.abspath(name)
+    return os.path.join(HERE, "scenes", name + ".json")
+
+
+def run(cmd, log, env=None, what=""):
+    with open(log, "w") as f:
+        f.write("$ " + " ".join(cmd) + "\n")
+        f.flush()
+        p = subprocess.run(cmd, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True, env=env)
+        f.write(p.stdout)
+    if p.returncode != 0:
+        tail = "\n".join(p.stdout.splitlines()[-15:])
+        raise RuntimeError(f"{what} failed (exit {p.returncode}); log {log}:\n{tail}")
+    return p.stdout
+
+
+def blender_cmd(args, *script_args):
+    return [args.blender, "-b", "--factory-startup", "-noaudio", "-t", str(args.threads), "--python-exit-code", "1",
+            "--python", os.path.join(HERE, "blender_side.py"), "--", *script_args]
+
+
+def cycles_log_times(log, spp):
+    """Sampling time from Blender's status lines: 'Time:MM:SS.ss' of 'Sample 0/N' to that of 'Sample N/N'
+    (10 ms resolution), and Blender's own final 'Time' (the render as Blender reports it)."""
+    def secs(m, s, h="0"):
+        return int(h or 0) * 3600 + int(m) * 60 + float(s)
+    t = r"Time:\s*(?:(\d+):)?(\d+):(\d+\.\d+)"
+    start = re.search(t + r".*\| Sample 0/" + str(spp) + r"\b", log)
+    end = re.search(t + r".*\| Sample " + str(spp) + "/" + str(spp) + r"\b", log)
+    out = {}
+    if start and end:
+        out["sampling_s"] = secs(end.group(2), end.group(3), end.group(1)) - \
+            secs(start.group(2), start.group(3), start.group(1))
+        out["setup_s"] = secs(start.group(2), start.group(3), start.group(1))
+    final = re.findall(r"^ Time:\s*(?:(\d+):)?(\d+):(\d+\.\d+)", log, re.M)
+    if final:
+        h, m, s = final[-1]
+        out["blender_time_s"] = secs(m, s, h)
+    return out
+
+
+def run_cycles(args, job, out):
+    job = dict(job)
+    job.update({"spp": args.spp, "cycles_bounces": args.cycles_bounces if args.cycles_bounces is not None
+                else cycles_bounces(job["max_bounces"]), "step_rate": args.step_rate, "max_steps": args.max_steps,
+                "seed": args.seed, "threads": args.threads, "pixel_filter": "BOX", "filter_width": 1.0,
+                "save_blend": os.path.join(out, "scene.blend")})
+    job_file = os.path.join(out, "blender_job.json")
+    with open(job_file, "w") as f:
+        json.dump(job, f, indent=1)
+    exr, res_file = os.path.join(out, "cycles.exr"), os.path.join(out, "cycles_result.json")
+    t0 = time.perf_counter()
+    log = run(blender_cmd(args, "render", job_file, exr, res_file), os.path.join(out, "cycles.log"),
+              what="Blender/Cycles")
+    process_s = time.perf_counter() - t0
+    with open(res_file) as f:
+        r = json.load(f)
+    r["process_s"] = process_s
+    r.update(cycles_log_times(log, job["spp"]))
+    r["exr"] = exr
+    return r
+
+
+def run_ghost(args, scene_file, job, out):
+    """Warm-up run (kernel compile, cached on disk), then the timed run: spp as frames of spp_per_frame."""
+    w, h = job["resolution"]
+    per = min(args.spp, args.ghost_spp_per_frame)
+    if args.spp % per:
+        raise RuntimeError(f"--spp {args.spp} is not a multiple of --ghost-spp-per-frame {per}")
+    frames = args.spp // per
+    env = dict(os.environ)
+    env["LP_NUM_THREADS"] = str(args.threads)  # lavapipe's worker threads: the same cores as Cycles' -t
+    common = [args.ghost_render, "--graph", os.path.join(args.repo, "graphs", "null_scattering.json"),
+              "--scene", scene_file, "--res", f"{w}x{h}", "--seed", str(args.seed)]
+    warm = os.path.join(out, "ghost_warmup")
+    run(common + ["--frames", "1", "--spp", "1", "--out", warm], os.path.join(out, "ghost_warmup.log"), env,
+        "ghost-render (warm-up)")
+    gdir = os.path.join(out, "ghost")
+    profile = os.path.join(out, "ghost_profile.json")
+    t0 = time.perf_counter()
+    log = run(common + ["--frames", str(frames), "--spp", str(per), "--warmup", "0", "--out", gdir,
+                        "--profile", profile], os.path.join(out, "ghost.log"), env, "ghost-render")
+    process_s = time.perf_counter() - t0
+    with open(profile) as f:
+        prof = json.load(f)
+    keys = [k for k in prof["events"] if k.endswith("/PathTracer/gpu_time")]
+    if len(keys) != 1:
+        raise RuntimeError(f"profile {profile}: expected one PathTracer gpu_time event, found {keys}")
+    records = prof["events"][keys[0]]["records"]
+    if len(records) != frames:
+        raise RuntimeError(f"profile {profile}: {len(records)} PathTracer records for {frames} frames")
+    r = {"gpu_s": sum(records) / 1000.0, "frames": frames, "spp_per_frame": per, "process_s": process_s}
+    done = re.search(r"done: (\d+) frames in ([\d.]+) ms", log)
+    if done:
+        r["wall_s"] = float(done.group(2)) / 1000.0
+    metrics = dict((k, float(v)) for k, v in re.findall(r"^(\S+) = (\S+)$", log, re.M))
+    r["collisions_per_path"] = metrics.get("PathTracer.collisionsPerPath")
+    r["paths"] = metrics.get("PathTracer.paths")
+    r["truncated_paths"] = metrics.get("PathTracer.truncatedPaths")
+    r["discarded_paths"] = metrics.get("PathTracer.discardedPaths")
+    if r["paths"] != w * h * args.spp:
+        raise RuntimeError(f"ghost-render traced {r['paths']} paths, expected {w * h * args.spp}")
+    r["exr"] = os.path.join(gdir, "Accumulate.output.exr")
+    return r
+
+
+def compare(args, ghost_exr, cycles_exr, out):
+    res_file, png = os.path.join(out, "compare.json"), os.path.join(out, "ghost_cycles_diff.png")
+    run(blender_cmd(args, "compare", ghost_exr, cycles_exr, str(args.grid), png, res_file),
+        os.path.join(out, "compare.log"), what="Blender (image compare)")
+    with open(res_file) as f:
+        r = json.load(f)
+    r["png"] = png
+    return r
+
+
+def bench_scene(args, name):
+    scene_file = scene_path(name)
+    job = convert.convert(scene_file, args.shared, args.generated, args.res)
+    label = os.path.splitext(os.path.basename(scene_file))[0]
+    out = os.path.join(args.out, label)
+    os.makedirs(out, exist_ok=True)
+    w, h = job["resolution"]
+    print(f"[{label}] {w}x{h}, {args.spp} spp, {job['max_bounces']} bounces: Cycles ...", flush=True)
+    cy = run_cycles(args, job, out)
+    print(f"[{label}] Cycles sampling {cy.get('sampling_s', float('nan')):.2f} s; ghost-render ...", flush=True)
+    gh = run_ghost(args, scene_file, job, out)
+    print(f"[{label}] ghost PathTracer GPU {gh['gpu_s']:.2f} s; comparing ...", flush=True)
+    cmp = compare(args, gh["exr"], cy["exr"], out)
+    samples = w * h * args.spp
+    cycles_s = cy.get("sampling_s", cy["render_call_s"])
+    worst = max(cmp["regions"], key=lambda r: abs(r["rel"]))
+    mean_abs = sum(abs(r["rel"]) for r in cmp["regions"]) / len(cmp["regions"])
+    ok = abs(worst["rel"]) <= args.bound and abs(cmp["whole"]["rel"]) <= args.bound
+    return {"scene": label, "scene_file": scene_file, "resolution": [w, h], "spp": args.spp,
+            "max_bounces": job["max_bounces"], "cycles_bounces": cy["cycles_bounces"], "step_rate": args.step_rate,
+            "threads": args.threads, "ghost": gh, "cycles": cy, "compare": cmp,
+            "ghost_s": gh["gpu_s"], "cycles_s": cycles_s,
+            "ghost_samples_per_s": samples / gh["gpu_s"], "cycles_samples_per_s": samples / cycles_s,
+            "ratio": cycles_s / gh["gpu_s"], "region_mean_abs_rel": mean_abs, "worst_region": worst,
+            "whole_rel": cmp["whole"]["rel"], "pass": ok}
+
+
+def print_table(results, bound):
+    head = ("scene", "spp", "res", "bounces", "ghost s", "(wall)", "cycles s", "(call)", "ratio", "ghost S/s",
+            "cycles S/s", "coll/path", "whole", "mean|reg|", "worst reg", "agree")
+    rows = []
+    for r in results:
+        wr = r["worst_region"]
+        rows.append((r["scene"], str(r["spp"]), "%dx%d" % tuple(r["resolution"]),
+                     f"{r['max_bounces']} (C {r['cycles_bounces']})", f"{r['ghost_s']:.2f}",
+                     f"{r['ghost'].get('wall_s', float('nan')):.2f}", f"{r['cycles_s']:.2f}",
+                     f"{r['cycles']['render_call_s']:.2f}", f"{r['ratio']:.3f}",
+                     f"{r['ghost_samples_per_s']:.3g}", f"{r['cycles_samples_per_s']:.3g}",
+                     f"{r['ghost']['collisions_per_path']:.2f}", f"{100 * r['whole_rel']:+.2f}%",
+                     f"{100 * r['region_mean_abs_rel']:.2f}%",
+                     f"{100 * wr['rel']:+.2f}% (r{wr['row']}c{wr['col']})",
+                     "PASS" if r["pass"] else "FAIL"))
+    widths = [max(len(x) for x in col) for col in zip(head, *rows)]
+    line = lambda cells: "| " + " | ".join(c.ljust(wd) for c, wd in zip(cells, widths)) + " |"  # noqa: E731
+    print(line(head))
+    print("|" + "|".join("-" * (wd + 2) for wd in widths) + "|")
+    for row in rows:
+        print(line(row))
+    print(f"ghost s: sum of the PathTracer's GPU time over the rendering frames (profile), after a warm-up run; "
+          f"(wall): ghost-render's frame loop. cycles s: sampling, first 'Sample' status to render_post; (call): "
+          f"the whole bpy.ops.render.render (sync, BVH, volume load, sampling, EXR write). ratio = ghost samples/s "
+          f"over Cycles samples/s (>= 1: at or above Cycles). whole / regions: relative difference of mean "
+          f"luminance, ghost vs Cycles; agree: every region and the whole within {100 * bound:g}%.")
+
+
+def main(argv=None):
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("--scenes", default=",".join(DEFAULT_SCENES),
+                    help="comma-separated names in bench/cycles/scenes/ or scene file paths (default: %(default)s)")
+    ap.add_argument("--spp", type=int, default=1024, help="samples per pixel on both sides (default 1024)")
+    ap.add_argument("--res", help="WxH, overrides the scenes' render.resolution")
+    ap.add_argument("--threads", type=int, default=os.cpu_count(), help="CPU threads for both (default: all)")
+    ap.add_argument("--step-rate", type=float, default=1.0,
+                    help="Cycles volume step rate (step = voxel size times this; default 1.0)")
+    ap.add_argument("--max-steps", type=int, default=100000, help="Cycles volume_max_steps (default 100000)")
+    ap.add_argument("--seed", type=int, default=1)
+    ap.add_argument("--grid", type=int, default=4, help="regions per side for the region means (default 4)")
+    ap.add_argument("--bound", type=float, default=0.02, help="agreement bound on region means (default 0.02)")
+    ap.add_argument("--cycles-bounces", type=int, help="override Cycles' bounce limit (convention checks)")
+    ap.add_argument("--ghost-spp-per-frame", type=int, default=64,
+                    help="PathTracer spp per frame (frames = spp / this; default 64)")
+    ap.add_argument("--out", default="build/bench-cycles", help="output folder (default %(default)s)")
+    ap.add_argument("--ghost-render", default=os.path.join(REPO, "build", "bin", "ghost-render"))
+    ap.add_argument("--blender", default="blender")
+    ap.add_argument("--repo", default=REPO, help="repository root (graphs/) (default: this checkout)")
+    ap.add_argument("--shared", default=os.environ.get("GHOST_SHARED_DIR", os.path.join(os.path.dirname(REPO),
+                                                                                          "shared")))
+    ap.add_argument("--generated", default=os.environ.get("GHOST_GENERATED_DIR"),
+                    help="${GENERATED} (default: the ghost-render's build/generated)")
+    ap.add_argument("--keep-going", action="store_true", help="go on with the next scene after a failure")
+    args = ap.parse_args(argv)
+    if args.res:
+        m = re.fullmatch(r"(\d+)x(\d+)", args.res)
+        if not m:
+            ap.error(f"--res: expected WxH, got '{args.res}'")
+        args.res = [int(m.group(1)), int(m.group(2))]
+    if args.spp < 1 or args.threads < 1 or args.ghost_spp_per_frame < 1:
+        ap.error("--spp, --threads and --ghost-spp-per-frame must be positive")
+    if args.generated is None:
+        args.generated = os.path.join(os.path.dirname(os.path.dirname(os.path.abspath(args.ghost_render))),
+                                      "generated")
+    if not os.access(args.ghost_render, os.X_OK):
+        ap.error(f"--ghost-render: '{args.ghost_render}' is not an executable (build the project first)")
+    args.out = os.path.abspath(args.out)
+    os.makedirs(args.out, exist_ok=True)
+
+    results, failures = [], []
+    for name in [s for s in args.scenes.split(",") if s]:
+        try:
+            results.append(bench_scene(args, name))
+        except (convert.ConversionError, RuntimeError, OSError) as e:
+            print(f"cycles_bench: {e}", file=sys.stderr)
+            failures.append(name)
+            if not args.keep_going:
+                break
+    if results:
+        print()
+        print_table(results, args.bound)
+        for r in results:
+            print(f"  {r['scene']}: side by side {r['compare']['png']}")
+    summary = os.path.join(args.out, "summary.json")
+    with open(summary, "w") as f:
+        json.dump({"results": results, "failed": failures,
+                   "settings": {k: v for k, v in vars(args).items() if k != "res"} | {"res": args.res}}, f, indent=1)
+    print(f"wrote {summary}")
+    if failures:
+        return 1
+    return 0 if all(r["pass"] for r in results) else 3
+
+
+if __name__ == "__main__":
+    sys.exit(main())
