@@ -13,7 +13,7 @@ import time
 
 import bpy
 import numpy as np
-from mathutils import Matrix
+from mathutils import Matrix, Vector
 
 
 def die(message):
@@ -118,7 +118,13 @@ def add_volume(scene, v):
     vol.render.space = "WORLD"          # density per world unit, as ours (OBJECT scales it with the object)
     vol.render.step_size = 0.0         # automatic: voxel size / scene step rate
     obj = bpy.data.objects.new(v["name"], vol)
-    obj.matrix_world = Matrix(v["matrix_world"])
+    # Voxel centres: ours (OpenVDB/NanoVDB) puts voxel i's value at indexToWorld(i); Blender/Cycles at
+    # indexToWorld(i + 0.5) (the voxel as the cell [i, i+1]). Shift the object by half a voxel back in object
+    # space. Measured on the dragon: without it the Cycles image sits 0.25..0.5 px off ours; with it the best-fitting
+    # sub-pixel shift is 0 (README).
+    grid = vol.grids[v["grid"]]
+    half = grid.matrix_object.to_3x3() @ Vector((0.5, 0.5, 0.5))
+    obj.matrix_world = Matrix(v["matrix_world"]) @ Matrix.Translation(-half)
     scene.collection.objects.link(obj)
 
     # sigma_t = densityScale * grid; sigma_s = sigma_t * albedo; sigma_a = sigma_t * (1 - albedo) (per channel):
