@@ -50,3 +50,26 @@ if(TARGET ghost_passes AND TARGET ghost_scene_gpu)
   target_link_libraries(ghost-bench-cold-start PRIVATE ghost_passes ghost_scene_gpu ghost_warnings)
   add_dependencies(ghost-bench-cold-start ghost-scene-assets)
 endif()
+
+# Cycles comparison (issue 13, goal 1): our PathTracer against Blender Cycles on the CPU, same scenes, cores, spp,
+# bounces and resolution (bench/cycles/README.md). Not part of `all` and never run by CI: needs Blender, installed
+# by bench/cycles/setup.sh. `cmake --build build --target ghost-bench-cycles`; arguments through
+# GHOST_BENCH_CYCLES_ARGS (a CMake list), e.g. -DGHOST_BENCH_CYCLES_ARGS="--spp;256".
+if(TARGET ghost-render AND TARGET ghost-scene-assets)
+  find_program(GHOST_SYSTEM_PYTHON3 NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)
+  if(NOT GHOST_SYSTEM_PYTHON3)
+    find_program(GHOST_SYSTEM_PYTHON3 NAMES python3)
+  endif()
+  set(GHOST_BENCH_CYCLES_ARGS "" CACHE STRING "extra arguments of bench/cycles/cycles_bench.py (a CMake list)")
+  add_custom_target(ghost-bench-cycles
+    COMMAND ${CMAKE_COMMAND} -E env GHOST_SHARED_DIR=${GHOST_SHARED_DIR}
+            ${GHOST_SYSTEM_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/cycles/cycles_bench.py
+            --ghost-render $<TARGET_FILE:ghost-render> --repo ${CMAKE_SOURCE_DIR}
+            --generated ${CMAKE_BINARY_DIR}/generated --out ${CMAKE_BINARY_DIR}/bench-cycles
+            ${GHOST_BENCH_CYCLES_ARGS}
+    DEPENDS ghost-render ghost-scene-assets
+    WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}
+    USES_TERMINAL
+    VERBATIM
+    COMMENT "Cycles comparison benchmark (needs Blender: bench/cycles/setup.sh)")
+endif()
