@@ -135,7 +135,8 @@ def run_ghost(args, scene_file, job, out):
     r["paths"] = metrics.get("PathTracer.paths")
     r["truncated_paths"] = metrics.get("PathTracer.truncatedPaths")
     r["discarded_paths"] = metrics.get("PathTracer.discardedPaths")
-    if r["paths"] != w * h * args.spp:
+    # ghost-render prints metrics with 6 significant digits.
+    if r["paths"] is None or abs(r["paths"] - w * h * args.spp) > 1e-5 * w * h * args.spp:
         raise RuntimeError(f"ghost-render traced {r['paths']} paths, expected {w * h * args.spp}")
     r["exr"] = os.path.join(gdir, "Accumulate.output.exr")
     return r
