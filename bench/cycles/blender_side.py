@@ -207,6 +207,9 @@ def principled_inputs(mat):
 
 def add_mesh(scene, m):
     before = set(bpy.data.objects)
+    # Debian 12's Blender 3.4.1 glTF importer still uses np.bool, which numpy 1.24 removed (AttributeError).
+    if not hasattr(np, "bool"):
+        np.bool = bool
     bpy.ops.import_scene.gltf(filepath=m["file"])
     new = [o for o in bpy.data.objects if o not in before]
     matrix = Matrix(m["matrix"])
