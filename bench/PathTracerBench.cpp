@@ -3,9 +3,10 @@
 // ratio of the same procedural cloud at 512^3 and 128^3 voxels with delta tracking (null scattering: the cost
 // should stay nearly flat) and with regular tracking (a voxel DDA: the cost should grow with resolution).
 // With --levers it instead measures the path tracer's speed levers side by side on the named scenes (default:
-// the benchmark scenes of bench/cycles and the cloud): each variant's ms per frame, the per-pixel variance of one
-// frame's estimate (from the frames themselves) and the efficiency 1 / (variance x time), interleaved over
-// --repeats rounds so that machine noise hits every variant alike.
+// the benchmark scenes of bench/cycles and the cloud): the density lookup (trilinear / stochastic), the grid
+// buffers indexed or picked by a switch, and the majorant cell size; each variant's ms per frame, process CPU
+// ms per frame, the per-pixel variance of one frame's estimate (from the frames themselves) and the efficiency
+// 1 / (variance x CPU time), interleaved over --repeats rounds so that machine noise hits every variant alike.
 // Not run by CI. Usage: ghost-bench-pathtracer [--frames N] [--res WxH] [--spp N] [--only NAME]
 //                       ghost-bench-pathtracer --levers [--frames N] [--res WxH] [--repeats N] [--variants 0,2]
 //                                              [SCENE.json ...]
@@ -116,13 +117,16 @@ int benchLevers(const gpu::DevicePtr& device, std::vector<fs::path> files, uint3
     struct Lever {
         std::string name;
         std::string lookup;
-        uint32_t majorantBrick = 8;  // voxels per majorant cell along each axis (the loader's default: 8)
+        uint32_t majorantBrick = 8;  // voxels per majorant cell along each axis
+        bool switchGrids = false;    // grid buffers picked by a switch (GHOST_NO_DYNAMIC_INDEXING) instead of indexed
     };
-    const std::vector<Lever> all = {{"trilinear (8 fetches), majorant 8^3", "trilinear", 8},
-                                    {"stochastic (1 fetch), majorant 8^3", "stochastic", 8},
-                                    {"stochastic, majorant 4^3", "stochastic", 4},
-                                    {"stochastic, majorant 2^3", "stochastic", 2},
-                                    {"stochastic, majorant 16^3", "stochastic", 16}};
+    const std::vector<Lever> all = {{"before: trilinear, switch, majorant 8^3", "trilinear", 8, true},
+                                    {"trilinear, indexed grids, majorant 8^3", "trilinear", 8, false},
+                                    {"stochastic, indexed grids, majorant 8^3", "stochastic", 8, false},
+                                    {"now: stochastic, indexed grids, majorant 4^3", "stochastic", 4, false},
+                                    {"stochastic, indexed grids, majorant 2^3", "stochastic", 2, false},
+                                    {"stochastic, indexed grids, majorant 16^3", "stochastic", 16, false},
+                                    {"stochastic, switch, majorant 4^3", "stochastic", 4, true}};
     std::vector<Lever> levers;
     for (size_t i = 0; i < all.size(); ++i)
         if (variants.empty() || std::find(variants.begin(), variants.end(), int(i)) != variants.end()) levers.push_back(all[i]);
@@ -141,13 +145,21 @@ int benchLevers(const gpu::DevicePtr& device, std::vector<fs::path> files, uint3
                 frames, repeats);
     std::printf("| scene | variant | ms/frame | CPU ms/frame | collisions/path | image mean | variance | efficiency |\n"
                 "|---|---|---|---|---|---|---|---|\n");
+    gpu::DevicePtr switchDevice;
     for (const fs::path& f : files) {
         std::vector<Result> sums(levers.size());
         for (int r = 0; r < repeats; ++r)
             for (size_t l = 0; l < levers.size(); ++l) {
                 Properties props;
                 props.set("lookup", levers[l].lookup);
-                Result x = benchScene(device, f, w, h, 1, frames, "delta", props, true, levers[l].majorantBrick);
+                if (levers[l].switchGrids && !switchDevice) {
+                    // A second device whose shaders select grid buffers with a switch (Device.cpp).
+                    setenv("GHOST_NO_DYNAMIC_INDEXING", "1", 1);
+                    switchDevice = gpu::Device::create({});
+                    unsetenv("GHOST_NO_DYNAMIC_INDEXING");
+                }
+                Result x = benchScene(levers[l].switchGrids ? switchDevice : device, f, w, h, 1, frames, "delta", props,
+                                      true, levers[l].majorantBrick);
                 sums[l].msPerFrame += x.msPerFrame / repeats, sums[l].pathsPerSecond += x.pathsPerSecond / repeats;
                 sums[l].cpuMsPerFrame += x.cpuMsPerFrame / repeats;
                 sums[l].collisionsPerPath += x.collisionsPerPath / repeats, sums[l].variance += x.variance / repeats;

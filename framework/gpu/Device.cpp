@@ -261,6 +261,11 @@ void Device::init(const DeviceDesc& descIn) {
     e2.features.shaderStorageImageWriteWithoutFormat = f2.features.shaderStorageImageWriteWithoutFormat;
     e2.features.fragmentStoresAndAtomics = f2.features.fragmentStoresAndAtomics;
     e2.features.shaderImageGatherExtended = f2.features.shaderImageGatherExtended;
+    // Indexing an array of storage buffers with a dynamically uniform index (the scene's grid slots): without it
+    // the shaders pick the buffer with a switch, which costs lavapipe about 3x in the volume lookups
+    // (ghost-bench-pathtracer --levers).
+    e2.features.shaderStorageBufferArrayDynamicIndexing = f2.features.shaderStorageBufferArrayDynamicIndexing;
+    mInfo.dynamicBufferIndexing = f2.features.shaderStorageBufferArrayDynamicIndexing == VK_TRUE;
 
     std::vector<const char*> deviceExts;
     if (desc.presentation) {
@@ -283,6 +288,8 @@ void Device::init(const DeviceDesc& descIn) {
     vkGetDeviceQueue(mDevice, mQueueFamily, 0, &mQueue);
 
     mShaderCompiler = std::make_unique<ShaderCompiler>(shaderCacheDir());
+    if (mInfo.dynamicBufferIndexing && !std::getenv("GHOST_NO_DYNAMIC_INDEXING"))
+        mShaderCompiler->setDeviceDefines({{"GHOST_DYNAMIC_BUFFER_INDEXING", ""}});
     PipelineCacheIdentity identity;
     identity.vendorId = p.vendorID;
     identity.deviceId = p.deviceID;

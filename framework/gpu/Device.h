@@ -51,6 +51,7 @@ struct DeviceInfo {
     DeviceType type = DeviceType::Other;
     double timestampPeriodNs = 1.0;
     bool timestampsSupported = false;  // timestamp queries on the chosen queue
+    bool dynamicBufferIndexing = false;  // shaderStorageBufferArrayDynamicIndexing (enabled when present)
     uint64_t maxStorageBufferRange = 0;
     uint64_t maxComputeWorkGroupInvocations = 0;
     uint64_t minUniformBufferOffsetAlignment = 256;

@@ -142,6 +142,7 @@ std::string ShaderCompiler::versionString() {
 CompiledShader ShaderCompiler::compile(const ShaderSource& sourceIn) {
     std::lock_guard lock(mMutex);
     ShaderSource source = sourceIn;
+    source.defines.insert(source.defines.end(), mDeviceDefines.begin(), mDeviceDefines.end());
     if (!fs::exists(source.file)) fail("shader '", source.file.string(), "': file not found");
     source.file = canonicalOrSelf(source.file);
 

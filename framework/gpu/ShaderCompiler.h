@@ -75,6 +75,9 @@ public:
     CompiledShader compile(const ShaderSource& source);
 
     const ShaderCompilerStats& stats() const { return mStats; }
+    // Defines added to every compile (after the source's own) and to its cache key: what the device supports,
+    // e.g. GHOST_DYNAMIC_BUFFER_INDEXING (Device sets them once, before any compile).
+    void setDeviceDefines(std::vector<ShaderDefine> defines) { mDeviceDefines = std::move(defines); }
     void setCacheDir(std::filesystem::path dir) { mCacheDir = std::move(dir); }
     const std::filesystem::path& cacheDir() const { return mCacheDir; }
     // glslang and spirv-tools versions plus the cache format, as keyed.
@@ -87,6 +90,7 @@ private:
 
     std::filesystem::path mCacheDir;
     std::vector<std::filesystem::path> mSearchPaths;
+    std::vector<ShaderDefine> mDeviceDefines;
     ShaderCompilerStats mStats;
     std::mutex mMutex;
 };

@@ -1,7 +1,8 @@
 // NanoVDB: reading the scene's NanoVDB float grids through NanoVDB's own GLSL header (nanovdb/PNanoVDB.h, 32-bit
 // addressing). The header normally reads one global `pnanovdb_buf_data[]`; here a custom buffer type names a grid
-// slot of gSceneGrids, and each read picks the slot's buffer with a constant index (no dynamic indexing of
-// buffer arrays needed). Voxel centres sit at integer index coordinates, as on the CPU (framework/scene/NanoGrid.h).
+// slot of gSceneGrids, and each read indexes the buffer array with the slot where the device allows it
+// (GHOST_DYNAMIC_BUFFER_INDEXING), else picks the slot's buffer with a switch of constant indices. Voxel centres
+// sit at integer index coordinates, as on the CPU (framework/scene/NanoGrid.h).
 #ifndef GHOST_NANOVDB_GLSL
 #define GHOST_NANOVDB_GLSL
 
@@ -19,6 +20,11 @@ struct pnanovdb_buf_t {
 
 uint pnanovdb_buf_read_uint32(pnanovdb_buf_t buf, uint byte_offset) {
     uint w = byte_offset >> 2u;
+#ifdef GHOST_DYNAMIC_BUFFER_INDEXING
+    // The device indexes buffer arrays (Device.cpp): slots come from the volume records, dynamically uniform.
+    // About 3x faster on lavapipe than the switch below (ghost-bench-pathtracer --levers).
+    return gSceneGrids[buf.slot].words[w];
+#else
     switch (buf.slot) {
         case 0u: return gSceneGrids[0].words[w];
         case 1u: return gSceneGrids[1].words[w];
@@ -28,6 +34,7 @@ uint pnanovdb_buf_read_uint32(pnanovdb_buf_t buf, uint byte_offset) {
         case 5u: return gSceneGrids[5].words[w];
     }
     return 0u;
+#endif
 }
 uvec2 pnanovdb_buf_read_uint64(pnanovdb_buf_t buf, uint byte_offset) {
     return uvec2(pnanovdb_buf_read_uint32(buf, byte_offset), pnanovdb_buf_read_uint32(buf, byte_offset + 4u));

@@ -127,6 +127,28 @@ TEST(ShaderCompiler, SecondCompileIsACacheHitAndAnIncludeChangeIsAMiss) {
     }
 }
 
+// Device defines (what the device supports, e.g. GHOST_DYNAMIC_BUFFER_INDEXING) reach every compile and its cache
+// key: the same source compiled with and without one is two programs, each a cache hit afterwards.
+TEST(ShaderCompiler, DeviceDefinesReachTheProgramAndTheCacheKey) {
+    fs::path dir = tempDir("shader_device_defines");
+    writeTextFile(dir / "main.comp",
+                  "#version 460\nlayout(local_size_x = 1) in;\nlayout(binding = 0, std430) buffer B { uint v[]; } gB;\n"
+                  "#ifdef GHOST_TEST_FEATURE\nconst uint kValue = 7u;\n#else\nconst uint kValue = 9u;\n#endif\n"
+                  "void main() { gB.v[0] = kValue; }\n");
+    gpu::ShaderSource src{dir / "main.comp", {}, {}, true};
+    gpu::ShaderCompiler compiler(dir / "cache");
+    gpu::CompiledShader without = compiler.compile(src);
+    compiler.setDeviceDefines({{"GHOST_TEST_FEATURE", ""}});
+    gpu::CompiledShader with = compiler.compile(src);
+    EXPECT_FALSE(with.cacheHit) << "a device define must change the cache key";
+    EXPECT_NE(with.spirv, without.spirv);
+    EXPECT_TRUE(compiler.compile(src).cacheHit);
+    compiler.setDeviceDefines({});
+    gpu::CompiledShader again = compiler.compile(src);
+    EXPECT_TRUE(again.cacheHit);
+    EXPECT_EQ(again.spirv, without.spirv);
+}
+
 TEST(Reflection, ReadsBindingsMembersAndLocalSize) {
     auto compiled = gpuDevice()->shaderCompiler().compile(
         {testShaderDir() / "pattern.comp", {{"SCALE", "3u"}}, {testShaderDir() / "include"}, true});
