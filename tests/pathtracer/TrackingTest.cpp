@@ -238,6 +238,7 @@ TEST_F(TrackingTest, DefaultFogMatchesItsCpuTwin) {
 // of them), and the draws' mean must be the trilinear value: |mean - trilinear| < 5 standard errors at every point
 // (a false failure about 256 x 5.7e-7 = 1.5e-4 of the time for normal means) and the z-scores' sum over the points
 // below 4 sqrt(256). Choosing a corner with the wrong weights (say 1 - f) would be hundreds of errors off here.
+// The same kernel with the grid buffers read through the switch fallback must return the same bits.
 TEST_F(TrackingTest, StochasticLookupIsUnbiasedAndBounded) {
     const fs::path vdb = writeVdb("lookup_noise.vdb", {"density"}, 16, [](const std::string&, int i, int j, int k) {
         uint32_t h = uint32_t(i) * 73856093u ^ uint32_t(j) * 19349663u ^ uint32_t(k) * 83492791u;
@@ -253,23 +254,33 @@ TEST_F(TrackingTest, StochasticLookupIsUnbiasedAndBounded) {
     std::uniform_real_distribution<float> u(-0.55f, 0.55f);  // the box is about [-0.5, 0.5]^3: some points outside
     std::vector<Vec4f> points;
     for (uint32_t i = 0; i < count; ++i) points.push_back({u(rng), u(rng), u(rng), 0.f});
-    auto kernel = gpu::ComputePipeline::create(
-        gpuDevice(), {fs::path(GHOST_SOURCE_DIR) / "tests/pathtracer/kernels/StochasticLookup.comp", {}, {}, true}, "StochasticLookup");
     auto in = gpuDevice()->createBuffer({points.size() * sizeof(Vec4f), gpu::MemoryType::DeviceLocal, "points"});
     gpuDevice()->upload(*in, points.data(), points.size() * sizeof(Vec4f));
-    auto out = gpuDevice()->createBuffer({uint64_t(count) * stride * 4, gpu::MemoryType::DeviceLocal, "lookups"});
-    gpu::ShaderVars vars(kernel);
-    scene->gpu()->bind(vars);
-    vars["Points"] = in;
-    vars["Out"] = out;
-    vars["pc"]["count"] = count;
-    vars["pc"]["seed"] = 5u;
-    vars["pc"]["draws"] = draws;
-    auto cmd = gpuDevice()->createCommandList("stochastic lookup");
-    cmd->dispatchThreads(vars, count);
-    gpuDevice()->submitAndWait(*cmd);
-    std::vector<float> g(size_t(count) * stride);
-    std::memcpy(g.data(), gpuDevice()->readback(*out).data(), g.size() * 4);
+    // switchGrids: the grid buffers read through NanoVDB.glsl's switch fallback instead of indexing the array.
+    auto run = [&](bool switchGrids) {
+        std::vector<gpu::ShaderDefine> defines;
+        if (switchGrids) defines.push_back({"GHOST_TEST_SWITCH_GRIDS", ""});
+        auto kernel = gpu::ComputePipeline::create(
+            gpuDevice(), {fs::path(GHOST_SOURCE_DIR) / "tests/pathtracer/kernels/StochasticLookup.comp", defines, {}, true},
+            "StochasticLookup");
+        auto out = gpuDevice()->createBuffer({uint64_t(count) * stride * 4, gpu::MemoryType::DeviceLocal, "lookups"});
+        gpu::ShaderVars vars(kernel);
+        scene->gpu()->bind(vars);
+        vars["Points"] = in;
+        vars["Out"] = out;
+        vars["pc"]["count"] = count;
+        vars["pc"]["seed"] = 5u;
+        vars["pc"]["draws"] = draws;
+        auto cmd = gpuDevice()->createCommandList("stochastic lookup");
+        cmd->dispatchThreads(vars, count);
+        gpuDevice()->submitAndWait(*cmd);
+        std::vector<float> values(size_t(count) * stride);
+        std::memcpy(values.data(), gpuDevice()->readback(*out).data(), values.size() * 4);
+        return values;
+    };
+    const std::vector<float> g = run(false);
+    // Both ways of reading a grid buffer (indexed where the device allows it, else the switch) give the same bits.
+    EXPECT_TRUE(run(true) == g) << "grid reads through the switch differ from indexed reads";
 
     double zSum = 0, zMax = 0;
     int varying = 0, failures = 0;

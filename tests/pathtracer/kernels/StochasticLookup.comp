@@ -6,7 +6,12 @@
 //   out[1]  mean of the stochastic draws, out[2] their mean square
 //   out[3]  smallest draw, out[4] largest draw
 //   out[5]  smallest of the 8 surrounding voxels' sigma_t, out[6] largest
+//   With GHOST_TEST_SWITCH_GRIDS the grid buffers are read through the switch fallback (volume/NanoVDB.glsl) even
+//   where the device indexes buffer arrays: the two must give the same bits.
 #define GHOST_STOCHASTIC_LOOKUP
+#ifdef GHOST_TEST_SWITCH_GRIDS
+#undef GHOST_DYNAMIC_BUFFER_INDEXING
+#endif
 #include "volume/Volume.glsl"
 
 layout(local_size_x = 64) in;
