@@ -51,9 +51,9 @@ struct Result {
 
 Result benchScene(const gpu::DevicePtr& device, const fs::path& file, uint32_t w, uint32_t h, uint32_t spp, int frames,
                   const std::string& tracking = "delta", const Properties& extra = {}, bool sampleVariance = false,
-                  uint32_t majorantBrick = 8) {
+                  uint32_t majorantBrick = 0) {  // 0: the loader's default
     SceneLoadOptions lo;
-    lo.volume.majorantBrickSize = majorantBrick;
+    if (majorantBrick) lo.volume.majorantBrickSize = majorantBrick;
     lo.volume.waitForFrames = true;
     lo.volume.maxGridBytes = device->info().maxStorageBufferRange;
     auto scene = Scene::load(file, lo);
