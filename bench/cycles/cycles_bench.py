@@ -20,7 +20,7 @@ sys.path.insert(0, HERE)
 import convert  # noqa: E402
 
 REPO = os.path.dirname(os.path.dirname(HERE))
-DEFAULT_SCENES = ["dragon_sky", "cloud_sky"]
+DEFAULT_SCENES = ["dragon_sky", "cloud_sky", "default_surfaces"]
 
 
 def cycles_bounces(max_bounces):
@@ -243,6 +243,8 @@ def main(argv=None):
     if args.generated is None:
         args.generated = os.path.join(os.path.dirname(os.path.dirname(os.path.abspath(args.ghost_render))),
                                       "generated")
+    # Relative folders are the caller's, not the scene file's (the converter resolves ${GENERATED} and ${SHARED}).
+    args.generated, args.shared = os.path.abspath(args.generated), os.path.abspath(args.shared)
     if not os.access(args.ghost_render, os.X_OK):
         ap.error(f"--ghost-render: '{args.ghost_render}' is not an executable (build the project first)")
     args.out = os.path.abspath(args.out)

@@ -135,9 +135,11 @@ class Conversion(Scenes):
     def test_shipped_benchmark_scenes_convert(self):
         for name in cycles_bench.DEFAULT_SCENES:
             job = convert.convert(cycles_bench.scene_path(name), "/shared", "/generated")
-            self.assertEqual(job["resolution"], [64, 64], name)
+            self.assertLessEqual(max(job["resolution"]), 96, name)  # small images: the benchmark runs on 2 cores
             self.assertEqual(job["max_bounces"], 8, name)
             self.assertEqual(len(job["volumes"]), 1, name)
+        surfaces = convert.convert(cycles_bench.scene_path("default_surfaces"), "/shared", "/generated")
+        self.assertEqual((len(surfaces["meshes"]), len(surfaces["quads"])), (1, 1))
 
 
 class Refusals(Scenes):
