@@ -1,7 +1,9 @@
 #!/usr/bin/env bash
-# Installs every Debian 12 package this project needs to build, test and run.
+# Installs every Debian 12 package this project needs to build, test and run; with arguments, those packages
+# instead (the optional set-ups use it, e.g. bench/cycles/setup.sh).
 # Idempotent: packages already installed are skipped, and nothing runs when all are present.
 # Run as root (or with sudo available) on a fresh Debian 12 machine.
+#   usage: scripts/install-deps.sh [PACKAGE ...]
 set -euo pipefail
 
 PACKAGES=(
@@ -22,6 +24,7 @@ PACKAGES=(
   # ghost-compare's report: plots (matplotlib, run by the system python3), and the headless browser its test uses
   python3-matplotlib chromium
 )
+if [ $# -gt 0 ]; then PACKAGES=("$@"); fi
 
 missing=()
 for p in "${PACKAGES[@]}"; do

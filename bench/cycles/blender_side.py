@@ -158,6 +158,22 @@ def add_volume(scene, v):
     obj.data.materials.append(mat)
 
 
+def emission_node(nt, radiance, one_sided):
+    """An Emission node of `radiance` (strength 1: Cycles' emission is radiance). Cycles emits from both sides;
+    one-sided as ours, only from the front: strength = 1 - backfacing."""
+    em = nt.nodes.new("ShaderNodeEmission")
+    em.inputs["Color"].default_value = (radiance[0], radiance[1], radiance[2], 1.0)
+    em.inputs["Strength"].default_value = 1.0
+    if one_sided:
+        geo = nt.nodes.new("ShaderNodeNewGeometry")
+        inv = nt.nodes.new("ShaderNodeMath")
+        inv.operation = "SUBTRACT"
+        inv.inputs[0].default_value = 1.0
+        nt.links.new(geo.outputs["Backfacing"], inv.inputs[1])
+        nt.links.new(inv.outputs[0], em.inputs["Strength"])
+    return em
+
+
 def surface_material(name, base, emission, one_sided_emission):
     """Our surface model for metallic 0: Lambert (Diffuse BSDF, roughness 0 = Lambert in Cycles) plus emission."""
     mat = bpy.data.materials.new(name)
@@ -170,17 +186,7 @@ def surface_material(name, base, emission, one_sided_emission):
     diffuse.inputs["Roughness"].default_value = 0.0
     shader = diffuse.outputs[0]
     if max(emission) > 0.0:
-        em = nt.nodes.new("ShaderNodeEmission")
-        em.inputs["Color"].default_value = (emission[0], emission[1], emission[2], 1.0)
-        em.inputs["Strength"].default_value = 1.0
-        if one_sided_emission:
-            # Cycles' emission is two-sided; ours only on the front: strength = 1 - backfacing.
-            geo = nt.nodes.new("ShaderNodeNewGeometry")
-            inv = nt.nodes.new("ShaderNodeMath")
-            inv.operation = "SUBTRACT"
-            inv.inputs[0].default_value = 1.0
-            nt.links.new(geo.outputs["Backfacing"], inv.inputs[1])
-            nt.links.new(inv.outputs[0], em.inputs["Strength"])
+        em = emission_node(nt, emission, one_sided_emission)
         add = nt.nodes.new("ShaderNodeAddShader")
         nt.links.new(diffuse.outputs[0], add.inputs[0])
         nt.links.new(em.outputs[0], add.inputs[1])
@@ -251,16 +257,7 @@ def add_quad(scene, i, q):
     nt = mat.node_tree
     nt.nodes.clear()
     out = nt.nodes.new("ShaderNodeOutputMaterial")
-    em = nt.nodes.new("ShaderNodeEmission")
-    em.inputs["Color"].default_value = (*q["radiance"], 1.0)
-    em.inputs["Strength"].default_value = 1.0
-    if not q["two_sided"]:
-        geo = nt.nodes.new("ShaderNodeNewGeometry")
-        inv = nt.nodes.new("ShaderNodeMath")
-        inv.operation = "SUBTRACT"
-        inv.inputs[0].default_value = 1.0
-        nt.links.new(geo.outputs["Backfacing"], inv.inputs[1])
-        nt.links.new(inv.outputs[0], em.inputs["Strength"])
+    em = emission_node(nt, q["radiance"], not q["two_sided"])
     nt.links.new(em.outputs[0], out.inputs["Surface"])
     mesh.materials.append(mat)
 

@@ -211,6 +211,14 @@ def quad_corners(center, u, v):
     return [sub(sub(center, hu), hv), sub(add(center, hu), hv), add(add(center, hu), hv), add(sub(center, hu), hv)]
 
 
+
+def elements(scene_file, scene, key):
+    """A Reader per element of the top-level array `key` (absent: none), named key[i] in messages."""
+    values = scene.get(key, [])
+    if not isinstance(values, list):
+        fail(scene_file, key, "expected an array")
+    return [Reader(scene_file, v, f"{key}[{i}]") for i, v in enumerate(values)]
+
 def convert(scene_file, shared_dir, generated_dir, resolution=None):
     """Reads `scene_file` and returns the Blender job (a dict of plain values, Blender's axes)."""
     try:
@@ -239,14 +247,11 @@ def convert(scene_file, shared_dir, generated_dir, resolution=None):
     job["camera"] = {"matrix_world": m, "fov_y_degrees": fov}
 
     # Volumes
-    volumes = scene.get("volumes", [])
-    if not isinstance(volumes, list):
-        fail(scene_file, "volumes", "expected an array")
+    volumes = elements(scene_file, scene, "volumes")
     if len(volumes) > 1:
         fail(scene_file, "volumes", f"{len(volumes)} volumes; the PathTracer (and so this benchmark) tracks one")
     job["volumes"] = []
-    for i, _ in enumerate(volumes):
-        r = Reader(scene_file, volumes[i], f"volumes[{i}]")
+    for i, r in enumerate(volumes):
         for key, what in (("firstFrame", "volume sequences"), ("lastFrame", "volume sequences"),
                           ("fps", "volume sequences"), ("loop", "volume sequences")):
             if isinstance(r.obj, dict) and key in r.obj:
@@ -279,12 +284,8 @@ def convert(scene_file, shared_dir, generated_dir, resolution=None):
         })
 
     # Meshes
-    meshes = scene.get("meshes", [])
-    if not isinstance(meshes, list):
-        fail(scene_file, "meshes", "expected an array")
     job["meshes"] = []
-    for i, _ in enumerate(meshes):
-        r = Reader(scene_file, meshes[i], f"meshes[{i}]")
+    for r in elements(scene_file, scene, "meshes"):
         r.check_keys("mesh", "a glTF file and a transform")
         file = expand_path(scene_file, r.field("file"), r.obj.get("file"), shared_dir, generated_dir)
         if not file.lower().endswith((".gltf", ".glb")):
@@ -292,12 +293,8 @@ def convert(scene_file, shared_dir, generated_dir, resolution=None):
         job["meshes"].append({"file": file, "matrix": mat_mul(mat_mul(C, read_transform(r, "transform")), C_INV)})
 
     # Lights
-    lights = scene.get("lights", [])
-    if not isinstance(lights, list):
-        fail(scene_file, "lights", "expected an array")
     job["quads"] = []
-    for i, _ in enumerate(lights):
-        r = Reader(scene_file, lights[i], f"lights[{i}]")
+    for r in elements(scene_file, scene, "lights"):
         kind = r.obj.get("type") if isinstance(r.obj, dict) else None
         if kind != "quad":
             fail(scene_file, r.field("type"), f"light type {json.dumps(kind)} is not supported by the Cycles "
