@@ -31,8 +31,8 @@ PathTracer::PathTracer(gpu::DevicePtr device, const Properties& props)
     mProperties.read(props);
 }
 
-// The kernel for the current lookup (GHOST_STOCHASTIC_LOOKUP: shaders/volume/Tracking.glsl), built when the plan is
-// compiled (with the graph's other kernels) and again whenever the property changed.
+// The kernel for the current lookup (GHOST_STOCHASTIC_LOOKUP: shaders/volume/Volume.glsl), built when the plan is
+// compiled (with the graph's other kernels); an edit of the property recompiles the graph (RenderGraph::touch).
 void PathTracer::buildKernel() {
     if (mKernel && mKernelLookup == mLookup) return;
     std::vector<gpu::ShaderDefine> defines;
@@ -63,7 +63,6 @@ void PathTracer::execute(graph::RenderContext& ctx, const graph::RenderData& dat
         ctx.cmd->fillBuffer(*mStats.buffer(), 0);
         mResetStats = false;
     }
-    buildKernel();
     // One path per pixel per dispatch (see PathTracer.comp: lavapipe's loop limit).
     for (uint32_t s = 0; s < mSpp; ++s) {
         gpu::ShaderVars vars(mKernel);

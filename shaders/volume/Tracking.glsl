@@ -36,8 +36,7 @@ float nullProbability(float sigma_t, float mu_bar) { return max(1.0 - sigma_t / 
 struct DeltaTracker {
     MajorantDDA it;
     Ray ray;
-    SceneVolume vol;
-    DensityLookup density;
+    DensityLookup density;    // the volume (density.vol) and its lookup site
     bool emissive;
     uint collisions;          // tentative collisions so far
 };
@@ -55,10 +54,9 @@ struct TentativeCollision {
 
 DeltaTracker deltaTrackBegin(uint v, Ray ray) {
     DeltaTracker d;
-    d.vol = sceneVolume(v);
-    d.density = densityLookup(d.vol);
+    d.density = densityLookup(sceneVolume(v));
     d.ray = ray;
-    d.emissive = (d.vol.params.flags & (kVolumeHasEmission | kVolumeHasTemperature)) != 0u;
+    d.emissive = (d.density.vol.params.flags & (kVolumeHasEmission | kVolumeHasTemperature)) != 0u;
     d.it = majorantDDABegin(v, ray);
     d.collisions = 0u;
     return d;
@@ -76,11 +74,11 @@ bool deltaTrackNext(inout DeltaTracker d, inout Rng rng, out TentativeCollision 
     c.x = d.ray.o + c.t * d.ray.d;
     c.sigma_t = trackSigmaT(d.density, c.x);
     c.violation = c.sigma_t > c.mu_bar * 1.0001;
-    vec3 albedo = d.vol.params.albedo;
+    vec3 albedo = d.density.vol.params.albedo;
     vec3 sigma_a = (1.0 - albedo) * c.sigma_t, sigma_s = albedo * c.sigma_t;
 
     // Emission at the tentative collision.
-    if (d.emissive) c.emission = sigma_a / c.mu_bar * volumeEmission(d.vol, c.x);
+    if (d.emissive) c.emission = sigma_a / c.mu_bar * volumeEmission(d.density.vol, c.x);
 
     // Choose absorption, real scattering or a null collision with one uniform.
     float e = rngNext(rng);
