@@ -26,7 +26,13 @@ Rng pathStream(uvec2 pixel, uint frame, uint sampleIndex, uint seed) {
 Rng cameraStream(Rng path) { return rngSegment(path, kCameraStream); }
 // Stochastic density lookups, one draw each, for the whole path: they choose among voxels, never a decision of
 // the path itself, so no other stream's draws depend on how many lookups a walk made.
-Rng lookupStream(Rng path) { return rngSegment(path, kLookupStream); }
+Rng lookupStream(Rng path) {
+#ifdef GHOST_QMC_SAMPLER
+    return rngWithoutQmc(rngSegment(path, kLookupStream));
+#else
+    return rngSegment(path, kLookupStream);
+#endif
+}
 // Tentative collisions of segment s: two draws each (tau, event).
 Rng segmentStream(Rng path, uint s) { return rngSegment(path, 3u * s); }
 // The vertex ending segment s: light index, light point (2), direction (2, or 3 for a BSDF), roulette.

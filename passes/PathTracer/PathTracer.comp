@@ -37,6 +37,10 @@ void main() {
     PathParams params = pathParams(pc.maxBounces, pc.misMode, pc.regular != 0u, true);
     PathCounters counters = PathCounters(0u, 0u);
     Rng path = pathStreamSalted(p, pc.frame, pc.sampleIndex, pc.seed, kSaltPathTracer);
+#ifdef GHOST_QMC_SAMPLER
+    // sampler: sobol: the pixel's samples (frame * spp + path index) spread over its sequences (qmc.glsl).
+    path = rngWithQmc(path, pcg4d(uvec4(p, pc.seed, 0x51534d43u)).x, pc.frame * pc.spp + pc.sampleIndex);
+#endif
 #ifdef GHOST_STOCHASTIC_LOOKUP
     gLookupRng = lookupStream(path);
 #endif

@@ -15,6 +15,8 @@ const char* kTracking = "tracking";
 const std::vector<std::string> kTrackings = {"delta", "regular"};
 const char* kLookup = "lookup";
 const std::vector<std::string> kLookups = {"stochastic", "trilinear"};
+const char* kSampler = "sampler";
+const std::vector<std::string> kSamplers = {"independent", "sobol"};
 // Stats words (PathTracer.comp): discarded, violations, paths, collisions (2 words), then one per cut reason.
 constexpr uint32_t kStatsCount = 5 + kCutReasons;
 constexpr uint32_t kMaxSpp = 4096;
@@ -28,17 +30,22 @@ PathTracer::PathTracer(gpu::DevicePtr device, const Properties& props)
     mProperties.add(kLookup, mLookup, kLookups,
                     "density at tentative collisions: stochastic: one voxel drawn with the trilinear weights "
                     "(unbiased, 1 fetch); trilinear: the weighted 8 voxels (8 fetches)");
+    mProperties.add(kSampler, mSampler, kSamplers,
+                    "random draws: independent: hashed streams; sobol: a pixel's samples stratified (Owen-scrambled "
+                    "Sobol, shaders/qmc.glsl), lower noise at the same spp");
     mProperties.read(props);
 }
 
 // The kernel for the current lookup (GHOST_STOCHASTIC_LOOKUP: shaders/volume/Volume.glsl), built when the plan is
 // compiled (with the graph's other kernels); an edit of the property recompiles the graph (RenderGraph::touch).
 void PathTracer::buildKernel() {
-    if (mKernel && mKernelLookup == mLookup) return;
+    if (mKernel && mKernelLookup == mLookup && mKernelSampler == mSampler) return;
     std::vector<gpu::ShaderDefine> defines;
     if (mLookup == "stochastic") defines.push_back({"GHOST_STOCHASTIC_LOOKUP", ""});
+    if (mSampler == "sobol") defines.push_back({"GHOST_QMC_SAMPLER", ""});
     mKernel = createKernel("PathTracer.comp", std::move(defines));
     mKernelLookup = mLookup;
+    mKernelSampler = mSampler;
 }
 
 graph::RenderPassReflection PathTracer::reflect(const graph::CompileData&) const {

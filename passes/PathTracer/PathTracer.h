@@ -25,6 +25,12 @@
 //                                            all delta and ratio tracking need); trilinear: the weighted 8
 //                                            (8 fetches). Emission and temperature stay trilinear (the blackbody
 //                                            is not linear in temperature).
+//             sampler    (string, "independent") independent: every draw hashes its stream (pcg4d);
+//                                            sobol: a path's first draws of each stream are Owen-scrambled Sobol
+//                                            points shuffled per pixel (shaders/qmc.glsl): a pixel's samples
+//                                            stratified in every pair drawn together (sub-pixel position, light
+//                                            point, direction) and every single draw. Unbiased either way; the
+//                                            sample index is frame * spp + path, so frames continue a sequence.
 // Random streams: hash(pixel, frame, path, segment, RenderContext::seed) with the plan's frame index.
 // Metrics: discardedPaths (non-finite, dropped), majorantViolations (sigma_t > mu_bar seen), paths,
 //          collisionsPerPath, truncatedPaths and per reason cutMajorantWalk, cutTentativeCollisions,
@@ -67,7 +73,8 @@ private:
     PathSettings mPath;  // maxBounces, mis
     std::string mTracking = "delta";
     std::string mLookup = "stochastic";
-    std::string mKernelLookup;  // the lookup mKernel was built for
+    std::string mSampler = "independent";
+    std::string mKernelLookup, mKernelSampler;  // the lookup and sampler mKernel was built for
     Scene* mScene = nullptr;
     bool mResetStats = true;
     gpu::ComputePipelinePtr mKernel;

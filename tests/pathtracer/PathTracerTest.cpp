@@ -8,6 +8,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstring>
 #include <random>
 
 #include "GltfWriter.h"
@@ -57,9 +58,11 @@ std::string sceneJson(const fs::path& vdb, const std::string& volumeExtra, const
            (rest.empty() ? "" : ",\n" + rest) + ",\n\"render\": {\"resolution\": [16, 16], \"maxBounces\": 8}\n}\n";
 }
 
-Properties ptProps(uint32_t spp, const std::string& mis, int maxBounces = -1, const std::string& tracking = "delta") {
+Properties ptProps(uint32_t spp, const std::string& mis, int maxBounces = -1, const std::string& tracking = "delta",
+                   const std::string& sampler = "independent") {
     Properties p;
     p.set("spp", spp);
+    p.set("sampler", sampler);
     p.set("mis", mis);
     p.set("tracking", tracking);
     if (maxBounces >= 0) p.set("maxBounces", uint32_t(maxBounces));
@@ -113,6 +116,16 @@ fs::path smoothSky() {
         return file;
     }();
     return p;
+}
+
+// A diffuse (roughness 1, metallic 0) square floor at height y, `size` on a side, centred on the y axis, facing up.
+fs::path floorGltf(const std::string& file, float3 color, float y, float size) {
+    gen::GltfWriter gltf;
+    int m = gltf.addMaterial("floor", color, 1.f, 0.f);
+    gltf.addQuad({0.f, y, 0.f}, {size, 0.f, 0.f}, {0.f, 0.f, -size}, m);
+    const fs::path path = testFolder() / file;
+    gltf.writeGltf(path);
+    return path;
 }
 
 class PathTracerTest : public GpuTest {};
@@ -272,11 +285,7 @@ TEST_F(PathTracerTest, NeePhaseAndMisAgreeUnderAQuadLightAndTheSky) {
 // pixel; so does a white diffuse floor (metallic 0: albedo exactly 1 in bsdf.glsl) cutting through it. 1024
 // bounces make truncation negligible at this optical depth. Tolerance 4 SE + 1e-3.
 TEST_F(PathTracerTest, WhiteFurnaceReturnsOneWithAndWithoutASurface) {
-    gen::GltfWriter gltf;
-    int white = gltf.addMaterial("white", {1, 1, 1}, 1.f, 0.f);
-    gltf.addQuad({0.f, -0.1f, 0.f}, {1.2f, 0.f, 0.f}, {0.f, 0.f, -1.2f}, white);
-    const fs::path floor = testFolder() / "furnace_floor.gltf";
-    gltf.writeGltf(floor);
+    const fs::path floor = floorGltf("furnace_floor.gltf", {1, 1, 1}, -0.1f, 1.2f);
     const std::string medium = R"("densityScale": 4.0, "albedo": [1, 1, 1], "anisotropy": 0.5)";
     const std::string camera = R"({"position": [0.0, 0.8, 2.6], "target": [0.0, 0.0, 0.0], "fovY": 40})";
     const std::string sky = R"("environment": {"color": [1, 1, 1]})";
@@ -395,4 +404,144 @@ TEST_F(PathTracerTest, RegularTrackingIsConsistentForItsNearestVoxelMedium) {
             expectZeroMean(d, 2e-3, std::string("regular tracking, quad light: ") + other + " - mis");
         }
     }
+}
+
+// The sampler's low-discrepancy draws (sampler: sobol; shaders/qmc.glsl) through the stream API the path sampler
+// uses (tests/pathtracer/kernels/QmcDraws.comp): for each of 64 pixels, samples 0..255 and 256..511 of every 2D
+// pair a vertex draws form a (0, 8, 2)-net (each of the 9 shapes of elementary interval of area 1/256 holds exactly
+// one point), and so do the 1D draws in 1D; the draw past kQmcDraws hashes (not stratified: a random 256 leaves
+// about 94 of 256 intervals empty). The scrambles differ between pixels: the first points of the 64 pixels spread
+// over [0, 1) (each quarter holds 4 or more of the 64, about 16 expected; a false failure ~1e-3 per quarter), and
+// within a pixel the two pairs are uncorrelated (|r| < 0.2 over 512 samples: 4.5 standard deviations). Breaking
+// Sobol's second dimension or the scramble breaks the nets.
+namespace {
+// Whether points 2D points p[first .. first + 2^m) (x, y interleaved with `stride`, offsets ox, oy) form a
+// (0, m, 2)-net in base 2; `why` says which interval failed.
+bool isNet(const std::vector<float>& v, size_t stride, size_t first, int m, size_t ox, size_t oy, std::string& why) {
+    const size_t n = size_t(1) << m;
+    for (int a = oy == SIZE_MAX ? m : 0; a <= m; ++a) {  // 1D: the single shape 2^m x 1
+        const size_t nx = size_t(1) << a, ny = size_t(1) << (m - a);
+        std::vector<int> count(n, 0);
+        for (size_t i = first; i < first + n; ++i) {
+            const size_t cx = std::min(nx - 1, size_t(double(v[i * stride + ox]) * double(nx)));
+            const size_t cy = oy == SIZE_MAX ? 0 : std::min(ny - 1, size_t(double(v[i * stride + oy]) * double(ny)));
+            ++count[cy * nx + cx];
+        }
+        for (size_t c = 0; c < n; ++c)
+            if (count[c] != 1) {
+                why = "interval " + std::to_string(nx) + "x" + std::to_string(ny) + " cell " + std::to_string(c) + " holds " +
+                      std::to_string(count[c]) + " points";
+                return false;
+            }
+    }
+    return true;
+}
+}  // namespace
+
+TEST_F(PathTracerTest, SobolDrawsAreScrambledNetsPerPixelAndDraw) {
+    const uint32_t samples = 512, streams = 64, stride = 6;
+    auto kernel = gpu::ComputePipeline::create(
+        gpuDevice(), {fs::path(GHOST_SOURCE_DIR) / "tests/pathtracer/kernels/QmcDraws.comp", {}, {}, true}, "QmcDraws");
+    auto out = gpuDevice()->createBuffer({uint64_t(samples) * streams * stride * 4, gpu::MemoryType::DeviceLocal, "draws"});
+    gpu::ShaderVars vars(kernel);
+    vars["Out"] = out;
+    vars["pc"]["samples"] = samples;
+    vars["pc"]["streams"] = streams;
+    vars["pc"]["seed"] = 3u;
+    auto cmd = gpuDevice()->createCommandList("qmc draws");
+    cmd->dispatchThreads(vars, samples, streams);
+    gpuDevice()->submitAndWait(*cmd);
+    std::vector<float> all(size_t(samples) * streams * stride);
+    std::memcpy(all.data(), gpuDevice()->readback(*out).data(), all.size() * 4);
+
+    int failures = 0;
+    double worstCorrelation = 0;
+    for (uint32_t s = 0; s < streams; ++s) {
+        const std::vector<float> v(all.begin() + ptrdiff_t(size_t(s) * samples * stride),
+                                   all.begin() + ptrdiff_t(size_t(s + 1) * samples * stride));
+        for (size_t first : {size_t(0), size_t(256)}) {
+            std::string why;
+            const struct {
+                const char* what;
+                size_t ox, oy;
+            } draws[] = {{"first pair", 0, 1}, {"1D draw", 2, SIZE_MAX}, {"second pair", 3, 4}};
+            for (const auto& d : draws)
+                if (!isNet(v, stride, first, 8, d.ox, d.oy, why) && ++failures <= 5)
+                    ADD_FAILURE() << "pixel " << s << ", samples " << first << ".." << first + 255 << ": the " << d.what
+                                  << " is not a (0, 8, 2)-net: " << why;
+            if (isNet(v, stride, first, 8, 5, SIZE_MAX, why))
+                ADD_FAILURE() << "pixel " << s << ": draw 8 (past kQmcDraws) is stratified; it should hash";
+        }
+        // The two pairs of one sample are randomized independently: uncorrelated over the pixel's samples.
+        double mx = 0, my = 0, sxy = 0, sxx = 0, syy = 0;
+        for (uint32_t i = 0; i < samples; ++i) mx += v[i * stride], my += v[i * stride + 3];
+        mx /= samples, my /= samples;
+        for (uint32_t i = 0; i < samples; ++i) {
+            const double dx = v[i * stride] - mx, dy = v[i * stride + 3] - my;
+            sxy += dx * dy, sxx += dx * dx, syy += dy * dy;
+        }
+        const double r = sxy / std::sqrt(sxx * syy);
+        worstCorrelation = std::max(worstCorrelation, std::abs(r));
+        EXPECT_LT(std::abs(r), 0.2) << "pixel " << s << ": the two pairs are correlated";
+    }
+    // Pixels get different scrambles: their first points spread over [0, 1).
+    for (size_t o : {size_t(0), size_t(1), size_t(2)}) {
+        int quarter[4] = {};
+        for (uint32_t s = 0; s < streams; ++s) ++quarter[std::min(3, int(all[size_t(s) * samples * stride + o] * 4.f))];
+        for (int q = 0; q < 4; ++q)
+            EXPECT_GE(quarter[q], 4) << "component " << o << ": " << quarter[q] << " of 64 pixels start in quarter " << q;
+    }
+    std::printf("[ stats    ] sobol draws: %u pixels x 2 blocks of 256 samples, %d nets broken, worst |r| between pairs %.3f\n",
+                streams, failures, worstCorrelation);
+}
+
+// sampler: sobol against independent on the heterogeneous blob lit by a quad light above a diffuse floor (3
+// scattering vertices, 16x16): unbiased (6 seeds x 64 paths per pixel of each sampler, paired per seed and pixel,
+// all independent: |mean difference| < 4 SE + 1e-3) and less noisy (mean squared error against a 1024-path
+// independent reference, whose own variance is about 1/16 of the independent run's, below 0.7 of the independent
+// sampler's; also with the 64 paths as 4 frames of 16, where frames continue the pixel's sequence). Measured: 0.1x
+// (the floor's direct light from the quad is a smooth 2D integrand: stratified, its error falls faster than 1/N).
+TEST_F(PathTracerTest, SobolSamplerIsUnbiasedAndLessNoisy) {
+    const fs::path floor = floorGltf("sobol_floor.gltf", {0.7f, 0.7f, 0.7f}, -0.45f, 2.4f);
+    const std::string medium = R"("densityScale": 3.0, "albedo": [0.9, 0.7, 0.5], "anisotropy": 0.3)";
+    const std::string camera = R"({"position": [0.0, 0.6, 2.8], "target": [0.0, -0.1, 0.0], "fovY": 40})";
+    const std::string rest = "\"meshes\": [{\"file\": \"" + floor.string() +
+                             R"("}], "lights": [{"type": "quad", "position": [-0.25, 0.9, -0.25], "u": [0.5, 0.0, 0.0], "v": [0.0, 0.0, 0.5], "radiance": [10, 10, 10]}])";
+    auto scene = loadGpuScene(writeScene("sobol.json", sceneJson(blobGrid(), medium, rest, camera)), kRes, kRes);
+
+    RenderResult ref = renderPathTracer(*scene, ptProps(64, "mis", 3), 16, 101);
+    expectClean(ref);
+    std::vector<double> reference(size_t(kRes) * kRes, 0.0);
+    for (const Image& img : ref.frames)
+        for (uint32_t y = 0; y < kRes; ++y)
+            for (uint32_t x = 0; x < kRes; ++x) reference[y * kRes + x] += channelMean(img.pixel(x, y)) / double(ref.frames.size());
+
+    // One estimate per pixel from `frames` frames of `spp` paths (their mean).
+    auto estimate = [&](const std::string& sampler, uint32_t spp, uint32_t frames, uint32_t seed) {
+        RenderResult r = renderPathTracer(*scene, ptProps(spp, "mis", 3, "delta", sampler), frames, seed);
+        expectClean(r);
+        std::vector<double> e(size_t(kRes) * kRes, 0.0);
+        for (const Image& img : r.frames)
+            for (uint32_t y = 0; y < kRes; ++y)
+                for (uint32_t x = 0; x < kRes; ++x) e[y * kRes + x] += channelMean(img.pixel(x, y)) / double(frames);
+        return e;
+    };
+    const uint32_t seeds = 6;
+    double mseIndependent = 0, mseSobol = 0, mseSobolFrames = 0;
+    std::vector<double> diff;
+    for (uint32_t k = 0; k < seeds; ++k) {
+        const std::vector<double> ind = estimate("independent", 64, 1, 1 + k), sob = estimate("sobol", 64, 1, 1 + k),
+                                  sobFrames = estimate("sobol", 16, 4, 21 + k);
+        for (size_t p = 0; p < ind.size(); ++p) {
+            diff.push_back(sob[p] - ind[p]);
+            mseIndependent += (ind[p] - reference[p]) * (ind[p] - reference[p]);
+            mseSobol += (sob[p] - reference[p]) * (sob[p] - reference[p]);
+            mseSobolFrames += (sobFrames[p] - reference[p]) * (sobFrames[p] - reference[p]);
+        }
+    }
+    expectZeroMean(diff, 1e-3, "sobol - independent, 64 paths per pixel");
+    std::printf("[ stats    ] MSE against the reference: independent %.3g, sobol %.3g (%.2fx), sobol as 4 frames %.3g (%.2fx)\n",
+                mseIndependent, mseSobol, mseSobol / mseIndependent, mseSobolFrames, mseSobolFrames / mseIndependent);
+    EXPECT_LT(mseSobol, 0.7 * mseIndependent) << "the sobol sampler should be less noisy at equal paths";
+    EXPECT_LT(mseSobolFrames, 0.7 * mseIndependent) << "frames should continue the pixel's sequence";
 }
