@@ -4,6 +4,10 @@ MODE render JOB.json OUT.exr RESULT.json: builds the Blender scene of a job writ
 settings cycles_bench.py adds, renders it with Cycles on the CPU and writes the linear float EXR and the timings.
 MODE compare GHOST.exr CYCLES.exr GRID OUT.png RESULT.json: region means of two linear EXRs (a GRID x GRID grid plus
 the whole image, luminance) and a side-by-side PNG (ghost | cycles | relative difference).
+MODE errors RESULT.json REF_A.exr FRAMES_A REF_B.exr FRAMES_B NAME=IMAGE.exr ...: errors of each image against a
+reference given as two partial sums (ghost-render --sample-range), reference = (A + B) / (FRAMES_A + FRAMES_B);
+MAPE and relMSE on luminance and per RGB channel (the ErrorMeasure pass's terms), and the reference's own noise
+estimated from the difference of its halves.
 """
 
 import json
@@ -358,15 +362,60 @@ def compare(ghost_exr, cycles_exr, grid, out_png, result_file):
     img.save()
 
 
+# The error terms of passes/ErrorMeasure/ErrorMeasure.comp: APE = |x - r| / (r + 0.01),
+# SE = (x - r)^2 / (r^2 + 0.01); the pass averages them over pixels and RGB channels (non-finite pixels add nothing
+# but still count in the mean). Here the same terms, on luminance and on RGB.
+ERROR_EPS = 0.01
+
+
+def error_terms(x, r):
+    finite = np.isfinite(x) if x.ndim == 2 else np.isfinite(x).all(axis=-1, keepdims=True)  # per pixel, as the pass
+    d = np.where(finite, x - r, 0.0)
+    return np.abs(d) / (r + ERROR_EPS), d * d / (r * r + ERROR_EPS), int((~finite).sum())
+
+
+def errors(result_file, ref_a, frames_a, ref_b, frames_b, *named):
+    frames_a, frames_b = int(frames_a), int(frames_b)
+    sum_a, sum_b = load_rgb(ref_a), load_rgb(ref_b)
+    if sum_a.shape != sum_b.shape:
+        die(f"reference halves differ in size: '{ref_a}', '{ref_b}'")
+    ref = (sum_a + sum_b) / (frames_a + frames_b)
+    half_a, half_b = sum_a / frames_a, sum_b / frames_b
+    h, w, _ = ref.shape
+    result = {"width": w, "height": h, "eps": ERROR_EPS, "frames": [frames_a, frames_b], "images": {}}
+    lref = luminance(ref)
+    # The reference's own noise: with equal halves, Var(ref) = Var(a - b) / 4 per pixel, estimated by (a - b)^2 / 4;
+    # its relMSE contribution is the mean of that over the same denominator (unbiased for equal halves only).
+    if frames_a == frames_b:
+        for space, d, r in (("lum", luminance(half_a) - luminance(half_b), lref), ("rgb", half_a - half_b, ref)):
+            result[f"reference_relmse_{space}"] = float((d * d / 4.0 / (r * r + ERROR_EPS)).mean())
+    result["reference_mean_lum"] = float(lref.mean())
+    for item in named:
+        name, _, path = item.partition("=")
+        x = load_rgb(path)
+        if x.shape != ref.shape:
+            die(f"'{path}' is {x.shape[1]}x{x.shape[0]}, the reference {w}x{h}")
+        ape_l, se_l, bad_l = error_terms(luminance(x), lref)
+        ape_c, se_c, bad_c = error_terms(x, ref)
+        result["images"][name] = {"file": path, "mape_lum": float(ape_l.mean()), "relmse_lum": float(se_l.mean()),
+                                  "mape_rgb": float(ape_c.mean()), "relmse_rgb": float(se_c.mean()),
+                                  "nonfinite": bad_c, "mean_lum": float(luminance(x).mean())}
+    with open(result_file, "w") as f:
+        json.dump(result, f, indent=1)
+
+
 def main():
     argv = sys.argv[sys.argv.index("--") + 1:] if "--" in sys.argv else []
     if argv[:1] == ["render"] and len(argv) == 4:
         render(*argv[1:])
     elif argv[:1] == ["compare"] and len(argv) == 6:
         compare(argv[1], argv[2], int(argv[3]), argv[4], argv[5])
+    elif argv[:1] == ["errors"] and len(argv) >= 7:
+        errors(*argv[1:])
     else:
         die("usage: blender -b --python blender_side.py -- render JOB OUT.exr RESULT.json | "
-            "compare GHOST.exr CYCLES.exr GRID OUT.png RESULT.json")
+            "compare GHOST.exr CYCLES.exr GRID OUT.png RESULT.json | "
+            "errors RESULT.json REF_A.exr FRAMES_A REF_B.exr FRAMES_B NAME=IMAGE.exr ...")
 
 
 try:
