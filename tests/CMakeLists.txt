@@ -7,10 +7,14 @@ foreach(area core gpu graph scene scenegpu volume passes pathtracer app compare)
   endif()
 endforeach()
 
-# The Cycles benchmark's converter (bench/cycles/convert.py): axes, transforms, camera, quads, refusals. Pure
-# Python (stdlib), no Blender and no device; the benchmark itself is never run by CI.
+# The Cycles benchmark's converter (bench/cycles/convert.py): axes, transforms, camera, quads, refusals; and its
+# equal-error arithmetic, reference halves, cache key and arguments (test_equal_error.py). Pure Python (stdlib), no
+# Blender and no device; the benchmark itself is never run by CI.
 find_program(GHOST_TEST_PYTHON3 NAMES python3)
 if(GHOST_TEST_PYTHON3)
   add_test(NAME bench_cycles_convert COMMAND ${GHOST_TEST_PYTHON3} ${CMAKE_SOURCE_DIR}/bench/cycles/test_convert.py)
   set_tests_properties(bench_cycles_convert PROPERTIES LABELS bench TIMEOUT 60)
+  add_test(NAME bench_cycles_equal_error
+           COMMAND ${GHOST_TEST_PYTHON3} ${CMAKE_SOURCE_DIR}/bench/cycles/test_equal_error.py)
+  set_tests_properties(bench_cycles_equal_error PROPERTIES LABELS bench TIMEOUT 60)
 endif()
