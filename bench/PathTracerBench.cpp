@@ -6,7 +6,8 @@
 // the benchmark scenes of bench/cycles and the cloud): the density lookup (trilinear / stochastic), the grid
 // buffers indexed or picked by a switch, and the majorant cell size; each variant's ms per frame, process CPU
 // ms per frame, the per-pixel variance of one frame's estimate (from the frames themselves) and the efficiency
-// 1 / (variance x CPU time), interleaved over --repeats rounds so that machine noise hits every variant alike.
+// 1 / (variance x CPU time), interleaved over --repeats rounds so that machine noise hits every variant alike, and
+// each variant's SIMD lane occupancy (a kernel built with GHOST_LANE_STATS counts it with subgroup operations).
 // Not run by CI. Usage: ghost-bench-pathtracer [--frames N] [--res WxH] [--spp N] [--only NAME]
 //                       ghost-bench-pathtracer --levers [--frames N] [--res WxH] [--repeats N] [--variants 0,2]
 //                                              [SCENE.json ...]
@@ -47,6 +48,7 @@ struct Result {
     // With `sampleVariance`: the mean over pixels of the variance of one frame's luminance estimate, and the image
     // mean of the luminance.
     double variance = 0, mean = 0;
+    double laneOccupancy = 0;  // on a device compiling with GHOST_LANE_STATS (PathTracer::Stats::laneWork), else 0
 };
 
 Result benchScene(const gpu::DevicePtr& device, const fs::path& file, uint32_t w, uint32_t h, uint32_t spp, int frames,
@@ -99,6 +101,7 @@ Result benchScene(const gpu::DevicePtr& device, const fs::path& file, uint32_t w
     r.cpuMsPerFrame = 1000.0 * cpuSeconds / frames;
     r.pathsPerSecond = (m["paths"] - before) / seconds;
     r.collisionsPerPath = m["collisionsPerPath"];
+    if (m.count("laneOccupancy")) r.laneOccupancy = m["laneOccupancy"];
     if (sampleVariance && frames > 1) {
         double var = 0, mean = 0;
         for (size_t i = 0; i < sum.size(); ++i) {
@@ -143,15 +146,27 @@ int benchLevers(const gpu::DevicePtr& device, std::vector<fs::path> files, uint3
                 "of one frame's luminance variance; efficiency = 1 / (variance x CPU ms per frame: the process's CPU time, every "
                 "lavapipe thread, which other load on the machine moves far less than the wall clock), relative to the first\n\n",
                 frames, repeats);
-    std::printf("| scene | variant | ms/frame | CPU ms/frame | collisions/path | image mean | variance | efficiency |\n"
-                "|---|---|---|---|---|---|---|---|\n");
+    std::printf("lane occupancy: tentative collisions (+1 per path) over the SIMD lanes a subgroup keeps busy while its "
+                "busiest lane runs (subgroup size x its largest), from 2 more frames on a device compiling the kernel "
+                "with GHOST_LANE_STATS; every variant with sampler: independent\n\n");
+    std::printf("| scene | variant | ms/frame | CPU ms/frame | collisions/path | lane occupancy | image mean | variance | efficiency |\n"
+                "|---|---|---|---|---|---|---|---|---|\n");
     gpu::DevicePtr switchDevice;
+    // A device whose PathTracer kernels also count lane occupancy (subgroup operations; the counts cost time, so
+    // the timed runs use the others).
+    gpu::DevicePtr laneDevice = gpu::Device::create({});
+    {
+        std::vector<gpu::ShaderDefine> d = laneDevice->shaderCompiler().deviceDefines();
+        d.push_back({"GHOST_LANE_STATS", ""});
+        laneDevice->shaderCompiler().setDeviceDefines(std::move(d));
+    }
     for (const fs::path& f : files) {
         std::vector<Result> sums(levers.size());
         for (int r = 0; r < repeats; ++r)
             for (size_t l = 0; l < levers.size(); ++l) {
                 Properties props;
                 props.set("lookup", levers[l].lookup);
+                props.set("sampler", "independent");
                 if (levers[l].switchGrids && !switchDevice) {
                     // A second device whose shaders select grid buffers with a switch (Device.cpp).
                     setenv("GHOST_NO_DYNAMIC_INDEXING", "1", 1);
@@ -164,12 +179,15 @@ int benchLevers(const gpu::DevicePtr& device, std::vector<fs::path> files, uint3
                 sums[l].cpuMsPerFrame += x.cpuMsPerFrame / repeats;
                 sums[l].collisionsPerPath += x.collisionsPerPath / repeats, sums[l].variance += x.variance / repeats;
                 sums[l].mean += x.mean / repeats;
+                if (r == 0)  // the same paths with either grid read: the indexed lane device serves every variant
+                    sums[l].laneOccupancy =
+                        benchScene(laneDevice, f, w, h, 1, 2, "delta", props, false, levers[l].majorantBrick).laneOccupancy;
             }
         const double e0 = 1.0 / (sums[0].variance * sums[0].cpuMsPerFrame);
         for (size_t l = 0; l < levers.size(); ++l) {
             const Result& x = sums[l];
-            std::printf("| %s | %s | %.1f | %.1f | %.1f | %.5f | %.4g | %.2fx |\n", f.stem().string().c_str(),
-                        levers[l].name.c_str(), x.msPerFrame, x.cpuMsPerFrame, x.collisionsPerPath, x.mean,
+            std::printf("| %s | %s | %.1f | %.1f | %.1f | %.2f | %.5f | %.4g | %.2fx |\n", f.stem().string().c_str(),
+                        levers[l].name.c_str(), x.msPerFrame, x.cpuMsPerFrame, x.collisionsPerPath, x.laneOccupancy, x.mean,
                         x.variance, 1.0 / (x.variance * x.cpuMsPerFrame) / e0);
         }
         std::fflush(stdout);

@@ -17,8 +17,10 @@ const char* kLookup = "lookup";
 const std::vector<std::string> kLookups = {"stochastic", "trilinear"};
 const char* kSampler = "sampler";
 const std::vector<std::string> kSamplers = {"independent", "sobol"};
-// Stats words (PathTracer.comp): discarded, violations, paths, collisions (2 words), then one per cut reason.
-constexpr uint32_t kStatsCount = 5 + kCutReasons;
+// Stats words (PathTracer.comp): discarded, violations, paths, collisions (2 words), one per cut reason, then (only
+// with the device define GHOST_LANE_STATS) lane work and group work (2 words each).
+constexpr uint32_t kLaneWords = 5 + kCutReasons;
+constexpr uint32_t kStatsCount = kLaneWords + 4;
 constexpr uint32_t kMaxSpp = 4096;
 }  // namespace
 
@@ -91,6 +93,8 @@ void PathTracer::execute(graph::RenderContext& ctx, const graph::RenderData& dat
 PathTracer::Stats PathTracer::statsOf(const std::vector<uint32_t>& v) {
     Stats s{v[0], v[1], v[2], uint64_t(v[3]) | (uint64_t(v[4]) << 32), {}};
     for (uint32_t b = 0; b < kCutReasons; ++b) s.cutPaths[b] = v[5 + b];
+    s.laneWork = uint64_t(v[kLaneWords]) | (uint64_t(v[kLaneWords + 1]) << 32);
+    s.groupWork = uint64_t(v[kLaneWords + 2]) | (uint64_t(v[kLaneWords + 3]) << 32);
     return s;
 }
 
@@ -103,6 +107,7 @@ std::map<std::string, double> PathTracer::metrics() {
                                        {"paths", double(s.paths)},
                                        {"collisionsPerPath", s.paths ? double(s.collisions) / double(s.paths) : 0.0}};
     addCutMetrics(m, "Paths", &mStats.read().values[5]);
+    if (s.groupWork > 0) m["laneOccupancy"] = double(s.laneWork) / double(s.groupWork);
     return m;
 }
 

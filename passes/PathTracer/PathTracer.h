@@ -25,7 +25,7 @@
 //                                            all delta and ratio tracking need); trilinear: the weighted 8
 //                                            (8 fetches). Emission and temperature stay trilinear (the blackbody
 //                                            is not linear in temperature).
-//             sampler    (string, "independent") independent: every draw hashes its stream (pcg4d);
+//             sampler    (string, "sobol")  independent: every draw hashes its stream (pcg4d);
 //                                            sobol: a path's first draws of each stream are Owen-scrambled Sobol
 //                                            points shuffled per pixel (shaders/qmc.glsl): a pixel's samples
 //                                            stratified in every pair drawn together (sub-pixel position, light
@@ -34,7 +34,8 @@
 // Random streams: hash(pixel, frame, path, segment, RenderContext::seed) with the plan's frame index.
 // Metrics: discardedPaths (non-finite, dropped), majorantViolations (sigma_t > mu_bar seen), paths,
 //          collisionsPerPath, truncatedPaths and per reason cutMajorantWalk, cutTentativeCollisions,
-//          cutPathSegments, cutRegularSteps, cutByDriverLoopLimit (shaders/limits.glsl), all since the last compile.
+//          cutPathSegments, cutRegularSteps, cutByDriverLoopLimit (shaders/limits.glsl), all since the last compile;
+//          laneOccupancy where the device compiles with GHOST_LANE_STATS (Stats::laneWork).
 #pragma once
 
 #include "PathSettings.h"
@@ -59,6 +60,10 @@ public:
         uint64_t discardedPaths = 0, majorantViolations = 0, paths = 0, collisions = 0;
         // Paths cut short, per reason of shaders/limits.glsl (a path may count under several).
         uint64_t cutPaths[5] = {};  // kCutReasons (passes/WalkCuts.h)
+        // With the device define GHOST_LANE_STATS (benchmarks: ghost-bench-pathtracer --lanes), else 0: the sum over
+        // paths of their work (tentative collisions + 1) and the sum over subgroups of the subgroup's size times
+        // its busiest lane's work; their ratio is the SIMD lane occupancy of the tracking loops.
+        uint64_t laneWork = 0, groupWork = 0;
         uint64_t truncatedPaths() const {
             uint64_t n = 0;
             for (uint64_t c : cutPaths) n += c;
@@ -73,7 +78,7 @@ private:
     PathSettings mPath;  // maxBounces, mis
     std::string mTracking = "delta";
     std::string mLookup = "stochastic";
-    std::string mSampler = "independent";
+    std::string mSampler = "sobol";
     std::string mKernelLookup, mKernelSampler;  // the lookup and sampler mKernel was built for
     Scene* mScene = nullptr;
     bool mResetStats = true;
