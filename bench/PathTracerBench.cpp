@@ -122,6 +122,8 @@ int benchLevers(const gpu::DevicePtr& device, std::vector<fs::path> files, uint3
         std::string lookup;
         uint32_t majorantBrick = 8;  // voxels per majorant cell along each axis
         bool switchGrids = false;    // grid buffers picked by a switch (GHOST_NO_DYNAMIC_INDEXING) instead of indexed
+        uint32_t spp = 1;            // paths per pixel per frame
+        uint32_t pathsPerThread = 1; // PathTracer pathsPerThread (path regeneration over that many paths)
     };
     const std::vector<Lever> all = {{"before: trilinear, switch, majorant 8^3", "trilinear", 8, true},
                                     {"trilinear, indexed grids, majorant 8^3", "trilinear", 8, false},
@@ -129,7 +131,10 @@ int benchLevers(const gpu::DevicePtr& device, std::vector<fs::path> files, uint3
                                     {"now: stochastic, indexed grids, majorant 4^3", "stochastic", 4, false},
                                     {"stochastic, indexed grids, majorant 2^3", "stochastic", 2, false},
                                     {"stochastic, indexed grids, majorant 16^3", "stochastic", 16, false},
-                                    {"stochastic, switch, majorant 4^3", "stochastic", 4, true}};
+                                    {"stochastic, switch, majorant 4^3", "stochastic", 4, true},
+                                    {"now, 8 paths per frame, 1 per thread", "stochastic", 4, false, 8, 1},
+                                    {"now, 8 paths per frame, 8 per thread (regeneration)", "stochastic", 4, false, 8, 8},
+                                    {"now, 16 paths per frame, 16 per thread (regeneration)", "stochastic", 4, false, 16, 16}};
     std::vector<Lever> levers;
     for (size_t i = 0; i < all.size(); ++i)
         if (variants.empty() || std::find(variants.begin(), variants.end(), int(i)) != variants.end()) levers.push_back(all[i]);
@@ -142,8 +147,8 @@ int benchLevers(const gpu::DevicePtr& device, std::vector<fs::path> files, uint3
         for (const char* f : {"bench/cycles/scenes/dragon_sky.json", "bench/cycles/scenes/cloud_sky.json", "scenes/cloud.json"})
             if (fs::exists(src / f)) files.push_back(src / f);
     }
-    std::printf("levers: %d frames of 1 path per pixel per variant, %d interleaved rounds; variance = mean over pixels "
-                "of one frame's luminance variance; efficiency = 1 / (variance x CPU ms per frame: the process's CPU time, every "
+    std::printf("levers: %d frames of 1 path per pixel per variant (unless the variant says more), %d interleaved rounds; "
+                "variance = mean over pixels of one frame's luminance variance; efficiency = 1 / (variance x CPU ms per frame: the process's CPU time, every "
                 "lavapipe thread, which other load on the machine moves far less than the wall clock), relative to the first\n\n",
                 frames, repeats);
     std::printf("lane occupancy: tentative collisions (+1 per path) over the SIMD lanes a subgroup keeps busy while its "
@@ -167,21 +172,23 @@ int benchLevers(const gpu::DevicePtr& device, std::vector<fs::path> files, uint3
                 Properties props;
                 props.set("lookup", levers[l].lookup);
                 props.set("sampler", "independent");
+                props.set("pathsPerThread", levers[l].pathsPerThread);
                 if (levers[l].switchGrids && !switchDevice) {
                     // A second device whose shaders select grid buffers with a switch (Device.cpp).
                     setenv("GHOST_NO_DYNAMIC_INDEXING", "1", 1);
                     switchDevice = gpu::Device::create({});
                     unsetenv("GHOST_NO_DYNAMIC_INDEXING");
                 }
-                Result x = benchScene(levers[l].switchGrids ? switchDevice : device, f, w, h, 1, frames, "delta", props,
-                                      true, levers[l].majorantBrick);
+                Result x = benchScene(levers[l].switchGrids ? switchDevice : device, f, w, h, levers[l].spp, frames, "delta",
+                                      props, true, levers[l].majorantBrick);
                 sums[l].msPerFrame += x.msPerFrame / repeats, sums[l].pathsPerSecond += x.pathsPerSecond / repeats;
                 sums[l].cpuMsPerFrame += x.cpuMsPerFrame / repeats;
                 sums[l].collisionsPerPath += x.collisionsPerPath / repeats, sums[l].variance += x.variance / repeats;
                 sums[l].mean += x.mean / repeats;
                 if (r == 0)  // the same paths with either grid read: the indexed lane device serves every variant
                     sums[l].laneOccupancy =
-                        benchScene(laneDevice, f, w, h, 1, 2, "delta", props, false, levers[l].majorantBrick).laneOccupancy;
+                        benchScene(laneDevice, f, w, h, levers[l].spp, 2, "delta", props, false, levers[l].majorantBrick)
+                            .laneOccupancy;
             }
         const double e0 = 1.0 / (sums[0].variance * sums[0].cpuMsPerFrame);
         for (size_t l = 0; l < levers.size(); ++l) {

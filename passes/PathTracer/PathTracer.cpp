@@ -1,6 +1,8 @@
 // PathTracer: properties, the scene checks and the dispatch of PathTracer.comp (see PathTracer.h).
 #include "PathTracer.h"
 
+#include <algorithm>
+
 #include "WalkCuts.h"
 
 #include "scene/Scene.h"
@@ -22,11 +24,24 @@ const std::vector<std::string> kSamplers = {"independent", "sobol"};
 constexpr uint32_t kLaneWords = 5 + kCutReasons;
 constexpr uint32_t kStatsCount = kLaneWords + 4;
 constexpr uint32_t kMaxSpp = 4096;
+const char* kPathsPerThread = "pathsPerThread";
+constexpr uint32_t kMaxPathsPerThread = 256;
+// pathsPerThread 0 (automatic): at most kAutoPathsPerThread; on a device with lavapipe's loop limiter, about
+// kAutoCollisionBudget tentative collisions per thread and dispatch (at 10-50 loop iterations each, well inside the
+// limiter's 65535 for the longest paths too: the Disney cloud at 20.6 collisions per path was cut at 8 paths per
+// thread, 5 of 131072 paths, and not at 4).
+constexpr uint32_t kAutoPathsPerThread = 8;
+constexpr double kAutoCollisionBudget = 64.0;
 }  // namespace
 
 PathTracer::PathTracer(gpu::DevicePtr device, const Properties& props)
     : RenderPass(std::move(device)), mStats(mDevice, kStatsCount, "PathTracer.stats") {
     mProperties.add(kSpp, mSpp, "paths per pixel per frame").range(1, kMaxSpp).slider(1, 64);
+    mProperties.add(kPathsPerThread, mPathsPerThread,
+                    "paths one thread traces per dispatch, each started as the last ends (fewer idle SIMD lanes); 0: "
+                    "automatic (on lavapipe from the collisions per path, within its loop limit)")
+        .range(0, kMaxPathsPerThread)
+        .slider(0, 32);
     mPath.declare(mProperties, &mScene);
     mProperties.add(kTracking, mTracking, kTrackings, "delta: null scattering; regular: the Baseline's voxel DDA");
     mProperties.add(kLookup, mLookup, kLookups,
@@ -63,6 +78,16 @@ void PathTracer::compile(const graph::CompileData&) {
 
 uint32_t PathTracer::maxBounces() const { return mPath.maxBouncesFor(mScene); }
 
+uint32_t PathTracer::pathsPerThread() const {
+    if (mPathsPerThread > 0) return mPathsPerThread;
+    if (mDevice->info().driverName.find("llvmpipe") == std::string::npos) return kAutoPathsPerThread;  // no limiter
+    // lavapipe: from the newest counters (never waits); 1 until there are any, and after any cut by the limiter.
+    const Stats s = statsOf(mStats.latest().values);
+    if (s.paths == 0 || s.cutPaths[4] > 0) return 1;  // cutPaths[4]: kCutLoop (shaders/limits.glsl bit 4)
+    const double collisionsPerPath = double(s.collisions) / double(s.paths);
+    return std::clamp(uint32_t(kAutoCollisionBudget / (collisionsPerPath + 2.0)), 1u, kAutoPathsPerThread);
+}
+
 void PathTracer::execute(graph::RenderContext& ctx, const graph::RenderData& data) {
     SceneGpu& sceneGpu = requireSceneGpu(mScene, name(), type());
     if (mScene->volumes().size() > 1)
@@ -72,8 +97,9 @@ void PathTracer::execute(graph::RenderContext& ctx, const graph::RenderData& dat
         ctx.cmd->fillBuffer(*mStats.buffer(), 0);
         mResetStats = false;
     }
-    // One path per pixel per dispatch (see PathTracer.comp: lavapipe's loop limit).
-    for (uint32_t s = 0; s < mSpp; ++s) {
+    // pathsPerThread paths per pixel per dispatch (see PathTracer.comp: path regeneration and lavapipe's loop limit).
+    const uint32_t perThread = pathsPerThread();
+    for (uint32_t s = 0; s < mSpp; s += perThread) {
         gpu::ShaderVars vars(mKernel);
         sceneGpu.bind(vars);
         vars["gOutput"] = data.texture(kColor);
@@ -82,6 +108,7 @@ void PathTracer::execute(graph::RenderContext& ctx, const graph::RenderData& dat
         vars["pc"]["seed"] = ctx.seed;
         vars["pc"]["spp"] = mSpp;
         vars["pc"]["sampleIndex"] = s;
+        vars["pc"]["paths"] = std::min(perThread, mSpp - s);
         vars["pc"]["maxBounces"] = maxBounces();
         vars["pc"]["misMode"] = mPath.misMode();
         vars["pc"]["regular"] = mTracking == "regular" ? 1u : 0u;
@@ -108,6 +135,7 @@ std::map<std::string, double> PathTracer::metrics() {
                                        {"collisionsPerPath", s.paths ? double(s.collisions) / double(s.paths) : 0.0}};
     addCutMetrics(m, "Paths", &mStats.read().values[5]);
     if (s.groupWork > 0) m["laneOccupancy"] = double(s.laneWork) / double(s.groupWork);
+    m["pathsPerThread"] = double(pathsPerThread());  // what the next dispatch uses
     return m;
 }
 

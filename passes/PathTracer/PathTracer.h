@@ -12,6 +12,11 @@
 // Inputs:     none (needs a scene on the GPU: ghost-render --scene FILE)
 // Outputs:    color    rgba32f, output resolution: this frame's mean radiance over `spp` paths per pixel
 // Properties: spp        (uint, 1)          paths per pixel per frame
+//             pathsPerThread (uint, 0)      paths one thread traces per dispatch, in one loop over segments that
+//                                            starts its next path as soon as one ends (path regeneration: fewer
+//                                            idle SIMD lanes); ceil(spp / pathsPerThread) dispatches per frame.
+//                                            Images do not depend on it (the same bits). 0: automatic, see
+//                                            pathsPerThread() (lavapipe's loop limiter bounds it: PathTracer.comp).
 //             maxBounces (uint, the scene's render.maxBounces, else 8)  scattering vertices per path; absent
 //                                            from properties() unless set
 //             mis        (string, "mis")    nee | phase | mis: which strategies reach emitters
@@ -72,9 +77,14 @@ public:
     };
     Stats stats() const;
     uint32_t maxBounces() const;
+    // The paths per thread of the next dispatch: the property, or when it is 0 (automatic) 8, on lavapipe the
+    // most that keeps about 64 tentative collisions per thread and dispatch (from the newest counters; 1 before
+    // any and after a cut by the loop limiter), at most 8.
+    uint32_t pathsPerThread() const;
 
 private:
     uint32_t mSpp = 1;
+    uint32_t mPathsPerThread = 0;  // 0: automatic (pathsPerThread())
     PathSettings mPath;  // maxBounces, mis
     std::string mTracking = "delta";
     std::string mLookup = "stochastic";

@@ -337,87 +337,96 @@ bool pathReconnectSegment(inout PathState s, inout Ray ray, Rng path, uint segme
     return pathScatterAt(s, v, d, path, segment, params, counters, ray);
 }
 
-// Traces one path from `ray` (usually pathCameraRay(path, pixel, size)) with the streams of `path`, reporting
-// its events to onPathEvent.
-void traceNullScatteringPath(Rng path, Ray ray, PathParams params, inout PathCounters counters) {
+// The state of a path before its first segment (and the reconnection record reset).
+PathState pathStateBegin(Ray ray) {
     PathState s;
     s.beta = vec3(1.0), s.r_u = 1.0, s.r_l = 1.0, s.prevX = ray.o, s.depth = 0u, s.rrWeight = 1.0, s.dirPdf = 0.0;
     gReconnect.reached = false, gReconnect.logJacobian = 0.0, gReconnect.nulls = 0u;
     gReconnect.tauToEnd = 0.0, gReconnect.tauPastEnd = 0.0;
+    return s;
+}
+
+// One segment of a path: from `ray` to where it ends (a real collision, a surface, a quad light, or escaping),
+// with the events on the way and the scattering at its end, which turns `ray` into the next segment's ray.
+// Returns false when the path ended by its own rules or the caller's; true when segment + 1 follows.
+bool pathSegment(inout PathState s, inout Ray ray, Rng path, uint segment, PathParams params, inout PathCounters counters) {
+    // A hybrid shift's reconnection segment.
+    if (params.reconnectDepth != 0u && segment + 1u == params.reconnectDepth)
+        return pathReconnectSegment(s, ray, path, segment, params, counters);
+
+    // Closest surface or quad light: the segment ends there.
+    TriangleHit hit;
+    bool onSurface;
+    uint quad;
+    Ray toHit = ray;
+    toHit.tMax = closestSurfaceOrQuad(ray, hit, onSurface, quad);
+    bool onQuad = quad != 0xffffffffu;
+    float tQuad = toHit.tMax;
+
+    // Delta (or regular) tracking through the medium: emission at tentative collisions, then absorb / scatter /
+    // pass.
+    DeltaTrackResult d = deltaTrackResultInit(toHit.tMax);
+    if (gScene.volumeCount > 0u) {
+        bool more = pathTrackSegment(s, toHit, path, segment, params, counters, d);
+        checkDriverLoopLimit();  // after this segment's nested loops (limits.glsl)
+        if (!more || d.event == kTrackAbsorbed) return false;
+        if (d.event == kTrackScattered) {
+            s.beta *= d.scatterWeight;
+            ScatterVertex v = mediumVertex(ray.o + d.t * ray.d, ray.d, sceneVolume(0u).params.anisotropy);
+            return pathScatterAt(s, v, d, path, segment, params, counters, ray);
+        }
+        s.r_l *= d.r_l_scale;
+    }
+
+    if (gScene.volumeCount == 0u) checkDriverLoopLimit();
+
+    // A quad light: its radiance (with MIS), and the path ends (quads are opaque).
+    if (onQuad) {
+        PackedLight l = gSceneLights.lights[quad];
+        vec3 p = ray.o + tQuad * ray.d, n = normalize(cross(l.e1, l.e2));
+        float p_l = lightChoicePdf(quad, s.prevX, p, n, ray.d);
+        pathEmitterHit(s, kPathEmitterHit, segment, p, ray.d, quad, areaLightRadiance(l, n, -ray.d), p_l, params);
+        return false;
+    }
+
+    // Escaped: the environment (with MIS).
+    if (!onSurface) {
+        float p_l = lightChoicePdf(gScene.environmentLight, s.prevX, vec3(0.0), vec3(0.0), ray.d);
+        pathEmitterHit(s, kPathEnvironment, segment, ray.d, ray.d, gScene.environmentLight, envEval(ray.d), p_l, params);
+        return false;
+    }
+
+    // A surface: emission of emissive triangles (with MIS), then scatter by the BSDF.
+    SurfaceHit sh = surfaceAt(ray, hit);
+    Material m = sceneMaterial(sh.material);
+    uint li = triangleLightIndex(sh.triangle);
+    if (li != 0xffffffffu) {
+        PackedLight l = gSceneLights.lights[li];
+        vec3 n = normalize(cross(l.e1, l.e2));
+        float p_l = lightChoicePdf(li, s.prevX, sh.position, n, ray.d);
+        if (!pathEmitterHit(s, kPathEmitterHit, segment, sh.position, ray.d, li, areaLightRadiance(l, n, -ray.d), p_l, params))
+            return false;
+    } else if (maxComponent(m.emission) > 0.0) {
+        PathEvent e = pathEventInit(kPathSurfaceEmission, s, segment, sh.position, ray.d);
+        e.F = s.beta * m.emission / s.r_u;
+        if (!onPathEvent(e)) return false;
+    }
+    d.mu_bar = 0.0;
+    ScatterVertex v = surfaceVertex(sh.position, ray.d, sh.shadingNormal, sh.geometricNormal, m);
+    return pathScatterAt(s, v, d, path, segment, params, counters, ray);
+}
+
+// Traces one path from `ray` (usually pathCameraRay(path, pixel, size)) with the streams of `path`, reporting
+// its events to onPathEvent. (The PathTracer runs pathSegment in a loop of its own, over several paths.)
+void traceNullScatteringPath(Rng path, Ray ray, PathParams params, inout PathCounters counters) {
+    PathState s = pathStateBegin(ray);
     bool ended = false;  // the path ended by its own rules or the caller's (not by a limit)
     uint segment = 0u;
     for (; segment < kMaxPathSegments; ++segment) {
-        // A hybrid shift's reconnection segment.
-        if (params.reconnectDepth != 0u && segment + 1u == params.reconnectDepth) {
-            if (!pathReconnectSegment(s, ray, path, segment, params, counters)) { ended = true; break; }
-            continue;
-        }
-        // Closest surface or quad light: the segment ends there.
-        TriangleHit hit;
-        bool onSurface;
-        uint quad;
-        Ray toHit = ray;
-        toHit.tMax = closestSurfaceOrQuad(ray, hit, onSurface, quad);
-        bool onQuad = quad != 0xffffffffu;
-        float tQuad = toHit.tMax;
-
-        // Delta (or regular) tracking through the medium: emission at tentative collisions, then absorb / scatter /
-        // pass.
-        DeltaTrackResult d = deltaTrackResultInit(toHit.tMax);
-        if (gScene.volumeCount > 0u) {
-            bool more = pathTrackSegment(s, toHit, path, segment, params, counters, d);
-            checkDriverLoopLimit();  // after this segment's nested loops (limits.glsl)
-            if (!more) { ended = true; break; }
-            if (d.event == kTrackAbsorbed) { ended = true; break; }
-            if (d.event == kTrackScattered) {
-                s.beta *= d.scatterWeight;
-                ScatterVertex v = mediumVertex(ray.o + d.t * ray.d, ray.d, sceneVolume(0u).params.anisotropy);
-                if (!pathScatterAt(s, v, d, path, segment, params, counters, ray)) { ended = true; break; }
-                continue;
-            }
-            s.r_l *= d.r_l_scale;
-        }
-
-        if (gScene.volumeCount == 0u) checkDriverLoopLimit();
-
-        // A quad light: its radiance (with MIS), and the path ends (quads are opaque).
-        if (onQuad) {
-            PackedLight l = gSceneLights.lights[quad];
-            vec3 p = ray.o + tQuad * ray.d, n = normalize(cross(l.e1, l.e2));
-            float p_l = lightChoicePdf(quad, s.prevX, p, n, ray.d);
-            pathEmitterHit(s, kPathEmitterHit, segment, p, ray.d, quad, areaLightRadiance(l, n, -ray.d), p_l, params);
+        if (!pathSegment(s, ray, path, segment, params, counters)) {
             ended = true;
             break;
         }
-
-        // Escaped: the environment (with MIS).
-        if (!onSurface) {
-            float p_l = lightChoicePdf(gScene.environmentLight, s.prevX, vec3(0.0), vec3(0.0), ray.d);
-            pathEmitterHit(s, kPathEnvironment, segment, ray.d, ray.d, gScene.environmentLight, envEval(ray.d), p_l, params);
-            ended = true;
-            break;
-        }
-
-        // A surface: emission of emissive triangles (with MIS), then scatter by the BSDF.
-        SurfaceHit sh = surfaceAt(ray, hit);
-        Material m = sceneMaterial(sh.material);
-        uint li = triangleLightIndex(sh.triangle);
-        if (li != 0xffffffffu) {
-            PackedLight l = gSceneLights.lights[li];
-            vec3 n = normalize(cross(l.e1, l.e2));
-            float p_l = lightChoicePdf(li, s.prevX, sh.position, n, ray.d);
-            if (!pathEmitterHit(s, kPathEmitterHit, segment, sh.position, ray.d, li, areaLightRadiance(l, n, -ray.d), p_l, params)) {
-                ended = true;
-                break;
-            }
-        } else if (maxComponent(m.emission) > 0.0) {
-            PathEvent e = pathEventInit(kPathSurfaceEmission, s, segment, sh.position, ray.d);
-            e.F = s.beta * m.emission / s.r_u;
-            if (!onPathEvent(e)) { ended = true; break; }
-        }
-        d.mu_bar = 0.0;
-        ScatterVertex v = surfaceVertex(sh.position, ray.d, sh.shadingNormal, sh.geometricNormal, m);
-        if (!pathScatterAt(s, v, d, path, segment, params, counters, ray)) { ended = true; break; }
     }
     if (!ended) noteLoopCut(segment, kMaxPathSegments, kCutSegments);
 }

@@ -13,6 +13,7 @@
 
 #include "GltfWriter.h"
 #include "GpuTestEnv.h"
+#include "PassLibrary.h"
 #include "PathTracerScenes.h"
 #include "scene/SceneGpu.h"
 
@@ -544,4 +545,61 @@ TEST_F(PathTracerTest, SobolSamplerIsUnbiasedAndLessNoisy) {
                 mseIndependent, mseSobol, mseSobol / mseIndependent, mseSobolFrames, mseSobolFrames / mseIndependent);
     EXPECT_LT(mseSobol, 0.7 * mseIndependent) << "the sobol sampler should be less noisy at equal paths";
     EXPECT_LT(mseSobolFrames, 0.7 * mseIndependent) << "frames should continue the pixel's sequence";
+}
+
+// pathsPerThread (a thread's paths of one dispatch in one loop over segments, the next path starting as one ends)
+// changes the schedule, not the image: 8 paths per pixel per frame as 1, 3 (dispatches of 3, 3 and 2) and 8 per
+// thread give the same bits on the quad-lit blob over a floor, with either sampler, and the same paths and
+// collisions. On lavapipe, whose loop limiter ends a top-level loop after about 65535 nested iterations
+// (limits.glsl), a thread given far too many paths of a dense medium is cut short: the cut is counted
+// (cutByDriverLoopLimit), never silent; 2 paths per thread of the same medium are not cut, and the automatic
+// choice (0) picks 1 there and 8 on the blob.
+TEST_F(PathTracerTest, PathsPerThreadChangesTheScheduleNotTheImage) {
+    const fs::path floor = floorGltf("schedule_floor.gltf", {0.7f, 0.7f, 0.7f}, -0.45f, 2.4f);
+    const std::string camera = R"({"position": [0.0, 0.6, 2.8], "target": [0.0, -0.1, 0.0], "fovY": 40})";
+    const std::string rest = "\"meshes\": [{\"file\": \"" + floor.string() +
+                             R"("}], "lights": [{"type": "quad", "position": [-0.25, 0.9, -0.25], "u": [0.5, 0.0, 0.0], "v": [0.0, 0.0, 0.5], "radiance": [10, 10, 10]}])";
+    auto scene = loadGpuScene(writeScene("schedule.json", sceneJson(blobGrid(), R"("densityScale": 3.0, "albedo": [0.9, 0.7, 0.5])",
+                                                                     rest, camera)),
+                              kRes, kRes);
+    passes::registerBuiltinPasses();
+    auto render = [&](Scene& sc, const std::string& sampler, uint32_t spp, uint32_t perThread, uint32_t frames) {
+        graph::RenderGraph g("schedule");
+        Properties p = ptProps(spp, "mis", 3, "delta", sampler);
+        p.set("pathsPerThread", perThread);
+        g.addPass("PT", "PathTracer", p);
+        g.markOutput("PT.color");
+        return renderGraph(sc, g, "PT.color", frames, 7);
+    };
+    for (const char* sampler : {"independent", "sobol"}) {
+        const GraphRender one = render(*scene, sampler, 8, 1, 2);
+        expectNoTrouble(one.metrics);
+        for (uint32_t perThread : {3u, 8u}) {
+            const GraphRender r = render(*scene, sampler, 8, perThread, 2);
+            expectNoTrouble(r.metrics);
+            for (size_t f = 0; f < r.frames.size(); ++f)
+                EXPECT_TRUE(r.frames[f].rgba == one.frames[f].rgba)
+                    << sampler << ", " << perThread << " paths per thread: frame " << f << " differs from 1 per thread";
+            EXPECT_EQ(r.metrics.at("PT.paths"), double(kRes * kRes * 8 * 2));
+            EXPECT_EQ(r.metrics.at("PT.collisionsPerPath"), one.metrics.at("PT.collisionsPerPath"));
+        }
+    }
+
+    if (gpuDevice()->info().driverName.find("llvmpipe") == std::string::npos) return;  // no loop limiter elsewhere
+    auto dense = loadGpuScene(writeScene("schedule_dense.json", sceneJson(boxGrid(), R"("densityScale": 80.0, "albedo": [0.99, 0.99, 0.99])",
+                                                                           R"("environment": {"color": [1, 1, 1]})")),
+                              kRes, kRes);
+    const GraphRender few = render(*dense, "independent", 2, 2, 1);
+    EXPECT_EQ(few.metrics.at("PT.cutByDriverLoopLimit"), 0.0) << "2 paths per thread should fit the loop limiter";
+    const GraphRender many = render(*dense, "independent", 256, 256, 1);
+    std::printf("[ stats    ] dense box: %.0f tentative collisions per path; 256 paths per thread: %.0f of %.0f paths cut by "
+                "the loop limiter\n", few.metrics.at("PT.collisionsPerPath"), many.metrics.at("PT.cutByDriverLoopLimit"),
+                many.metrics.at("PT.paths"));
+    EXPECT_GT(many.metrics.at("PT.cutByDriverLoopLimit"), 0.0) << "the loop limiter's cut must be counted";
+    EXPECT_GT(many.metrics.at("PT.truncatedPaths"), 0.0);
+    // Automatic (0): within the limit on the dense box (1 path per thread at its collisions per path), 8 on the blob.
+    const GraphRender autoDense = render(*dense, "independent", 64, 0, 3);
+    EXPECT_EQ(autoDense.metrics.at("PT.cutByDriverLoopLimit"), 0.0) << "automatic pathsPerThread must fit the limiter";
+    EXPECT_EQ(autoDense.metrics.at("PT.pathsPerThread"), 1.0);
+    EXPECT_EQ(render(*scene, "sobol", 8, 0, 3).metrics.at("PT.pathsPerThread"), 8.0);
 }

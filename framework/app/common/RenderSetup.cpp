@@ -61,7 +61,7 @@ std::map<std::string, double> planMetrics(graph::ExecutionPlan& plan) {
 
 std::vector<std::string> truncationWarnings(const std::map<std::string, double>& metrics) {
     static const std::pair<const char*, const char*> kReasons[] = {
-        {"cutByDriverLoopLimit", "the driver's loop limit (lavapipe ends a path after about 65535 loop iterations)"},
+        {"cutByDriverLoopLimit", "the driver's loop limit (lavapipe ends a thread's loop after about 65535 iterations)"},
         {"cutTentativeCollisions", "the tentative-collision limit of one segment"},
         {"cutMajorantWalk", "the majorant-cell limit of one flight"},
         {"cutPathSegments", "the segment limit of one path"},
@@ -91,10 +91,21 @@ std::vector<std::string> truncationWarnings(const std::map<std::string, double>&
         }
         w += ": they end early, so the image is biased (too dark where they were cut).";
         auto loop = metrics.find(pass + ".cutByDriverLoopLimit");
-        if (loop != metrics.end() && loop->second > 0)
-            w += " The medium takes too many tentative collisions per path for this device (a very large "
-                 "densityScale against its majorant grid: each collision costs about 10-50 loop iterations); lower "
-                 "densityScale, or render on a GPU device, which has no such limit.";
+        if (loop != metrics.end() && loop->second > 0) {
+            auto perThread = metrics.find(pass + ".pathsPerThread");
+            if (perThread != metrics.end() && perThread->second > 1) {
+                std::snprintf(line, sizeof line,
+                              " %.0f paths per thread and dispatch take too many loop iterations for this device: set "
+                              "%s.pathsPerThread lower (0: automatic, within the limit), or render on a GPU device, "
+                              "which has no such limit.",
+                              perThread->second, pass.c_str());
+                w += line;
+            } else {
+                w += " The medium takes too many tentative collisions per path for this device (a very large "
+                     "densityScale against its majorant grid: each collision costs about 10-50 loop iterations); "
+                     "lower densityScale, or render on a GPU device, which has no such limit.";
+            }
+        }
         warnings.push_back(w);
     }
     return warnings;
