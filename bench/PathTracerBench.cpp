@@ -124,6 +124,7 @@ int benchLevers(const gpu::DevicePtr& device, std::vector<fs::path> files, uint3
         bool switchGrids = false;    // grid buffers picked by a switch (GHOST_NO_DYNAMIC_INDEXING) instead of indexed
         uint32_t spp = 1;            // paths per pixel per frame
         uint32_t pathsPerThread = 1; // PathTracer pathsPerThread (path regeneration over that many paths)
+        std::string sampler = "independent";
     };
     const std::vector<Lever> all = {{"before: trilinear, switch, majorant 8^3", "trilinear", 8, true},
                                     {"trilinear, indexed grids, majorant 8^3", "trilinear", 8, false},
@@ -134,7 +135,8 @@ int benchLevers(const gpu::DevicePtr& device, std::vector<fs::path> files, uint3
                                     {"stochastic, switch, majorant 4^3", "stochastic", 4, true},
                                     {"now, 8 paths per frame, 1 per thread", "stochastic", 4, false, 8, 1},
                                     {"now, 8 paths per frame, 8 per thread (regeneration)", "stochastic", 4, false, 8, 8},
-                                    {"now, 16 paths per frame, 16 per thread (regeneration)", "stochastic", 4, false, 16, 16}};
+                                    {"now, 16 paths per frame, 16 per thread (regeneration)", "stochastic", 4, false, 16, 16},
+                                    {"now, 8 paths per frame, 8 per thread, sampler sobol", "stochastic", 4, false, 8, 8, "sobol"}};
     std::vector<Lever> levers;
     for (size_t i = 0; i < all.size(); ++i)
         if (variants.empty() || std::find(variants.begin(), variants.end(), int(i)) != variants.end()) levers.push_back(all[i]);
@@ -153,7 +155,8 @@ int benchLevers(const gpu::DevicePtr& device, std::vector<fs::path> files, uint3
                 frames, repeats);
     std::printf("lane occupancy: tentative collisions (+1 per path) over the SIMD lanes a subgroup keeps busy while its "
                 "busiest lane runs (subgroup size x its largest), from 2 more frames on a device compiling the kernel "
-                "with GHOST_LANE_STATS; every variant with sampler: independent\n\n");
+                "with GHOST_LANE_STATS; sampler independent unless the variant says sobol (whose variance is that of a frame's "
+                "paths, a stratified block of the pixel's sequence)\n\n");
     std::printf("| scene | variant | ms/frame | CPU ms/frame | collisions/path | lane occupancy | image mean | variance | efficiency |\n"
                 "|---|---|---|---|---|---|---|---|---|\n");
     gpu::DevicePtr switchDevice;
@@ -171,7 +174,7 @@ int benchLevers(const gpu::DevicePtr& device, std::vector<fs::path> files, uint3
             for (size_t l = 0; l < levers.size(); ++l) {
                 Properties props;
                 props.set("lookup", levers[l].lookup);
-                props.set("sampler", "independent");
+                props.set("sampler", levers[l].sampler);
                 props.set("pathsPerThread", levers[l].pathsPerThread);
                 if (levers[l].switchGrids && !switchDevice) {
                     // A second device whose shaders select grid buffers with a switch (Device.cpp).
