@@ -102,7 +102,16 @@ NeeSample sampleDirectLight(ScatterVertex v, uint mode, bool regular, inout Rng 
     vec2 u = rngNext2(vertexRng);
     if (gScene.lightCount == 0u) return n;
     float pmf;
+#ifdef GHOST_QMC_SAMPLER
+    // The PathTracer's stratified draws (qmc.glsl): the light is chosen with the point's first coordinate, which
+    // is then rescaled within the chosen light's share of [0, 1), so the paths that pick one light keep a
+    // stratified set of points on it (a choice from a draw of its own would leave each light a random subset of
+    // the pixel's points). Still uniform and independent of the choice, so unbiased; uLight goes unused.
+    n.light = sampleLightIndex(u.x, pmf);
+    if (pmf > 0.0) u.x = clamp((u.x - gSceneLightCdf.cdf[n.light]) / pmf, 0.0, 0.99999994);
+#else
     n.light = sampleLightIndex(uLight, pmf);
+#endif
     float pdf;
     if (n.light == gScene.environmentLight) {
         n.wi = envSample(u, n.Le, pdf);

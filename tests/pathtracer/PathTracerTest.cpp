@@ -496,18 +496,21 @@ TEST_F(PathTracerTest, SobolDrawsAreScrambledNetsPerPixelAndDraw) {
                 streams, failures, worstCorrelation);
 }
 
-// sampler: sobol against independent on the heterogeneous blob lit by a quad light above a diffuse floor (3
+// sampler: sobol against independent on the heterogeneous blob lit by a quad light and a dim sky above a diffuse floor (3
 // scattering vertices, 16x16): unbiased (6 seeds x 64 paths per pixel of each sampler, paired per seed and pixel,
 // all independent: |mean difference| < 4 SE + 1e-3) and less noisy (mean squared error against a 1024-path
 // independent reference, whose own variance is about 1/16 of the independent run's, below 0.7 of the independent
-// sampler's; also with the 64 paths as 4 frames of 16, where frames continue the pixel's sequence). Measured: 0.1x
-// (the floor's direct light from the quad is a smooth 2D integrand: stratified, its error falls faster than 1/N).
+// sampler's; also with the 64 paths as 4 frames of 16, where frames continue the pixel's sequence). Measured: 0.13x
+// (the floor's direct light from the quad is a smooth 2D integrand: stratified, its error falls faster than 1/N);
+// over 30 seeds 0.17x, the mean difference 0.4 SE.
 TEST_F(PathTracerTest, SobolSamplerIsUnbiasedAndLessNoisy) {
     const fs::path floor = floorGltf("sobol_floor.gltf", {0.7f, 0.7f, 0.7f}, -0.45f, 2.4f);
     const std::string medium = R"("densityScale": 3.0, "albedo": [0.9, 0.7, 0.5], "anisotropy": 0.3)";
     const std::string camera = R"({"position": [0.0, 0.6, 2.8], "target": [0.0, -0.1, 0.0], "fovY": 40})";
+    // Two lights, so that next-event estimation chooses (the sobol sampler rescales the point's first coordinate).
     const std::string rest = "\"meshes\": [{\"file\": \"" + floor.string() +
-                             R"("}], "lights": [{"type": "quad", "position": [-0.25, 0.9, -0.25], "u": [0.5, 0.0, 0.0], "v": [0.0, 0.0, 0.5], "radiance": [10, 10, 10]}])";
+                             R"("}], "lights": [{"type": "quad", "position": [-0.25, 0.9, -0.25], "u": [0.5, 0.0, 0.0], "v": [0.0, 0.0, 0.5], "radiance": [10, 10, 10]}],)"
+                             R"( "environment": {"color": [0.2, 0.25, 0.35]})";
     auto scene = loadGpuScene(writeScene("sobol.json", sceneJson(blobGrid(), medium, rest, camera)), kRes, kRes);
 
     RenderResult ref = renderPathTracer(*scene, ptProps(64, "mis", 3), 16, 101);
