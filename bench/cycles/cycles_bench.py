@@ -213,23 +213,45 @@ def file_sha256(path):
         return hashlib.sha256(f.read()).hexdigest()
 
 
+def renderer_sha256(ghost_render, repo):
+    """What decides our image besides the scene and the settings: the ghost-render binary, the graph it renders and
+    every kernel source it compiles at run time (repo/shaders and repo/passes, *.glsl and *.comp), hashed with their
+    paths relative to the repository. A cached reference made by another renderer is stale."""
+    graph = os.path.join(repo, "graphs", "null_scattering.json")
+    files = [("bin/ghost-render", ghost_render), ("graphs/null_scattering.json", graph)]
+    for top in ("shaders", "passes"):
+        for d, _, names in os.walk(os.path.join(repo, top)):
+            for n in names:
+                if n.endswith((".glsl", ".comp")):
+                    full = os.path.join(d, n)
+                    files.append((os.path.relpath(full, repo), full))
+    h = hashlib.sha256()
+    for rel, full in sorted(files):
+        h.update(rel.encode() + b"\0")
+        with open(full, "rb") as f:
+            h.update(hashlib.sha256(f.read()).digest())
+    return h.hexdigest()
+
+
 def run_reference(args, scene_file, job, label, out):
     """Our high-spp reference (no --ghost-set, seed --reference-seed): two halves of one frame sequence, cached in
-    out/<reference_key>/ and reused while the key and the scene file's hash match."""
+    out/<reference_key>/ and reused while the key, the scene file's hash and the renderer's (renderer_sha256) match."""
     w, h = job["resolution"]
     spp, seed = args.reference_spp, args.reference_seed
     per, frames, halves = reference_plan(spp, args.ghost_spp_per_frame)
     rdir = os.path.join(out, reference_key(label, job["resolution"], spp, seed, job["max_bounces"]))
     meta_file = os.path.join(rdir, "reference.json")
     ident = {"scene_file": scene_file, "scene_sha256": file_sha256(scene_file), "resolution": [w, h], "spp": spp,
-             "seed": seed, "max_bounces": job["max_bounces"], "spp_per_frame": per, "frames": frames}
+             "seed": seed, "max_bounces": job["max_bounces"], "spp_per_frame": per, "frames": frames,
+             "renderer_sha256": renderer_sha256(args.ghost_render, args.repo)}
     if os.path.exists(meta_file):
         with open(meta_file) as f:
             meta = json.load(f)
         if {k: meta.get(k) for k in ident} == ident and all(os.path.exists(p["exr"]) for p in meta["halves"]):
             meta.update(cached=True, dir=rdir)
             return meta
-        print(f"[{label}] cached reference {rdir} is stale (scene or settings changed): rendering again", flush=True)
+        print(f"[{label}] cached reference {rdir} is stale (scene, renderer or settings changed): rendering again",
+              flush=True)
     os.makedirs(rdir, exist_ok=True)
     env = ghost_env(args)
     common = ghost_common(args, scene_file, job["resolution"], seed)

@@ -81,6 +81,27 @@ class Reference(unittest.TestCase):
 
 
 class Arguments(unittest.TestCase):
+    def test_renderer_hash_follows_binary_graph_and_kernels(self):
+        import tempfile
+        with tempfile.TemporaryDirectory() as repo:
+            files = {"bin": "ghost-render", "graphs/null_scattering.json": "{}", "shaders/rng.glsl": "a",
+                     "passes/PathTracer/PathTracer.comp": "b", "passes/PathTracer/PathTracer.cpp": "c"}
+            for rel, text in files.items():
+                os.makedirs(os.path.dirname(os.path.join(repo, rel)), exist_ok=True)
+                with open(os.path.join(repo, rel), "w") as f:
+                    f.write(text)
+            binary = os.path.join(repo, "bin")
+            base = cycles_bench.renderer_sha256(binary, repo)
+            self.assertEqual(base, cycles_bench.renderer_sha256(binary, repo))
+            for rel, changes in (("shaders/rng.glsl", True), ("passes/PathTracer/PathTracer.comp", True),
+                                 ("graphs/null_scattering.json", True), ("bin", True),
+                                 ("passes/PathTracer/PathTracer.cpp", False)):  # host code reaches us via the binary
+                with open(os.path.join(repo, rel), "a") as f:
+                    f.write("x")
+                now = cycles_bench.renderer_sha256(binary, repo)
+                (self.assertNotEqual if changes else self.assertEqual)(now, base, rel)
+                base = now
+
     def test_ghost_set_passes_through_as_set(self):
         self.assertEqual(cycles_bench.parse_ghost_sets([]), [])
         self.assertEqual(cycles_bench.parse_ghost_sets(["PathTracer.lookup=trilinear", "PathTracer.sampler=sobol"]),
