@@ -2,11 +2,14 @@
 add_executable(ghost-info GhostInfo.cpp)
 target_link_libraries(ghost-info PRIVATE ghost_gpu ghost_warnings)
 
-execute_process(COMMAND git rev-parse --short HEAD WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}
-                OUTPUT_VARIABLE GHOST_GIT_COMMIT OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
-if(NOT GHOST_GIT_COMMIT)
-  set(GHOST_GIT_COMMIT "unknown")
-endif()
+# GitCommit.h: the commit the programs are built from (GitCommit.cmake runs at every build, rewriting the header
+# only when the commit or its "-dirty" mark changes).
+set(GHOST_GIT_COMMIT_HEADER ${CMAKE_CURRENT_BINARY_DIR}/generated/GitCommit.h)
+add_custom_target(ghost_git_commit
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${CMAKE_SOURCE_DIR} -DOUT=${GHOST_GIT_COMMIT_HEADER}
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/GitCommit.cmake
+  BYPRODUCTS ${GHOST_GIT_COMMIT_HEADER}
+  COMMENT "the commit the programs report")
 
 # What the headless programs share: graph and scene set-up, scene animation, metrics, previews.
 add_library(ghost_app_render STATIC common/PartialRender.cpp common/RenderSetup.cpp)
@@ -14,7 +17,8 @@ target_link_libraries(ghost_app_render PUBLIC ghost_graph ghost_scene_gpu PRIVAT
 
 add_executable(ghost-render render/GhostRender.cpp)
 target_link_libraries(ghost-render PRIVATE ghost_app_render ghost_passes ghost_graph ghost_warnings)
-target_compile_definitions(ghost-render PRIVATE GHOST_GIT_COMMIT="${GHOST_GIT_COMMIT}")
+target_include_directories(ghost-render PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
+add_dependencies(ghost-render ghost_git_commit)
 
 # ghost-merge: partial renders (ghost-render --sample-range) into one mean.
 add_executable(ghost-merge merge/GhostMerge.cpp)
@@ -38,8 +42,9 @@ target_include_directories(ghost_compare PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/comp
 target_link_libraries(ghost_compare PUBLIC ghost_app_render ghost_passes PRIVATE ghost_warnings)
 add_executable(ghost-compare compare/GhostCompare.cpp)
 target_link_libraries(ghost-compare PRIVATE ghost_compare ghost_warnings)
-target_compile_definitions(ghost-compare PRIVATE GHOST_GIT_COMMIT="${GHOST_GIT_COMMIT}"
-                           GHOST_REFERENCE_CACHE_DIR="${CMAKE_BINARY_DIR}/reference-cache")
+target_compile_definitions(ghost-compare PRIVATE GHOST_REFERENCE_CACHE_DIR="${CMAKE_BINARY_DIR}/reference-cache")
+target_include_directories(ghost-compare PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
+add_dependencies(ghost-compare ghost_git_commit)
 
 # The editor. Its window-free parts (options, camera, GPU scope timer) are a library the
 # tests use; the program itself needs GLFW and Dear ImGui (ghost_present, built with GHOST_BUILD_EDITOR).

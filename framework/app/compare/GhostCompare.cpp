@@ -5,6 +5,7 @@
 #include <filesystem>
 
 #include "Comparison.h"
+#include "GitCommit.h"
 #include "PassLibrary.h"
 #include "Plots.h"
 #include "ReportHtml.h"

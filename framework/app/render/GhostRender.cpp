@@ -10,6 +10,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "GitCommit.h"
+
 #include "PassLibrary.h"
 #include "app/common/PartialRender.h"
 #include "app/common/RenderSetup.h"
