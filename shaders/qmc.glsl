@@ -12,6 +12,7 @@
 // The scrambles are Laine-Karras style hashes: each output bit depends only on the more significant digits, so a
 // scrambled aligned block of 2^k indices is again such a block and the first 2^k points of a pixel keep the net's
 // stratification.
+// Included by rng.glsl (after pcg4d and rngUnitFloat, which it uses) when GHOST_QMC_SAMPLER is defined.
 #ifndef GHOST_QMC_GLSL
 #define GHOST_QMC_GLSL
 
@@ -44,29 +45,19 @@ uint qmcSobol1(uint i) {
 }
 
 // The seeds of draw position `draw` of a stream: index shuffle, dimension 0 and dimension 1 scrambles.
-uvec3 qmcSeeds(uint streamSeed, uint draw) {
-    uvec4 h = uvec4(streamSeed, draw, 0x51ed270bu, 0x2c1b3c6du);
-    h = h * 1664525u + 1013904223u;
-    h.x += h.y * h.w; h.y += h.z * h.x; h.z += h.x * h.y; h.w += h.y * h.z;
-    h ^= h >> 16u;
-    h.x += h.y * h.w; h.y += h.z * h.x; h.z += h.x * h.y; h.w += h.y * h.z;
-    return h.xyz;
-}
-
-// The top 24 bits as a float in [0, 1).
-float qmcToFloat(uint x) { return float(x >> 8u) * (1.0 / 16777216.0); }
+uvec3 qmcSeeds(uint streamSeed, uint draw) { return pcg4d(uvec4(streamSeed, draw, 0x51ed270bu, 0x2c1b3c6du)).xyz; }
 
 float qmcSample1(uint index, uint streamSeed, uint draw) {
     uvec3 s = qmcSeeds(streamSeed, draw);
     uint i = qmcNestedUniformScramble(index, s.x);
-    return qmcToFloat(qmcNestedUniformScramble(bitfieldReverse(i), s.y));
+    return rngUnitFloat(qmcNestedUniformScramble(bitfieldReverse(i), s.y));
 }
 
 vec2 qmcSample2(uint index, uint streamSeed, uint draw) {
     uvec3 s = qmcSeeds(streamSeed, draw);
     uint i = qmcNestedUniformScramble(index, s.x);
-    return vec2(qmcToFloat(qmcNestedUniformScramble(bitfieldReverse(i), s.y)),
-                qmcToFloat(qmcNestedUniformScramble(qmcSobol1(i), s.z)));
+    return vec2(rngUnitFloat(qmcNestedUniformScramble(bitfieldReverse(i), s.y)),
+                rngUnitFloat(qmcNestedUniformScramble(qmcSobol1(i), s.z)));
 }
 
 #endif

@@ -5,6 +5,17 @@
 #ifndef GHOST_RNG_GLSL
 #define GHOST_RNG_GLSL
 
+uvec4 pcg4d(uvec4 v) {
+    v = v * 1664525u + 1013904223u;
+    v.x += v.y * v.w; v.y += v.z * v.x; v.z += v.x * v.y; v.w += v.y * v.z;
+    v ^= v >> 16u;
+    v.x += v.y * v.w; v.y += v.z * v.x; v.z += v.x * v.y; v.w += v.y * v.z;
+    return v;
+}
+
+// A uniform float in [0, 1) from the top 24 bits of a 32-bit word.
+float rngUnitFloat(uint x) { return float(x >> 8u) * (1.0 / 16777216.0); }
+
 #ifdef GHOST_QMC_SAMPLER
 #include "qmc.glsl"
 // The first kQmcDraws draws of a stream with a QMC index come from its low-discrepancy sequences (qmc.glsl);
@@ -20,14 +31,6 @@ struct Rng {
     uint qmcIndex;  // the sample's index in its pixel's sequence; kNoQmc: this stream only hashes
 #endif
 };
-
-uvec4 pcg4d(uvec4 v) {
-    v = v * 1664525u + 1013904223u;
-    v.x += v.y * v.w; v.y += v.z * v.x; v.z += v.x * v.y; v.w += v.y * v.z;
-    v ^= v >> 16u;
-    v.x += v.y * v.w; v.y += v.z * v.x; v.z += v.x * v.y; v.w += v.y * v.z;
-    return v;
-}
 
 // The stream of one path segment. `seed` is the run's seed (RenderContext::seed).
 Rng rngCreate(uvec2 pixel, uint frame, uint pathIndex, uint segment, uint seed) {
@@ -87,7 +90,7 @@ float rngNext(inout Rng r) {
 #ifdef GHOST_QMC_SAMPLER
     if (rngQmcDraw(r, 1u)) return qmcSample1(r.qmcIndex, r.qmcSeed, r.counter++);
 #endif
-    return float(rngNextUint(r) >> 8u) * (1.0 / 16777216.0);
+    return rngUnitFloat(rngNextUint(r));
 }
 // Two draws; with GHOST_QMC_SAMPLER one 2D point of a stratified pair.
 vec2 rngNext2(inout Rng r) {

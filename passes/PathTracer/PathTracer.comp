@@ -43,12 +43,12 @@ bool onPathEvent(PathEvent e) {
     return true;
 }
 
-// The streams of path `index` of this pixel and frame, and its camera ray.
-Rng pathOf(uvec2 p, uint index) {
+// The streams of path `index` of this pixel and frame. `pixelSeed` seeds the pixel's low-discrepancy sequences.
+Rng pathOf(uvec2 p, uint index, uint pixelSeed) {
     Rng path = pathStreamSalted(p, pc.frame, index, pc.seed, kSaltPathTracer);
 #ifdef GHOST_QMC_SAMPLER
     // sampler: sobol: the pixel's samples (frame * spp + path index) spread over its sequences (qmc.glsl).
-    path = rngWithQmc(path, pcg4d(uvec4(p, pc.seed, 0x51534d43u)).x, pc.frame * pc.spp + index);
+    path = rngWithQmc(path, pixelSeed, pc.frame * pc.spp + index);
 #endif
 #ifdef GHOST_STOCHASTIC_LOOKUP
     gLookupRng = lookupStream(path);
@@ -70,7 +70,8 @@ void main() {
 #endif
 
     uint k = 0u, segment = 0u;
-    Rng path = pathOf(p, pc.sampleIndex);
+    uint pixelSeed = pcg4d(uvec4(p, pc.seed, 0x51534d43u)).x;  // the same for every path of the pixel
+    Rng path = pathOf(p, pc.sampleIndex, pixelSeed);
     Ray ray = pathCameraRay(path, p, pc.size);
     PathState s = pathStateBegin(ray);
     // One iteration per segment of the thread's paths; the guard bounds each path's segments as the sampler's own
@@ -100,7 +101,7 @@ void main() {
         if (++k == pc.paths) break;
         gL = vec3(0.0);
         segment = 0u;
-        path = pathOf(p, pc.sampleIndex + k);
+        path = pathOf(p, pc.sampleIndex + k, pixelSeed);
         ray = pathCameraRay(path, p, pc.size);
         s = pathStateBegin(ray);
     }
