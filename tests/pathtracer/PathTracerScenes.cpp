@@ -87,6 +87,7 @@ RenderResult renderPathTracer(Scene& scene, const Properties& props, uint32_t fr
     r.discardedPaths = gr.metrics["PT.discardedPaths"];
     r.majorantViolations = gr.metrics["PT.majorantViolations"];
     r.truncatedPaths = gr.metrics["PT.truncatedPaths"];
+    r.metrics = std::move(gr.metrics);
     return r;
 }
 

@@ -38,6 +38,7 @@ struct RenderResult {
     std::vector<Image> frames;
     double discardedPaths = 0, majorantViolations = 0;
     double truncatedPaths = 0;  // paths a safety limit or the driver's loop limit cut short (shaders/limits.glsl)
+    std::map<std::string, double> metrics;  // every metric after the last frame, as "PT.<metric>"
 };
 // `time`: the scene time of every frame (an animated scene held still).
 RenderResult renderPathTracer(Scene& scene, const Properties& props, uint32_t frames, uint32_t seed = 1, double time = 0.0);

@@ -13,7 +13,6 @@
 
 #include "GltfWriter.h"
 #include "GpuTestEnv.h"
-#include "PassLibrary.h"
 #include "PathTracerScenes.h"
 #include "scene/SceneGpu.h"
 
@@ -443,7 +442,7 @@ TEST_F(PathTracerTest, SobolDrawsAreScrambledNetsPerPixelAndDraw) {
     const uint32_t samples = 512, streams = 64, stride = 6;
     auto kernel = gpu::ComputePipeline::create(
         gpuDevice(), {fs::path(GHOST_SOURCE_DIR) / "tests/pathtracer/kernels/QmcDraws.comp", {}, {}, true}, "QmcDraws");
-    auto out = gpuDevice()->createBuffer({uint64_t(samples) * streams * stride * 4, gpu::MemoryType::DeviceLocal, "draws"});
+    auto out = outputBuffer(uint64_t(samples) * streams * stride * 4, "draws");
     gpu::ShaderVars vars(kernel);
     vars["Out"] = out;
     vars["pc"]["samples"] = samples;
@@ -452,8 +451,7 @@ TEST_F(PathTracerTest, SobolDrawsAreScrambledNetsPerPixelAndDraw) {
     auto cmd = gpuDevice()->createCommandList("qmc draws");
     cmd->dispatchThreads(vars, samples, streams);
     gpuDevice()->submitAndWait(*cmd);
-    std::vector<float> all(size_t(samples) * streams * stride);
-    std::memcpy(all.data(), gpuDevice()->readback(*out).data(), all.size() * 4);
+    const std::vector<float> all = fromGpu<float>(out, size_t(samples) * streams * stride);
 
     int failures = 0;
     double worstCorrelation = 0;
@@ -565,20 +563,16 @@ TEST_F(PathTracerTest, PathsPerThreadChangesTheScheduleNotTheImage) {
     auto scene = loadGpuScene(writeScene("schedule.json", sceneJson(blobGrid(), R"("densityScale": 3.0, "albedo": [0.9, 0.7, 0.5])",
                                                                      rest, camera)),
                               kRes, kRes);
-    passes::registerBuiltinPasses();
     auto render = [&](Scene& sc, const std::string& sampler, uint32_t spp, uint32_t perThread, uint32_t frames) {
-        graph::RenderGraph g("schedule");
         Properties p = ptProps(spp, "mis", 3, "delta", sampler);
         p.set("pathsPerThread", perThread);
-        g.addPass("PT", "PathTracer", p);
-        g.markOutput("PT.color");
-        return renderGraph(sc, g, "PT.color", frames, 7);
+        return renderPathTracer(sc, p, frames, 7);
     };
     for (const char* sampler : {"independent", "sobol"}) {
-        const GraphRender one = render(*scene, sampler, 8, 1, 2);
+        const RenderResult one = render(*scene, sampler, 8, 1, 2);
         expectNoTrouble(one.metrics);
         for (uint32_t perThread : {3u, 8u}) {
-            const GraphRender r = render(*scene, sampler, 8, perThread, 2);
+            const RenderResult r = render(*scene, sampler, 8, perThread, 2);
             expectNoTrouble(r.metrics);
             for (size_t f = 0; f < r.frames.size(); ++f)
                 EXPECT_TRUE(r.frames[f].rgba == one.frames[f].rgba)
@@ -592,16 +586,16 @@ TEST_F(PathTracerTest, PathsPerThreadChangesTheScheduleNotTheImage) {
     auto dense = loadGpuScene(writeScene("schedule_dense.json", sceneJson(boxGrid(), R"("densityScale": 80.0, "albedo": [0.99, 0.99, 0.99])",
                                                                            R"("environment": {"color": [1, 1, 1]})")),
                               kRes, kRes);
-    const GraphRender few = render(*dense, "independent", 2, 2, 1);
+    const RenderResult few = render(*dense, "independent", 2, 2, 1);
     EXPECT_EQ(few.metrics.at("PT.cutByDriverLoopLimit"), 0.0) << "2 paths per thread should fit the loop limiter";
-    const GraphRender many = render(*dense, "independent", 256, 256, 1);
+    const RenderResult many = render(*dense, "independent", 256, 256, 1);
     std::printf("[ stats    ] dense box: %.0f tentative collisions per path; 256 paths per thread: %.0f of %.0f paths cut by "
                 "the loop limiter\n", few.metrics.at("PT.collisionsPerPath"), many.metrics.at("PT.cutByDriverLoopLimit"),
                 many.metrics.at("PT.paths"));
     EXPECT_GT(many.metrics.at("PT.cutByDriverLoopLimit"), 0.0) << "the loop limiter's cut must be counted";
     EXPECT_GT(many.metrics.at("PT.truncatedPaths"), 0.0);
     // Automatic (0): within the limit on the dense box (1 path per thread at its collisions per path), 8 on the blob.
-    const GraphRender autoDense = render(*dense, "independent", 64, 0, 3);
+    const RenderResult autoDense = render(*dense, "independent", 64, 0, 3);
     EXPECT_EQ(autoDense.metrics.at("PT.cutByDriverLoopLimit"), 0.0) << "automatic pathsPerThread must fit the limiter";
     EXPECT_EQ(autoDense.metrics.at("PT.pathsPerThread"), 1.0);
     EXPECT_EQ(render(*scene, "sobol", 8, 0, 3).metrics.at("PT.pathsPerThread"), 8.0);

@@ -11,7 +11,6 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <cstring>
 #include <random>
 
 #include "CpuTracking.h"
@@ -134,24 +133,18 @@ void checkTrackingTwins(const fs::path& sceneFile, uint32_t count, uint32_t seed
     }
     auto kernel = gpu::ComputePipeline::create(
         gpuDevice(), {fs::path(GHOST_SOURCE_DIR) / "tests/pathtracer/kernels/TrackingTwin.comp", {}, {}, true}, "TrackingTwin");
-    auto toBuffer = [&](const std::vector<Vec4f>& v, const char* name) {
-        auto buf = gpuDevice()->createBuffer({v.size() * sizeof(Vec4f), gpu::MemoryType::DeviceLocal, name});
-        gpuDevice()->upload(*buf, v.data(), v.size() * sizeof(Vec4f));
-        return buf;
-    };
-    auto out = gpuDevice()->createBuffer({uint64_t(count) * kStride * 4, gpu::MemoryType::DeviceLocal, "twin"});
+    auto out = outputBuffer(uint64_t(count) * kStride * 4, "twin");
     gpu::ShaderVars vars(kernel);
     scene->gpu()->bind(vars);
-    vars["Rays"] = toBuffer(rays, "rays");
-    vars["Offsets"] = toBuffer(offsets, "offsets");
+    vars["Rays"] = toGpu(rays, "rays");
+    vars["Offsets"] = toGpu(offsets, "offsets");
     vars["Out"] = out;
     vars["pc"]["count"] = count;
     vars["pc"]["seed"] = seed;
     auto cmd = gpuDevice()->createCommandList("tracking twin");
     cmd->dispatchThreads(vars, count);
     gpuDevice()->submitAndWait(*cmd);
-    std::vector<float> g(size_t(count) * kStride);
-    std::memcpy(g.data(), gpuDevice()->readback(*out).data(), g.size() * 4);
+    const std::vector<float> g = fromGpu<float>(out, size_t(count) * kStride);
 
     int eventMismatch = 0, forcedMismatch = 0, real = 0, withNulls = 0, offsetNullsDiffer = 0, valueFailures = 0;
     for (uint32_t i = 0; i < count; ++i) {
@@ -254,8 +247,7 @@ TEST_F(TrackingTest, StochasticLookupIsUnbiasedAndBounded) {
     std::uniform_real_distribution<float> u(-0.55f, 0.55f);  // the box is about [-0.5, 0.5]^3: some points outside
     std::vector<Vec4f> points;
     for (uint32_t i = 0; i < count; ++i) points.push_back({u(rng), u(rng), u(rng), 0.f});
-    auto in = gpuDevice()->createBuffer({points.size() * sizeof(Vec4f), gpu::MemoryType::DeviceLocal, "points"});
-    gpuDevice()->upload(*in, points.data(), points.size() * sizeof(Vec4f));
+    auto in = toGpu(points, "points");
     // switchGrids: the grid buffers read through NanoVDB.glsl's switch fallback instead of indexing the array.
     auto run = [&](bool switchGrids) {
         std::vector<gpu::ShaderDefine> defines;
@@ -263,7 +255,7 @@ TEST_F(TrackingTest, StochasticLookupIsUnbiasedAndBounded) {
         auto kernel = gpu::ComputePipeline::create(
             gpuDevice(), {fs::path(GHOST_SOURCE_DIR) / "tests/pathtracer/kernels/StochasticLookup.comp", defines, {}, true},
             "StochasticLookup");
-        auto out = gpuDevice()->createBuffer({uint64_t(count) * stride * 4, gpu::MemoryType::DeviceLocal, "lookups"});
+        auto out = outputBuffer(uint64_t(count) * stride * 4, "lookups");
         gpu::ShaderVars vars(kernel);
         scene->gpu()->bind(vars);
         vars["Points"] = in;
@@ -274,9 +266,7 @@ TEST_F(TrackingTest, StochasticLookupIsUnbiasedAndBounded) {
         auto cmd = gpuDevice()->createCommandList("stochastic lookup");
         cmd->dispatchThreads(vars, count);
         gpuDevice()->submitAndWait(*cmd);
-        std::vector<float> values(size_t(count) * stride);
-        std::memcpy(values.data(), gpuDevice()->readback(*out).data(), values.size() * 4);
-        return values;
+        return fromGpu<float>(out, size_t(count) * stride);
     };
     const std::vector<float> g = run(false);
     // Both ways of reading a grid buffer (indexed where the device allows it, else the switch) give the same bits.

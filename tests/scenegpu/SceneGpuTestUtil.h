@@ -1,5 +1,6 @@
 // SceneGpuTestUtil: what the scene GPU tests share: scenes loaded and uploaded once per process, test kernels
-// from tests/scenegpu/kernels, typed buffer upload/readback, and one synchronous dispatch with the scene bound.
+// from tests/scenegpu/kernels and one synchronous dispatch with the scene bound (typed buffer upload and readback
+// are GpuTestEnv.h's).
 #pragma once
 
 #include <cstring>
@@ -58,25 +59,6 @@ inline std::filesystem::path writeSceneFile(const std::string& name, const std::
 inline gpu::ComputePipelinePtr sceneTestKernel(const std::string& file) {
     return gpu::ComputePipeline::create(
         gpuDevice(), {std::filesystem::path(GHOST_SOURCE_DIR) / "tests/scenegpu/kernels" / file, {}, {}, true}, file);
-}
-
-template <typename T>
-gpu::BufferPtr toGpu(const std::vector<T>& data, const std::string& name) {
-    auto b = gpuDevice()->createBuffer({std::max<uint64_t>(16, data.size() * sizeof(T)), gpu::MemoryType::DeviceLocal, name});
-    if (!data.empty()) gpuDevice()->upload(*b, data.data(), data.size() * sizeof(T));
-    return b;
-}
-
-inline gpu::BufferPtr outputBuffer(uint64_t bytes, const std::string& name) {
-    return gpuDevice()->createBuffer({std::max<uint64_t>(16, bytes), gpu::MemoryType::DeviceLocal, name});
-}
-
-template <typename T>
-std::vector<T> fromGpu(const gpu::BufferPtr& b, size_t count) {
-    std::vector<uint8_t> bytes = gpuDevice()->readback(*b);
-    std::vector<T> out(count);
-    std::memcpy(out.data(), bytes.data(), count * sizeof(T));
-    return out;
 }
 
 // Binds the scene, then dispatches `threads` threads and waits.
