@@ -10,6 +10,7 @@
 namespace ghost::passes {
 
 constexpr uint32_t kCutReasons = 5;  // shaders/limits.glsl kCutCount
+constexpr uint32_t kCutByDriverLoopLimit = 4;  // the reason index of shaders/limits.glsl kCutLoop (bit 4)
 
 // Adds cutMajorantWalk, cutTentativeCollisions, cutPathSegments, cutRegularSteps, cutByDriverLoopLimit (from
 // cuts[0 .. kCutReasons - 1]) and their sum as truncated<what> (e.g. truncatedPaths).

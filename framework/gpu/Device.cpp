@@ -209,6 +209,7 @@ void Device::init(const DeviceDesc& descIn) {
     const auto& p = props2.properties;
     mInfo.name = p.deviceName;
     mInfo.driverName = driver.driverName;
+    mInfo.loopLimiter = mInfo.driverName.find("llvmpipe") != std::string::npos;
     mInfo.driverInfo = driver.driverInfo;
     mInfo.apiVersion = std::to_string(VK_API_VERSION_MAJOR(p.apiVersion)) + "." +
                        std::to_string(VK_API_VERSION_MINOR(p.apiVersion)) + "." +

@@ -52,6 +52,9 @@ struct DeviceInfo {
     double timestampPeriodNs = 1.0;
     bool timestampsSupported = false;  // timestamp queries on the chosen queue
     bool dynamicBufferIndexing = false;  // shaderStorageBufferArrayDynamicIndexing (enabled when present)
+    // The driver silently ends a top-level shader loop after about 65535 iterations of everything nested in it
+    // (lavapipe's gallivm: shaders/limits.glsl, measured by tests/gpu/LoopLimitTest.cpp).
+    bool loopLimiter = false;
     uint64_t maxStorageBufferRange = 0;
     uint64_t maxComputeWorkGroupInvocations = 0;
     uint64_t minUniformBufferOffsetAlignment = 256;

@@ -80,10 +80,10 @@ uint32_t PathTracer::maxBounces() const { return mPath.maxBouncesFor(mScene); }
 
 uint32_t PathTracer::pathsPerThread() const {
     if (mPathsPerThread > 0) return mPathsPerThread;
-    if (mDevice->info().driverName.find("llvmpipe") == std::string::npos) return kAutoPathsPerThread;  // no limiter
+    if (!mDevice->info().loopLimiter) return kAutoPathsPerThread;
     // lavapipe: from the newest counters (never waits); 1 until there are any, and after any cut by the limiter.
     const Stats s = statsOf(mStats.latest().values);
-    if (s.paths == 0 || s.cutPaths[4] > 0) return 1;  // cutPaths[4]: kCutLoop (shaders/limits.glsl bit 4)
+    if (s.paths == 0 || s.cutPaths[kCutByDriverLoopLimit] > 0) return 1;
     const double collisionsPerPath = double(s.collisions) / double(s.paths);
     return std::clamp(uint32_t(kAutoCollisionBudget / (collisionsPerPath + 2.0)), 1u, kAutoPathsPerThread);
 }

@@ -54,7 +54,7 @@ TEST_F(LoopLimit, TheDriversCutIsRecordedAndLoopsUnderItRunInFull) {
     std::printf("[ stats    ] %s: 2 x 40000 nested iterations ran %u, cuts noted 0x%x\n", device->info().name.c_str(),
                 big.total, big.cuts);
     EXPECT_EQ(big.total < 80000u, (big.cuts & kCutLoop) != 0) << "a cut must be recorded exactly when iterations are missing";
-    if (device->info().driverName.find("llvmpipe") != std::string::npos) {
+    if (device->info().loopLimiter) {
         // The measured limit: 65535 iterations of everything nested in a top-level loop (give or take the outer
         // loop's own iterations).
         EXPECT_LT(big.total, 80000u) << "lavapipe no longer cuts loops: limits.glsl's note can go";

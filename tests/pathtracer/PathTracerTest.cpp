@@ -582,7 +582,7 @@ TEST_F(PathTracerTest, PathsPerThreadChangesTheScheduleNotTheImage) {
         }
     }
 
-    if (gpuDevice()->info().driverName.find("llvmpipe") == std::string::npos) return;  // no loop limiter elsewhere
+    if (!gpuDevice()->info().loopLimiter) return;
     auto dense = loadGpuScene(writeScene("schedule_dense.json", sceneJson(boxGrid(), R"("densityScale": 80.0, "albedo": [0.99, 0.99, 0.99])",
                                                                            R"("environment": {"color": [1, 1, 1]})")),
                               kRes, kRes);
