@@ -17,4 +17,7 @@ if(GHOST_TEST_PYTHON3)
   add_test(NAME bench_cycles_equal_error
            COMMAND ${GHOST_TEST_PYTHON3} ${CMAKE_SOURCE_DIR}/bench/cycles/test_equal_error.py)
   set_tests_properties(bench_cycles_equal_error PROPERTIES LABELS bench TIMEOUT 60)
+  # The reuse ablation's arithmetic, tables and graph variants (scripts/reuse_ablation.py), without a device.
+  add_test(NAME reuse_ablation_script COMMAND ${GHOST_TEST_PYTHON3} ${CMAKE_SOURCE_DIR}/scripts/test_reuse_ablation.py)
+  set_tests_properties(reuse_ablation_script PROPERTIES TIMEOUT 60)
 endif()

@@ -15,6 +15,17 @@ gpu::ComputePipelinePtr createGhostKernel(const gpu::DevicePtr& device, const st
         device, {fs::path(GHOST_SOURCE_DIR) / "passes/GhostReSTIR" / file, {}, {}, true}, "GhostReSTIR/" + file);
 }
 
+void addShiftMetrics(std::map<std::string, double>& m, const std::string& prefix, const uint32_t* words) {
+    static const char* outcomes[kShiftOutcomes] = {"success",      "endedEarly", "otherEvent", "ruleChanged",
+                                                   "blocked",      "notScatter", "badJacobian", "noNeighbour"};
+    static const char* bins[kShiftRatioBins] = {"lt0.0625", "lt0.25", "lt1", "lt2", "lt4", "ge4"};
+    for (uint32_t i = 0; i < kShiftOutcomes; ++i) m[prefix + "." + outcomes[i]] = double(words[i]);
+    for (uint32_t kind = 0; kind < 2; ++kind)
+        for (uint32_t b = 0; b < kShiftRatioBins; ++b)
+            m[prefix + "Ratio." + (kind ? "mapped." : "replay.") + bins[b]] =
+                double(words[kShiftOutcomes + kind * kShiftRatioBins + b]);
+}
+
 SceneGpu& requireGhostScene(Scene* scene, const std::string& pass, const std::string& type) {
     SceneGpu& gpu = requireSceneGpu(scene, pass, type);
     if (scene->volumes().size() > 1)

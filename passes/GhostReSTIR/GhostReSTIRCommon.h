@@ -18,7 +18,7 @@ class SceneGpu;
 
 namespace ghost::passes::restir {
 
-constexpr uint32_t kReservoirBytes = 112;  // GhostReservoir, std430 (shaders/restir/GhostReservoir.glsl)
+constexpr uint32_t kReservoirBytes = 128;  // GhostReservoir, std430 (shaders/restir/GhostReservoir.glsl)
 
 // A kernel of passes/GhostReSTIR/.
 gpu::ComputePipelinePtr createGhostKernel(const gpu::DevicePtr& device, const std::string& file);
@@ -26,6 +26,14 @@ gpu::ComputePipelinePtr createGhostKernel(const gpu::DevicePtr& device, const st
 // The scene on the GPU, or an error naming the pass; scenes with more than one volume are refused (the path
 // sampler tracks volume 0).
 SceneGpu& requireGhostScene(Scene* scene, const std::string& pass, const std::string& type);
+
+// How the reuse passes' shifts ended (shaders/restir/GhostShift.glsl kShift*, GHOST_COUNT_SHIFT): one word per
+// outcome, then successful shifts by |log2| of how far the shifted target moved (p_offset |J| / p_base), for
+// samples shifted by replay alone and for mapped ones (a reconnection or a camera segment that keeps its end).
+constexpr uint32_t kShiftOutcomes = 8, kShiftRatioBins = 6;
+constexpr uint32_t kShiftStatsWords = kShiftOutcomes + 2 * kShiftRatioBins;
+// Adds `prefix`.<outcome> and `prefix`Ratio.<replay|mapped>.<bin> for the block at `words`.
+void addShiftMetrics(std::map<std::string, double>& m, const std::string& prefix, const uint32_t* words);
 
 // A 64-bit counter the kernels keep as two words (low, high).
 inline double counter64(const uint32_t* words) { return double(uint64_t(words[0]) | (uint64_t(words[1]) << 32)); }

@@ -12,7 +12,10 @@ namespace ghost::passes {
 namespace {
 const char* kReservoirs = "reservoirs";
 const char* kPathScratch = "baselinePath";
-constexpr uint32_t kStatsCount = 5 + kCutReasons;
+// + the kept samples by reconnection index k (0, 2, 3, 4 or more) and by camera-segment shift (replay, to a medium
+// vertex, through)
+constexpr uint32_t kSampleStats = 5 + kCutReasons;
+constexpr uint32_t kStatsCount = kSampleStats + 7;
 }  // namespace
 
 GhostReSTIRInitial::GhostReSTIRInitial(gpu::DevicePtr device, const Properties& props)
@@ -22,6 +25,10 @@ GhostReSTIRInitial::GhostReSTIRInitial(gpu::DevicePtr device, const Properties& 
                     "shift mapping of the samples: replay the prefix and reconnect at the first rough pair past x_1"
                     " (hybrid), replay whole paths (replay), or reconnect at x_2 whatever the roughness"
                     " (reconnection)");
+    mProperties.add("cameraShift", mCameraShift, {"replay", "copy"},
+                    "how a shift traces the camera segment: replay delta tracking from the offset's camera ray, or keep"
+                    " its end (copy: x_1 at the same distance along the offset's ray through forced nulls, or no real"
+                    " collision; shaders/restir/GhostReservoir.glsl)");
     mProperties.add("nearField", mNearField,
                     "reconnect only across more than this distance (world units; unset: 1% of the scene's diagonal)")
         .range(0.0f, 1e6f);
@@ -107,6 +114,7 @@ void GhostReSTIRInitial::execute(graph::RenderContext& ctx, const graph::RenderD
     vars["pc"]["nearField"] = nearField();
     vars["pc"]["maxAbsG"] = mMaxAbsG;
     vars["pc"]["minRough"] = mMinRough;
+    vars["pc"]["cameraCopy"] = mCameraShift == "copy" ? 1u : 0u;
     dispatchOverOutput(ctx, data, vars);
     mStats.record(*ctx.cmd, ctx.globalFrame);
 }
@@ -149,6 +157,9 @@ std::map<std::string, double> GhostReSTIRInitial::metrics() {
                                        {"majorantViolations", double(v[2])},
                                        {"collisionsPerPath", paths > 0 ? restir::counter64(&v[3]) / paths : 0.0}};
     addCutMetrics(m, "Paths", &v[5]);
+    static const char* kBins[] = {"samplesK0", "samplesK2", "samplesK3", "samplesK4Plus",
+                                  "samplesCameraReplay", "samplesCameraToVolume", "samplesCameraThrough"};
+    for (uint32_t i = 0; i < 7; ++i) m[kBins[i]] = double(v[kSampleStats + i]);
     return m;
 }
 

@@ -2,9 +2,10 @@
 // pixel from the shared sampler (shaders/path/NullScatteringPath.glsl: delta tracking, per-segment streams,
 // NEE/phase MIS); every contribution event (NEE, emission at a tentative collision, a hit on an emitter, the
 // environment) is a candidate in primary sample space with RIS weight luminance(F); weighted reservoir sampling
-// keeps one. The reservoir (shaders/restir/GhostReservoir.glsl, 112 bytes) holds the path's stream key, the event,
+// keeps one. The reservoir (shaders/restir/GhostReservoir.glsl, 128 bytes) holds the path's stream key, the event,
 // F, W and M = 1, the sampler settings every later replay of the sample uses, and the path's reconnection vertex
-// for the hybrid shift (the first rough pair past x_1) with this domain's side of the Jacobian.
+// for the hybrid shift (the first rough pair past x_1) and how its camera segment shifts (cameraShift), with this
+// domain's side of the Jacobian.
 //
 // Inputs:     none (needs a scene on the GPU)
 // Outputs:    reservoirs  buffer, one GhostReservoir per pixel
@@ -13,6 +14,9 @@
 //             method     (string, "ghost")  ghost | baseline (Lin et al. 2021: BaselineInitial.comp, see below)
 //             shift      (string, "hybrid")  hybrid | replay | reconnection (restir/GhostShift.glsl); stored with
 //                        each sample with the rule below, so every reuse pass shifts it the same way
+//             cameraShift (string, "replay")  replay | copy: a shift replays delta tracking from the offset's camera
+//                        ray, or (copy) keeps the camera segment's end: x_1 at the base's distance along the offset's
+//                        camera ray through forced nulls, or no real collision on it (restir/GhostReservoir.glsl)
 //             nearField  (float, unset: 1% of the scene bounds' diagonal)  reconnect only across longer segments
 //             maxAnisotropy (float, 0.9)  medium vertices with |g| at most this are rough
 //             minRoughness  (float, 0.3)  glossy surfaces from this roughness on are rough (diffuse always)
@@ -32,7 +36,9 @@
 //   lights only, NEE at every vertex).
 // Random streams: salted kSaltReSTIRInitial (pathStreams.glsl), so a PathTracer in the same graph is independent.
 // Metrics: paths, discardedCandidates (non-finite), majorantViolations, collisionsPerPath, truncatedPaths and
-//          per reason cut* (shaders/limits.glsl), since the last compile. Baseline: pixels, candidates,
+//          per reason cut* (shaders/limits.glsl), the kept samples by reconnection index (samplesK0, samplesK2,
+//          samplesK3, samplesK4Plus) and by camera-segment shift (samplesCameraReplay, samplesCameraToVolume,
+//          samplesCameraThrough), since the last compile. Baseline: pixels, candidates,
 //          discardedCandidates, retargetLost (samples whose T~ target was 0), truncatedWalks and cut*, pyramidBytes,
 //          pyramidHistoryBytes (last frame's density kept for temporal MIS; 0 for static scenes), pyramidBuilds.
 #pragma once
@@ -59,6 +65,7 @@ private:
 
     PathSettings mPath;  // maxBounces, mis: stored in every reservoir for its replays
     std::string mShift = "hybrid";
+    std::string mCameraShift = "replay";
     std::optional<float> mNearField;
     float mMaxAbsG = 0.9f;
     float mMinRough = 0.3f;

@@ -11,7 +11,9 @@ const char* kPosW = "posW";
 const char* kReused = "reused";
 const char* kState = "state";
 const char* kFirstRound = "firstRound";
-constexpr uint32_t kStatsCount = 4 + kCutReasons + 2;  // + reconnection shifts, of them failed
+// + reconnection shifts, of them failed, + the shift outcomes (forward, then inverse)
+constexpr uint32_t kShiftStats = 4 + kCutReasons + 2;
+constexpr uint32_t kStatsCount = kShiftStats + 2 * restir::kShiftStatsWords;
 }  // namespace
 
 GhostReSTIRSpatial::GhostReSTIRSpatial(gpu::DevicePtr device, const Properties& props)
@@ -20,6 +22,10 @@ GhostReSTIRSpatial::GhostReSTIRSpatial(gpu::DevicePtr device, const Properties& 
     mProperties.add("neighbours", mNeighbours, "neighbours per pixel and round").range(1, 8);
     mProperties.add("radius", mRadius, "neighbourhood radius in pixels").range(1.f, 256.f).slider(1.f, 64.f);
     mProperties.add("rounds", mRounds, "rounds of spatial reuse").range(1, 2);
+    mProperties.add("mis", mMis, {"pairwise", "defensive"},
+                    "MIS weights: pairwise (each pair splits its share by the balance heuristic), or defensive (the "
+                    "pixel's own sample keeps its confidence share whatever the neighbours' targets; "
+                    "shaders/restir/ResamplingMis.glsl)");
     mBaseline.declare(mProperties, true, &mScene);
     mProperties.read(props);
     mKernel = restir::createGhostKernel(mDevice, "Spatial.comp");
@@ -69,6 +75,7 @@ void GhostReSTIRSpatial::execute(graph::RenderContext& ctx, const graph::RenderD
             vars["pc"]["radius"] = mRadius;
             vars["pc"]["round"] = round;
             vars["pc"]["phase"] = phase;
+            if (!mBaseline.baseline()) vars["pc"]["defensive"] = mMis == "defensive" ? 1u : 0u;
             dispatchOverOutput(ctx, data, vars);
         }
     }
@@ -89,6 +96,8 @@ std::map<std::string, double> GhostReSTIRSpatial::metrics() {
     addCutMetrics(m, "Replays", &v[4]);
     m["reconnectionShifts"] = double(v[4 + kCutReasons]);
     m["failedReconnectionShifts"] = double(v[5 + kCutReasons]);
+    restir::addShiftMetrics(m, "shift", &v[kShiftStats]);
+    restir::addShiftMetrics(m, "inverseShift", &v[kShiftStats + restir::kShiftStatsWords]);
     return m;
 }
 

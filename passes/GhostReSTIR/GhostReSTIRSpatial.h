@@ -1,6 +1,7 @@
 // GhostReSTIR-Spatial: spatial reuse of Ghost ReSTIR (ALGORITHMS.md section 4). Each pixel resamples from k
-// random neighbours within a radius, shifted here by random replay in null-scattering primary sample space
-// (Jacobian 1), with pairwise MIS against its own (canonical) sample; background pixels (no surface, no volume on
+// random neighbours within a radius, shifted here by each sample's shift (restir/GhostShift.glsl: the camera
+// segment copied or replayed, random replay, reconnection at x_k; targets times the Jacobian), with pairwise MIS
+// against its own (canonical) sample; background pixels (no surface, no volume on
 // the camera ray) keep their sample. The kernel (Spatial.comp) states the weights; one dispatch per neighbour and
 // one for the canonical sample, so each dispatch traces at most two paths.
 //
@@ -9,13 +10,19 @@
 // Outputs:    reused      buffer, the resampled reservoirs
 // Properties: enabled    (bool, true)   off: the input is copied through
 //             neighbours (uint, 3)      k, 1 to 8
-//             radius     (float, 20)    pixels
+//             radius     (float, 4)     pixels (20 until 2026-12-21: a third of a 64-pixel image; README "Reuse ablation")
 //             rounds     (uint, 1)      1 or 2 (the second reuses the first's output)
+//             mis        (string, "defensive")  defensive | pairwise: the resampling MIS weights (ResamplingMis.glsl;
+//                        defensive: the pixel's own sample keeps its confidence share whatever the neighbours' targets)
 //             method     (string, "ghost")  ghost | baseline (Lin et al. 2021: BaselineSpatial.comp, neighbours + 1
 //                        taps including the pixel on an R2 sequence, depth-and-light copy, Talbot MIS; the release
 //                        uses 3 neighbours, radius 10); tildeLevel, tildeStep: its T~ (BaselineSettings.h)
 // Metrics: neighbourShifts, failedShifts, replayCollisions, truncatedReplays and per reason cut*
-//          (shaders/limits.glsl), since the last compile.
+//          (shaders/limits.glsl); the neighbours' samples shifted here by outcome (shift.success, .endedEarly,
+//          .otherEvent, .ruleChanged, .blocked, .notScatter, .badJacobian, .noNeighbour) and the successful ones by
+//          how far the target moved (shiftRatio.<replay|mapped>.<bin>: |log2 p_here |J| / p_there| below 1/16,
+//          1/4, 1, 2, 4, or above), and the same for the canonical sample's inverse shifts (inverseShift.*);
+//          since the last compile.
 #pragma once
 
 #include "GhostReSTIRCommon.h"
@@ -34,8 +41,9 @@ public:
 private:
     bool mEnabled = true;
     uint32_t mNeighbours = 3;
-    float mRadius = 20.f;
+    float mRadius = 4.f;
     uint32_t mRounds = 1;
+    std::string mMis = "defensive";
 };
 
 }  // namespace ghost::passes

@@ -10,7 +10,10 @@ const char* kReservoirs = "reservoirs";
 const char* kPrevReservoirs = "prevReservoirs";
 const char* kMotion = "motion";
 const char* kState = "state";
-constexpr uint32_t kStatsCount = 4 + kCutReasons + 2;  // + reconnection shifts, of them failed
+const char* kHistory = "history";
+// + reconnection shifts, of them failed, + the shift outcomes (forward, then inverse)
+constexpr uint32_t kShiftStats = 4 + kCutReasons + 2;
+constexpr uint32_t kStatsCount = kShiftStats + 2 * restir::kShiftStatsWords;
 }  // namespace
 
 GhostReSTIRTemporal::GhostReSTIRTemporal(gpu::DevicePtr device, const Properties& props)
@@ -32,10 +35,20 @@ graph::RenderPassReflection GhostReSTIRTemporal::reflect(const graph::CompileDat
     r.addInput(kPrevReservoirs, "last frame's final reservoirs (history edge)").buffer(bytes);
     r.addInput(kMotion, "motion vectors: previous pixel minus this one").texture2D();
     r.addInternal(kState, "per pixel between the shift dispatches: the previous domain's targets").buffer(16);
+    r.addOutput(kHistory,
+                "a copy of the combined reservoirs, before any spatial reuse: the history edge's source when the "
+                "graph feeds the next frame's temporal reuse from here instead of from the Spatial pass")
+        .buffer(bytes);
     return r;
 }
 
 void GhostReSTIRTemporal::execute(graph::RenderContext& ctx, const graph::RenderData& data) {
+    combine(ctx, data);
+    const gpu::BufferPtr& reservoirs = data.buffer(kReservoirs);
+    ctx.cmd->copyBuffer(*reservoirs, *data.buffer(kHistory), reservoirs->size());
+}
+
+void GhostReSTIRTemporal::combine(graph::RenderContext& ctx, const graph::RenderData& data) {
     if (mBaseline.baseline()) return executeBaseline(ctx, data);
     SceneGpu& sceneGpu = beginFrame(ctx);
     if (!mEnabled) return;  // the reservoirs pass through untouched
@@ -97,6 +110,8 @@ std::map<std::string, double> GhostReSTIRTemporal::metrics() {
     addCutMetrics(m, "Replays", &v[4]);
     m["reconnectionShifts"] = double(v[4 + kCutReasons]);
     m["failedReconnectionShifts"] = double(v[5 + kCutReasons]);
+    restir::addShiftMetrics(m, "shift", &v[kShiftStats]);
+    restir::addShiftMetrics(m, "inverseShift", &v[kShiftStats + restir::kShiftStatsWords]);
     m["changedVolumeFrames"] = double(mChangedVolumeFrames);
     m["previousVolumeBytes"] = double(mPreviousVolumeBytes);
     return m;

@@ -1,8 +1,10 @@
 // GhostReSTIR-Temporal: temporal reuse of Ghost ReSTIR (ALGORITHMS.md section 4). Each pixel's reservoir is
 // combined with last frame's reservoir of the pixel it reprojects to (the G-buffer's motion vectors), shifted here
-// by random replay in null-scattering primary sample space (Jacobian 1), with the generalized balance heuristic
+// by the sample's shift (restir/GhostShift.glsl: replay, camera-segment copy, reconnection), with the generalized balance heuristic
 // over {current, previous} and the previous confidence capped at maxHistory x the current one. Last frame's
-// reservoirs come through a history edge (the Spatial pass's output, or this pass's own). The previous domain
+// reservoirs come through a history edge: the Spatial pass's output, or this pass's own `history` output (a copy of
+// what it combined, before spatial reuse; graphs/ghost_restir.json takes that: spatial reuse then improves the image
+// without feeding the next frame, see README "Reuse ablation"). The previous domain
 // (last frame's camera and volume) is evaluated where the MIS weights need it: by default with last frame's
 // volume buffers (SceneGpu::bindPrevious; the scene keeps them one frame longer), which makes the weights exact;
 // `previousVolume: current` evaluates it with this frame's volume instead, the paper's open option (ALGORITHMS.md
@@ -10,8 +12,9 @@
 // produce where the medium changed (kernel Temporal.comp), and it costs one more shift per pixel.
 //
 // InOut:      reservoirs      buffer, this frame's reservoirs (GhostReSTIR-Initial), combined in place
-// Inputs:     prevReservoirs  buffer, last frame's final reservoirs (a history edge)
+// Inputs:     prevReservoirs  buffer, last frame's reservoirs (a history edge)
 //             motion          rg32f, the G-buffer's motion vectors (GBuffer.motion)
+// Outputs:    history         buffer, a copy of the combined reservoirs (a history edge's source)
 // Properties: enabled    (bool, true)    off: this frame's reservoirs pass through
 //             maxHistory (float, 20)     previous M capped at maxHistory x current M (the release's Baseline: 4)
 //             previousVolume (string, "exact")  exact | current: the volume the previous domain is evaluated
@@ -20,7 +23,8 @@
 //                        the sample's first vertex, copies depth and light sample, Talbot MIS with last frame's
 //                        camera and density); tildeLevel, tildeStep: its T~ (BaselineSettings.h)
 // Metrics: temporalSamples (pixels with a previous sample), failedShifts, replayCollisions, truncatedReplays and
-//          per reason cut* (shaders/limits.glsl), since the last compile; changedVolumeFrames (frames whose medium
+//          per reason cut* (shaders/limits.glsl), shift.* / shiftRatio.* / inverseShift.* as the Spatial pass's
+//          (noNeighbour: the previous pixel off the image), since the last compile; changedVolumeFrames (frames whose medium
 //          changed since the frame before, since the pass was made), previousVolumeBytes (last frame's volume buffers kept, last frame).
 #pragma once
 
@@ -34,6 +38,7 @@ public:
     std::string type() const override { return "GhostReSTIR-Temporal"; }
     graph::RenderPassReflection reflect(const graph::CompileData& data) const override;
     void execute(graph::RenderContext& ctx, const graph::RenderData& data) override;
+    void combine(graph::RenderContext& ctx, const graph::RenderData& data);
     void executeBaseline(graph::RenderContext& ctx, const graph::RenderData& data);
     bool renderUI(Ui& ui) override;
     std::map<std::string, double> metrics() override;

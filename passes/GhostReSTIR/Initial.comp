@@ -5,15 +5,20 @@
 // reservoir sampling. The reservoir stores F without the roulette factor and W = w_sum / p_hat(Y) (M = 1).
 // It also finds the path's reconnection vertex x_k for the hybrid shift (GhostReservoir.glsl): the first k >= 2
 // whose pair (x_{k-1}, x_k) is a reconnection pair, with this domain's side of the Jacobian; a chosen event
-// reconnects there when x_k is before it (k <= the event's depth).
+// reconnects there when x_k is before it (k <= the event's depth). With pc.cameraCopy it records how the camera
+// segment ended (GhostReservoir.glsl `camera`: at a medium vertex x_1 at distance t_1, or with no real collision)
+// and this domain's side of that shift's Jacobian; a sample whose event is emission at a tentative collision of the
+// camera segment keeps random replay there.
 #include "path/NullScatteringPath.glsl"
 #include "restir/GhostReservoir.glsl"
 
 layout(local_size_x = 8, local_size_y = 8) in;
 layout(set = 0, binding = 0, std430) writeonly buffer Reservoirs { GhostReservoir r[]; } gReservoirs;
 // [0] paths, [1] discarded (non-finite) candidates, [2] majorant violations, [3] [4] tentative collisions (64-bit),
-// [5 + b] paths cut by limits.glsl reason bit b.
-layout(set = 0, binding = 1, std430) buffer Stats { uint counters[5 + kCutCount]; } gStats;
+// [5 + b] paths cut by limits.glsl reason bit b, then the kept samples by reconnection index k (0, 2, 3, >= 4) and
+// by camera word (kCameraReplay, kCameraToVolume, kCameraThrough).
+const uint kSampleStats = 5u + kCutCount;
+layout(set = 0, binding = 1, std430) buffer Stats { uint counters[kSampleStats + 7u]; } gStats;
 layout(push_constant) uniform Push {
     uvec2 size;
     uint frame;
@@ -24,6 +29,7 @@ layout(push_constant) uniform Push {
     float nearField;
     float maxAbsG;
     float minRough;
+    uint cameraCopy;  // 1: the camera segment shifts by keeping its end (cameraShift: copy)
 } pc;
 
 ReservoirStream gStream = ReservoirStream(0.0, 0.0);
@@ -37,6 +43,33 @@ uint gK = 0u, gNk = 0u;
 bool gSurfaceK = false, gHaveWk = false, gPrevRough = false;
 vec3 gXk = vec3(0.0), gWk = vec3(0.0), gPrevX = vec3(0.0);
 float gJacK = 0.0, gPdfWk = 1.0;  // gJacK: log of the base's side of the Jacobian at x_k
+// The camera segment as it ended at x_1 (gHaveX1): the camera word, t_1 and the log of its Jacobian side.
+bool gHaveX1 = false;
+uint gCamera = 0u;
+float gT1 = 0.0, gJacCamera = 0.0;
+
+// The camera word of a sample whose event is e (kCameraReplay without pc.cameraCopy), with t_1 and its Jacobian side.
+uint cameraOf(PathEvent e, out float t1, out float jac) {
+    t1 = gT1, jac = gJacCamera;
+    if (pc.cameraCopy == 0u || gScene.volumeCount == 0u) return packCamera(kCameraReplay, 0u);
+    if (gHaveX1) return gCamera;
+    // The event ends the camera segment before any vertex: a light, an emissive surface or the environment seen
+    // through the medium keep their open end; emission at a tentative collision of the segment is replayed.
+    if (e.type == kPathCollisionEmission) return packCamera(kCameraReplay, 0u);
+    t1 = 0.0, jac = e.logP_null;
+    return packCamera(kCameraThrough, e.nulls);
+}
+
+void noteCameraSegment(PathEvent e) {
+    gHaveX1 = true;
+    if (e.vertex.surface) {
+        gCamera = packCamera(kCameraThrough, e.nulls), gT1 = 0.0, gJacCamera = e.logP_null;
+        return;
+    }
+    DensityLookup density = densityLookup(sceneVolume(0u));
+    gCamera = packCamera(kCameraToVolume, e.nulls), gT1 = distance(e.prevX, e.x);
+    gJacCamera = e.logP_null + log(trackSigmaT(density, e.x));
+}
 
 void noteVertex(PathEvent e) {
     bool rough = reconnectionRough(gRule, e.vertex);
@@ -52,6 +85,7 @@ bool onPathEvent(PathEvent e) {
     // The direction out of x_k: the first event on segment k arrives along it.
     if (gK != 0u && !gHaveWk && e.segment == gK) gWk = e.dIn, gPdfWk = e.dirPdf, gHaveWk = true;
     if (e.type == kPathVertex) {
+        if (e.depth == 1u && pc.cameraCopy != 0u && gScene.volumeCount > 0u) noteCameraSegment(e);
         noteVertex(e);
         return true;
     }
@@ -70,7 +104,10 @@ bool onPathEvent(PathEvent e) {
         gR.recon = reconnects ? packReconnection(gK, pastXk, gNk) : 0u;
         gR.xk = reconnects ? gXk : vec3(0.0);
         gR.wk = pastXk ? gWk : vec3(0.0);
-        gR.jacobian = reconnects ? gJacK + (pastXk ? log(gPdfWk) : 0.0) : 0.0;
+        float jacCamera;
+        gR.camera = cameraOf(e, gR.t1, jacCamera);
+        gR.jacobian = (reconnects ? gJacK + (pastXk ? log(gPdfWk) : 0.0) : 0.0) +
+                      (reservoirCameraMode(gR) != kCameraReplay ? jacCamera : 0.0);
         setReservoirFlag(gR, kReservoirSurfaceXk, reconnects && gSurfaceK);
     }
     return true;
@@ -83,7 +120,7 @@ void main() {
     gChoice = rngSegment(pathStreamSalted(p, pc.frame, 0u, pc.seed, kSaltReSTIRReuse), 0u);
     gR = emptyReservoir();
     gR.pathKey = path.key;
-    gR.settings = packReservoirSettings(pc.maxBounces, pc.misMode, pc.shift);
+    gR.settings = packReservoirSettings(pc.maxBounces, pc.misMode, pc.shift, pc.cameraCopy != 0u);
     gR.nearField = pc.nearField, gR.maxAbsG = pc.maxAbsG, gR.minRough = pc.minRough;
     gRule = reservoirRule(gR);
     PathParams params = pathParams(pc.maxBounces, pc.misMode, false, true);
@@ -98,7 +135,7 @@ void main() {
         // No contribution: an empty sample that still counts as one candidate.
         gR.F = vec3(0.0), gR.W = 0.0, gR.pHat = 0.0;
         gR.event = packReservoirEvent(0u, 0u, 0u, 0u);
-        gR.recon = 0u, gR.jacobian = 0.0;
+        gR.recon = 0u, gR.jacobian = 0.0, gR.camera = 0u, gR.t1 = 0.0;
     }
     gReservoirs.r[p.y * pc.size.x + p.x] = gR;
 
@@ -107,4 +144,9 @@ void main() {
     if (counters.violations > 0u) atomicAdd(gStats.counters[2], counters.violations);
     GHOST_ADD_COUNT64(gStats.counters, 3u, counters.collisions);
     GHOST_COUNT_CUTS(gStats.counters, 5u);
+    if (reservoirValid(gR)) {
+        uint k = reservoirK(gR);
+        atomicAdd(gStats.counters[kSampleStats + (k == 0u ? 0u : min(k, 4u) - 1u)], 1u);
+        atomicAdd(gStats.counters[kSampleStats + 4u + min(reservoirCameraMode(gR), 2u)], 1u);
+    }
 }

@@ -5,7 +5,8 @@
 // heuristic, and the pairs themselves by their confidence pi_j = (M_c / k + M_j) / (M_c + sum M_j):
 //   m_j(x_j) = pi_j M_j p_j(y_j) / (M_j p_j(y_j) + M_c / k p_c(x_j) J_j)                (x_j = y_j shifted here)
 //   m_c(y_c) = sum_j pi_j (M_c / k) p_c(y_c) / (M_j p_j(y_c') J_c + M_c / k p_c(y_c))     (y_c' = y_c shifted to j)
-// so that the weights of every sample sum to one. Resampling weights w = m p_c J W; W_out = sum w / p_c(Y); M_out =
+// so that the weights of every sample sum to one; with pc.defensive the canonical keeps M_c / M_sum and each pair
+// splits M_j / M_sum (restir/ResamplingMis.glsl, defensive pairwise MIS). Resampling weights w = m p_c J W; W_out = sum w / p_c(Y); M_out =
 // M_c + sum M_j. A neighbour outside the image or on a background pixel (no surface and no volume on its camera
 // ray) is no technique (M_j = 0); background pixels keep their own sample.
 // The host dispatches pc.phase = 0 .. 2k - 1 (neighbour j: 2j shifts the canonical sample to j, 2j + 1 shifts j's
@@ -23,8 +24,11 @@ layout(set = 0, binding = 1, std430) buffer Output { GhostReservoir r[]; } gOutp
 layout(set = 0, binding = 2, std430) buffer State { vec4 s[]; } gState;
 layout(set = 0, binding = 3) uniform sampler2D gPosW;
 // [0] neighbour shifts tried, [1] of them failed, [2] [3] collisions (64-bit), [4 + b] replays cut (limits.glsl),
-// [4 + kCutCount] neighbour shifts that reconnect, [5 + kCutCount] of them failed.
-layout(set = 0, binding = 4, std430) buffer Stats { uint counters[6 + kCutCount]; } gStats;
+// [4 + kCutCount] neighbour shifts that reconnect, [5 + kCutCount] of them failed, then from 6 + kCutCount the
+// outcomes of the neighbours' samples shifted here (GHOST_COUNT_SHIFT, kShiftStatsWords words) and after them those
+// of the canonical sample shifted to the neighbours (the MIS weights' inverse shifts).
+const uint kForwardShifts = 6u + kCutCount, kInverseShifts = kForwardShifts + kShiftStatsWords;
+layout(set = 0, binding = 4, std430) buffer Stats { uint counters[6 + kCutCount + 2u * kShiftStatsWords]; } gStats;
 layout(push_constant) uniform Push {
     uvec2 size;
     uint frame;
@@ -33,6 +37,7 @@ layout(push_constant) uniform Push {
     float radius;     // pixels
     uint round;
     uint phase;       // 0 .. 2k - 1: neighbour phase / 2 (even: canonical there, odd: its sample here); 2k: final
+    uint defensive;   // 1: defensive pairwise MIS (restir/ResamplingMis.glsl), 0: pairwise
 } pc;
 
 // No surface under the pixel and no volume on its camera ray: nothing to reuse.
@@ -76,7 +81,8 @@ void main() {
         ns[j] = neighbourPixel(p, j, Ms[j]);
         M_sum += Ms[j];
     }
-    vec4 state = pc.phase == 0u ? vec4(0.0, 0.0, c.M, 0.0) : gState.s[index];
+    vec4 state = pc.phase == 0u
+        ? vec4(0.0, pc.defensive != 0u ? defensiveCanonicalBase(c.M, M_sum) : 0.0, c.M, 0.0) : gState.s[index];
     Rng choice = rngSegment(pathStreamSalted(p, pc.frame, 2u + pc.round, pc.seed, kSaltReSTIRReuse), 100u + pc.phase);
     ReservoirStream s = ReservoirStream(state.x, 0.0);
     PathCounters counters = PathCounters(0u, 0u);
@@ -95,15 +101,22 @@ void main() {
         if (M_j > 0.0 && toNeighbour) {
             // p_j(T^-1(y_c)) |J|, kept in state.w for the next phase.
             state.w = ghostTargetPdf(sh.F) * sh.J;
+            if (reservoirValid(c)) {
+                GHOST_COUNT_SHIFT(gStats.counters, kInverseShifts, sh.outcome, reservoirHasJacobian(c), c.pHat, state.w);
+            }
         } else if (M_j > 0.0) {
             // Neighbour j's sample here: p_c(T(x_j)) |J|; its resampling weight and the canonical's term.
             ShiftResult s_j = sh;
             float pc_xj = ghostTargetPdf(s_j.F) * s_j.J;
-            float m_j = reservoirValid(nb) ? pairwiseNeighbourWeight(c.M, pc.neighbours, M_j, M_sum, nb.pHat, pc_xj) : 0.0;
+            float m_j = !reservoirValid(nb) ? 0.0
+                : pc.defensive != 0u ? defensiveNeighbourWeight(c.M, M_j, M_sum, nb.pHat, pc_xj)
+                                     : pairwiseNeighbourWeight(c.M, pc.neighbours, M_j, M_sum, nb.pHat, pc_xj);
             if (streamCandidate(s, m_j * pc_xj * nb.W, rngNext(choice))) gOutput.r[index] = shiftedReservoir(nb, s_j);
-            state.y += pairwiseCanonicalTerm(c.M, pc.neighbours, M_j, M_sum, c.pHat, state.w);
+            state.y += pc.defensive != 0u ? defensiveCanonicalTerm(c.M, M_j, M_sum, c.pHat, state.w)
+                                          : pairwiseCanonicalTerm(c.M, pc.neighbours, M_j, M_sum, c.pHat, state.w);
             state.z += M_j;
             if (reservoirValid(nb)) {
+                GHOST_COUNT_SHIFT(gStats.counters, kForwardShifts, s_j.outcome, reservoirHasJacobian(nb), nb.pHat, pc_xj);
                 atomicAdd(gStats.counters[0], 1u);
                 if (!(pc_xj > 0.0)) atomicAdd(gStats.counters[1], 1u);
                 if (reservoirK(nb) != 0u) {
@@ -113,7 +126,8 @@ void main() {
             }
         } else if (pc.phase % 2u == 1u) {
             // Not a technique: its pair's share goes to the canonical.
-            state.y += pairwiseCanonicalTerm(c.M, pc.neighbours, 0.0, M_sum, c.pHat, 0.0);
+            if (pc.defensive == 0u) state.y += pairwiseCanonicalTerm(c.M, pc.neighbours, 0.0, M_sum, c.pHat, 0.0);
+            atomicAdd(gStats.counters[kForwardShifts + kShiftNoNeighbour], 1u);
         }
         state.x = s.wSum;
         gState.s[index] = state;

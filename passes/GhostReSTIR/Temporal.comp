@@ -28,8 +28,10 @@ layout(set = 0, binding = 3) uniform sampler2D gMotion;
 layout(set = 0, binding = 2, std430) buffer State { vec4 s[]; } gState;
 // [0] pixels with a previous sample, [1] shifts of the previous sample that failed, [2] [3] collisions (64-bit),
 // [4 + b] replays cut by limits.glsl reason bit b, [4 + kCutCount] previous samples that reconnect, [5 + kCutCount]
-// of them failed.
-layout(set = 0, binding = 4, std430) buffer Stats { uint counters[6 + kCutCount]; } gStats;
+// of them failed; from 6 + kCutCount the outcomes of the previous samples shifted here (GHOST_COUNT_SHIFT,
+// kShiftStatsWords words), then those of the current samples shifted to the previous pixel (the inverse shifts).
+const uint kForwardShifts = 6u + kCutCount, kInverseShifts = kForwardShifts + kShiftStatsWords;
+layout(set = 0, binding = 4, std430) buffer Stats { uint counters[6 + kCutCount + 2u * kShiftStatsWords]; } gStats;
 layout(push_constant) uniform Push {
     uvec2 size;
     uint frame;
@@ -48,6 +50,7 @@ void main() {
     vec2 prevPos = vec2(p) + 0.5 + texelFetch(gMotion, ivec2(p), 0).xy;
     ivec2 q = ivec2(floor(prevPos));
     if (pc.historyValid == 0u || any(lessThan(q, ivec2(0))) || any(greaterThanEqual(q, ivec2(pc.size)))) {
+        if (pc.phase == 2u && pc.historyValid != 0u) atomicAdd(gStats.counters[kForwardShifts + kShiftNoNeighbour], 1u);
         return;
     }
     GhostReservoir prev = gPrevious.r[uint(q.y) * pc.size.x + uint(q.x)];
@@ -69,6 +72,9 @@ void main() {
     if (pc.phase < 2u) {
         if (pc.phase == 0u) state.x = ghostTargetPdf(sh.F) * sh.J;
         else if (prevValid) state.y = ghostTargetPdf(sh.F), state.z = sh.jacobian;
+        if (pc.phase == 0u && curValid) {
+            GHOST_COUNT_SHIFT(gStats.counters, kInverseShifts, sh.outcome, reservoirHasJacobian(c), c.pHat, state.x);
+        }
         gState.s[index] = state;
         GHOST_ADD_COUNT64(gStats.counters, 2u, counters.collisions);
         GHOST_COUNT_CUTS(gStats.counters, 4u);
@@ -79,7 +85,7 @@ void main() {
     // p_c(T(x_p)) |J| for the resampling weight (J against the side stored when x_p was drawn), and for the MIS
     // weight against the previous domain's side evaluated as the canonical's inverse shift evaluates it.
     float pc_xp = ghostTargetPdf(s_p.F) * s_p.J;
-    float J_mis = reservoirK(prev) == 0u || !(s_p.J > 0.0) ? s_p.J : exp(s_p.jacobian - jacobianPrev);
+    float J_mis = !reservoirHasJacobian(prev) || !(s_p.J > 0.0) ? s_p.J : exp(s_p.jacobian - jacobianPrev);
     float pc_xp_mis = ghostTargetPdf(s_p.F) * J_mis;
 
     // Resampling weights and the choice.
@@ -101,6 +107,9 @@ void main() {
     setReservoirFlag(out_, kReservoirShiftFailed, failed);
     gCurrent.r[index] = out_;
 
+    if (prevValid) {
+        GHOST_COUNT_SHIFT(gStats.counters, kForwardShifts, s_p.outcome, reservoirHasJacobian(prev), prev.pHat, pc_xp);
+    }
     if (prevValid) atomicAdd(gStats.counters[0], 1u);
     if (failed) atomicAdd(gStats.counters[1], 1u);
     if (prevValid && reservoirK(prev) != 0u) {

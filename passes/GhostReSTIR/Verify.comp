@@ -1,20 +1,21 @@
 #version 460
 // GhostReSTIR-Shade's check (property verifyTarget; ALGORITHMS.md section 6). For each pixel's sample:
 // - consistency: the shift of the sample into its own domain (the identity) reproduces the stored target and, for
-//   a reconnecting sample, the stored side of the Jacobian (both to 1e-3 relative);
+//   a mapped sample (a reconnection or a camera segment that keeps its end), the stored side of the Jacobian (both
+//   to 1e-3 relative);
 // - inverse reparameterization: for a sample still in the domain it was drawn in, that identity shift must find
 //   the base segment again: n forced nulls, the crossing depth split into the stream's tau_n (up to x_k) and
 //   tau_{n+1} (past it) to 1e-3 relative or 1e-4 absolute;
-// - invertibility and reciprocity: the sample shifted to a pixel pc.offset away and back must succeed both ways,
+// - invertibility and reciprocity (mapped samples): the sample shifted to a pixel pc.offset away and back must succeed both ways,
 //   come back with the same target, and J(u) J(T(u)) = 1 (the largest |J J' - 1| is recorded).
 // The host dispatches the three shifts one per dispatch (pc.phase).
 #include "restir/GhostShift.glsl"
 
 layout(local_size_x = 8, local_size_y = 8) in;
 layout(set = 0, binding = 0, std430) readonly buffer Reservoirs { GhostReservoir r[]; } gReservoirs;
-// [0] checked, [1] target mismatches, [2] reconnecting samples, [3] Jacobian-side mismatches, [4] reconnecting
+// [0] checked, [1] target mismatches, [2] reconnecting samples, [3] Jacobian-side mismatches (mapped samples), [4] reconnecting
 // samples in their own domain, [5] of them with a different segment, [6] round trips tried (reconnecting samples
-// whose forward shift succeeded), [7] of them with n' != n, [8] round trips that failed back or came back with
+// whose forward shift succeeded; every mapped sample under cameraShift: copy), [7] of them with n' != n, [8] round trips that failed back or came back with
 // another target, [9] max |J J' - 1| (float bits), [10] forward shifts of reconnecting samples tried,
 // [11 + b] shifts cut by limits.glsl reason b.
 layout(set = 0, binding = 1, std430) buffer Checks { uint counters[11 + kCutCount]; } gChecks;
@@ -35,13 +36,14 @@ void main() {
     GhostReservoir r = gReservoirs.r[p.y * pc.size.x + p.x];
     if (!reservoirValid(r)) return;
     bool reconnects = reservoirK(r) != 0u;
+    bool mapped = reservoirHasJacobian(r);  // a reconnection or a camera segment that keeps its end
     uvec2 b = uvec2((ivec2(p) + pc.offset + ivec2(pc.size)) % ivec2(pc.size));
     PathCounters counters = PathCounters(0u, 0u);
 
     // One shift per dispatch (pc.phase; a loop around several would itself be a top-level loop the driver's limit
     // cuts, limits.glsl): 0 the identity, 1 to pixel b, 2 back from b (reconnecting samples whose shift worked).
     // gState keeps (target, nulls, J) of the identity and (J, nulls, log side) of the shift to b.
-    if (pc.phase > 0u && !reconnects) return;
+    if (pc.phase > 0u && !mapped) return;
     uint index = p.y * pc.size.x + p.x;
     // The one call of the path code (each call site inlines a whole path: keep it to one).
     GhostReservoir base = r;
@@ -55,11 +57,11 @@ void main() {
         gState.s[2u * index] = vec4(ghostTargetPdf(sh.F), uintBitsToFloat(sh.nulls), sh.J, 0.0);
         atomicAdd(gChecks.counters[0], 1u);
         if (relativeDiffers(ghostTargetPdf(sh.F), r.pHat)) atomicAdd(gChecks.counters[1], 1u);
-        if (reconnects) {
-            atomicAdd(gChecks.counters[2], 1u);
+        if (mapped) {
+            if (reconnects) atomicAdd(gChecks.counters[2], 1u);
             // The stored side is a logarithm: 1e-3 relative on the side is 1e-3 absolute on its log.
             if (!(sh.J > 0.0) || abs(sh.jacobian - r.jacobian) > 1e-3) atomicAdd(gChecks.counters[3], 1u);
-            if ((reservoirFlags(r) & kReservoirShifted) == 0u) {
+            if (reconnects && (reservoirFlags(r) & kReservoirShifted) == 0u) {
                 atomicAdd(gChecks.counters[4], 1u);
                 uint n = reservoirBaseNulls(r);
                 Rng path;

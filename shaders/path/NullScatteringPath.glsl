@@ -26,6 +26,7 @@
 
 #include "camera.glsl"
 #include "directLighting.glsl"
+#include "path/CameraSegment.glsl"
 #include "pathStreams.glsl"
 #include "scene/Surface.glsl"
 
@@ -52,6 +53,12 @@ struct PathParams {
     bool reconnectHasDir;
     bool reconnectSurface;
     uint reconnectNulls;
+    // The camera segment of a shifted sample (path/CameraSegment.glsl; kCameraReplay: traced as any segment):
+    // cameraT is the base's distance of x_1 along the camera ray (kCameraToVolume), cameraNulls the base segment's
+    // null count (where its real-collision depth is merged into the first ghost depth).
+    uint cameraMode;
+    float cameraT;
+    uint cameraNulls;
 };
 
 // What the reconnection of a path found (set by traceNullScatteringPath when PathParams.reconnectDepth != 0).
@@ -62,14 +69,20 @@ struct PathReconnection {
     uint nulls;        // forced nulls on the offset segment
     float tauToEnd;    // the crossing element's part up to x_k (the offset's real-collision depth) and past it
     float tauPastEnd;
+    uint failure;      // why the reconnection failed (kReconnect*)
 };
 PathReconnection gReconnect;
+const uint kReconnectOk = 0u;          // reached x_k (or not tried)
+const uint kReconnectBlocked = 1u;     // a surface or a quad light between x'_{k-1} and x_k (or a surface end missed)
+const uint kReconnectNotScatter = 2u;  // the base's event uniform no longer picks a scatter at x_k
+const uint kReconnectNoDirection = 3u; // x'_{k-1} (or x_k) cannot scatter toward x_k (or along the stored direction)
 
 PathParams pathParams(uint maxBounces, uint misMode, bool regular, bool roulette) {
     PathParams p;
     p.maxBounces = maxBounces, p.misMode = misMode, p.regular = regular, p.roulette = roulette;
     p.reconnectDepth = 0u, p.reconnectX = vec3(0.0), p.reconnectDir = vec3(0.0), p.reconnectHasDir = false;
     p.reconnectSurface = false, p.reconnectNulls = 0u;
+    p.cameraMode = kCameraReplay, p.cameraT = 0.0, p.cameraNulls = 0u;
     return p;
 }
 
@@ -192,7 +205,10 @@ bool pathScatterAt(inout PathState s, ScatterVertex v, DeltaTrackResult d, Rng p
                       : params.reconnectDir;
         pdf = scatterPdf(v, wi);
         vec3 f = scatterEval(v, wi);
-        if (!(pdf > 0.0) || f == vec3(0.0)) return false;
+        if (!(pdf > 0.0) || f == vec3(0.0)) {
+            gReconnect.failure = kReconnectNoDirection;
+            return false;
+        }
         weight = f / pdf;
         gReconnect.logJacobian += log(pdf);
         if (outOfVertex) gReconnect.reached = true;
@@ -255,8 +271,10 @@ bool pathTrackSegment(inout PathState s, Ray toHit, Rng path, uint segment, Path
 
 // An emitter reached by a sampled ray (quad light, emissive triangle or environment), with the null-scattering
 // MIS weight against NEE. Returns what onPathEvent returned.
-bool pathEmitterHit(PathState s, uint type, uint segment, vec3 x, vec3 d, uint light, vec3 Le, float p_l, PathParams params) {
+bool pathEmitterHit(PathState s, uint type, uint segment, vec3 x, vec3 d, uint light, vec3 Le, float p_l, PathParams params,
+                    DeltaTrackResult flight) {
     PathEvent e = pathEventInit(type, s, segment, x, d);
+    e.nulls = flight.nulls, e.P_null = flight.P_null, e.logP_null = flight.logP_null;
     float w = emitterHitWeight(params.misMode, s.depth == 0u, p_l, s.r_u, s.r_l);
     e.light = light, e.lightPdf = p_l, e.misWeight = w * s.r_u, e.F = s.beta * Le * w;
     if (e.F == vec3(0.0)) return true;
@@ -281,6 +299,7 @@ bool pathReconnectSegment(inout PathState s, inout Ray ray, Rng path, uint segme
     TriangleHit hit;
     bool onSurface = bvhClosestHit(probe, hit);
     uint quad;
+    gReconnect.failure = kReconnectBlocked;
     if (!isinf(quadLightsIntersect(probe, quad))) return false;
     if (params.reconnectSurface) {
         if (!onSurface || abs(hit.t - dist) > 1e-3 * dist + 1e-4) return false;
@@ -288,6 +307,7 @@ bool pathReconnectSegment(inout PathState s, inout Ray ray, Rng path, uint segme
     } else if (onSurface) {
         return false;
     }
+    gReconnect.failure = kReconnectOk;
 
     // Forced nulls on the reparameterized sequence up to x_k.
     Rng srng = segmentStream(path, segment);
@@ -317,6 +337,7 @@ bool pathReconnectSegment(inout PathState s, inout Ray ray, Rng path, uint segme
         gReconnect.logJacobian += log(abs(dot(sh.geometricNormal, ray.d))) - 2.0 * log(dJ);
     } else {
         // The real event at x_k: the base's event uniform (draw 2n + 1 of the segment) must still pick a scatter.
+        gReconnect.failure = kReconnectNotScatter;
         if (gScene.volumeCount == 0u || !(mu_bar > 0.0)) return false;
         SceneVolume vol = sceneVolume(0u);
         Rng er = srng;
@@ -328,6 +349,7 @@ bool pathReconnectSegment(inout PathState s, inout Ray ray, Rng path, uint segme
         float pAbsorb = (sigma_a.x + sigma_a.y + sigma_a.z) / (3.0 * mu_bar);
         float pScatter = (sigma_s.x + sigma_s.y + sigma_s.z) / (3.0 * mu_bar);
         if (!(e >= pAbsorb && e < pAbsorb + pScatter)) return false;
+        gReconnect.failure = kReconnectOk;
         d.event = kTrackScattered, d.t = dist, d.mu_bar = mu_bar;
         s.beta *= sigma_s / (pScatter * mu_bar);
         v = mediumVertex(X, ray.d, vol.params.anisotropy);
@@ -337,12 +359,64 @@ bool pathReconnectSegment(inout PathState s, inout Ray ray, Rng path, uint segme
     return pathScatterAt(s, v, d, path, segment, params, counters, ray);
 }
 
+// The camera segment of a shifted sample that keeps its end (PathParams.cameraMode, restir/GhostReservoir.glsl): the
+// tentative collisions are forced nulls on the base segment's depth sequence, up to the medium vertex at distance
+// cameraT along this ray (kCameraToVolume: the base's real-collision depth merged into the first ghost depth, paper
+// eq. 2; the base's event uniform is remapped into the scatter interval there, so the vertex is a scatter wherever
+// the medium is not empty) or up to where the ray leaves the medium or meets `toHit`'s end (kCameraThrough). In F
+// each forced null has weight 1; this domain's side of the map's Jacobian, prod P_null (times sigma_t(x'_1) at a
+// medium vertex: the majorant of dLambda/dt times the scatter interval's width), goes into gReconnect.logJacobian.
+// Fills `d` as delta tracking would; false (gReconnect.failure says why) when a surface or light comes before x'_1 or
+// the medium is empty there.
+bool pathCameraSegment(Ray toHit, Rng path, PathParams params, inout PathCounters counters, inout DeltaTrackResult d) {
+    bool toVolume = params.cameraMode == kCameraToVolume;
+    Ray seg = toHit;
+    if (toVolume) {
+        if (!(params.cameraT < toHit.tMax)) {
+            gReconnect.failure = kReconnectBlocked;
+            return false;
+        }
+        seg.tMax = params.cameraT;
+    } else {
+        float t0, t1;
+        if (!volumeClipRay(sceneVolume(0u), toHit, t0, t1)) return true;  // no medium on the way: no nulls
+        seg.tMax = min(toHit.tMax, t1);
+    }
+    Rng srng = segmentStream(path, 0u);
+    uint n = params.cameraNulls;
+    DepthSequence stored = depthSequence(srng, kNoMerge, 0.0);
+    DepthSequence seq = toVolume ? depthSequence(srng, n, depthSequenceAt(stored, n) + depthSequenceAt(stored, n + 1u))
+                                 : stored;
+    ForcedNullResult fr = forcedNullTrack(0u, seg, seq);
+    counters.collisions += fr.nulls + 1u;
+    checkDriverLoopLimit();  // after the segment's walk (limits.glsl)
+    d.nulls = fr.nulls, d.P_null = fr.P_null, d.logP_null = fr.logP_null, d.collisions = fr.nulls;
+    gReconnect.logJacobian += fr.logP_null;
+    if (!toVolume) {
+        d.r_l_scale = 1.0 / max(fr.P_null, 1e-30);
+        return true;
+    }
+    // The real collision at x'_1: a scatter whenever the medium is not empty there.
+    SceneVolume vol = sceneVolume(0u);
+    DensityLookup density = densityLookup(vol);
+    float sigma_t = trackSigmaT(density, seg.o + params.cameraT * seg.d);
+    vec3 albedo = vol.params.albedo;
+    float meanAlbedo = (albedo.x + albedo.y + albedo.z) / 3.0;
+    if (!(sigma_t > 0.0) || !(fr.mu_bar > 0.0) || !(meanAlbedo > 0.0)) {
+        gReconnect.failure = kReconnectNotScatter;
+        return false;
+    }
+    gReconnect.logJacobian += log(sigma_t);
+    d.event = kTrackScattered, d.t = params.cameraT, d.mu_bar = fr.mu_bar, d.scatterWeight = albedo / meanAlbedo;
+    return true;
+}
+
 // The state of a path before its first segment (and the reconnection record reset).
 PathState pathStateBegin(Ray ray) {
     PathState s;
     s.beta = vec3(1.0), s.r_u = 1.0, s.r_l = 1.0, s.prevX = ray.o, s.depth = 0u, s.rrWeight = 1.0, s.dirPdf = 0.0;
     gReconnect.reached = false, gReconnect.logJacobian = 0.0, gReconnect.nulls = 0u;
-    gReconnect.tauToEnd = 0.0, gReconnect.tauPastEnd = 0.0;
+    gReconnect.tauToEnd = 0.0, gReconnect.tauPastEnd = 0.0, gReconnect.failure = kReconnectOk;
     return s;
 }
 
@@ -367,7 +441,9 @@ bool pathSegment(inout PathState s, inout Ray ray, Rng path, uint segment, PathP
     // pass.
     DeltaTrackResult d = deltaTrackResultInit(toHit.tMax);
     if (gScene.volumeCount > 0u) {
-        bool more = pathTrackSegment(s, toHit, path, segment, params, counters, d);
+        bool more = segment == 0u && params.cameraMode != kCameraReplay
+            ? pathCameraSegment(toHit, path, params, counters, d)
+            : pathTrackSegment(s, toHit, path, segment, params, counters, d);
         checkDriverLoopLimit();  // after this segment's nested loops (limits.glsl)
         if (!more || d.event == kTrackAbsorbed) return false;
         if (d.event == kTrackScattered) {
@@ -385,14 +461,14 @@ bool pathSegment(inout PathState s, inout Ray ray, Rng path, uint segment, PathP
         PackedLight l = gSceneLights.lights[quad];
         vec3 p = ray.o + tQuad * ray.d, n = normalize(cross(l.e1, l.e2));
         float p_l = lightChoicePdf(quad, s.prevX, p, n, ray.d);
-        pathEmitterHit(s, kPathEmitterHit, segment, p, ray.d, quad, areaLightRadiance(l, n, -ray.d), p_l, params);
+        pathEmitterHit(s, kPathEmitterHit, segment, p, ray.d, quad, areaLightRadiance(l, n, -ray.d), p_l, params, d);
         return false;
     }
 
     // Escaped: the environment (with MIS).
     if (!onSurface) {
         float p_l = lightChoicePdf(gScene.environmentLight, s.prevX, vec3(0.0), vec3(0.0), ray.d);
-        pathEmitterHit(s, kPathEnvironment, segment, ray.d, ray.d, gScene.environmentLight, envEval(ray.d), p_l, params);
+        pathEmitterHit(s, kPathEnvironment, segment, ray.d, ray.d, gScene.environmentLight, envEval(ray.d), p_l, params, d);
         return false;
     }
 
@@ -404,11 +480,12 @@ bool pathSegment(inout PathState s, inout Ray ray, Rng path, uint segment, PathP
         PackedLight l = gSceneLights.lights[li];
         vec3 n = normalize(cross(l.e1, l.e2));
         float p_l = lightChoicePdf(li, s.prevX, sh.position, n, ray.d);
-        if (!pathEmitterHit(s, kPathEmitterHit, segment, sh.position, ray.d, li, areaLightRadiance(l, n, -ray.d), p_l, params))
+        if (!pathEmitterHit(s, kPathEmitterHit, segment, sh.position, ray.d, li, areaLightRadiance(l, n, -ray.d), p_l, params, d))
             return false;
     } else if (maxComponent(m.emission) > 0.0) {
         PathEvent e = pathEventInit(kPathSurfaceEmission, s, segment, sh.position, ray.d);
         e.F = s.beta * m.emission / s.r_u;
+        e.nulls = d.nulls, e.P_null = d.P_null, e.logP_null = d.logP_null;
         if (!onPathEvent(e)) return false;
     }
     d.mu_bar = 0.0;

@@ -12,7 +12,17 @@
 // the direction out of it, and the base segment's null count n (where the stream's real-collision depth is merged
 // into the first ghost depth); only F, the target and `jacobian` (this domain's side of the Jacobian, eq. 3) change.
 //
-// std430 layout, 112 bytes:
+// The camera segment (segment 0, from the camera to x_1) is shifted by random replay, or, with the Initial pass's
+// `cameraShift: copy`, by keeping its end (the `camera` word): a sample whose x_1 is a medium vertex keeps the
+// distance t_1 of x_1 along the camera ray (the offset's x'_1 is at t_1 on its own ray, reached through forced nulls
+// on the base segment's depth sequence with the real-collision depth merged into the first ghost depth, paper eq. 2;
+// its event uniform is remapped into the scatter interval there); a sample whose camera segment has no real
+// collision (it reaches a surface, a light or the environment) keeps that: the offset's camera segment is forced
+// null up to where its own ray ends. Either way the offset's x'_1 moves smoothly with the pixel, where a replay of
+// delta tracking's decisions from another ray draws an unrelated x'_1. This domain's side of that map's Jacobian,
+// sigma_t(x_1) prod P_null (a surface or open end: prod P_null), is in `jacobian` with the reconnection's.
+//
+// std430 layout, 128 bytes:
 //   offset  0  uvec4 pathKey     the path's stream key (Rng.key of pathStreamSalted(pixel, frame, 0, seed, salt))
 //   offset 16  vec3  F           F of the selected event (RGB), in the domain of the pixel that owns the reservoir
 //   offset 28  float W           unbiased contribution weight: the pixel estimate is F * W
@@ -37,10 +47,15 @@
 //   offset 100 float maxAbsG     near-field distance (world units), the largest |g| of a rough medium vertex, the
 //   offset 104 float minRough    smallest roughness of a rough glossy surface (diffuse surfaces are rough)
 //   offset 108 float lastJ       debug: the Jacobian of the shift that brought the sample here (1: none)
+//   offset 112 float t1          the distance of x_1 along the camera ray (camera mode kCameraToVolume)
+//   offset 116 uint  camera      how the camera segment shifts (bits 0-1: kCameraReplay, kCameraToVolume,
+//                                kCameraThrough) and its null count n_0 in this domain (bits 2-31)
+//   offset 120 (8 bytes of padding: the struct's std430 stride is a multiple of 16)
 #ifndef GHOST_RESTIR_RESERVOIR_GLSL
 #define GHOST_RESTIR_RESERVOIR_GLSL
 
 #include "math.glsl"
+#include "path/CameraSegment.glsl"
 #include "scatterVertex.glsl"
 
 const uint kReservoirValid = 1u;        // holds a sample (M > 0 and a contribution event)
@@ -71,6 +86,8 @@ struct GhostReservoir {
     float maxAbsG;
     float minRough;
     float lastJ;
+    float t1;
+    uint camera;
 };
 
 GhostReservoir emptyReservoir() {
@@ -78,7 +95,7 @@ GhostReservoir emptyReservoir() {
     r.pathKey = uvec4(0u), r.F = vec3(0.0), r.W = 0.0, r.M = 0.0, r.event = 0u, r.collision = 0u, r.pHat = 0.0;
     r.x = vec3(0.0), r.settings = 0u;
     r.xk = vec3(0.0), r.jacobian = 0.0, r.wk = vec3(0.0), r.recon = 0u;
-    r.nearField = 0.0, r.maxAbsG = 0.0, r.minRough = 1.0, r.lastJ = 1.0;
+    r.nearField = 0.0, r.maxAbsG = 0.0, r.minRough = 1.0, r.lastJ = 1.0, r.t1 = 0.0, r.camera = 0u;
     return r;
 }
 
@@ -98,14 +115,23 @@ void setReservoirFlag(inout GhostReservoir r, uint flag, bool on) {
     r.event = (r.event & 0x00ffffffu) | (flags << 24u);
 }
 
-uint packReservoirSettings(uint maxBounces, uint misMode, uint shift) {
-    return min(maxBounces, 0xffffu) | (misMode << 16u) | (shift << 18u);
+// settings bit 20: the camera segment shifts by keeping its end (cameraShift: copy), else by replay.
+const uint kSettingsCameraCopy = 1u << 20u;
+uint packReservoirSettings(uint maxBounces, uint misMode, uint shift, bool cameraCopy) {
+    return min(maxBounces, 0xffffu) | (misMode << 16u) | (shift << 18u) | (cameraCopy ? kSettingsCameraCopy : 0u);
 }
 uint reservoirMaxBounces(GhostReservoir r) { return r.settings & 0xffffu; }
 uint reservoirMisMode(GhostReservoir r) { return (r.settings >> 16u) & 3u; }
 uint reservoirShift(GhostReservoir r) { return (r.settings >> 18u) & 3u; }
 
+// How the camera segment shifts (the `camera` word: path/CameraSegment.glsl kCamera*) and its null count.
+uint reservoirCameraMode(GhostReservoir r) { return r.camera & 3u; }
+uint reservoirCameraNulls(GhostReservoir r) { return r.camera >> 2u; }
+uint packCamera(uint mode, uint nulls) { return mode | (min(nulls, 0x3fffffffu) << 2u); }
+
 uint reservoirK(GhostReservoir r) { return r.recon & 0xffu; }
+// Whether shifting the sample has a Jacobian other than 1 (a reconnection, or a camera segment that keeps its end).
+bool reservoirHasJacobian(GhostReservoir r) { return (r.recon & 0xffu) != 0u || (r.camera & 3u) != kCameraReplay; }
 bool reservoirHasDirOut(GhostReservoir r) { return (r.recon & 0x100u) != 0u; }
 uint reservoirBaseNulls(GhostReservoir r) { return r.recon >> 9u; }
 uint packReconnection(uint k, bool hasDir, uint nulls) {

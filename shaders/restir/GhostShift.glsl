@@ -26,8 +26,37 @@
 #include "path/NullScatteringPath.glsl"
 #include "restir/GhostReservoir.glsl"
 
+// How a shift ended (ShiftResult.outcome; the reuse passes count them per pass, metrics shift.<name>).
+const uint kShiftSuccess = 0u;      // the offset path has the event, with a finite non-zero Jacobian
+const uint kShiftEndedEarly = 1u;   // the offset path ended before the event's segment
+const uint kShiftOtherEvent = 2u;   // it reached the event's segment but has no such event there
+const uint kShiftRuleChanged = 3u;  // the reconnection rule picks another vertex on the offset path
+const uint kShiftBlocked = 4u;      // a surface or a light between x'_{k-1} and x_k
+const uint kShiftNotScatter = 5u;   // x_k is no longer a scatter (the density changed there)
+const uint kShiftBadJacobian = 6u;  // zero or non-finite Jacobian (or no direction toward x_k)
+const uint kShiftNoNeighbour = 7u;  // the pass's: neighbour off the image or on a background pixel
+const uint kShiftOutcomeCount = 8u;
+// Successful shifts by how far the shifted target moved: |log2(p_offset |J| / p_base)| in
+// [0, 1/16), [1/16, 1/4), [1/4, 1), [1, 2), [2, 4), [4, inf); separately for samples shifted by replay alone and for
+// mapped ones (a reconnection, or a camera segment that keeps its end: reservoirHasJacobian).
+const uint kShiftRatioBins = 6u;
+const uint kShiftStatsWords = kShiftOutcomeCount + 2u * kShiftRatioBins;
+uint shiftRatioBin(float pBase, float pOffsetJ) {
+    float r = abs(log2(pOffsetJ / pBase));
+    return r < 0.0625 ? 0u : r < 0.25 ? 1u : r < 1.0 ? 2u : r < 2.0 ? 3u : r < 4.0 ? 4u : 5u;
+}
+// Counts one shift at words [first, first + kShiftStatsWords) of a pass's counters.
+#define GHOST_COUNT_SHIFT(counters, first, outcome, mapped, pBase, pOffsetJ)                                  \
+    {                                                                                                       \
+        atomicAdd(counters[(first) + (outcome)], 1u);                                                       \
+        if ((outcome) == kShiftSuccess && (pBase) > 0.0)                                                    \
+            atomicAdd(counters[(first) + kShiftOutcomeCount + ((mapped) ? kShiftRatioBins : 0u)     +       \
+                               shiftRatioBin(pBase, pOffsetJ)], 1u);                                        \
+    }
+
 // What a replay looks for and what it found.
 uint gShiftType = 0u, gShiftSegment = 0u, gShiftCollision = 0u, gShiftDepth = 0u, gShiftK = 0u;
+uint gShiftLastSegment = 0u;  // the last segment the offset path reported an event on
 bool gShiftFound = false, gShiftInvalid = false, gShiftPrevRough = false;
 vec3 gShiftF = vec3(0.0), gShiftX = vec3(0.0), gShiftXk = vec3(0.0), gShiftPrevX = vec3(0.0);
 ReconnectionRule gShiftRule;
@@ -45,6 +74,7 @@ bool shiftCheckVertex(PathEvent e) {
 }
 
 bool onPathEvent(PathEvent e) {
+    gShiftLastSegment = max(gShiftLastSegment, e.segment);
     if (e.type == kPathVertex && !shiftCheckVertex(e)) {
         gShiftInvalid = true;
         return false;
@@ -65,6 +95,7 @@ struct ShiftResult {
     float J;          // |du'/du| of this shift
     uint nulls;       // forced nulls on the offset's reconnection segment
     float tauToEnd, tauPastEnd;
+    uint outcome;     // kShift*
 };
 
 // Shifts the sample `r` to `pixel` of an output of `size` pixels, with this frame's camera or (`previous`) the
@@ -78,9 +109,10 @@ ShiftResult ghostShift(GhostReservoir r, uvec2 pixel, uvec2 size, bool previous,
         params.reconnectSurface = (reservoirFlags(r) & kReservoirSurfaceXk) != 0u;
         params.reconnectNulls = reservoirBaseNulls(r);
     }
+    params.cameraMode = reservoirCameraMode(r), params.cameraT = r.t1, params.cameraNulls = reservoirCameraNulls(r);
     gShiftType = reservoirEventType(r), gShiftSegment = reservoirSegment(r), gShiftCollision = r.collision;
     gShiftDepth = reservoirPathLength(r), gShiftXk = r.xk, gShiftRule = reservoirRule(r);
-    gShiftFound = false, gShiftInvalid = false, gShiftPrevRough = false;
+    gShiftFound = false, gShiftInvalid = false, gShiftPrevRough = false, gShiftLastSegment = 0u;
     gShiftF = vec3(0.0), gShiftX = vec3(0.0), gShiftPrevX = vec3(0.0);
     Rng path;
     path.key = r.pathKey, path.counter = 0u;
@@ -90,15 +122,25 @@ ShiftResult ghostShift(GhostReservoir r, uvec2 pixel, uvec2 size, bool previous,
     s.F = vec3(0.0), s.x = gShiftX, s.jacobian = 0.0, s.J = 0.0;
     s.nulls = gReconnect.nulls, s.tauToEnd = gReconnect.tauToEnd, s.tauPastEnd = gReconnect.tauPastEnd;
     bool ok = gShiftFound && !gShiftInvalid && isFiniteVec(gShiftF);
-    if (gShiftK != 0u) {
+    if (reservoirHasJacobian(r)) {
         s.jacobian = gReconnect.logJacobian;
         s.J = exp(gReconnect.logJacobian - r.jacobian);
-        ok = ok && gReconnect.reached && s.J > 0.0 && !isinf(s.J) && !isnan(s.J) && !isinf(s.jacobian);
+        ok = ok && (gShiftK == 0u || gReconnect.reached) && s.J > 0.0 && !isinf(s.J) && !isnan(s.J) &&
+             !isinf(s.jacobian);
     } else {
         s.J = 1.0;
     }
     if (ok) s.F = gShiftF;
     else s.J = 0.0;
+    // Why it failed, first cause first.
+    if (ok) s.outcome = kShiftSuccess;
+    else if (gShiftInvalid) s.outcome = kShiftRuleChanged;
+    else if (gReconnect.failure == kReconnectBlocked) s.outcome = kShiftBlocked;
+    else if (gReconnect.failure == kReconnectNotScatter) s.outcome = kShiftNotScatter;
+    else if (gReconnect.failure == kReconnectNoDirection) s.outcome = kShiftBadJacobian;
+    else if (gShiftFound && isFiniteVec(gShiftF)) s.outcome = kShiftBadJacobian;
+    else if (gShiftLastSegment < gShiftSegment) s.outcome = kShiftEndedEarly;
+    else s.outcome = kShiftOtherEvent;
     return s;
 }
 

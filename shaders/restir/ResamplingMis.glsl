@@ -31,4 +31,23 @@ float pairwiseCanonicalTerm(float M_c, uint k, float M_j, float M_sum, float p_c
     return d > 0.0 ? share * (M_c / float(k)) * p_c / d : share;
 }
 
+// Defensive pairwise MIS (Spatial `mis: defensive`): the canonical keeps its own share M_c / M_sum whatever the
+// neighbours' targets say, and pair j's share M_j / M_sum is split between the canonical (confidence M_c) and
+// neighbour j (M_j) with the balance heuristic:
+//   m_c(y) = M_c / M_sum + sum_j (M_j / M_sum) M_c p_c / (M_c p_c + M_j p_j),   m_j(y) = (M_j / M_sum) M_j p_j / (M_j p_j + M_c p_c)
+// which sum to one for every sample. Where a neighbour's shifted target is a noisy estimate of the pixel's own
+// (it carries a ratio of two transmittance estimates or a near reconnection's 1 / d^2), it bounds how much of the
+// pixel's estimate the neighbours can move. Its part of the canonical's weight for the whole frame starts at
+// defensiveCanonicalBase.
+float defensiveCanonicalBase(float M_c, float M_sum) { return M_sum > 0.0 ? M_c / M_sum : 0.0; }
+float defensiveNeighbourWeight(float M_c, float M_j, float M_sum, float p_j, float p_c) {
+    return M_sum > 0.0 ? (M_j / M_sum) * balanceWeight2(M_j, p_j, M_c, p_c) : 0.0;
+}
+// Pair j's part of the canonical's weight (a neighbour that cannot produce the sample leaves the pair share).
+float defensiveCanonicalTerm(float M_c, float M_j, float M_sum, float p_c, float p_j) {
+    float d = M_c * p_c + M_j * p_j;
+    float share = M_sum > 0.0 ? M_j / M_sum : 0.0;
+    return d > 0.0 ? share * M_c * p_c / d : share;
+}
+
 #endif

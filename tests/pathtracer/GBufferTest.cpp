@@ -1,6 +1,7 @@
 // GBufferTest: the GBuffer pass against the CPU: on a floor quad seen from above at an angle, every pixel's
 // position, hit distance, normals, material id and view direction match the CPU camera ray's intersection with the
-// plane; pixels above the horizon are misses; a static camera has zero motion.
+// plane; pixels above the horizon are misses; a static camera has zero motion; a pixel seeing a medium is reprojected
+// from the depth where its transmittance falls to one half.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -71,4 +72,50 @@ TEST_F(GBufferTest, PrimaryHitsMatchTheCpuCameraAndPlane) {
         }
     EXPECT_GT(hits, 100);
     EXPECT_GT(misses, 20);
+}
+
+// A pixel that sees a dense medium and no surface is reprojected from where the medium is (the depth where the
+// primary ray's transmittance falls to one half), not from a point at infinity: under a camera that translates
+// sideways by dx its motion is f dx / z (f: the focal length in pixels, z: that point's view depth), which a point
+// at infinity would make zero; a pixel that sees only the environment keeps (nearly) zero motion.
+TEST_F(GBufferTest, MotionOfAMediumPixelFollowsTheMedianDepth) {
+    const fs::path vdb = writeVdb("gbuffer_box.vdb", {"density"}, 16, [](const std::string&, int, int, int) { return 1.0f; });
+    const float sigma_t = 40.f;
+    auto scene = loadGpuScene(
+        writeScene("gbuffer_medium.json",
+                   "{\"camera\": {\"position\": [0, 0, 3], \"target\": [0, 0, 0], \"fovY\": 40,\n"
+                   "  \"keyframes\": [{\"time\": 0, \"position\": [0, 0, 3], \"target\": [0, 0, 0]},\n"
+                   "                 {\"time\": 1, \"position\": [0.4, 0, 3], \"target\": [0.4, 0, 0]}]},\n"
+                   "\"volumes\": [{\"file\": \"" + vdb.string() + "\", \"densityScale\": 40, \"transform\": {\"scale\": 0.0625,"
+                   " \"translate\": [-0.46875, -0.46875, -0.46875]}}],\n"
+                   "\"environment\": {\"color\": [1, 1, 1]}, \"render\": {\"resolution\": [16, 16]}}\n"),
+        16, 16);
+    passes::registerBuiltinPasses();
+    graph::RenderGraph g("gbuffer_medium_test");
+    g.addPass("G", "GBuffer", {});
+    g.markOutput("G.motion");
+    graph::GraphRunner runner(device, g);
+    runner.setResolution(16, 16);
+    runner.setScene(scene.get());
+    const double times[2] = {0.0, 0.5};
+    for (uint32_t f = 0; f < 2; ++f) {
+        scene->gpu()->update(scene->update(times[f], f));
+        runner.renderFrame();
+    }
+    const Image motion = runner.readOutput("G.motion");
+    const float dx = scene->camera().stateAt(times[1]).position.x - scene->camera().stateAt(times[0]).position.x;
+    ASSERT_GT(dx, 0.05f);
+    const float focal = 8.f / std::tan(20.f * 3.14159265f / 180.f);
+    const float z = 2.5f + std::log(2.f) / sigma_t;  // the front face at z = 0.5, then ln 2 of optical depth
+    const float expected = focal * dx / z;
+    for (uint32_t x = 7; x <= 8; ++x)
+        for (uint32_t y = 7; y <= 8; ++y) {
+            SCOPED_TRACE("pixel " + std::to_string(x) + ", " + std::to_string(y));
+            EXPECT_NEAR(motion.pixel(x, y)[0], expected, 0.03f * expected);
+            EXPECT_NEAR(motion.pixel(x, y)[1], 0.f, 0.02f);
+        }
+    std::printf("[ motion   ] medium pixel: %.4f px (expected f dx / z = %.4f); environment pixel: %.5f px\n",
+                motion.pixel(8, 8)[0], expected, motion.pixel(0, 0)[0]);
+    EXPECT_NEAR(motion.pixel(0, 0)[0], 0.f, 0.01f);
+    EXPECT_NEAR(motion.pixel(0, 0)[1], 0.f, 0.01f);
 }

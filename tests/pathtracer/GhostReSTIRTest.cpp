@@ -77,14 +77,18 @@ std::string animatedScene(bool cameraMoves = true, bool mediumMoves = true) {
            ",\n\"render\": {\"resolution\": [16, 16], \"maxBounces\": 3}\n}\n";
 }
 
-// The Ghost ReSTIR graph of graphs/ghost_restir.json without accumulation (output: Shade.color).
+// The Ghost ReSTIR graph of graphs/ghost_restir.json without accumulation (output: Shade.color). cameraShift ""
+// keeps the Initial pass's default; history "temporal" feeds the next frame's temporal reuse from the Temporal
+// pass's own copy (as graphs/ghost_restir.json does), "spatial" from the Spatial pass's output.
 graph::RenderGraph ghostGraph(bool temporal, bool spatial, bool verify, const std::string& shift = "hybrid",
-                              const std::string& previousVolume = "exact") {
+                              const std::string& previousVolume = "exact", const std::string& cameraShift = "",
+                              const std::string& history = "temporal") {
     passes::registerBuiltinPasses();
     graph::RenderGraph g("ghost_restir_test");
     g.addPass("GBuffer", "GBuffer", Properties());
     Properties ip;
     ip.set("shift", shift);
+    if (!cameraShift.empty()) ip.set("cameraShift", cameraShift);
     g.addPass("Initial", "GhostReSTIR-Initial", ip);
     Properties sp;
     sp.set("neighbours", 3u);
@@ -102,7 +106,7 @@ graph::RenderGraph ghostGraph(bool temporal, bool spatial, bool verify, const st
         g.addEdge("GBuffer.motion", "Temporal.motion");
         g.addEdge("Initial.reservoirs", "Temporal.reservoirs");
         g.addEdge("Temporal.reservoirs", "Spatial.reservoirs");
-        g.addEdge("Spatial.reused", "Temporal.prevReservoirs", true);
+        g.addEdge(history == "spatial" ? "Spatial.reused" : "Temporal.history", "Temporal.prevReservoirs", true);
     } else {
         g.addEdge("Initial.reservoirs", "Spatial.reservoirs");
     }
@@ -217,39 +221,54 @@ double mape(const Image& img, const Image& ref) {
     return s / double(3 * img.width * img.height);
 }
 
+// Every neighbour shift the pass tried is counted under exactly one outcome (shift.*; noNeighbour counts the
+// neighbours that were no technique), and the successful ones under exactly one target-ratio bin.
+void expectShiftOutcomesAddUp(std::map<std::string, double>& m, const std::string& pass) {
+    double tried = 0, bins = 0;
+    for (const char* o : {"success", "endedEarly", "otherEvent", "ruleChanged", "blocked", "notScatter", "badJacobian"})
+        tried += m[pass + ".shift." + o];
+    for (const char* kind : {"replay", "mapped"})
+        for (const char* b : {"lt0.0625", "lt0.25", "lt1", "lt2", "lt4", "ge4"}) bins += m[pass + ".shiftRatio." + kind + "." + b];
+    EXPECT_EQ(tried, m[pass + ".neighbourShifts"]) << pass;
+    EXPECT_LE(bins, m[pass + ".shift.success"]) << pass;
+    EXPECT_GT(bins, 0.9 * m[pass + ".shift.success"]) << pass;
+}
+
 class GhostReSTIRTest : public GpuTest {};
 
 }  // namespace
 
-// The pairwise (spatial) and two-technique balance (temporal) weights sum to one, to float precision.
+// The pairwise and defensive pairwise (spatial) and two-technique balance (temporal) weights sum to one, to float
+// precision.
 TEST_F(GhostReSTIRTest, ResamplingWeightsAreAPartitionOfUnity) {
     const uint32_t count = 65536;
     auto kernel = gpu::ComputePipeline::create(
         device, {fs::path(GHOST_SOURCE_DIR) / "tests/pathtracer/kernels/MisPartition.comp", {}, {}, true}, "MisPartition");
-    auto out = device->createBuffer({count * 8, gpu::MemoryType::DeviceLocal, "sums"});
+    auto out = device->createBuffer({count * 12, gpu::MemoryType::DeviceLocal, "sums"});
     gpu::ShaderVars vars(kernel);
     vars["Out"] = out;
     vars["pc"]["count"] = count;
     auto cmd = device->createCommandList("mis partition");
     cmd->dispatchThreads(vars, count);
     device->submitAndWait(*cmd);
-    std::vector<float> sums(2 * count);
+    std::vector<float> sums(3 * count);
     std::memcpy(sums.data(), device->readback(*out).data(), sums.size() * 4);
-    int checked[2] = {0, 0};
-    double worst[2] = {0, 0};
+    // [2i] pairwise, [2i + 1] balance, [2 count + i] defensive pairwise
+    int checked[3] = {0, 0, 0};
+    double worst[3] = {0, 0, 0};
     for (uint32_t i = 0; i < count; ++i)
-        for (int t = 0; t < 2; ++t) {
-            const float s = sums[2 * i + t];
+        for (int t = 0; t < 3; ++t) {
+            const float s = t < 2 ? sums[2 * i + t] : sums[2 * count + i];
             if (s < 0) continue;
             ++checked[t];
             worst[t] = std::max(worst[t], std::abs(double(s) - 1.0));
         }
-    std::printf("[ stats    ] pairwise: %d samples, max |sum - 1| %.2e; balance: %d samples, max %.2e\n", checked[0], worst[0],
-                checked[1], worst[1]);
-    EXPECT_GT(checked[0], int(count / 2));
-    EXPECT_GT(checked[1], int(count / 2));
-    EXPECT_LT(worst[0], 1e-5);
-    EXPECT_LT(worst[1], 1e-5);
+    std::printf("[ stats    ] pairwise: %d samples, max |sum - 1| %.2e; balance: %d samples, max %.2e; defensive"
+                " pairwise: %d samples, max %.2e\n", checked[0], worst[0], checked[1], worst[1], checked[2], worst[2]);
+    for (int t = 0; t < 3; ++t) {
+        EXPECT_GT(checked[t], int(count / 2)) << t;
+        EXPECT_LT(worst[t], 1e-5) << t;
+    }
 }
 
 // Initial alone (no reuse: RIS over one path's events, W = wSum / p_hat): every frame is an independent estimate;
@@ -274,17 +293,26 @@ TEST_F(GhostReSTIRTest, SpatialReuseIsUnbiased) {
         auto scene = lightingScene("restir_spatial_", c);
         const PathTracerRun reference = pathTracerRun(*scene, 24);
         // The hybrid shift (the default; in this all-rough medium it reconnects at x_2 wherever the segment is
-        // longer than the near-field bound, as the `reconnection` shift would).
-        for (const char* shift : {"hybrid"}) {
-            graph::RenderGraph g = ghostGraph(false, true, false, shift);
+        // longer than the near-field bound, as the `reconnection` shift would), with the camera segment replayed
+        // and copied (cameraShift), and the copy with random replay past x_1.
+        const std::pair<const char*, const char*> kShifts[] = {{"hybrid", "replay"}, {"hybrid", "copy"}, {"replay", "copy"}};
+        for (const auto& [shift, camera] : kShifts) {
+            graph::RenderGraph g = ghostGraph(false, true, false, shift, "exact", camera);
             GraphRender r = renderGraph(*scene, g, "Shade.color", 48, 5);
             expectNoTrouble(r.metrics);
             EXPECT_GT(r.metrics["Spatial.neighbourShifts"], 0.0);
-            EXPECT_GT(r.metrics["Spatial.reconnectionShifts"], 0.0) << shift;
-            std::printf("[ stats    ] %s, %s: %.0f neighbour shifts, %.0f of them reconnect, %.0f failed\n", c.name, shift,
-                        r.metrics["Spatial.neighbourShifts"], r.metrics["Spatial.reconnectionShifts"],
-                        r.metrics["Spatial.failedShifts"]);
-            expectUnbiasedFrames(r.frames, reference, std::string("spatial reuse, ") + c.name + ", " + shift + " shift");
+            if (std::string(shift) == "hybrid") {
+                EXPECT_GT(r.metrics["Spatial.reconnectionShifts"], 0.0) << shift;
+            }
+            if (std::string(camera) == "copy") {
+                EXPECT_GT(r.metrics["Spatial.shiftRatio.mapped.lt0.0625"], 0.0);
+            }
+            std::printf("[ stats    ] %s, %s, camera %s: %.0f neighbour shifts, %.0f of them reconnect, %.0f failed\n",
+                        c.name, shift, camera, r.metrics["Spatial.neighbourShifts"],
+                        r.metrics["Spatial.reconnectionShifts"], r.metrics["Spatial.failedShifts"]);
+            expectShiftOutcomesAddUp(r.metrics, "Spatial");
+            expectUnbiasedFrames(r.frames, reference,
+                                 std::string("spatial reuse, ") + c.name + ", " + shift + " shift, camera " + camera);
         }
     }
 }
@@ -301,14 +329,19 @@ Image averageImage(const std::vector<Image>& frames, size_t first, size_t end) {
 // Temporal + spatial reuse on a static scene: 24 independent runs (seeds) of 6 frames; the statistic of a run is
 // its average image over the last 4 frames (the first two build up history), compared in its mean and per 4x4
 // block (block standard errors from 24 runs: Student t with 23 degrees of freedom, about 2.5e-3 family-wise false
-// alarm rate at 4.5 se over 16 blocks).
+// alarm rate at 4.5 se over 16 blocks), for each of the two history sources (about 5e-3 for both together).
 TEST_F(GhostReSTIRTest, TemporalAndSpatialReuseIsUnbiasedOnAStaticScene) {
     auto scene = loadGpuScene(writeScene("restir_temporal.json", restirScene(kQuadLight)), kRes, kRes);
+    const PathTracerRun reference = pathTracerRun(*scene, 24);
+    // The history of the next frame's temporal reuse taken before spatial reuse (Temporal.history, as
+    // graphs/ghost_restir.json does) and after it (Spatial.reused).
+    for (const char* history : {"temporal", "spatial"}) {
+    SCOPED_TRACE(history);
     std::vector<double> runs;
     std::vector<Image> runImages;
     double temporalSamples = 0;
     for (uint32_t seed = 0; seed < 24; ++seed) {
-        graph::RenderGraph g = ghostGraph(true, true, false);
+        graph::RenderGraph g = ghostGraph(true, true, false, "hybrid", "exact", "", history);
         GraphRender r = renderGraph(*scene, g, "Shade.color", 6, 100 + seed);
         expectNoTrouble(r.metrics);
         temporalSamples += r.metrics["Temporal.temporalSamples"];
@@ -316,9 +349,10 @@ TEST_F(GhostReSTIRTest, TemporalAndSpatialReuseIsUnbiasedOnAStaticScene) {
         runs.push_back(imageMean(runImages.back()));
     }
     EXPECT_GT(temporalSamples, 0.0) << "temporal reuse never found a previous sample";
-    const PathTracerRun reference = pathTracerRun(*scene, 24);
-    expectSameMean(sampleStats(runs), reference.mean, "temporal + spatial reuse");
-    expectSameBlocks(blockStats(runImages), reference.blocks, "temporal + spatial reuse per block");
+    expectSameMean(sampleStats(runs), reference.mean, std::string("temporal + spatial reuse, history ") + history);
+    expectSameBlocks(blockStats(runImages), reference.blocks,
+                     std::string("temporal + spatial reuse per block, history ") + history);
+    }
 }
 
 // Temporal + spatial reuse while the camera moves and the medium changes every frame (animatedScene: voxels fill
@@ -456,9 +490,10 @@ TEST_F(GhostReSTIRTest, ReuseBeatsOnePathPerPixelAtEqualFrames) {
 TEST_F(GhostReSTIRTest, HybridShiftIsInvertibleWithReciprocalJacobians) {
     // A denser medium and more bounces than the unbiasedness scenes: most samples are past x_2.
     auto scene = loadGpuScene(writeScene("restir_invert.json", restirScene(kQuadLight, 12.0f, 6)), 64, 64);
-    for (const char* shift : {"hybrid"}) {
-        SCOPED_TRACE(shift);
-        graph::RenderGraph g = ghostGraph(false, false, true, shift);
+    for (const char* camera : {"replay", "copy"}) {
+        const char* shift = "hybrid";
+        SCOPED_TRACE(camera);
+        graph::RenderGraph g = ghostGraph(false, false, true, shift, "exact", camera);
         GraphRender r = renderGraph(*scene, g, "Shade.color", 30, 17);
         auto& m = r.metrics;
         expectNoTrouble(m);
@@ -470,7 +505,12 @@ TEST_F(GhostReSTIRTest, HybridShiftIsInvertibleWithReciprocalJacobians) {
                     m["Shade.targetMismatches"]);
         EXPECT_EQ(m["Shade.verifiedOwnDomain"], m["Shade.verifiedReconnections"]);
         EXPECT_GE(m["Shade.roundTrips"], 1e4);
-        EXPECT_GT(m["Shade.roundTripsOtherNulls"], 0.1 * m["Shade.roundTrips"]);
+        // Round trips of reconnecting samples meet other null counts on the way; with the camera segment copied every
+        // sample is mapped (most have no reconnection) and the round trips are more than the reconnections.
+        EXPECT_GT(m["Shade.roundTripsOtherNulls"], (std::string(camera) == "copy" ? 0.02 : 0.1) * m["Shade.roundTrips"]);
+        if (std::string(camera) == "copy") {
+            EXPECT_GT(m["Shade.roundTripsTried"], m["Shade.verifiedReconnections"]);
+        }
         EXPECT_EQ(m["Shade.roundTripFailures"], 0.0);
         EXPECT_LT(m["Shade.maxReciprocityError"], 1e-4);
     }

@@ -4,6 +4,7 @@
 // zero: no technique), the sample's targets in every domain (some zero: that domain cannot produce it).
 //   out[2i]     sum of the pairwise weights (canonical + k neighbours), or -1 when no technique can produce it
 //   out[2i + 1] sum of the two balance-heuristic weights (temporal), or -1 likewise
+//   out[2 count + i] sum of the defensive pairwise weights, or -1 likewise
 #include "rng.glsl"
 #include "restir/ResamplingMis.glsl"
 
@@ -33,6 +34,12 @@ void main() {
         sum += pairwiseNeighbourWeight(M_c, k, M[j], M_sum, p[j], p_c);
     }
     gOut.values[2u * i] = producible ? sum : -1.0;
+    float defensive = defensiveCanonicalBase(M_c, M_sum);
+    for (uint j = 0u; j < k; ++j) {
+        defensive += defensiveCanonicalTerm(M_c, M[j], M_sum, p_c, p[j]);
+        defensive += defensiveNeighbourWeight(M_c, M[j], M_sum, p[j], p_c);
+    }
+    gOut.values[2u * pc.count + i] = producible ? defensive : -1.0;
     float M_p = M[0];
     bool producible2 = (p_c > 0.0) || (M_p > 0.0 && p[0] > 0.0);
     gOut.values[2u * i + 1u] = producible2 ? balanceWeight2(M_c, p_c, M_p, p[0]) + balanceWeight2(M_p, p[0], M_c, p_c) : -1.0;
