@@ -1,9 +1,10 @@
 // ghost-fuzz-seeds OUT [SHARED_ASSETS]: writes small seed inputs for the fuzz targets into OUT/vdb, OUT/gltf and
-// OUT/exr: tiny VDBs (float, half, double, vector, tile-valued, several grids, compressed or not), a one-triangle
-// glTF as .gltf (buffer as a data URI) and .glb, the shared Cornell box (when SHARED_ASSETS is given) converted
-// to a self-contained .gltf and a .glb, and 8x4 EXRs in every OpenEXR compression, scanline and tiled, with an
-// offset data window, a luminance-only file and a two-layer file. Small seeds keep the fuzzer's executions fast;
-// the shared assets themselves are copied next to these by scripts/run-fuzzers.sh.
+// OUT/exr: tiny VDBs (float, half, double, vector, tile-valued, several grids, compressed or not, one cut inside
+// its half-float data), a one-triangle glTF as .gltf (buffer as a data URI) and .glb, the shared Cornell box (when
+// SHARED_ASSETS is given) converted to a self-contained .gltf and a .glb, and 8x4 EXRs in every OpenEXR
+// compression, scanline and tiled, with an offset data window, a luminance-only file and a two-layer file. Small
+// seeds keep the fuzzer's executions fast; the shared assets themselves are copied next to these by
+// scripts/run-fuzzers.sh.
 #include <meshoptimizer.h>
 #include <ImfChannelList.h>
 #include <ImfFrameBuffer.h>
@@ -78,6 +79,10 @@ void writeVdbSeeds(const fs::path& dir) {
     t->fill(openvdb::CoordBBox({0, 0, 0}, {15, 15, 15}), 1.f, true);  // one active tile
     t->getAccessor().setValue({20, 1, 1}, 3.f);
     writeVdb(dir / "tile.vdb", {t}, openvdb::io::COMPRESS_ACTIVE_MASK);
+    // Half-float voxels without zip or blosc, cut inside the grid's data: OpenVDB read such files without noticing.
+    const fs::path cut = dir / "half_cut.vdb";
+    writeVdb(cut, {smallFloatGrid("density", true)}, openvdb::io::COMPRESS_ACTIVE_MASK);
+    fs::resize_file(cut, fs::file_size(cut) - 40);
 }
 
 // ---- glTF ----

@@ -1,10 +1,12 @@
 // VdbFile: OpenVDB reading, NanoVDB conversion and majorant building (the only file that includes OpenVDB).
 #include "scene/VdbFile.h"
 
+#include <openvdb/io/Archive.h>
 #include <openvdb/openvdb.h>
 #include <nanovdb/util/OpenToNanoVDB.h>
 
 #include <chrono>
+#include <fstream>
 #include <mutex>
 
 #include "core/Error.h"
@@ -26,10 +28,53 @@ double secondsSince(std::chrono::steady_clock::time_point t0) {
 
 std::string prefix(const VdbLoadOptions& o) { return o.context.empty() ? "" : o.context + ": "; }
 
+// Archive::readHeader is protected; this reads a file's header through it.
+struct HeaderReader : openvdb::io::Archive {
+    bool read(std::istream& in) { return readHeader(in); }
+};
+
+// OpenVDB reads a grid's voxels with unchecked stream reads: a file cut inside an uncompressed (or zip) grid loads
+// with exit 0 and whatever part was there. Each grid's descriptor says where its data ends; a file shorter than
+// that is refused, naming the grid. (Files without grid offsets, older than version 212, are not checked.)
+void checkGridsComplete(const fs::path& path, const std::string& pre) {
+    std::ifstream in(path, std::ios::binary);
+    std::error_code ec;
+    const auto size = int64_t(fs::file_size(path, ec));
+    if (!in || ec) fail(pre, "VDB '", path.string(), "': cannot open: ", ec ? ec.message() : "unreadable");
+    HeaderReader header;
+    int32_t count = 0;
+    try {
+        // No grid offsets, or a version the open that follows refuses.
+        if (!header.read(in) || header.fileVersion() > openvdb::OPENVDB_FILE_VERSION) return;
+        openvdb::io::setVersion(in, header.libraryVersion(), header.fileVersion());
+        openvdb::MetaMap().readMeta(in);
+        in.read(reinterpret_cast<char*>(&count), sizeof(count));
+    } catch (const std::exception&) {
+        return;  // damaged headers are reported by the open that follows
+    }
+    if (!in || count < 0) return;
+    for (int32_t i = 0; i < count; ++i) {
+        openvdb::io::GridDescriptor gd;
+        try {
+            gd.read(in);
+        } catch (const std::exception&) {
+            if (in) return;  // not for want of bytes (e.g. an unknown grid type): the open that follows reports it
+        }
+        if (!in)
+            fail(pre, "VDB '", path.string(), "': the file ends at byte ", size, ", inside the description of grid ",
+                 i + 1, " of ", count, ": truncated");
+        if (gd.getEndPos() > size)
+            fail(pre, "grid '", gd.gridName(), "' in '", path.string(), "': the file ends at byte ", size,
+                 ", before the end of the grid's data at byte ", gd.getEndPos(), ": the file is truncated");
+        in.seekg(gd.getEndPos());
+    }
+}
+
 // Opens a file, turning OpenVDB's exceptions (bad magic, truncated header, unknown version) into a message.
 void openFile(openvdb::io::File& file, const fs::path& path, const std::string& pre) {
     if (!fs::exists(path)) fail(pre, "VDB '", path.string(), "': file not found");
     if (!fs::is_regular_file(path)) fail(pre, "VDB '", path.string(), "': not a regular file");
+    checkGridsComplete(path, pre);
     try {
         file.open(/*delayLoad=*/false);
     } catch (const std::exception& e) {

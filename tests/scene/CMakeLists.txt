@@ -16,7 +16,7 @@ add_executable(test_scene
   VdbErrorTest.cpp
   VolumeSequenceTest.cpp
 )
-target_include_directories(test_scene PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_include_directories(test_scene PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_SOURCE_DIR}/tests/support)
 find_package(meshoptimizer CONFIG REQUIRED)
 target_link_libraries(test_scene PRIVATE ghost_scene ghost_core ghost_warnings OpenVDB::openvdb meshoptimizer::meshoptimizer
   GTest::gtest_main)

@@ -7,6 +7,7 @@
 
 #include <gtest/gtest.h>
 
+#include "ErrorOf.h"
 #include "core/Error.h"
 #include "scene/SceneFile.h"
 
@@ -32,16 +33,6 @@ inline std::filesystem::path tempDir(const std::string& name) {
     auto d = std::filesystem::temp_directory_path() / ("ghost_scene_test_" + std::to_string(::getpid())) / name;
     std::filesystem::create_directories(d);
     return d;
-}
-
-// The message of the ghost::Error that `f` throws ("" when it does not throw).
-inline std::string errorOf(const std::function<void()>& f) {
-    try {
-        f();
-    } catch (const Error& e) {
-        return e.what();
-    }
-    return "";
 }
 
 }  // namespace ghost::test

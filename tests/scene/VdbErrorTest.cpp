@@ -45,8 +45,54 @@ TEST(VdbErrors, TruncatedFile) {
         std::string e = errorOf([&] { loadVdbGrids(p, {"density"}); });
         SCOPED_TRACE(e);
         EXPECT_CONTAINS(e, p.string());
-        EXPECT_TRUE(e.find("truncated or corrupt") != std::string::npos || e.find("not a readable OpenVDB file") != std::string::npos);
+        EXPECT_TRUE(e.find("truncated") != std::string::npos || e.find("not a readable OpenVDB file") != std::string::npos);
     }
+}
+
+namespace {
+// A 110x110x100 fog volume, ~2.7 MB: half-float storage with the old (pre-blosc, uncompressed active mask)
+// compression, or float storage with this OpenVDB's default compression.
+fs::path writeLargeFog(const std::string& name, bool oldHalfFormat) {
+    openvdb::initialize();
+    auto grid = openvdb::FloatGrid::create(0.f);
+    grid->setName("density");
+    grid->setGridClass(openvdb::GRID_FOG_VOLUME);
+    auto acc = grid->getAccessor();
+    for (int x = 0; x < 110; ++x)
+        for (int y = 0; y < 110; ++y)
+            for (int z = 0; z < 100; ++z) acc.setValue({x, y, z}, 0.5f + 0.001f * float((x * 7 + y * 3 + z) % 100));
+    grid->setSaveFloatAsHalf(oldHalfFormat);
+    const fs::path p = tempDir("vdb") / name;
+    openvdb::io::File file(p.string());
+    if (oldHalfFormat) file.setCompression(openvdb::io::COMPRESS_ACTIVE_MASK);
+    file.write({grid});
+    return p;
+}
+}  // namespace
+
+TEST(VdbErrors, FileEndingBeforeItsGridDataIsRefusedNamingTheGrid) {
+    // OpenVDB reads uncompressed voxel data without checking the stream: these loaded whole-looking with exit 0.
+    for (bool oldHalf : {true, false}) {
+        const fs::path whole = writeLargeFog(oldHalf ? "fog_half_old.vdb" : "fog_float_new.vdb", oldHalf);
+        const std::vector<uint8_t> bytes = readBinaryFile(whole);
+        ASSERT_GT(bytes.size(), 2500000u);
+        EXPECT_EQ(loadVdbGrids(whole, {"density"}).grids.size(), 1u);
+        for (size_t length : {50000u, 500000u, 1500000u, 2400000u}) {
+            const fs::path p = tempDir("vdb") / ("cut_" + std::to_string(length) + "_" + whole.filename().string());
+            writeBinaryFileAtomic(p, bytes.data(), length);
+            const std::string e = errorOf([&] { loadVdbGrids(p, {"density"}); });
+            SCOPED_TRACE(e);
+            EXPECT_CONTAINS(e, "grid 'density' in '" + p.string() + "': the file ends at byte " +
+                                   std::to_string(length) + ", before the end of the grid's data at byte ");
+            EXPECT_CONTAINS(e, "truncated");
+            EXPECT_CONTAINS(errorOf([&] { readVdbFileInfo(p); }), "truncated");
+        }
+    }
+    // A real half-float file (EmberGen) cut inside its second grid names that grid.
+    const std::vector<uint8_t> fire = readBinaryFile(sharedAsset("vdb/embergen_fire_a_50.vdb"));
+    const fs::path cut = tempDir("vdb") / "fire_cut.vdb";
+    writeBinaryFileAtomic(cut, fire.data(), fire.size() - 1000);
+    EXPECT_CONTAINS(errorOf([&] { loadVdbGrids(cut, {"temperature"}); }), "grid 'flames' in '" + cut.string() + "'");
 }
 
 TEST(VdbErrors, MissingGridListsTheGridsThatAre) {
