@@ -60,6 +60,15 @@ Cli& Cli::option(const std::string& name, uint64_t& target, const std::string& m
     };
     return *this;
 }
+Cli& Cli::positive() {
+    Opt& o = mOpts.back();
+    o.set = [inner = std::move(o.set), name = o.name](const std::string& v) {
+        const uint64_t n = parseNumber<uint64_t>(name, v, "a positive integer");
+        if (n == 0) fail("option ", name, ": expected a positive integer, got '", v, "'");
+        inner(v);
+    };
+    return *this;
+}
 Cli& Cli::option(const std::string& name, float& target, const std::string& metavar, const std::string& help) {
     add(name, metavar, help, false).set = [&target, name](const std::string& v) {
         target = parseNumber<float>(name, v, "a number");

@@ -34,6 +34,9 @@ public:
     Cli& option(const std::string& name, std::vector<std::string>& target, const std::string& metavar,
                 const std::string& help);
 
+    // The option declared last (an integer) must be at least 1: "expected a positive integer" for 0 and for -1 alike.
+    Cli& positive();
+
     // Arguments that are not options (e.g. input files), in order. Without it such an argument is an error.
     Cli& positional(std::vector<std::string>& target, const std::string& metavar, const std::string& help);
 

@@ -3,6 +3,7 @@
 #include <ImfChannelList.h>
 #include <ImfFrameBuffer.h>
 #include <ImfHeader.h>
+#include <ImfIO.h>
 #include <ImfInputFile.h>
 #include <ImfOutputFile.h>
 #include <ImfStringAttribute.h>
@@ -13,6 +14,7 @@
 #include <cmath>
 #include <csetjmp>
 #include <cstdio>
+#include <cstring>
 #include <map>
 #include <set>
 
@@ -34,21 +36,37 @@ std::pair<std::string, std::string> splitChannel(const std::string& full) {
     return {full.substr(0, dot), full.substr(dot + 1)};
 }
 
+// An EXR written to memory (then published whole by writeBinaryFileAtomic).
+class MemoryOStream : public Imf::OStream {
+public:
+    explicit MemoryOStream(const std::string& name) : Imf::OStream(name.c_str()) {}
+    void write(const char c[], int n) override {
+        if (mPos + size_t(n) > bytes.size()) bytes.resize(mPos + size_t(n));
+        std::memcpy(bytes.data() + mPos, c, size_t(n));
+        mPos += size_t(n);
+    }
+    uint64_t tellp() override { return mPos; }
+    void seekp(uint64_t pos) override { mPos = size_t(pos); }
+    std::vector<uint8_t> bytes;
+
+private:
+    size_t mPos = 0;
+};
+
 }  // namespace
 
 void writeExr(const fs::path& path, const Image& image, ExrPixelType type, const ExrAttributes& attributes) {
     writeExr(path, std::vector<ExrLayer>{{"", &image}}, type, attributes);
 }
 
-void writeExr(const fs::path& path, const std::vector<ExrLayer>& layers, ExrPixelType type,
-              const ExrAttributes& attributes) {
+std::vector<uint8_t> encodeExr(const fs::path& path, const std::vector<ExrLayer>& layers, ExrPixelType type,
+                               const ExrAttributes& attributes) {
     if (layers.empty() || !layers[0].image) fail("EXR '", path.string(), "': nothing to write");
     const uint32_t w = layers[0].image->width, h = layers[0].image->height;
     if (w == 0 || h == 0) fail("EXR '", path.string(), "': image is empty");
     for (const auto& l : layers)
         if (!l.image || l.image->width != w || l.image->height != h)
             fail("EXR '", path.string(), "': layer '", l.name, "' has a different size than the first layer");
-    if (path.has_parent_path()) ensureDirectory(path.parent_path());
 
     const Imf::PixelType pt = type == ExrPixelType::Half ? Imf::HALF : Imf::FLOAT;
     // Half channels need half-typed memory; convert up front.
@@ -73,13 +91,21 @@ void writeExr(const fs::path& path, const std::vector<ExrLayer>& layers, ExrPixe
             fb.insert(name, Imf::Slice(pt, base, elem * 4, elem * 4 * w));
         }
     }
+    MemoryOStream stream(path.string());
     try {
-        Imf::OutputFile out(path.c_str(), header);
+        Imf::OutputFile out(stream, header);
         out.setFrameBuffer(fb);
         out.writePixels(static_cast<int>(h));
     } catch (const std::exception& e) {
         fail("cannot write EXR '", path.string(), "': ", e.what());
     }
+    return std::move(stream.bytes);
+}
+
+void writeExr(const fs::path& path, const std::vector<ExrLayer>& layers, ExrPixelType type,
+              const ExrAttributes& attributes) {
+    const std::vector<uint8_t> bytes = encodeExr(path, layers, type, attributes);
+    writeBinaryFileAtomic(path, bytes.data(), bytes.size());
 }
 
 ExrAttributes readExrAttributes(const fs::path& path) {
@@ -167,24 +193,25 @@ Image readExr(const fs::path& path, const std::string& layer) {
 }
 
 void writePngRgba8(const fs::path& path, uint32_t width, uint32_t height, const uint8_t* rgba) {
-    if (path.has_parent_path()) ensureDirectory(path.parent_path());
-    FILE* f = std::fopen(path.c_str(), "wb");
-    if (!f) fail("cannot write PNG '", path.string(), "'");
-    png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, nullptr, nullptr, nullptr);
-    png_infop info = png ? png_create_info_struct(png) : nullptr;
-    if (!png || !info || setjmp(png_jmpbuf(png))) {
+    writeFileAtomic(path, [&](const fs::path& tmp) {
+        FILE* f = std::fopen(tmp.c_str(), "wb");
+        if (!f) fail("cannot write PNG '", path.string(), "': ", std::strerror(errno));
+        png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, nullptr, nullptr, nullptr);
+        png_infop info = png ? png_create_info_struct(png) : nullptr;
+        if (!png || !info || setjmp(png_jmpbuf(png))) {
+            png_destroy_write_struct(&png, &info);
+            std::fclose(f);
+            fail("cannot write PNG '", path.string(), "'");
+        }
+        png_init_io(png, f);
+        png_set_IHDR(png, info, width, height, 8, PNG_COLOR_TYPE_RGBA, PNG_INTERLACE_NONE,
+                     PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
+        png_write_info(png, info);
+        for (uint32_t y = 0; y < height; ++y) png_write_row(png, const_cast<png_bytep>(rgba + size_t(y) * width * 4));
+        png_write_end(png, nullptr);
         png_destroy_write_struct(&png, &info);
-        std::fclose(f);
-        fail("cannot write PNG '", path.string(), "'");
-    }
-    png_init_io(png, f);
-    png_set_IHDR(png, info, width, height, 8, PNG_COLOR_TYPE_RGBA, PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT,
-                 PNG_FILTER_TYPE_DEFAULT);
-    png_write_info(png, info);
-    for (uint32_t y = 0; y < height; ++y) png_write_row(png, const_cast<png_bytep>(rgba + size_t(y) * width * 4));
-    png_write_end(png, nullptr);
-    png_destroy_write_struct(&png, &info);
-    if (std::fclose(f) != 0) fail("cannot write PNG '", path.string(), "'");
+        if (std::fclose(f) != 0) fail("cannot write PNG '", path.string(), "' (disk full?)");
+    });
 }
 
 void writePng(const fs::path& path, const Image& image) {

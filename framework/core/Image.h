@@ -32,12 +32,15 @@ struct ExrLayer {
 // String attributes of an EXR header (ours are named "ghost.*"; e.g. a partial render's sample range).
 using ExrAttributes = std::map<std::string, std::string>;
 
-// Writes one image as the default layer.
+// Writes one image as the default layer. Every write is published whole (writeFileAtomic, core/File.h).
 void writeExr(const std::filesystem::path& path, const Image& image, ExrPixelType type = ExrPixelType::Float,
               const ExrAttributes& attributes = {});
 // Writes several images of the same size as named layers of one file.
 void writeExr(const std::filesystem::path& path, const std::vector<ExrLayer>& layers,
               ExrPixelType type = ExrPixelType::Float, const ExrAttributes& attributes = {});
+// The bytes writeExr writes (`path` only names the file in errors).
+std::vector<uint8_t> encodeExr(const std::filesystem::path& path, const std::vector<ExrLayer>& layers,
+                               ExrPixelType type = ExrPixelType::Float, const ExrAttributes& attributes = {});
 // The string attributes of a file's header (other attribute types are left out).
 ExrAttributes readExrAttributes(const std::filesystem::path& path);
 // Reads a layer's R, G, B (and A, 1 when absent) as float. A single-channel layer (Y or a lone channel) is

@@ -6,12 +6,14 @@
 #include <fstream>
 #include <random>
 
+#include "ErrorOf.h"
 #include "core/Error.h"
 #include "core/File.h"
 #include "core/Image.h"
 
 using namespace ghost;
 namespace fs = std::filesystem;
+using test::errorOf;
 
 namespace {
 
@@ -29,15 +31,6 @@ Image randomImage(uint32_t w, uint32_t h, uint32_t seed) {
     img.rgba[0] = 1e-30f;  // denormal-adjacent and extreme values survive a float round trip
     img.rgba[1] = 3.4e38f;
     return img;
-}
-
-std::string errorOf(const std::function<void()>& f) {
-    try {
-        f();
-    } catch (const Error& e) {
-        return e.what();
-    }
-    return "";
 }
 
 }  // namespace
