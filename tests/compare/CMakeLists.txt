@@ -1,6 +1,6 @@
 # ghost-compare: its parts on the CPU (cache keys, crops, equal-time arithmetic), the program end to end on
 # lavapipe (bad input, a tiny comparison, the reference cache), and report.html in headless Chromium.
-add_executable(test_compare CompareUnitTest.cpp CompareCliTest.cpp CompareRun.cpp)
+add_executable(test_compare CompareUnitTest.cpp CompareCliTest.cpp CompareCacheTest.cpp CompareRun.cpp)
 target_link_libraries(test_compare PRIVATE ghost_compare ghost_test_support ghost_warnings GTest::gtest_main)
 target_compile_definitions(test_compare PRIVATE GHOST_COMPARE_BIN="$<TARGET_FILE:ghost-compare>")
 add_dependencies(test_compare ghost-compare ghost-scene-assets)

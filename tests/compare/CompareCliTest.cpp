@@ -71,6 +71,22 @@ TEST(GhostCompare, BadInputIsRefusedBeforeRendering) {
     const fs::path small = test::writeGreyReference(dir, 8, 0.5f);
     expectRefused(test::runCompare(base + "--graphs null_scattering --reference " + small.string()),
                   "'" + small.string() + "' is 8x8, the comparison renders 16x16", out);
+    // A reference with a NaN or a negative texel (MAPE nan or negative, marked best, exit 0 before).
+    for (const float bad : {std::nanf(""), -0.5f}) {
+        Image ref(16, 16, 0.25f);
+        ref.pixel(3, 5)[1] = bad;
+        const fs::path file = dir / (std::isnan(bad) ? "nan.exr" : "negative.exr");
+        writeExr(file, ref);
+        expectRefused(test::runCompare(base + "--graphs null_scattering --reference " + file.string()),
+                      "option --reference: '" + file.string() + "': texel (3, 5) channel G is " +
+                          (std::isnan(bad) ? "nan" : "-0.5") + "; expected finite, non-negative radiance",
+                      out);
+    }
+    // --frames counts from 1: -1 and 0 are refused alike.
+    for (const char* frames : {"-1", "0"})
+        expectRefused(test::runCompare("--scene " + test::defaultScene() + " --graphs null_scattering --frames " +
+                                       frames + " --out " + out.string()),
+                      std::string("option --frames: expected a positive integer, got '") + frames + "'", out);
     // A scene file with a bad key names the file and the key.
     writeTextFile(dir / "bad_scene.json", R"({"camera": {"fovY": "wide"}})");
     expectRefused(test::runCompare("--scene " + (dir / "bad_scene.json").string() + " --graphs null_scattering --out " +
@@ -127,6 +143,8 @@ TEST(GhostCompare, TinyComparisonWritesResultsThatMatchItsImages) {
         EXPECT_TRUE(fs::is_regular_file(out / file)) << file;
     const std::string md = readTextFile(out / "report.md");
     EXPECT_NE(md.find("| default | null_scattering | 1 | **"), std::string::npos) << md;
+    EXPECT_NE(md.find("- reference: the given EXR "), std::string::npos) << md;
+    EXPECT_EQ(md.find("? paths per pixel"), std::string::npos) << md;
 }
 
 TEST(GhostCompare, EqualTimeMatchesTheOtherMethodsGpuTime) {
@@ -154,6 +172,10 @@ TEST(GhostCompare, EqualTimeMatchesTheOtherMethodsGpuTime) {
     EXPECT_LE(spp, 10u) << et;
     EXPECT_EQ(j["scenes"][0]["methods"][1]["spp"], spp);
     EXPECT_NE(r.output.find("equal time with four_spp"), std::string::npos) << r.output;
+    // The measured ratio is printed; off by more than 10%, the run is calibrated again from itself.
+    const size_t measured = r.output.find("/null_scattering: measured ");
+    ASSERT_NE(measured, std::string::npos) << r.output;
+    EXPECT_NE(r.output.find("x the target", measured), std::string::npos) << r.output;
 }
 
 TEST(GhostCompare, EqualTimeMatchesEachOtherMethodWhenThereAreSeveral) {

@@ -17,6 +17,7 @@ void declareOptions(Cli& cli, CompareOptions& o) {
                 "methods: graph names in graphs/ or .json files (default " + o.graphs + ")")
         .option("--res", o.res, "WxH", "resolution (default 160x90)")
         .option("--frames", o.frames, "N", "frames every method renders (default 8)")
+        .positive()
         .flag("--equal-time", o.equalTime,
               "null_scattering gets the paths per pixel that match another method's GPU time, once per method (default)")
         .flag("--equal-frames", o.equalFrames,
@@ -26,6 +27,7 @@ void declareOptions(Cli& cli, CompareOptions& o) {
         .option("--reference", o.reference, "auto|FILE.exr",
                 "auto: render graphs/reference.json per frame time (cached); or an EXR")
         .option("--reference-spp", o.referenceSpp, "N", "paths per pixel of an auto reference (default 256)")
+        .positive()
         .option("--cache", o.cacheDir, "DIR", "where auto references are cached (default <build>/reference-cache)")
         .option("--set", o.sets, "PASS.PROPERTY=VALUE",
                 "set a property in every method graph that has the pass (repeatable)")
@@ -41,8 +43,8 @@ void declareOptions(Cli& cli, CompareOptions& o) {
 
 std::vector<PropertyOverride> checkOptions(CompareOptions& o, const Cli& cli) {
     o.timeGiven = cli.given("--time");
-    if (o.scenes.empty()) fail("ghost-compare: --scene FILE is required (see --help)");
-    if (o.outDir.empty()) fail("ghost-compare: --out DIR is required (see --help)");
+    if (o.scenes.empty()) fail("option --scene FILE is required (see --help)");
+    if (o.outDir.empty()) fail("option --out DIR is required (see --help)");
     if (o.equalTime && o.equalFrames) fail("options --equal-time and --equal-frames exclude each other");
     if (o.frames == 0) fail("option --frames: expected a positive integer, got 0");
     if (!(o.fps > 0.f)) fail("option --fps: expected a positive number, got ", o.fps);

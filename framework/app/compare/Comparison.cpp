@@ -1,5 +1,7 @@
 #include "Comparison.h"
 
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
 
 #include "SceneAssets.h"
@@ -173,6 +175,32 @@ EqualTimeChoice Comparison::chooseEqualTimeSpp(SceneResult& sr, Scene& scene, co
     return choice;
 }
 
+MethodResult Comparison::checkEqualTime(SceneResult& sr, Scene& scene, const MethodSpec& m, EqualTimeChoice& choice,
+                                        MethodResult measured) {
+    constexpr double kEqualTimeTolerance = 0.1;
+    const double ratio = measured.medianGpuMs / choice.targetMs;
+    std::fprintf(stderr, "  %s/%s: measured %.2f ms GPU per frame at %u paths per pixel, %.2fx the target %.2f ms\n",
+                 sr.name.c_str(), m.name.c_str(), measured.medianGpuMs, measured.spp, ratio, choice.targetMs);
+    if (!(std::abs(ratio - 1.0) > kEqualTimeTolerance)) return measured;
+    // The run itself is the calibration at n paths.
+    graph::RenderGraph g = methodGraph(m, measured.spp);
+    const std::vector<std::string> samplers = samplerPasses(g);
+    Calibration c;
+    c.spp = measured.spp;
+    for (const auto& [pass, ms] : measured.passMedianMs)
+        (std::find(samplers.begin(), samplers.end(), pass) != samplers.end() ? c.samplerMs : c.overheadMs) += ms;
+    choice.calibrations.push_back(c);
+    const uint32_t n = sppForTime(choice.targetMs, c.overheadMs, c.samplerMs / double(c.spp));
+    std::fprintf(stderr, "  %s/%s: off by more than %.0f%%: calibrated again from that run: %u paths per pixel\n",
+                 sr.name.c_str(), m.name.c_str(), kEqualTimeTolerance * 100, n);
+    if (n == measured.spp) return measured;
+    choice.spp = n;
+    MethodResult again = renderMethod(sr, scene, m, n);
+    std::fprintf(stderr, "  %s/%s: measured %.2f ms GPU per frame at %u paths per pixel, %.2fx the target\n",
+                 sr.name.c_str(), m.name.c_str(), again.medianGpuMs, n, again.medianGpuMs / choice.targetMs);
+    return again;
+}
+
 MethodResult Comparison::renderMethod(SceneResult& sr, Scene& scene, const MethodSpec& m, uint32_t spp) {
     MethodResult mr;
     mr.name = m.name;
@@ -270,6 +298,7 @@ std::vector<SceneResult> Comparison::run() {
                     spp = choice.spp;  // 1 at equal frames (EqualTimeChoice's default)
                 }
                 byIndex[i] = renderMethod(sr, *scene, m, spp);
+                if (!choice.matched.empty()) byIndex[i] = checkEqualTime(sr, *scene, m, choice, std::move(byIndex[i]));
                 byIndex[i].equalTime = choice;
                 if (!choice.matched.empty() && sr.equalTime.matched.empty()) sr.equalTime = choice;
                 sr.methods.push_back(byIndex[i]);

@@ -26,6 +26,9 @@ int run(CompareOptions o, const Cli& cli) {
     checkScenes(o.scenes);
     const std::string python = findPlotPython();
     if (o.cacheDir.empty()) o.cacheDir = GHOST_REFERENCE_CACHE_DIR;
+    // Outputs that cannot be written are found now, not after the references and methods have rendered.
+    checkWritable(fs::path(o.outDir) / "results.json", "option --out");
+    if (o.reference == "auto") checkWritable(fs::path(o.cacheDir) / "entry.exr", "option --cache");
     Comparison comparison(o, methods, overrides);
     comparison.prepare();
 
@@ -63,6 +66,9 @@ int main(int argc, char** argv) {
         return run(o, cli);
     } catch (const Error& e) {
         std::fprintf(stderr, "ghost-compare: %s\n", e.what());
+        return 1;
+    } catch (const std::exception& e) {  // a failure without a message of ours: still an error, never an abort
+        std::fprintf(stderr, "ghost-compare: unexpected error: %s\n", e.what());
         return 1;
     }
 }

@@ -28,7 +28,7 @@ void drawPlots(const std::string& python, const std::filesystem::path& results, 
     const std::string script = std::string(GHOST_SOURCE_DIR) + "/framework/app/compare/plot_results.py";
     const std::string cmd = python + " " + quoted(script) + " " + quoted(results.string()) + " " + quoted(dir.string());
     const int rc = std::system(cmd.c_str());
-    if (rc != 0) fail("ghost-compare: ", script, " failed (exit status ", rc, ") on ", results.string());
+    if (rc != 0) fail(script, " failed (exit status ", rc, ") on ", results.string());
 }
 
 }  // namespace ghost::compare

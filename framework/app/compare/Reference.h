@@ -4,7 +4,11 @@
 // --reference-set overrides, the path count, the seed, and the source of the code that renders it (every file
 // under shaders/ and under passes/<Type>/ of each pass type in the reference graph): a changed asset, setting or
 // kernel renders anew. (Host code elsewhere, e.g. scene loading, is not in the key: clear the cache after such
-// changes.) Otherwise an EXR given on the command line
+// changes.) An entry is <key>.exr and <key>.json (the EXR's hash and a check hash of the .json itself): one that
+// is unreadable, truncated or damaged is reported with its path, ignored and rendered anew. Entries are published
+// through unique temporaries and renames (the .json first, then the .exr that makes the entry visible), so runs
+// sharing a cache at the same time each see whole entries; of two that render one entry, the last rename wins.
+// Otherwise an EXR given on the command line
 // is the reference of every frame.
 #pragma once
 
@@ -49,6 +53,9 @@ public:
                   const std::string& sceneHash, double time, const std::string& label);
 
 private:
+    // Reads the entry of ref.key into ref (image, spp) after checking it: "" when it is whole, else what is wrong,
+    // naming the file.
+    static std::string readEntry(Reference& ref, const std::filesystem::path& meta, const ReferenceSettings& settings);
     std::filesystem::path mDir;
 };
 

@@ -172,8 +172,11 @@ std::string reportMarkdown(const CompareOptions& o, const RunInfo& info, const s
     for (const auto& s : scenes) {
         os << "## " << s.name << "\n\n";
         for (const auto& r : s.references)
-            os << "- reference at t = " << fmt("%.3f", r.time) << " s: " << (r.spp ? std::to_string(r.spp) : "?")
-               << " paths per pixel" << (r.cached ? " (cached)" : "") << "\n";
+            if (r.key.empty())  // --reference FILE: the reference of every frame, of unknown paths per pixel
+                os << "- reference: the given EXR " << r.file.string() << ", for every frame\n";
+            else
+                os << "- reference at t = " << fmt("%.3f", r.time) << " s: " << r.spp << " paths per pixel"
+                   << (r.cached ? " (cached)" : "") << "\n";
         if (!s.equalTime.matched.empty()) os << "- equal time: " << equalTimeSentence(s) << "\n";
         for (const auto& m : s.methods)
             for (const auto& note : m.notes) os << "- **" << m.name << "**: " << note << "\n";

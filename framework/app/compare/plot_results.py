@@ -38,7 +38,11 @@ def plot_scene(scene, out_dir):
         ax.grid(True, alpha=0.3)
         ax.legend()
         fig.tight_layout()
-        fig.savefig(os.path.join(folder, f"mape_{kind}.png"))
+        # Published whole, as every output of ghost-compare: a unique temporary beside it, then a rename.
+        path = os.path.join(folder, f"mape_{kind}.png")
+        tmp = os.path.join(folder, f".mape_{kind}.png.tmp-{os.getpid()}")
+        fig.savefig(tmp, format="png")
+        os.replace(tmp, path)
         plt.close(fig)
 
 
