@@ -7,6 +7,8 @@
 #include <string>
 #include <vector>
 
+#include "Hash.h"
+
 namespace ghost {
 
 struct ByteWriter {
@@ -25,7 +27,18 @@ struct ByteWriter {
         u32(uint32_t(w.size()));
         raw(w.data(), w.size() * 4);
     }
+    // Appends a content hash of everything written so far: the last thing a self-checking cache file holds.
+    void seal() { u64(Hasher().add(bytes.data(), bytes.size()).value()); }
 };
+
+// Whether `bytes` ends with the hash of what precedes it (ByteWriter::seal): false for a truncated file or one with
+// any byte changed (up to FNV-1a's 2^-64 chance).
+inline bool sealIntact(const std::vector<uint8_t>& bytes) {
+    if (bytes.size() < 8) return false;
+    uint64_t stored = 0;
+    std::memcpy(&stored, bytes.data() + bytes.size() - 8, 8);
+    return Hasher().add(bytes.data(), bytes.size() - 8).value() == stored;
+}
 
 struct ByteReader {
     const std::vector<uint8_t>& bytes;

@@ -25,7 +25,7 @@ namespace fs = std::filesystem;
 namespace {
 
 constexpr uint32_t kCacheMagic = 0x56505347;  // "GSPV"
-constexpr uint32_t kCacheFormat = 1;
+constexpr uint32_t kCacheFormat = 2;  // 2: sealed with a content hash (ByteWriter::seal)
 
 struct GlslangProcess {
     GlslangProcess() { glslang::InitializeProcess(); }
@@ -253,7 +253,13 @@ bool ShaderCompiler::loadCached(const fs::path& file, uint64_t key, CompiledShad
         return false;
     }
     ByteReader r{bytes};
-    if (r.u32() != kCacheMagic || r.u32() != kCacheFormat || r.u64() != key || !r.ok) return false;
+    if (r.u32() != kCacheMagic || r.u32() != kCacheFormat || !r.ok) return false;  // another format: a plain miss
+    if (!sealIntact(bytes)) {
+        log::warn("shader cache: '", file.string(),
+                  "' is damaged (its content hash does not match; truncated or overwritten): compiling anew");
+        return false;
+    }
+    if (r.u64() != key || !r.ok) return false;
     uint32_t deps = r.u32();
     if (!r.ok || deps > 4096) return false;
     CompiledShader s;
@@ -284,6 +290,7 @@ void ShaderCompiler::storeCached(const fs::path& file, uint64_t key, const Compi
     }
     w.words(shader.spirvReflect);
     w.words(shader.spirv);
+    w.seal();
     writeBinaryFileAtomic(file, w.bytes.data(), w.bytes.size());
 }
 

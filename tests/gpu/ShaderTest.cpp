@@ -127,6 +127,44 @@ TEST(ShaderCompiler, SecondCompileIsACacheHitAndAnIncludeChangeIsAMiss) {
     }
 }
 
+// A damaged entry (bytes overwritten inside the SPIR-V, or the file cut short) is a cache miss with a warning that
+// names the file, and is compiled and stored anew; before the content hash, overwritten SPIR-V was a "hit" that
+// failed later in reflection or pipeline creation, naming neither the cache nor the file.
+TEST(ShaderCompiler, DamagedCacheEntryIsAMissWithAWarningNamingTheFile) {
+    fs::path dir = tempDir("shader_cache_damaged");
+    fs::remove_all(dir / "cache");
+    writeTextFile(dir / "main.comp", kGood);
+    gpu::ShaderSource src{dir / "main.comp", {}, {}, true};
+    const gpu::CompiledShader good = gpu::ShaderCompiler(dir / "cache").compile(src);
+    std::vector<fs::path> entries;
+    for (const auto& e : fs::directory_iterator(dir / "cache"))
+        if (e.path().extension() == ".spvc") entries.push_back(e.path());
+    ASSERT_EQ(entries.size(), 1u);
+    const fs::path entry = entries[0];
+    const std::vector<uint8_t> whole = readBinaryFile(entry);
+    ASSERT_GT(whole.size(), 200u);
+
+    auto damaged = [&](const char* what, std::vector<uint8_t> bytes) {
+        SCOPED_TRACE(what);
+        writeBinaryFileAtomic(entry, bytes.data(), bytes.size());
+        testing::internal::CaptureStderr();
+        gpu::ShaderCompiler compiler(dir / "cache");
+        const gpu::CompiledShader again = compiler.compile(src);
+        const std::string err = testing::internal::GetCapturedStderr();
+        EXPECT_FALSE(again.cacheHit);
+        EXPECT_EQ(again.spirv, good.spirv);
+        EXPECT_NE(err.find("shader cache: '" + entry.string() + "' is damaged"), std::string::npos) << err;
+        EXPECT_TRUE(gpu::ShaderCompiler(dir / "cache").compile(src).cacheHit) << "stored anew";
+    };
+    std::vector<uint8_t> overwritten = whole;
+    for (size_t i = 0; i < 32; ++i) overwritten[whole.size() * 3 / 4 - 16 + i] ^= 0x5a;
+    damaged("32 bytes overwritten", overwritten);
+    damaged("truncated", std::vector<uint8_t>(whole.begin(), whole.begin() + long(whole.size() / 2)));
+    std::vector<uint8_t> flipped = whole;
+    flipped[whole.size() / 3] ^= 0x01;
+    damaged("one bit flipped", flipped);
+}
+
 // Device defines (what the device supports, e.g. GHOST_DYNAMIC_BUFFER_INDEXING) reach every compile and its cache
 // key: the same source compiled with and without one is two programs, each a cache hit afterwards.
 TEST(ShaderCompiler, DeviceDefinesReachTheProgramAndTheCacheKey) {
