@@ -88,6 +88,13 @@ TEST(GhostRender, BadInputFailsWithAMessage) {
     r = run("--graph " + graphPath("test_pattern.json") + " --spp 0 --out " + dir.string());
     EXPECT_NE(r.code, 0);
     EXPECT_NE(r.output.find("option --spp: expected a positive number"), std::string::npos) << r.output;
+    // --frames -1 and 0 are refused alike (-1 read "expected a non-negative integer", though 0 is refused too).
+    for (const char* frames : {"-1", "0"}) {
+        r = run("--graph " + graphPath("test_pattern.json") + " --frames " + frames + " --out " + dir.string());
+        EXPECT_NE(r.code, 0);
+        EXPECT_NE(r.output.find(std::string("option --frames: expected a positive integer, got '") + frames + "'"),
+                  std::string::npos) << r.output;
+    }
 }
 
 TEST(GhostRender, ListsPassTypes) {

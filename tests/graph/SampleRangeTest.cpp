@@ -5,9 +5,11 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <map>
 
 #include "GpuTestEnv.h"
 #include "RunProgram.h"
+#include "core/File.h"
 #include "core/Image.h"
 
 using namespace ghost;
@@ -96,4 +98,64 @@ TEST(SampleRange, MissingOverlappingAndMixedRangesAreRefused) {
     r = render("--graph " + kSource + "/graphs/test_pattern.json --res 16x16 --sample-range 0:2 --out " + dir.string());
     EXPECT_NE(r.code, 0);
     EXPECT_NE(r.output.find("marks no output of an Accumulate pass"), std::string::npos) << r.output;
+}
+
+TEST(SampleRange, MergeOntoOneOfItsInputsIsRefused) {
+    fs::path dir = test::tempDir("sample_range_self");
+    auto r = render(kRun + " --sample-range 0:2 --out " + (dir / "a").string());
+    ASSERT_EQ(r.code, 0) << r.output;
+    r = render(kRun + " --sample-range 2:4 --out " + (dir / "b").string());
+    ASSERT_EQ(r.code, 0) << r.output;
+    const fs::path a = dir / "a" / "Accumulate.output.exr", b = dir / "b" / "Accumulate.output.exr";
+    const auto before = readExr(a).rgba;
+    // Also through another spelling of the same path.
+    for (const fs::path& out : {a, dir / "b" / ".." / "a" / "Accumulate.output.exr"}) {
+        auto m = merge(a.string() + " " + b.string() + " --out " + out.string());
+        EXPECT_NE(m.code, 0) << m.output;
+        EXPECT_NE(m.output.find("is one of the partials to merge"), std::string::npos) << m.output;
+    }
+    EXPECT_EQ(readExr(a).rgba, before) << "the partial's sum is intact";
+    EXPECT_EQ(readExrAttributes(a).at("ghost.partial"), "sum");
+}
+
+TEST(SampleRange, RangesPastTheSamplersIndexAreRefused) {
+    // frame * spp + path is a 32-bit index: at 2 paths per frame, frames from 2^31 on would repeat earlier ones.
+    fs::path dir = test::tempDir("sample_range_limit");
+    auto r = render(kRun + " --sample-range 0:4000000000 --out " + dir.string());
+    EXPECT_NE(r.code, 0);
+    EXPECT_NE(r.output.find("option --sample-range: '0:4000000000': frames up to 4000000000 at PathTracer.spp = 2"),
+              std::string::npos) << r.output;
+    EXPECT_NE(r.output.find("addresses frames below 2147483648 (2^32 / 2)"), std::string::npos) << r.output;
+    EXPECT_EQ(r.output.find("frame 1/"), std::string::npos) << "refused before rendering\n" << r.output;
+    r = render(kRun + " --sample-range 2147483647:2147483648 --out " + (dir / "last").string());
+    EXPECT_EQ(r.code, 0) << "the last addressable frame renders\n" << r.output;
+}
+
+TEST(SampleRange, KilledWhileWritingLeavesTheEarlierOutputsWhole) {
+    // ulimit -f stops ghost-render (SIGXFSZ) in the middle of writing its first output, as a kill would. Before,
+    // outputs were written in place: the earlier good EXR was cut to a file whose header still looked valid.
+    fs::path dir = test::tempDir("sample_range_killed");
+    const std::string args = kRun + " --frames 2 --res 64x64 --out " + (dir / "out").string();
+    auto good = render(args);
+    ASSERT_EQ(good.code, 0) << good.output;
+    std::map<std::string, std::vector<uint8_t>> before;
+    for (const auto& e : fs::directory_iterator(dir / "out")) before[e.path().filename().string()] = readBinaryFile(e.path());
+    ASSERT_FALSE(before.empty());
+    auto killed = test::runProgram("bash", "-c 'ulimit -f 8; exec " + std::string(GHOST_RENDER_BIN) + " " + args +
+                                               " --seed 99'");
+    EXPECT_NE(killed.code, 0) << killed.output;
+    for (const auto& [name, bytes] : before) EXPECT_EQ(readBinaryFile(dir / "out" / name), bytes) << name;
+    // ghost-merge likewise.
+    std::string parts;
+    for (const char* range : {"0:1", "1:2"}) {
+        const fs::path out = dir / (std::string("part_") + range[0]);
+        ASSERT_EQ(render(kRun + " --res 64x64 --sample-range " + range + " --out " + out.string()).code, 0);
+        parts += " " + (out / "Accumulate.output.exr").string();
+    }
+    ASSERT_EQ(merge(parts + " --out " + (dir / "merged.exr").string()).code, 0);
+    const auto merged = readBinaryFile(dir / "merged.exr");
+    killed = test::runProgram("bash", "-c 'ulimit -f 8; exec " + std::string(GHOST_MERGE_BIN) + parts + " --out " +
+                                          (dir / "merged.exr").string() + "'");
+    EXPECT_NE(killed.code, 0) << killed.output;
+    EXPECT_EQ(readBinaryFile(dir / "merged.exr"), merged);
 }

@@ -25,6 +25,11 @@ int main(int argc, char** argv) {
         if (out.empty()) fail("option --out FILE is required (see --help)");
         if (inputs.empty()) fail("expected partial renders to merge (see --help)");
         if (fs::is_directory(out)) fail("option --out: '", out, "' is a directory; expected a file name");
+        std::error_code ec;
+        for (const auto& f : inputs)
+            if (fs::equivalent(f, out, ec))
+                fail("option --out: '", out, "' is one of the partials to merge (", f,
+                     "); writing it would destroy that partial's sum: name a new file");
         std::vector<app::Partial> partials;
         for (const auto& f : inputs) {
             partials.push_back(app::readPartial(f));
@@ -39,6 +44,9 @@ int main(int argc, char** argv) {
         return 0;
     } catch (const Error& e) {
         std::fprintf(stderr, "ghost-merge: %s\n", e.what());
+        return 1;
+    } catch (const std::exception& e) {  // a failure without a message of ours: still an error, never an abort
+        std::fprintf(stderr, "ghost-merge: unexpected error: %s\n", e.what());
         return 1;
     }
 }

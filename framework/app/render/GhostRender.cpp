@@ -80,6 +80,21 @@ nlohmann::json partialRunIdentity(const Options& o, const graph::RenderGraph& gr
     return id;
 }
 
+// The samplers index a pixel's samples as frame * spp + path in 32 bits (PathTracer.comp, qmc.glsl): past 2^32
+// the sequence wraps and frames repeat earlier ones. Frames up to `endFrame` (exclusive) must stay below that.
+void checkSampleIndexRange(graph::RenderGraph& graph, uint64_t endFrame, const std::string& what) {
+    for (const auto& node : graph.passes()) {
+        const Properties p = graph.currentProperties(node);
+        if (!p.has("spp")) continue;
+        const uint64_t spp = std::max<uint64_t>(1, p.get<uint32_t>("spp", 1u));
+        const uint64_t limit = (uint64_t(1) << 32) / spp;  // frames whose samples the index addresses
+        if (endFrame > limit)
+            fail(what, ": frames up to ", endFrame, " at ", node.name, ".spp = ", spp,
+                 " paths per frame need sample indices up to ", endFrame * spp, "; the sampler's 32-bit index (frame x "
+                 "spp + path) addresses frames below ", limit, " (2^32 / ", spp, "), past which frames repeat earlier ones");
+    }
+}
+
 void writePartials(graph::GraphRunner& runner, const std::map<std::string, double>& metrics,
                    const std::vector<std::string>& outputs, const app::SampleRange& range, nlohmann::json run,
                    const std::string& outDir) {
@@ -122,6 +137,8 @@ int run(const Options& o) {
         if (o.framesGiven) fail("option --sample-range sets the frames (", range->count(), "); drop --frames");
     }
     const uint32_t frames = range ? uint32_t(range->count()) : o.frames;
+    checkSampleIndexRange(graph, range ? range->end : o.frames, range ? "option --sample-range: '" + o.sampleRange + "'"
+                                                                       : "option --frames: " + std::to_string(o.frames));
 
     gpu::DeviceDesc desc;
     desc.nameFilter = o.deviceName;
@@ -251,6 +268,7 @@ int main(int argc, char** argv) {
         cli.option("--graph", o.graphFile, "FILE", "graph file (JSON), e.g. graphs/test_pattern.json")
             .option("--scene", o.sceneFile, "FILE", "scene file (JSON)")
             .option("--frames", o.frames, "N", "frames to render (default 1)")
+            .positive()
             .option("--spp", o.spp, "N", "samples per pixel: sets the 'spp' property of every pass that has one")
             .option("--set", o.sets, "PASS.PROPERTY=VALUE",
                     "set a pass property (repeatable; VALUE is JSON or a bare word, e.g. --set Blur.radius=4)")
@@ -281,6 +299,9 @@ int main(int argc, char** argv) {
         return run(o);
     } catch (const Error& e) {
         std::fprintf(stderr, "ghost-render: %s\n", e.what());
+        return 1;
+    } catch (const std::exception& e) {  // a failure without a message of ours: still an error, never an abort
+        std::fprintf(stderr, "ghost-render: unexpected error: %s\n", e.what());
         return 1;
     }
 }
