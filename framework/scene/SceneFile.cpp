@@ -174,7 +174,9 @@ struct Parser {
             l.position = r.requireFloat3<float3>("position");
             l.u = r.requireFloat3<float3>("u");
             l.v = r.requireFloat3<float3>("v");
-            r.check(length(cross(l.u, l.v)) > 0, "v", "edge vectors u and v that span a non-zero area");
+            r.check(length(l.u) > 0, "u", "a non-zero edge vector");
+            r.check(length(cross(l.u, l.v)) > 0, "v",
+                    "an edge vector that is non-zero and not parallel to u (the quad must span a non-zero area)");
             l.twoSided = r.getBool("twoSided", false);
             l.emission = r.requireFloat3<float3>("radiance");
         } else if (type == "point" || type == "spot") {

@@ -123,6 +123,11 @@ TEST(SceneFile, ErrorsNameFileKeyAndExpectation) {
     EXPECT_CONTAINS(parseError(R"({"lights": [{"type": "point", "position": [0,0,0]}]})"), "lights[0].intensity: missing");
     EXPECT_CONTAINS(parseError(R"({"lights": [{"type": "quad", "position": [0,0,0], "u": [1,0,0], "v": [0,0,1], "intensity": [1,1,1]}]})"),
                     "lights[0].radiance: missing");
+    // A zero u is reported as u (it was reported as lights[0].v), a v parallel to u as v.
+    EXPECT_CONTAINS(parseError(R"({"lights": [{"type": "quad", "position": [0,0,0], "u": [0,0,0], "v": [0,0,1], "radiance": [1,1,1]}]})"),
+                    "lights[0].u: expected a non-zero edge vector");
+    EXPECT_CONTAINS(parseError(R"({"lights": [{"type": "quad", "position": [0,0,0], "u": [1,0,0], "v": [2,0,0], "radiance": [1,1,1]}]})"),
+                    "lights[0].v: expected an edge vector that is non-zero and not parallel to u");
     EXPECT_CONTAINS(parseError(R"({"render": {"resolution": [0, 10]}})"), "render.resolution: expected [width, height]");
     EXPECT_CONTAINS(parseError(R"({"render": {"maxBounces": 2.5}})"), "render.maxBounces: expected an integer");
     EXPECT_CONTAINS(parseError(R"({"environment": {"file": "a.exr", "color": [1,1,1]}})"), "environment.file: expected exactly one");
