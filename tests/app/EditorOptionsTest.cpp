@@ -1,6 +1,10 @@
 // EditorOptions: the automation flags parse into the schedule, and bad input fails with a message naming the
 // option.
 #include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
 
 #include "core/Error.h"
 #include "editor/EditorOptions.h"
@@ -114,4 +118,46 @@ TEST(EditorOptions, RenderThreadAndScale) {
                   std::string::npos)
             << bad;
     EXPECT_NE(errorOf({"--render-scale", "half"}).find("--render-scale"), std::string::npos);
+}
+
+// Scripted actions at frame numbers imply --sync (their frames are rendered frames); --render-frames alone keeps
+// the render thread. Before, they ran on the render thread, where frame 2 need not have rendered at all.
+TEST(EditorOptions, ScriptedActionsImplySync) {
+    for (const std::vector<const char*>& args :
+         {std::vector<const char*>{"--switch-graph", "b", "--at-frame", "2", "--frames", "6"},
+          {"--frames", "6", "--screenshot", "last.png"}, {"--screenshot-at", "1:a.png", "--exit"},
+          {"--reload-at", "2", "--frames", "4"}, {"--pause-at", "2", "--frames", "4"},
+          {"--frames", "3", "--save-graph", "g.json"}, {"--frames", "3", "--save-outputs", "outputs"}}) {
+        auto o = parse(args);
+        ASSERT_TRUE(o);
+        EXPECT_TRUE(o->syncRender) << args[0];
+        EXPECT_TRUE(o->syncImplied) << args[0];
+    }
+    auto o = parse({"--render-frames", "3", "--screenshot", "end.png", "--save-graph", "g.json"});
+    ASSERT_TRUE(o);
+    EXPECT_FALSE(o->syncRender);
+    o = parse({"--sync", "--frames", "2", "--screenshot", "s.png"});
+    ASSERT_TRUE(o);
+    EXPECT_FALSE(o->syncImplied) << "asked for";
+}
+
+// Output paths that cannot be written are refused at start, naming the option (before: an uncaught
+// filesystem_error, exit 134, when the frame came).
+TEST(EditorOptions, UnwritableOutputPathsAreRefused) {
+    const auto dir = std::filesystem::temp_directory_path() / ("ghost_editor_options_" + std::to_string(::getpid()));
+    std::filesystem::create_directories(dir);
+    const std::string file = (dir / "regular").string();
+    { std::ofstream(file) << "a file\n"; }
+    EXPECT_NE(errorOf({"--frames", "2", "--screenshot", "/proc/x/shot.png"}).find("option --screenshot: "),
+              std::string::npos);
+    EXPECT_NE(errorOf({"--frames", "2", "--screenshot", (file + "/shot.png").c_str()}).find(file), std::string::npos);
+    const std::string at = "1:" + file + "/shot.png";
+    EXPECT_NE(errorOf({"--frames", "2", "--screenshot-at", at.c_str()}).find("option --screenshot-at: "),
+              std::string::npos);
+    const std::string graph = file + "/g.json";
+    EXPECT_NE(errorOf({"--frames", "2", "--save-graph", graph.c_str()}).find("option --save-graph: "), std::string::npos);
+    EXPECT_NE(errorOf({"--frames", "2", "--save-outputs", file.c_str()}).find("option --save-outputs: "),
+              std::string::npos);
+    EXPECT_NE(errorOf({"--frame-times", graph.c_str()}).find("option --frame-times: "), std::string::npos);
+    std::filesystem::remove_all(dir);
 }

@@ -356,3 +356,45 @@ TEST_F(EditorXvfb, WindowStaysInteractiveWhileTheReferenceGraphRenders) {
     EXPECT_NE(checkWindowFrameTimes(sync, kBoundMs, "window's loop, scale 0.0625"), "")
         << "a window that waits for every frame of the reference graph passed the bound";
 }
+
+// The scripted options without --sync (the default, threaded mode): they imply --sync, so the switch happens at its
+// frame, every frame is rendered, the screenshot is of a rendered frame and the saves are written. Before, the
+// switch never happened ("1 rendered, last graph 'test_pattern'"), and --save-graph wrote nothing with exit 0.
+TEST_F(EditorXvfb, ScriptedActionsHappenInTheDefaultThreadedMode) {
+    std::string log;
+    const std::string graphs = std::string("--graph ") + GHOST_SOURCE_DIR + "/graphs/test_pattern.json --graph " +
+                               GHOST_SOURCE_DIR + "/graphs/test_pattern_sharp.json ";
+    const int status = runEditor(dir,
+                                 graphs + "--validation --res 160x90 --no-vsync --no-ui --frames 6 --switch-graph "
+                                          "test_pattern_sharp --at-frame 2 --screenshot last.png --save-graph saved.json "
+                                          "--save-outputs outputs --exit",
+                                 "threaded.log", log);
+    expectCleanRun(status, log);
+    EXPECT_NE(log.find("(--sync implied)"), std::string::npos) << log;
+    EXPECT_NE(log.find("graph: test_pattern_sharp (frame 2)"), std::string::npos) << log;
+    EXPECT_NE(log.find("6 frames presented, 6 rendered, last graph 'test_pattern_sharp'"), std::string::npos) << log;
+    ASSERT_TRUE(fs::exists(dir / "last.png")) << log;
+    const Png last = readPng(dir / "last.png");
+    ASSERT_EQ(last.width, 160u);
+    EXPECT_GT(luminanceStdDev(last), 10.0) << "the screenshot shows no rendered frame";
+    EXPECT_TRUE(fs::exists(dir / "saved.json")) << log;
+    EXPECT_FALSE(fs::is_empty(dir / "outputs")) << log;
+}
+
+// Outputs that cannot be written are refused at start, naming the option and the path (before: exit 134 from an
+// uncaught filesystem_error when the frame was reached).
+TEST_F(EditorXvfb, UnwritableOutputPathsAreRefusedAtStart) {
+    std::ofstream(dir / "regular") << "a file, not a folder\n";
+    const std::string underFile = (dir / "regular" / "shot.png").string();
+    for (const std::string& args : {kGraphs + "--frames 2 --screenshot /proc/x/shot.png",
+                                    kGraphs + "--frames 2 --screenshot " + underFile,
+                                    kGraphs + "--frames 3 --screenshot-at 1:" + underFile,
+                                    kGraphs + "--frames 2 --save-graph " + underFile}) {
+        std::string log;
+        const int status = runEditor(dir, args, "unwritable.log", log);
+        EXPECT_EQ(status, 1) << args << "\n" << log;
+        EXPECT_NE(log.find("ghost-editor: option --"), std::string::npos) << log;
+        EXPECT_EQ(log.find("terminate called"), std::string::npos) << log;
+        EXPECT_EQ(log.find("frames presented"), std::string::npos) << "refused before the window\n" << log;
+    }
+}

@@ -43,7 +43,7 @@ void scrollCallback(GLFWwindow* window, double, double dy) {
 }
 
 Editor::Editor(const EditorOptions& options, std::vector<RendererEntry> renderers) : mOptions(options) {
-    if (renderers.empty()) fail("ghost-editor: no graphs to show");
+    if (renderers.empty()) fail("no graphs to show");
     for (auto& r : renderers) mSlots.push_back({std::move(r), nullptr});
     for (const auto& s : mOptions.switches) indexOf(s.graph);  // unknown names fail before a window opens
     mActive = kNone;
@@ -77,6 +77,8 @@ Editor::Editor(const EditorOptions& options, std::vector<RendererEntry> renderer
     mCamera.set(mDefaultCamera);
     log::info("window: ", mPresenter->width(), "x", mPresenter->height(), " ", mPresenter->formatName(),
               ", present mode ", mPresenter->presentModeName(), mImGui ? "" : ", no UI");
+    if (mOptions.syncImplied)
+        log::info("scripted actions at frame numbers: rendering every frame in the window's loop (--sync implied)");
     if (async()) {
         startRenderThread();  // makes its device and loads the scene there
     } else {
@@ -255,10 +257,23 @@ void Editor::readInput(float dt) {
     if (mCamera.update(in, dt)) mCameraChanged = true;
 }
 
+bool Editor::isScriptedScreenshot(const std::string& path) const {
+    if (path == mOptions.finalScreenshot) return true;
+    for (const auto& s : mOptions.screenshots)
+        if (s.path == path) return true;
+    return false;
+}
+
 void Editor::saveScreenshot(const Image& image, const std::string& path) {
-    const fs::path p(path);
-    if (p.has_parent_path()) fs::create_directories(p.parent_path());
-    writePng(p, image);
+    try {
+        writePng(path, image);
+    } catch (const Error& e) {
+        // F12 or the button: the status line says why and the session goes on; a scripted one fails the run.
+        mLastMessage = std::string("screenshot failed: ") + e.what();
+        log::error(mLastMessage);
+        if (isScriptedScreenshot(path) && mActionError.empty()) mActionError = e.what();
+        return;
+    }
     mLastMessage = "saved " + path;
     log::info("screenshot: frame ", mFrame, " -> ", path, " (", image.width, "x", image.height, ")");
 }
@@ -380,8 +395,10 @@ void Editor::renderFrame() {
     const auto submitStart = std::chrono::steady_clock::now();
     auto image = mPresenter->endFrame();  // lavapipe runs the submission here, in the calling thread
     mUiWaitMs.push_back(waitedMs + (async() ? 0.0 : msSince(submitStart)));
-    if (image)
-        for (const auto& path : shots) saveScreenshot(*image, path);
+    for (const auto& path : shots)
+        if (image) saveScreenshot(*image, path);
+        else if (isScriptedScreenshot(path) && mActionError.empty())
+            mActionError = "screenshot '" + path + "' at frame " + std::to_string(mFrame) + ": the frame was not captured";
     mTimer->collect();
     mFrame++;
     updateFps();
@@ -423,6 +440,11 @@ int Editor::run() {
     mTimer->flush();
     if (mActive != kNone) mSlots[mActive].renderer->finish();
     if (!mOptions.frameTimesPath.empty()) writeFrameTimes();
+    if (!mActionError.empty()) fail(mActionError);
+    // Every requested action happens, or the run fails saying why.
+    if (mActive == kNone && !(mOptions.saveGraphPath.empty() && mOptions.saveOutputsDir.empty()))
+        fail("option ", mOptions.saveGraphPath.empty() ? "--save-outputs" : "--save-graph",
+             ": no graph was selected before the run ended, so nothing was saved (run more frames)");
     if (mActive != kNone) {
         if (!mOptions.saveGraphPath.empty()) mSlots[mActive].renderer->saveGraph(mOptions.saveGraphPath);
         if (!mOptions.saveOutputsDir.empty()) mSlots[mActive].renderer->saveOutputs(mOptions.saveOutputsDir);

@@ -95,7 +95,9 @@ private:
     void applySchedule();
     void readInput(float dt);
     void renderFrame();
+    // Writes a screenshot; a failure is shown in the status line, and fails the run (mActionError) when scripted.
     void saveScreenshot(const Image& image, const std::string& path);
+    bool isScriptedScreenshot(const std::string& path) const;
     void updateFps();
     // EditorRenderThread.cpp
     void startRenderThread();
@@ -149,6 +151,7 @@ private:
     std::vector<std::string> mPendingScreenshots;  // UI / F12 requests for the next frame
     std::shared_ptr<gpu::Texture> mDisplay;        // last rendered output (shown again while paused), render device
     std::string mLastMessage;                      // shown in the status line (screenshot written, ...)
+    std::string mActionError;                      // the first scripted action that failed: the run's error
 
     // Input state.
     double mLastCursorX = 0.0, mLastCursorY = 0.0;

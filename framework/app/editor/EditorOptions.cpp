@@ -5,8 +5,11 @@
 #include <charconv>
 
 #include "core/Error.h"
+#include "core/File.h"
 
 namespace ghost::editor {
+
+namespace fs = std::filesystem;
 
 std::pair<uint64_t, std::string> parseFramePrefixed(const std::string& option, const std::string& text,
                                                     const std::string& restName) {
@@ -86,7 +89,7 @@ std::optional<EditorOptions> parseEditorOptions(int argc, const char* const* arg
     for (const auto& s : sets) o.propertySets.push_back(parsePropertyOverride(s));
 
     if (switchGraphs.size() != atFrames.size())
-        fail("ghost-editor: each --switch-graph needs one --at-frame (got ", switchGraphs.size(),
+        fail("option --switch-graph: each --switch-graph needs one --at-frame (got ", switchGraphs.size(),
              " --switch-graph and ", atFrames.size(), " --at-frame)");
     for (size_t i = 0; i < switchGraphs.size(); ++i) {
         uint64_t frame = 0;
@@ -125,6 +128,19 @@ std::optional<EditorOptions> parseEditorOptions(int argc, const char* const* arg
                 fail("--screenshot-at ", s.frame, ":", s.path, " is after the last frame (", *last, ")");
     }
     if (!o.finalScreenshot.empty() && o.lastFrame()) o.screenshots.push_back({*o.lastFrame(), o.finalScreenshot});
+    // Scripted actions name presented frames; on the render thread a presented frame need not have rendered (the
+    // first frame may still be compiling at frame 6), so a switch, a screenshot, a reload or a pause at a frame
+    // number, or a save after --frames / --exit, renders every frame in the window's loop: --sync is implied.
+    const bool scheduled = !o.switches.empty() || !o.screenshots.empty() || !o.reloads.empty() || o.pauseAt;
+    const bool saveAtEnd = (!o.saveGraphPath.empty() || !o.saveOutputsDir.empty()) && o.lastFrame();
+    if (!o.syncRender && (scheduled || saveAtEnd)) o.syncRender = o.syncImplied = true;
+    // Outputs that cannot be written are refused now, not when the run reaches them.
+    for (const auto& s : o.screenshots)
+        checkWritable(s.path, s.path == o.finalScreenshot ? "option --screenshot" : "option --screenshot-at");
+    if (!o.saveGraphPath.empty()) checkWritable(o.saveGraphPath, "option --save-graph");
+    if (!o.saveOutputsDir.empty()) checkWritable(fs::path(o.saveOutputsDir) / "output.exr", "option --save-outputs");
+    if (!o.profilePath.empty()) checkWritable(o.profilePath, "option --profile");
+    if (!o.frameTimesPath.empty()) checkWritable(o.frameTimesPath, "option --frame-times");
     return o;
 }
 

@@ -18,6 +18,10 @@
 // Rendering: on its own thread and device by default, at --render-scale of the window's size (default: chosen
 // from the device and the graph's measured cost, about 100 ms a frame); --sync renders in the window's loop
 // instead, one frame per presented frame at scale 1, so scripted runs are a function of the frame number.
+// Scripted actions at frame numbers (--switch-graph, --screenshot-at, --screenshot with --frames or --exit,
+// --reload-at, --pause-at, and --save-graph / --save-outputs with --frames or --exit) imply --sync, so that their
+// frames are rendered frames; every such action happens or the run fails saying why. Their output paths are
+// checked for writing at start.
 // and for every graph offered:
 //   --set PASS.PROPERTY=VALUE         set a pass property before the passes are built (repeatable; applies to
 //                                     every graph with a pass of that name, and fails when no graph has one)
@@ -71,6 +75,7 @@ struct EditorOptions {
     std::string saveGraphPath, saveOutputsDir;
     std::vector<PropertyOverride> propertySets;  // --set, in the order given
     bool syncRender = false;       // --sync: render in the window's loop (deterministic)
+    bool syncImplied = false;      // --sync because of scripted actions (parseEditorOptions)
     float renderScale = 0.f;       // --render-scale; 0: automatic (render thread) or 1 (--sync)
     std::string frameTimesPath;    // --frame-times
     uint64_t renderFrames = 0;     // --render-frames: exit after the renderer finished this many (0: no limit)

@@ -74,7 +74,7 @@ int main(int argc, char** argv) {
         if (!options) return 0;
         passes::registerBuiltinPasses();
         auto files = options->graphFiles.empty() ? defaultGraphFiles() : options->graphFiles;
-        if (files.empty()) fail("ghost-editor: no graph files (give --graph FILE)");
+        if (files.empty()) fail("no graph files (give --graph FILE)");
         auto renderers = graphEntries(files, options->propertySets);
         if (options->sceneFile.empty() && !options->noScene) {
             const fs::path def = fs::path(GHOST_SOURCE_DIR) / "scenes/default.json";
@@ -88,6 +88,9 @@ int main(int argc, char** argv) {
         return editor.run();
     } catch (const Error& e) {
         std::fprintf(stderr, "ghost-editor: %s\n", e.what());
+        return 1;
+    } catch (const std::exception& e) {  // a failure without a message of ours: still an error, never an abort
+        std::fprintf(stderr, "ghost-editor: unexpected error: %s\n", e.what());
         return 1;
     }
 }

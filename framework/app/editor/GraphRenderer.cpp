@@ -1,5 +1,8 @@
 #include "editor/GraphRenderer.h"
 
+#include <functional>
+
+#include "core/Error.h"
 #include "core/File.h"
 #include "core/Log.h"
 #include "graph/GraphCompiler.h"
@@ -121,8 +124,20 @@ void GraphRenderer::renderUI(Ui& ui) {
     if (!choices.empty() && ui.combo("output", current, choices)) mOutput = current;
     ui.sliderFloat("exposure (stops)", mExposure, -8.f, 8.f);
     if (ui.button("Reload shaders (F5)")) mReloadRequested = true;
-    if (ui.button("Save graph") && !mGraph.sourceFile().empty()) saveGraph(mGraph.sourceFile());
-    if (ui.button("Save outputs (EXR)")) saveOutputs(".");
+    // A save that fails (an unwritable folder) is shown here; the session goes on.
+    auto save = [&](const std::function<void()>& f, const std::string& done) {
+        try {
+            f();
+            mSaveMessage = done;
+        } catch (const Error& e) {
+            mSaveMessage = std::string("save failed: ") + e.what();
+            log::error(mSaveMessage);
+        }
+    };
+    if (ui.button("Save graph") && !mGraph.sourceFile().empty())
+        save([&] { saveGraph(mGraph.sourceFile()); }, "saved " + mGraph.sourceFile());
+    if (ui.button("Save outputs (EXR)")) save([&] { saveOutputs("."); }, "saved the outputs as EXR in .");
+    if (!mSaveMessage.empty()) ui.text(mSaveMessage);
     if (!mError.empty()) ui.errorText(mError);
     auto* plan = mRunner ? mRunner->plan() : nullptr;
     if (!plan) return;

@@ -51,6 +51,7 @@ private:
     std::string mOutput;  // "" = the display output (first marked output)
     float mExposure = 0.f;
     std::string mError;   // last compile or reload error, shown until the next success
+    std::string mSaveMessage;  // what the last Save button did (or why it failed), shown under the buttons
     bool mReloadRequested = false;
     FileWatcher mWatcher;
     gpu::ComputePipelinePtr mEncode;
