@@ -26,7 +26,7 @@ GhostReSTIRInitial::GhostReSTIRInitial(gpu::DevicePtr device, const Properties& 
                     " (hybrid), replay whole paths (replay), or reconnect at x_2 whatever the roughness"
                     " (reconnection)");
     mProperties.add("cameraShift", mCameraShift, {"replay", "copy"},
-                    "how a shift traces the camera segment: replay delta tracking from the offset's camera ray, or keep"
+                    "method ghost: how a shift traces the camera segment: replay delta tracking from the offset's camera ray, or keep"
                     " its end (copy: x_1 at the same distance along the offset's ray through forced nulls, or no real"
                     " collision; shaders/restir/GhostReservoir.glsl)");
     mProperties.add("nearField", mNearField,

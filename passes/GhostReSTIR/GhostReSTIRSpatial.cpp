@@ -23,7 +23,7 @@ GhostReSTIRSpatial::GhostReSTIRSpatial(gpu::DevicePtr device, const Properties& 
     mProperties.add("radius", mRadius, "neighbourhood radius in pixels").range(1.f, 256.f).slider(1.f, 64.f);
     mProperties.add("rounds", mRounds, "rounds of spatial reuse").range(1, 2);
     mProperties.add("mis", mMis, {"pairwise", "defensive"},
-                    "MIS weights: pairwise (each pair splits its share by the balance heuristic), or defensive (the "
+                    "method ghost: MIS weights, pairwise (each pair splits its share by the balance heuristic), or defensive (the "
                     "pixel's own sample keeps its confidence share whatever the neighbours' targets; "
                     "shaders/restir/ResamplingMis.glsl)");
     mBaseline.declare(mProperties, true, &mScene);
