@@ -5,9 +5,15 @@
 // the median GPU ms of every pass and of the frame, then the ratios measured in this run: Ghost / Baseline per
 // scene, and per method the 512^3 cloud over the 128^3 one (the same cloud at 64x the voxels: null-scattering
 // cost should stay nearly flat, the Baseline's regular tracking should grow). Frames render at time 0 (the
-// scene's first frame) unless --fps is given. Not run by CI.
+// scene's first frame) unless --fps is given. Each Ghost ReSTIR row also gives the frame in Null-Scattering paths per pixel (its
+// frame ms over the null_scattering graph's, one path per pixel, in the same run) and what its reuse passes' shifts
+// traced (segments per shift, GhostShift.glsl). --set PASS.PROP=V applies to every graph that has the pass (e.g.
+// PathTracer.maxBounces and Initial.maxBounces); --variant NAME:PASS.PROP=V[,PASS.PROP=V] adds a row of the
+// ghost_restir graph with those properties (e.g. retrace:Temporal.suffix=retrace,Spatial.suffix=retrace). Not run
+// by CI.
 //
-//   ghost-bench-restir [--res 256x144] [--frames 8] [--scenes a,b] [--graphs a,b] [--json FILE] [--device NAME]
+//   ghost-bench-restir [--res 256x144] [--frames 8] [--scenes a,b] [--graphs a,b] [--set P.Q=V]... [--variant ...]...
+//                      [--json FILE] [--device NAME]
 #include <algorithm>
 #include <cstdio>
 #include <filesystem>
@@ -24,6 +30,7 @@
 #include "core/Cli.h"
 #include "core/Error.h"
 #include "core/File.h"
+#include "core/PropertyOverride.h"
 #include "graph/GraphFile.h"
 
 using namespace ghost;
@@ -48,22 +55,33 @@ std::string oneDecimal(double v) {
 struct Run {
     double frameMs = 0;
     std::vector<std::pair<std::string, double>> passMs;  // in graph order
+    std::map<std::string, double> metrics;               // the passes' metrics after the last frame
 };
 
-Run benchGraph(const gpu::DevicePtr& device, const fs::path& sceneFile, const fs::path& graphFile, Resolution res,
+// One row: a graph file with property overrides (--set, then the variant's).
+struct GraphSpec {
+    std::string name;  // "ghost_restir" or "ghost_restir[variant]"
+    fs::path file;
+    std::vector<PropertyOverride> overrides;
+};
+
+Run benchGraph(const gpu::DevicePtr& device, const fs::path& sceneFile, const GraphSpec& spec, Resolution res,
                uint32_t frames, float fps) {
     auto scene = app::loadSceneOnDevice(device, sceneFile, &res);
-    graph::RenderGraph g = graph::loadGraph(graphFile);
+    graph::RenderGraph g = graph::loadGraph(spec.file);
+    for (const auto& o : spec.overrides)
+        if (g.findPass(o.pass)) g.overrideProperty(o);
     compare::GraphRunRequest req;
     for (uint32_t f = 0; f <= frames; ++f) req.times.push_back(fps > 0.f ? double(f) / double(fps) : 0.0);
     req.readEveryFrame = false;
-    req.label = sceneFile.stem().string() + "/" + graphFile.stem().string();
+    req.label = sceneFile.stem().string() + "/" + spec.name;
     const auto r = compare::runGraph(device, *scene, g, res, req);
     Run run;
     run.frameMs = compare::medianGpuMs(r.timings);  // leaves the first frame out
     for (const auto& node : g.passes())
         if (r.timings.front().passMs.count(node.name))
             run.passMs.emplace_back(node.name, compare::medianPassMs(r.timings, node.name));
+    run.metrics = r.metrics;
     return run;
 }
 
@@ -74,29 +92,45 @@ int run(int argc, char** argv) {
     std::string scenes = "cloud,explosion,plume,street_smoke,cloud_128,cloud_512";
     std::string graphs = "ghost_restir,baseline,null_scattering";
     std::string jsonFile, deviceName;
+    std::vector<std::string> sets, variants;
     Cli cli("ghost-bench-restir", "Per-pass GPU time of Ghost ReSTIR, the Baseline and Null-Scattering, side by side.");
     cli.option("--res", res, "WxH", "resolution (default 256x144)")
         .option("--frames", frames, "N", "frames measured after the first (default 8)")
         .option("--fps", fps, "N", "frame f at scene time f / fps (default: every frame at time 0)")
         .option("--scenes", scenes, "A,B", "scene names in scenes/ (default " + scenes + ")")
         .option("--graphs", graphs, "A,B", "graph names in graphs/ (default " + graphs + ")")
+        .option("--set", sets, "PASS.PROPERTY=VALUE", "set a pass property in every graph that has the pass (repeatable)")
+        .option("--variant", variants, "NAME:PASS.PROPERTY=VALUE[,...]",
+                "also measure the ghost_restir graph with these properties, as row ghost_restir[NAME] (repeatable)")
         .option("--json", jsonFile, "FILE", "also write the figures as JSON")
         .option("--device", deviceName, "NAME", "the device whose name contains NAME");
     if (!cli.parse(argc, argv)) return 0;
     if (frames == 0) fail("option --frames: expected a positive integer, got 0");
     const fs::path source(GHOST_SOURCE_DIR);
-    std::vector<fs::path> sceneFiles, graphFiles;
+    std::vector<fs::path> sceneFiles;
+    std::vector<GraphSpec> graphSpecs;
+    std::vector<PropertyOverride> common;
+    for (const auto& text : sets) common.push_back(parsePropertyOverride(text, "--set"));
     for (const auto& s : splitList(scenes)) {
         sceneFiles.push_back(source / "scenes" / (s + ".json"));
         if (!fs::is_regular_file(sceneFiles.back()))
             fail("option --scenes: no scene '", s, "' (", sceneFiles.back().string(), " not found)");
     }
     for (const auto& g : splitList(graphs)) {
-        graphFiles.push_back(source / "graphs" / (g + ".json"));
-        if (!fs::is_regular_file(graphFiles.back()))
-            fail("option --graphs: no graph '", g, "' (", graphFiles.back().string(), " not found)");
+        graphSpecs.push_back({g, source / "graphs" / (g + ".json"), common});
+        if (!fs::is_regular_file(graphSpecs.back().file))
+            fail("option --graphs: no graph '", g, "' (", graphSpecs.back().file.string(), " not found)");
     }
-    if (sceneFiles.empty() || graphFiles.empty()) fail("options --scenes and --graphs: expected at least one name each");
+    for (const auto& v : variants) {
+        const size_t colon = v.find(':');
+        if (colon == std::string::npos || colon == 0 || colon + 1 == v.size())
+            fail("option --variant '", v, "': expected NAME:PASS.PROPERTY=VALUE[,PASS.PROPERTY=VALUE...]");
+        GraphSpec spec{"ghost_restir[" + v.substr(0, colon) + "]", source / "graphs/ghost_restir.json", common};
+        for (const auto& item : splitList(v.substr(colon + 1)))
+            spec.overrides.push_back(parsePropertyOverride(item, "--variant"));
+        graphSpecs.push_back(spec);
+    }
+    if (sceneFiles.empty() || graphSpecs.empty()) fail("options --scenes and --graphs: expected at least one name each");
 
     gpu::DeviceDesc desc;
     desc.nameFilter = deviceName;
@@ -107,20 +141,28 @@ int run(int argc, char** argv) {
 
     std::map<std::string, std::map<std::string, Run>> results;  // scene -> graph -> run
     nlohmann::json json = {{"device", device->info().name}, {"resolution", {res.width, res.height}}, {"frames", frames}};
-    std::printf("| scene | graph | frame | passes |\n|---|---|---|---|\n");
+    std::printf("| scene | graph | frame | passes | segments per shift (Temporal, Spatial) |\n|---|---|---|---|---|\n");
     for (const fs::path& sf : sceneFiles)
-        for (const fs::path& gf : graphFiles) {
-            const std::string scene = sf.stem().string(), graph = gf.stem().string();
+        for (const GraphSpec& spec : graphSpecs) {
+            const std::string scene = sf.stem().string(), graph = spec.name;
             try {
-                Run r = benchGraph(device, sf, gf, res, frames, fps);
+                Run r = benchGraph(device, sf, spec, res, frames, fps);
                 std::string passes;
                 nlohmann::json jp = nlohmann::json::object();
                 for (const auto& [name, ms] : r.passMs) {
                     passes += (passes.empty() ? "" : ", ") + name + " " + oneDecimal(ms);
                     jp[name] = ms;
                 }
-                std::printf("| %s | %s | %.1f | %s |\n", scene.c_str(), graph.c_str(), r.frameMs, passes.c_str());
-                json["runs"].push_back({{"scene", scene}, {"graph", graph}, {"frame_ms", r.frameMs}, {"pass_ms", jp}});
+                auto metric = [&](const std::string& k) { return r.metrics.count(k) ? r.metrics.at(k) : -1.0; };
+                const double segT = metric("Temporal.segmentsPerShift"), segS = metric("Spatial.segmentsPerShift");
+                std::string seg = segT < 0 && segS < 0 ? "" : oneDecimal(segT) + ", " + oneDecimal(segS);
+                std::printf("| %s | %s | %.1f | %s | %s |\n", scene.c_str(), graph.c_str(), r.frameMs, passes.c_str(),
+                            seg.c_str());
+                json["runs"].push_back({{"scene", scene},
+                                        {"graph", graph},
+                                        {"frame_ms", r.frameMs},
+                                        {"pass_ms", jp},
+                                        {"segments_per_shift", {{"Temporal", segT}, {"Spatial", segS}}}});
                 results[scene][graph] = r;
             } catch (const Error& e) {
                 std::printf("| %s | %s | failed: %s | |\n", scene.c_str(), graph.c_str(), e.what());
@@ -135,9 +177,21 @@ int run(int argc, char** argv) {
             const double a = results[scene]["ghost_restir"].frameMs, b = results[scene]["baseline"].frameMs;
             std::printf("| %s | %.1f | %.1f | %.2fx |\n", scene.c_str(), a, b, a / b);
         }
+    // Ghost ReSTIR frames in Null-Scattering paths per pixel (the null_scattering graph renders one per frame).
+    bool header = false;
+    for (const auto& [scene, byGraph] : results) {
+        if (!have(scene, "null_scattering")) continue;
+        const double ns = results[scene]["null_scattering"].frameMs;
+        for (const auto& [graph, run] : byGraph) {
+            if (graph.rfind("ghost_restir", 0) != 0) continue;
+            if (!header) std::printf("\n| scene | graph | frame / Null-Scattering 1 spp |\n|---|---|---|\n");
+            header = true;
+            std::printf("| %s | %s | %.1f |\n", scene.c_str(), graph.c_str(), run.frameMs / ns);
+        }
+    }
     std::printf("\n| graph | cloud_128 ms | cloud_512 ms | 512 / 128 |\n|---|---|---|---|\n");
-    for (const fs::path& gf : graphFiles) {
-        const std::string graph = gf.stem().string();
+    for (const GraphSpec& spec : graphSpecs) {
+        const std::string& graph = spec.name;
         if (!have("cloud_128", graph) || !have("cloud_512", graph)) continue;
         const double a = results["cloud_128"][graph].frameMs, b = results["cloud_512"][graph].frameMs;
         std::printf("| %s | %.1f | %.1f | %.2fx |\n", graph.c_str(), a, b, b / a);

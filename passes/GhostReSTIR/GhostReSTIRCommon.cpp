@@ -26,6 +26,13 @@ void addShiftMetrics(std::map<std::string, double>& m, const std::string& prefix
                 double(words[kShiftOutcomes + kind * kShiftRatioBins + b]);
 }
 
+void addShiftCostMetrics(std::map<std::string, double>& m, const uint32_t* words) {
+    const double shifts = double(words[0]), segments = counter64(&words[1]);
+    m["shifts"] = shifts;
+    m["shiftSegments"] = segments;
+    m["segmentsPerShift"] = shifts > 0 ? segments / shifts : 0.0;
+}
+
 SceneGpu& requireGhostScene(Scene* scene, const std::string& pass, const std::string& type) {
     SceneGpu& gpu = requireSceneGpu(scene, pass, type);
     if (scene->volumes().size() > 1)

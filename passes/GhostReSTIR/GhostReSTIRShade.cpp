@@ -16,7 +16,7 @@ constexpr int kDebugCount = 5;
 const char* kDebug[kDebugCount] = {"debugM", "debugW", "debugPathLength", "debugShiftFailed", "debugReconnection"};
 const char* kDebugVars[kDebugCount] = {"gDebugM", "gDebugW", "gDebugPathLength", "gDebugShiftFailed",
                                        "gDebugReconnection"};
-constexpr uint32_t kCheckCount = 11 + kCutReasons;  // Verify.comp
+constexpr uint32_t kCheckCount = 14 + kCutReasons;  // Verify.comp
 }  // namespace
 
 GhostReSTIRShade::GhostReSTIRShade(gpu::DevicePtr device, const Properties& props)
@@ -62,7 +62,7 @@ void GhostReSTIRShade::execute(graph::RenderContext& ctx, const graph::RenderDat
     mStats.record(*ctx.cmd, ctx.globalFrame);
     if (mVerify && !baseline) {
         if (!mVerifyKernel) mVerifyKernel = restir::createGhostKernel(mDevice, "Verify.comp");
-        for (uint32_t phase = 0; phase < 3; ++phase) {  // Verify.comp: one shift per dispatch
+        for (uint32_t phase = 0; phase < 4; ++phase) {  // Verify.comp: one shift per dispatch
             gpu::ShaderVars v(mVerifyKernel);
             sceneGpu.bind(v);
             v["Reservoirs"] = data.buffer(kReservoirs);
@@ -100,6 +100,11 @@ std::map<std::string, double> GhostReSTIRShade::metrics() {
         m["maxReciprocityError"] = double(maxError);
         m["roundTripsTried"] = double(c[10]);
         addCutMetrics(m, "Verify", &c[11]);
+        float maxSuffix = 0.0f;
+        std::memcpy(&maxSuffix, &c[13 + kCutReasons], sizeof(float));
+        m["suffixChecks"] = double(c[11 + kCutReasons]);
+        m["suffixMismatches"] = double(c[12 + kCutReasons]);
+        m["maxSuffixError"] = double(maxSuffix);
     }
     return m;
 }

@@ -17,7 +17,10 @@
 //          verifiedSamples, targetMismatches (replayed p_hat differs from the stored one by more than 1e-3),
 //          verifiedReconnections, jacobianMismatches, verifiedOwnDomain, segmentMismatches (the identity shift did
 //          not find the base segment's n nulls and tau_n | tau_{n+1} again), roundTripsTried, roundTrips,
-//          roundTripsOtherNulls (n' != n), roundTripFailures, maxReciprocityError (max |J J' - 1|), truncatedVerify.
+//          roundTripsOtherNulls (n' != n), roundTripFailures, maxReciprocityError (max |J J' - 1|), truncatedVerify,
+//          suffixChecks (samples with a cached suffix whose shift to the round trip's pixel was also traced past
+//          x_k), suffixMismatches (the two disagree: one failed, or target or J differ by more than 1e-3 relative),
+//          maxSuffixError (their largest relative target difference).
 //          Baseline: nonFiniteEstimates, truncatedWalks and cut*.
 #pragma once
 

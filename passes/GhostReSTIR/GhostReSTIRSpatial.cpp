@@ -13,7 +13,8 @@ const char* kState = "state";
 const char* kFirstRound = "firstRound";
 // + reconnection shifts, of them failed, + the shift outcomes (forward, then inverse)
 constexpr uint32_t kShiftStats = 4 + kCutReasons + 2;
-constexpr uint32_t kStatsCount = kShiftStats + 2 * restir::kShiftStatsWords;
+constexpr uint32_t kShiftCost = kShiftStats + 2 * restir::kShiftStatsWords;  // + the shifts' cost
+constexpr uint32_t kStatsCount = kShiftCost + restir::kShiftCostWords;
 }  // namespace
 
 GhostReSTIRSpatial::GhostReSTIRSpatial(gpu::DevicePtr device, const Properties& props)
@@ -26,6 +27,9 @@ GhostReSTIRSpatial::GhostReSTIRSpatial(gpu::DevicePtr device, const Properties& 
                     "method ghost: MIS weights, pairwise (each pair splits its share by the balance heuristic), or defensive (the "
                     "pixel's own sample keeps its confidence share whatever the neighbours' targets; "
                     "shaders/restir/ResamplingMis.glsl)");
+    mProperties.add("suffix", mSuffix, {"cached", "retrace"},
+                    "method ghost: past the reconnection vertex a shift multiplies by the sample's cached suffix "
+                    "(cached: one frame's scene, exact) or traces the path again (retrace: for comparison)");
     mBaseline.declare(mProperties, true, &mScene);
     mProperties.read(props);
     mKernel = restir::createGhostKernel(mDevice, "Spatial.comp");
@@ -75,7 +79,10 @@ void GhostReSTIRSpatial::execute(graph::RenderContext& ctx, const graph::RenderD
             vars["pc"]["radius"] = mRadius;
             vars["pc"]["round"] = round;
             vars["pc"]["phase"] = phase;
-            if (!mBaseline.baseline()) vars["pc"]["defensive"] = mMis == "defensive" ? 1u : 0u;
+            if (!mBaseline.baseline()) {
+                vars["pc"]["defensive"] = mMis == "defensive" ? 1u : 0u;
+                vars["pc"]["retraceSuffix"] = mSuffix == "retrace" ? 1u : 0u;
+            }
             dispatchOverOutput(ctx, data, vars);
         }
     }
@@ -98,6 +105,7 @@ std::map<std::string, double> GhostReSTIRSpatial::metrics() {
     m["failedReconnectionShifts"] = double(v[5 + kCutReasons]);
     restir::addShiftMetrics(m, "shift", &v[kShiftStats]);
     restir::addShiftMetrics(m, "inverseShift", &v[kShiftStats + restir::kShiftStatsWords]);
+    restir::addShiftCostMetrics(m, &v[kShiftCost]);
     return m;
 }
 

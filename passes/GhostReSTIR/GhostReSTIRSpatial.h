@@ -14,6 +14,8 @@
 //             rounds     (uint, 1)      1 or 2 (the second reuses the first's output)
 //             mis        (string, "defensive")  defensive | pairwise: the resampling MIS weights (ResamplingMis.glsl;
 //                        defensive: the pixel's own sample keeps its confidence share whatever the neighbours' targets)
+//             suffix     (string, "cached")  cached | retrace: past the reconnection vertex a shift multiplies by
+//                        the sample's cached suffix (restir/GhostReservoir.glsl) or traces the path again
 //             method     (string, "ghost")  ghost | baseline (Lin et al. 2021: BaselineSpatial.comp, neighbours + 1
 //                        taps including the pixel on an R2 sequence, depth-and-light copy, Talbot MIS; the release
 //                        uses 3 neighbours, radius 10); tildeLevel, tildeStep: its T~ (BaselineSettings.h)
@@ -22,7 +24,7 @@
 //          .otherEvent, .ruleChanged, .blocked, .notScatter, .badJacobian, .noNeighbour) and the successful ones by
 //          how far the target moved (shiftRatio.<replay|mapped>.<bin>: |log2 p_here |J| / p_there| below 1/16,
 //          1/4, 1, 2, 4, or above), and the same for the canonical sample's inverse shifts (inverseShift.*);
-//          since the last compile.
+//          shifts, shiftSegments, segmentsPerShift (what the shifts traced); since the last compile.
 #pragma once
 
 #include "GhostReSTIRCommon.h"
@@ -44,6 +46,7 @@ private:
     float mRadius = 4.f;
     uint32_t mRounds = 1;
     std::string mMis = "defensive";
+    std::string mSuffix = "cached";
 };
 
 }  // namespace ghost::passes

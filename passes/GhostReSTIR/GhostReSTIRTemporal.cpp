@@ -13,7 +13,8 @@ const char* kState = "state";
 const char* kHistory = "history";
 // + reconnection shifts, of them failed, + the shift outcomes (forward, then inverse)
 constexpr uint32_t kShiftStats = 4 + kCutReasons + 2;
-constexpr uint32_t kStatsCount = kShiftStats + 2 * restir::kShiftStatsWords;
+constexpr uint32_t kShiftCost = kShiftStats + 2 * restir::kShiftStatsWords;  // + the shifts' cost
+constexpr uint32_t kStatsCount = kShiftCost + restir::kShiftCostWords;
 }  // namespace
 
 GhostReSTIRTemporal::GhostReSTIRTemporal(gpu::DevicePtr device, const Properties& props)
@@ -23,6 +24,10 @@ GhostReSTIRTemporal::GhostReSTIRTemporal(gpu::DevicePtr device, const Properties
     mProperties.add("previousVolume", mPreviousVolume, {"exact", "current"},
                     "the volume the previous frame's domain is evaluated with when the medium changed: last frame's "
                     "(exact) or this frame's (the paper's open option)");
+    mProperties.add("suffix", mSuffix, {"auto", "cached", "retrace"},
+                    "method ghost: past the reconnection vertex a shift multiplies by the sample's cached suffix "
+                    "(cached), traces the path again (retrace), or caches unless the medium changed since last frame "
+                    "(auto: exact under animation; shaders/restir/GhostReservoir.glsl)");
     mBaseline.declare(mProperties, true, &mScene);
     mProperties.read(props);
     mKernel = restir::createGhostKernel(mDevice, "Temporal.comp");
@@ -57,6 +62,8 @@ void GhostReSTIRTemporal::combine(graph::RenderContext& ctx, const graph::Render
     const bool changed = sceneGpu.volumesChanged();
     const bool reevaluate = changed && mPreviousVolume == "current";
     mChangedVolumeFrames += changed ? 1 : 0;
+    const bool retrace = mSuffix == "retrace" || (mSuffix == "auto" && changed);
+    mRetracedSuffixFrames += retrace ? 1 : 0;
     mPreviousVolumeBytes = sceneGpu.previousVolumeBytes();
     // One dispatch per shift (Temporal.comp): the current sample to the previous pixel, the previous sample at its
     // own pixel (only when re-evaluating), then the previous sample here and the combination.
@@ -76,6 +83,7 @@ void GhostReSTIRTemporal::combine(graph::RenderContext& ctx, const graph::Render
         vars["pc"]["reevaluatePrevious"] = reevaluate ? 1u : 0u;
         vars["pc"]["maxHistory"] = mMaxHistory;
         vars["pc"]["phase"] = phase;
+        vars["pc"]["retraceSuffix"] = retrace ? 1u : 0u;
         dispatchOverOutput(ctx, data, vars);
     }
     mStats.record(*ctx.cmd, ctx.globalFrame);
@@ -112,7 +120,9 @@ std::map<std::string, double> GhostReSTIRTemporal::metrics() {
     m["failedReconnectionShifts"] = double(v[5 + kCutReasons]);
     restir::addShiftMetrics(m, "shift", &v[kShiftStats]);
     restir::addShiftMetrics(m, "inverseShift", &v[kShiftStats + restir::kShiftStatsWords]);
+    restir::addShiftCostMetrics(m, &v[kShiftCost]);
     m["changedVolumeFrames"] = double(mChangedVolumeFrames);
+    m["retracedSuffixFrames"] = double(mRetracedSuffixFrames);
     m["previousVolumeBytes"] = double(mPreviousVolumeBytes);
     return m;
 }

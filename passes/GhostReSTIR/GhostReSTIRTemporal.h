@@ -19,13 +19,19 @@
 //             maxHistory (float, 20)     previous M capped at maxHistory x current M (the release's Baseline: 4)
 //             previousVolume (string, "exact")  exact | current: the volume the previous domain is evaluated
 //                        with when the medium changed since last frame (see above; static media: no difference)
+//             suffix     (string, "auto")  auto | cached | retrace: past the reconnection vertex a shift
+//                        multiplies by the sample's cached suffix (restir/GhostReservoir.glsl), or traces the path
+//                        again; auto retraces in frames where the medium changed since the last (the cached suffix
+//                        is then the other frame's medium: biased), caches otherwise
 //             method     (string, "ghost")  ghost | baseline (Lin et al. 2021: BaselineTemporal.comp reprojects
 //                        the sample's first vertex, copies depth and light sample, Talbot MIS with last frame's
 //                        camera and density); tildeLevel, tildeStep: its T~ (BaselineSettings.h)
 // Metrics: temporalSamples (pixels with a previous sample), failedShifts, replayCollisions, truncatedReplays and
 //          per reason cut* (shaders/limits.glsl), shift.* / shiftRatio.* / inverseShift.* as the Spatial pass's
 //          (noNeighbour: the previous pixel off the image), since the last compile; changedVolumeFrames (frames whose medium
-//          changed since the frame before, since the pass was made), previousVolumeBytes (last frame's volume buffers kept, last frame).
+//          changed since the frame before, since the pass was made), previousVolumeBytes (last frame's volume buffers kept, last frame),
+//          retracedSuffixFrames (frames whose shifts traced past x_k, since the pass was made); shifts,
+//          shiftSegments, segmentsPerShift (what the shifts traced, since the last compile).
 #pragma once
 
 #include "GhostReSTIRCommon.h"
@@ -47,7 +53,8 @@ private:
     bool mEnabled = true;
     float mMaxHistory = 20.f;
     std::string mPreviousVolume = "exact";
-    uint64_t mChangedVolumeFrames = 0, mPreviousVolumeBytes = 0;
+    std::string mSuffix = "auto";
+    uint64_t mChangedVolumeFrames = 0, mPreviousVolumeBytes = 0, mRetracedSuffixFrames = 0;
 };
 
 }  // namespace ghost::passes

@@ -8,7 +8,9 @@
 // reconnects there when x_k is before it (k <= the event's depth). With pc.cameraCopy it records how the camera
 // segment ended (GhostReservoir.glsl `camera`: at a medium vertex x_1 at distance t_1, or with no real collision)
 // and this domain's side of that shift's Jacobian; a sample whose event is emission at a tentative collision of the
-// camera segment keeps random replay there.
+// camera segment keeps random replay there. A chosen event past x_k caches its suffix, the factor of F past x_k
+// (PathEvent.Fsuffix from x_k on: NullScatteringPath.glsl gPathSuffixDepth), except an emitter reached straight
+// from x_k.
 #include "path/NullScatteringPath.glsl"
 #include "restir/GhostReservoir.glsl"
 
@@ -76,6 +78,7 @@ void noteVertex(PathEvent e) {
     if (gK == 0u && e.depth >= 2u && reconnectionPair(gRule, gPrevRough, gPrevX, rough, e.x)) {
         float d = distance(e.x, gPrevX);
         gK = e.depth, gXk = e.x, gNk = e.nulls, gSurfaceK = e.vertex.surface;
+        gPathSuffixDepth = gK;  // the sampler tracks the throughput past x_k from here (PathEvent.Fsuffix)
         gJacK = log(e.dirPdf) + e.logP_null + log(gSurfaceK ? abs(dot(e.vertex.ng, e.dIn)) : e.mu_bar) - 2.0 * log(d);
     }
     gPrevX = e.x, gPrevRough = rough;
@@ -109,6 +112,11 @@ bool onPathEvent(PathEvent e) {
         gR.jacobian = (reconnects ? gJacK + (pastXk ? log(gPdfWk) : 0.0) : 0.0) +
                       (reservoirCameraMode(gR) != kCameraReplay ? jacCamera : 0.0);
         setReservoirFlag(gR, kReservoirSurfaceXk, reconnects && gSurfaceK);
+        // The suffix past x_k (not for an emitter reached straight from x_k: its MIS weight holds x_k's pdf).
+        bool fromXk = e.segment == gK && (e.type == kPathEmitterHit || e.type == kPathEnvironment);
+        bool cached = pastXk && !fromXk && isFiniteVec(e.Fsuffix);
+        gR.suffix = cached ? e.Fsuffix : vec3(0.0);
+        setReservoirFlag(gR, kReservoirCachedSuffix, cached);
     }
     return true;
 }
@@ -121,10 +129,10 @@ void main() {
     gR = emptyReservoir();
     gR.pathKey = path.key;
     gR.settings = packReservoirSettings(pc.maxBounces, pc.misMode, pc.shift, pc.cameraCopy != 0u);
-    gR.nearField = pc.nearField, gR.maxAbsG = pc.maxAbsG, gR.minRough = pc.minRough;
+    gR.nearField = pc.nearField, gR.rough = packUnorm2x16(vec2(pc.maxAbsG, pc.minRough));
     gRule = reservoirRule(gR);
     PathParams params = pathParams(pc.maxBounces, pc.misMode, false, true);
-    PathCounters counters = PathCounters(0u, 0u);
+    PathCounters counters = pathCountersInit();
     traceNullScatteringPath(path, pathCameraRay(path, p, pc.size), params, counters);
 
     gR.M = 1.0;
@@ -135,7 +143,7 @@ void main() {
         // No contribution: an empty sample that still counts as one candidate.
         gR.F = vec3(0.0), gR.W = 0.0, gR.pHat = 0.0;
         gR.event = packReservoirEvent(0u, 0u, 0u, 0u);
-        gR.recon = 0u, gR.jacobian = 0.0, gR.camera = 0u, gR.t1 = 0.0;
+        gR.recon = 0u, gR.jacobian = 0.0, gR.camera = 0u, gR.t1 = 0.0, gR.suffix = vec3(0.0);
     }
     gReservoirs.r[p.y * pc.size.x + p.x] = gR;
 

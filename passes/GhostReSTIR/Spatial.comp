@@ -27,8 +27,10 @@ layout(set = 0, binding = 3) uniform sampler2D gPosW;
 // [4 + kCutCount] neighbour shifts that reconnect, [5 + kCutCount] of them failed, then from 6 + kCutCount the
 // outcomes of the neighbours' samples shifted here (GHOST_COUNT_SHIFT, kShiftStatsWords words) and after them those
 // of the canonical sample shifted to the neighbours (the MIS weights' inverse shifts).
+// Then the cost of the shifts: [kCost] shifts traced, [kCost + 1] [kCost + 2] segments they traced (64-bit).
 const uint kForwardShifts = 6u + kCutCount, kInverseShifts = kForwardShifts + kShiftStatsWords;
-layout(set = 0, binding = 4, std430) buffer Stats { uint counters[6 + kCutCount + 2u * kShiftStatsWords]; } gStats;
+const uint kCost = kInverseShifts + kShiftStatsWords;
+layout(set = 0, binding = 4, std430) buffer Stats { uint counters[kCost + 3u]; } gStats;
 layout(push_constant) uniform Push {
     uvec2 size;
     uint frame;
@@ -38,6 +40,7 @@ layout(push_constant) uniform Push {
     uint round;
     uint phase;       // 0 .. 2k - 1: neighbour phase / 2 (even: canonical there, odd: its sample here); 2k: final
     uint defensive;   // 1: defensive pairwise MIS (restir/ResamplingMis.glsl), 0: pairwise
+    uint retraceSuffix;  // 1: trace every path past x_k again (suffix: retrace)
 } pc;
 
 // No surface under the pixel and no volume on its camera ray: nothing to reuse.
@@ -85,7 +88,7 @@ void main() {
         ? vec4(0.0, pc.defensive != 0u ? defensiveCanonicalBase(c.M, M_sum) : 0.0, c.M, 0.0) : gState.s[index];
     Rng choice = rngSegment(pathStreamSalted(p, pc.frame, 2u + pc.round, pc.seed, kSaltReSTIRReuse), 100u + pc.phase);
     ReservoirStream s = ReservoirStream(state.x, 0.0);
-    PathCounters counters = PathCounters(0u, 0u);
+    PathCounters counters = pathCountersInit();
 
     if (pc.phase < 2u * pc.neighbours) {
         uint j = pc.phase / 2u;
@@ -97,7 +100,8 @@ void main() {
         ShiftResult sh;
         sh.F = vec3(0.0), sh.J = 0.0;
         if (M_j > 0.0 && reservoirValid(toNeighbour ? c : nb))
-            sh = ghostShift(toNeighbour ? c : nb, toNeighbour ? ns[j] : p, pc.size, false, counters);
+            sh = ghostShift(toNeighbour ? c : nb, toNeighbour ? ns[j] : p, pc.size, false, pc.retraceSuffix != 0u,
+                            counters);
         if (M_j > 0.0 && toNeighbour) {
             // p_j(T^-1(y_c)) |J|, kept in state.w for the next phase.
             state.w = ghostTargetPdf(sh.F) * sh.J;
@@ -147,4 +151,5 @@ void main() {
     }
     GHOST_ADD_COUNT64(gStats.counters, 2u, counters.collisions);
     GHOST_COUNT_CUTS(gStats.counters, 4u);
+    GHOST_COUNT_SHIFT_COST(gStats.counters, kCost, counters);
 }

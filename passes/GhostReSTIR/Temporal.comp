@@ -30,8 +30,10 @@ layout(set = 0, binding = 2, std430) buffer State { vec4 s[]; } gState;
 // [4 + b] replays cut by limits.glsl reason bit b, [4 + kCutCount] previous samples that reconnect, [5 + kCutCount]
 // of them failed; from 6 + kCutCount the outcomes of the previous samples shifted here (GHOST_COUNT_SHIFT,
 // kShiftStatsWords words), then those of the current samples shifted to the previous pixel (the inverse shifts).
+// Then the cost of the shifts: [kCost] shifts traced, [kCost + 1] [kCost + 2] segments they traced (64-bit).
 const uint kForwardShifts = 6u + kCutCount, kInverseShifts = kForwardShifts + kShiftStatsWords;
-layout(set = 0, binding = 4, std430) buffer Stats { uint counters[6 + kCutCount + 2u * kShiftStatsWords]; } gStats;
+const uint kCost = kInverseShifts + kShiftStatsWords;
+layout(set = 0, binding = 4, std430) buffer Stats { uint counters[kCost + 3u]; } gStats;
 layout(push_constant) uniform Push {
     uvec2 size;
     uint frame;
@@ -40,6 +42,7 @@ layout(push_constant) uniform Push {
     uint reevaluatePrevious;  // 1: replay p_p(y_p) (the volume changes between frames)
     float maxHistory;         // previous M capped at maxHistory * M_c
     uint phase;               // 0, 1 (only when reevaluatePrevious), 2
+    uint retraceSuffix;       // 1: trace the path past x_k again (the medium changed, or suffix: retrace)
 } pc;
 
 void main() {
@@ -55,7 +58,7 @@ void main() {
     }
     GhostReservoir prev = gPrevious.r[uint(q.y) * pc.size.x + uint(q.x)];
     float M_c = c.M, M_p = min(prev.M, pc.maxHistory * c.M);
-    PathCounters counters = PathCounters(0u, 0u);
+    PathCounters counters = pathCountersInit();
 
     // One shift per dispatch (a loop around several would itself be a top-level loop the driver's limit cuts,
     // limits.glsl): phase 0 the current sample to the previous pixel under last frame's camera (p_p(y_c') J');
@@ -68,7 +71,8 @@ void main() {
     ShiftResult sh;
     sh.F = vec3(0.0), sh.J = 0.0, sh.jacobian = 0.0;
     if (pc.phase == 0u ? curValid : prevValid)
-        sh = ghostShift(pc.phase == 0u ? c : prev, pc.phase < 2u ? uvec2(q) : p, pc.size, pc.phase < 2u, counters);
+        sh = ghostShift(pc.phase == 0u ? c : prev, pc.phase < 2u ? uvec2(q) : p, pc.size, pc.phase < 2u,
+                        pc.retraceSuffix != 0u, counters);
     if (pc.phase < 2u) {
         if (pc.phase == 0u) state.x = ghostTargetPdf(sh.F) * sh.J;
         else if (prevValid) state.y = ghostTargetPdf(sh.F), state.z = sh.jacobian;
@@ -78,6 +82,7 @@ void main() {
         gState.s[index] = state;
         GHOST_ADD_COUNT64(gStats.counters, 2u, counters.collisions);
         GHOST_COUNT_CUTS(gStats.counters, 4u);
+        GHOST_COUNT_SHIFT_COST(gStats.counters, kCost, counters);
         return;
     }
     float pp_yc = state.x, pp_yp = state.y, jacobianPrev = state.z;  // jacobianPrev: a log, as stored
@@ -118,4 +123,5 @@ void main() {
     }
     GHOST_ADD_COUNT64(gStats.counters, 2u, counters.collisions);
     GHOST_COUNT_CUTS(gStats.counters, 4u);
+    GHOST_COUNT_SHIFT_COST(gStats.counters, kCost, counters);
 }

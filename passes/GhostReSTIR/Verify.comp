@@ -7,8 +7,11 @@
 //   the base segment again: n forced nulls, the crossing depth split into the stream's tau_n (up to x_k) and
 //   tau_{n+1} (past it) to 1e-3 relative or 1e-4 absolute;
 // - invertibility and reciprocity (mapped samples): the sample shifted to a pixel pc.offset away and back must succeed both ways,
-//   come back with the same target, and J(u) J(T(u)) = 1 (the largest |J J' - 1| is recorded).
-// The host dispatches the three shifts one per dispatch (pc.phase).
+//   come back with the same target, and J(u) J(T(u)) = 1 (the largest |J J' - 1| is recorded);
+// - the cached suffix (samples that have one): the shift to that pixel traced again past x_k succeeds exactly when
+//   the shift that stops at x_k does, with the same target and Jacobian to 1e-3 relative (the largest relative
+//   target difference is recorded).
+// The host dispatches the four shifts one per dispatch (pc.phase).
 #include "restir/GhostShift.glsl"
 
 layout(local_size_x = 8, local_size_y = 8) in;
@@ -17,8 +20,10 @@ layout(set = 0, binding = 0, std430) readonly buffer Reservoirs { GhostReservoir
 // samples in their own domain, [5] of them with a different segment, [6] round trips tried (reconnecting samples
 // whose forward shift succeeded; every mapped sample under cameraShift: copy), [7] of them with n' != n, [8] round trips that failed back or came back with
 // another target, [9] max |J J' - 1| (float bits), [10] forward shifts of reconnecting samples tried,
-// [11 + b] shifts cut by limits.glsl reason b.
-layout(set = 0, binding = 1, std430) buffer Checks { uint counters[11 + kCutCount]; } gChecks;
+// [11 + b] shifts cut by limits.glsl reason b, then [kSuffix] suffix checks, [kSuffix + 1] of them that differ, and
+// [kSuffix + 2] the largest relative target difference between the two (float bits).
+const uint kSuffix = 11u + kCutCount;
+layout(set = 0, binding = 1, std430) buffer Checks { uint counters[kSuffix + 3u]; } gChecks;
 layout(set = 0, binding = 2, std430) buffer State { vec4 s[]; } gState;  // two per pixel (see main)
 layout(push_constant) uniform Push {
     uvec2 size;
@@ -38,21 +43,23 @@ void main() {
     bool reconnects = reservoirK(r) != 0u;
     bool mapped = reservoirHasJacobian(r);  // a reconnection or a camera segment that keeps its end
     uvec2 b = uvec2((ivec2(p) + pc.offset + ivec2(pc.size)) % ivec2(pc.size));
-    PathCounters counters = PathCounters(0u, 0u);
+    PathCounters counters = pathCountersInit();
 
     // One shift per dispatch (pc.phase; a loop around several would itself be a top-level loop the driver's limit
-    // cuts, limits.glsl): 0 the identity, 1 to pixel b, 2 back from b (reconnecting samples whose shift worked).
-    // gState keeps (target, nulls, J) of the identity and (J, nulls, log side) of the shift to b.
+    // cuts, limits.glsl): 0 the identity, 1 to pixel b, 2 back from b (reconnecting samples whose shift worked),
+    // 3 to pixel b again, traced past x_k (samples with a cached suffix).
+    // gState keeps (target, nulls, J) of the identity and (J, nulls, log side, target) of the shift to b.
     if (pc.phase > 0u && !mapped) return;
+    if (pc.phase == 3u && !reservoirHasSuffix(r)) return;
     uint index = p.y * pc.size.x + p.x;
     // The one call of the path code (each call site inlines a whole path: keep it to one).
     GhostReservoir base = r;
-    vec4 one = pc.phase == 2u ? gState.s[2u * index + 1u] : vec4(0.0);
+    vec4 one = pc.phase >= 2u ? gState.s[2u * index + 1u] : vec4(0.0);
     if (pc.phase == 2u) {
         if (!(one.x > 0.0)) return;
         base.jacobian = one.z;  // the sample as it is at b
     }
-    ShiftResult sh = ghostShift(base, pc.phase == 1u ? b : p, pc.size, false, counters);
+    ShiftResult sh = ghostShift(base, pc.phase == 1u || pc.phase == 3u ? b : p, pc.size, false, pc.phase == 3u, counters);
     if (pc.phase == 0u) {
         gState.s[2u * index] = vec4(ghostTargetPdf(sh.F), uintBitsToFloat(sh.nulls), sh.J, 0.0);
         atomicAdd(gChecks.counters[0], 1u);
@@ -77,12 +84,19 @@ void main() {
             }
         }
     } else if (pc.phase == 1u) {
-        gState.s[2u * index + 1u] = vec4(sh.J, uintBitsToFloat(sh.nulls), sh.jacobian, 0.0);
+        gState.s[2u * index + 1u] = vec4(sh.J, uintBitsToFloat(sh.nulls), sh.jacobian, ghostTargetPdf(sh.F));
         atomicAdd(gChecks.counters[10], 1u);
         if (sh.J > 0.0) {
             atomicAdd(gChecks.counters[6], 1u);
             if (sh.nulls != floatBitsToUint(gState.s[2u * index].y)) atomicAdd(gChecks.counters[7], 1u);
         }
+    } else if (pc.phase == 3u) {
+        atomicAdd(gChecks.counters[kSuffix], 1u);
+        float target = ghostTargetPdf(sh.F);
+        bool bothOk = sh.J > 0.0 && one.x > 0.0;
+        if ((sh.J > 0.0) != (one.x > 0.0) || (bothOk && (relativeDiffers(target, one.w) || relativeDiffers(sh.J, one.x))))
+            atomicAdd(gChecks.counters[kSuffix + 1u], 1u);
+        if (bothOk) atomicMax(gChecks.counters[kSuffix + 2u], floatBitsToUint(abs(target - one.w) / max(one.w, 1e-20)));
     } else {
         vec4 zero = gState.s[2u * index];
         if (!(sh.J > 0.0) || relativeDiffers(ghostTargetPdf(sh.F), zero.x)) {

@@ -60,7 +60,7 @@ void main() {
     uvec2 p = gl_GlobalInvocationID.xy;
     if (any(greaterThanEqual(p, pc.size))) return;
     PathParams params = pathParams(pc.maxBounces, pc.misMode, pc.regular != 0u, true);
-    PathCounters counters = PathCounters(0u, 0u);
+    PathCounters counters = pathCountersInit();
     uint discarded = 0u, cuts[kCutCount];
     for (uint b = 0u; b < kCutCount; ++b) cuts[b] = 0u;
     vec3 sum = pc.sampleIndex > 0u ? imageLoad(gOutput, ivec2(p)).rgb : vec3(0.0);

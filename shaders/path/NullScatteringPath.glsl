@@ -53,6 +53,9 @@ struct PathParams {
     bool reconnectHasDir;
     bool reconnectSurface;
     uint reconnectNulls;
+    // With reconnectHasDir: the path ends once it has left x_k (the sample's cached suffix stands for the rest,
+    // restir/GhostReservoir.glsl), with no NEE at x_k; gReconnect.betaOut has the throughput leaving x_k.
+    bool reconnectStop;
     // The camera segment of a shifted sample (path/CameraSegment.glsl; kCameraReplay: traced as any segment):
     // cameraT is the base's distance of x_1 along the camera ray (kCameraToVolume), cameraNulls the base segment's
     // null count (where its real-collision depth is merged into the first ghost depth).
@@ -70,6 +73,7 @@ struct PathReconnection {
     float tauToEnd;    // the crossing element's part up to x_k (the offset's real-collision depth) and past it
     float tauPastEnd;
     uint failure;      // why the reconnection failed (kReconnect*)
+    vec3 betaOut;      // the throughput leaving x_k along reconnectDir (0 until then)
 };
 PathReconnection gReconnect;
 const uint kReconnectOk = 0u;          // reached x_k (or not tried)
@@ -81,7 +85,7 @@ PathParams pathParams(uint maxBounces, uint misMode, bool regular, bool roulette
     PathParams p;
     p.maxBounces = maxBounces, p.misMode = misMode, p.regular = regular, p.roulette = roulette;
     p.reconnectDepth = 0u, p.reconnectX = vec3(0.0), p.reconnectDir = vec3(0.0), p.reconnectHasDir = false;
-    p.reconnectSurface = false, p.reconnectNulls = 0u;
+    p.reconnectSurface = false, p.reconnectNulls = 0u, p.reconnectStop = false;
     p.cameraMode = kCameraReplay, p.cameraT = 0.0, p.cameraNulls = 0u;
     return p;
 }
@@ -100,6 +104,8 @@ struct PathEvent {
     uint segment;        // the segment the event is on (NEE and vertex: the segment that ended at the vertex)
     uint collision;      // collision emission: tentative collision index in the segment; vertex: the real one's
     vec3 F;              // RGB contribution: beta * (emitted or NEE term) * MIS / pdf; 0 for kPathVertex
+    vec3 Fsuffix;        // the factor of F past vertex gPathSuffixDepth: F without the throughput leaving that
+                         // vertex and without roulette factors (events past it only)
     vec3 beta;           // path throughput at the event (after the vertex's scatter weight), roulette included
     float rrWeight;      // the Russian-roulette factor inside beta and F: prod 1 / (1 - q) (1 without roulette)
     vec3 x;              // vertex / collision / emitter hit point; NEE: the light point (environment: wi)
@@ -128,13 +134,26 @@ struct PathState {
     uint depth;      // scattering vertices so far
     float rrWeight;  // prod 1 / (1 - q) of the roulette survived so far (inside beta)
     float dirPdf;    // solid-angle pdf of the direction the current segment started along (0: camera ray)
+    vec3 betaSuffix; // the throughput since leaving vertex gPathSuffixDepth (no roulette factor)
 };
 
 // What one path cost and saw (the caller adds them to its statistics).
 struct PathCounters {
     uint collisions;  // tentative collisions of flights and shadow rays (voxel steps with regular tracking)
     uint violations;  // tentative collisions with sigma_t > mu_bar
+    uint segments;    // segments traced (each flight from a vertex or the camera, the reconnection's included)
 };
+PathCounters pathCountersInit() { return PathCounters(0u, 0u, 0u); }
+
+// The vertex from which PathEvent.Fsuffix counts (set by the caller, e.g. in onPathEvent at that vertex's event,
+// which comes before it scatters; 0: none). A suffix is tracked as a throughput of its own, not as F / beta: a
+// channel that the path before the vertex absorbed is still known past it.
+uint gPathSuffixDepth = 0u;
+
+// Throughput factors: into beta and the suffix's throughput alike.
+void pathScale(inout PathState s, vec3 w) { s.beta *= w, s.betaSuffix *= w; }
+// An event's contribution from its factor c past the throughput.
+void pathEventF(inout PathEvent e, PathState s, vec3 c) { e.F = s.beta * c, e.Fsuffix = s.betaSuffix * c; }
 
 // The camera ray through `pixel` with the path's sub-pixel position (the camera stream), for an output of
 // `outputSize` pixels (the camera's resolution may differ: continuous coordinates are scaled), from this frame's
@@ -148,7 +167,8 @@ Ray pathCameraRay(Rng path, uvec2 pixel, uvec2 outputSize) { return pathCameraRa
 
 PathEvent pathEventInit(uint type, PathState s, uint segment, vec3 x, vec3 dIn) {
     PathEvent e;
-    e.type = type, e.depth = s.depth, e.segment = segment, e.collision = 0u, e.F = vec3(0.0), e.beta = s.beta;
+    e.type = type, e.depth = s.depth, e.segment = segment, e.collision = 0u, e.F = vec3(0.0), e.Fsuffix = vec3(0.0);
+    e.beta = s.beta;
     e.rrWeight = s.rrWeight, e.dirPdf = s.dirPdf;
     e.x = x, e.dIn = dIn, e.prevX = s.prevX, e.light = 0xffffffffu, e.misWeight = 1.0, e.lightPdf = 0.0;
     e.nulls = 0u, e.P_null = 1.0, e.logP_null = 0.0, e.mu_bar = 0.0;
@@ -179,16 +199,21 @@ bool pathScatterAt(inout PathState s, ScatterVertex v, DeltaTrackResult d, Rng p
     ev.collision = d.nulls, ev.nulls = d.nulls, ev.P_null = d.P_null, ev.logP_null = d.logP_null, ev.mu_bar = d.mu_bar;
     ev.vertex = v;
     if (!onPathEvent(ev)) return false;
+    bool toVertex = params.reconnectDepth != 0u && s.depth + 1u == params.reconnectDepth;
+    bool outOfVertex = params.reconnectDepth != 0u && s.depth == params.reconnectDepth && params.reconnectHasDir;
 
-    // Sample direct lighting at the vertex.
+    // Sample direct lighting at the vertex (not at an x_k the path stops after: its event is past x_k).
     Rng vrng = vertexStream(path, segment);
-    NeeSample nee = sampleDirectLight(v, params.misMode, params.regular, vrng, shadowStream(path, segment));
-    counters.collisions += nee.collisions;
-    checkDriverLoopLimit();  // after the shadow ray's nested loops (limits.glsl)
-    if (nee.contribution != vec3(0.0)) {
-        ev.type = kPathNee, ev.F = s.beta * nee.contribution, ev.x = nee.p, ev.dIn = nee.wi, ev.light = nee.light;
-        ev.misWeight = nee.misWeight, ev.lightPdf = nee.pdf;
-        if (!onPathEvent(ev)) return false;
+    if (!(outOfVertex && params.reconnectStop)) {
+        NeeSample nee = sampleDirectLight(v, params.misMode, params.regular, vrng, shadowStream(path, segment));
+        counters.collisions += nee.collisions;
+        checkDriverLoopLimit();  // after the shadow ray's nested loops (limits.glsl)
+        if (nee.contribution != vec3(0.0)) {
+            ev.type = kPathNee, ev.x = nee.p, ev.dIn = nee.wi, ev.light = nee.light;
+            pathEventF(ev, s, nee.contribution);
+            ev.misWeight = nee.misWeight, ev.lightPdf = nee.pdf;
+            if (!onPathEvent(ev)) return false;
+        }
     }
 
     // Sample the next direction from the phase function or BSDF (a reconnection fixes it: toward the reconnection
@@ -196,8 +221,6 @@ bool pathScatterAt(inout PathState s, ScatterVertex v, DeltaTrackResult d, Rng p
     vec3 wi, weight;
     float pdf;
     vec3 u = vec3(rngNext(vrng), rngNext2(vrng));
-    bool toVertex = params.reconnectDepth != 0u && s.depth + 1u == params.reconnectDepth;
-    bool outOfVertex = params.reconnectDepth != 0u && s.depth == params.reconnectDepth && params.reconnectHasDir;
     if (toVertex || outOfVertex) {
         // Toward x_k from the ray origin the vertex's rays leave from (so that the identity shift finds the base
         // direction again to float precision, surfaces included).
@@ -211,11 +234,13 @@ bool pathScatterAt(inout PathState s, ScatterVertex v, DeltaTrackResult d, Rng p
         }
         weight = f / pdf;
         gReconnect.logJacobian += log(pdf);
-        if (outOfVertex) gReconnect.reached = true;
+        if (outOfVertex) gReconnect.reached = true, gReconnect.betaOut = s.beta * weight / s.rrWeight;
     } else if (!scatterSample(v, u, wi, pdf, weight)) {
         return false;
     }
     s.beta *= weight;
+    s.betaSuffix = s.depth == gPathSuffixDepth ? vec3(1.0) : s.betaSuffix * weight;
+    if (outOfVertex && params.reconnectStop) return false;
     s.r_l = s.r_u / pdf;
     s.dirPdf = pdf;
     s.prevX = v.x;
@@ -234,7 +259,7 @@ bool pathTrackSegment(inout PathState s, Ray toHit, Rng path, uint segment, Path
         counters.collisions += d.collisions;
         if (s.depth < params.maxBounces && d.emission != vec3(0.0)) {
             PathEvent e = pathEventInit(kPathCollisionEmission, s, segment, toHit.o + d.t * toHit.d, toHit.d);
-            e.F = s.beta * d.emission / s.r_u;
+            pathEventF(e, s, d.emission / s.r_u);
             return onPathEvent(e);
         }
         return true;
@@ -252,7 +277,8 @@ bool pathTrackSegment(inout PathState s, Ray toHit, Rng path, uint segment, Path
         // Add emission at the tentative collision.
         if (s.depth < params.maxBounces && c.emission != vec3(0.0)) {
             PathEvent e = pathEventInit(kPathCollisionEmission, s, segment, c.x, toHit.d);
-            e.collision = i, e.F = s.beta * c.emission / s.r_u;
+            e.collision = i;
+            pathEventF(e, s, c.emission / s.r_u);
             if (!onPathEvent(e)) {
                 deltaTrackAdd(d, c);
                 counters.collisions += d.collisions, counters.violations += d.majorantViolations;
@@ -276,7 +302,8 @@ bool pathEmitterHit(PathState s, uint type, uint segment, vec3 x, vec3 d, uint l
     PathEvent e = pathEventInit(type, s, segment, x, d);
     e.nulls = flight.nulls, e.P_null = flight.P_null, e.logP_null = flight.logP_null;
     float w = emitterHitWeight(params.misMode, s.depth == 0u, p_l, s.r_u, s.r_l);
-    e.light = light, e.lightPdf = p_l, e.misWeight = w * s.r_u, e.F = s.beta * Le * w;
+    e.light = light, e.lightPdf = p_l, e.misWeight = w * s.r_u;
+    pathEventF(e, s, Le * w);
     if (e.F == vec3(0.0)) return true;
     return onPathEvent(e);
 }
@@ -351,7 +378,7 @@ bool pathReconnectSegment(inout PathState s, inout Ray ray, Rng path, uint segme
         if (!(e >= pAbsorb && e < pAbsorb + pScatter)) return false;
         gReconnect.failure = kReconnectOk;
         d.event = kTrackScattered, d.t = dist, d.mu_bar = mu_bar;
-        s.beta *= sigma_s / (pScatter * mu_bar);
+        pathScale(s, sigma_s / (pScatter * mu_bar));
         v = mediumVertex(X, ray.d, vol.params.anisotropy);
         gReconnect.logJacobian += log(mu_bar) - 2.0 * log(dJ);
     }
@@ -415,8 +442,10 @@ bool pathCameraSegment(Ray toHit, Rng path, PathParams params, inout PathCounter
 PathState pathStateBegin(Ray ray) {
     PathState s;
     s.beta = vec3(1.0), s.r_u = 1.0, s.r_l = 1.0, s.prevX = ray.o, s.depth = 0u, s.rrWeight = 1.0, s.dirPdf = 0.0;
+    s.betaSuffix = vec3(1.0);
     gReconnect.reached = false, gReconnect.logJacobian = 0.0, gReconnect.nulls = 0u;
     gReconnect.tauToEnd = 0.0, gReconnect.tauPastEnd = 0.0, gReconnect.failure = kReconnectOk;
+    gReconnect.betaOut = vec3(0.0);
     return s;
 }
 
@@ -424,6 +453,7 @@ PathState pathStateBegin(Ray ray) {
 // with the events on the way and the scattering at its end, which turns `ray` into the next segment's ray.
 // Returns false when the path ended by its own rules or the caller's; true when segment + 1 follows.
 bool pathSegment(inout PathState s, inout Ray ray, Rng path, uint segment, PathParams params, inout PathCounters counters) {
+    counters.segments++;
     // A hybrid shift's reconnection segment.
     if (params.reconnectDepth != 0u && segment + 1u == params.reconnectDepth)
         return pathReconnectSegment(s, ray, path, segment, params, counters);
@@ -447,7 +477,7 @@ bool pathSegment(inout PathState s, inout Ray ray, Rng path, uint segment, PathP
         checkDriverLoopLimit();  // after this segment's nested loops (limits.glsl)
         if (!more || d.event == kTrackAbsorbed) return false;
         if (d.event == kTrackScattered) {
-            s.beta *= d.scatterWeight;
+            pathScale(s, d.scatterWeight);
             ScatterVertex v = mediumVertex(ray.o + d.t * ray.d, ray.d, sceneVolume(0u).params.anisotropy);
             return pathScatterAt(s, v, d, path, segment, params, counters, ray);
         }
@@ -484,7 +514,7 @@ bool pathSegment(inout PathState s, inout Ray ray, Rng path, uint segment, PathP
             return false;
     } else if (maxComponent(m.emission) > 0.0) {
         PathEvent e = pathEventInit(kPathSurfaceEmission, s, segment, sh.position, ray.d);
-        e.F = s.beta * m.emission / s.r_u;
+        pathEventF(e, s, m.emission / s.r_u);
         e.nulls = d.nulls, e.P_null = d.P_null, e.logP_null = d.logP_null;
         if (!onPathEvent(e)) return false;
     }

@@ -12,6 +12,16 @@
 // the direction out of it, and the base segment's null count n (where the stream's real-collision depth is merged
 // into the first ghost depth); only F, the target and `jacobian` (this domain's side of the Jacobian, eq. 3) change.
 //
+// Past x_k the path does not depend on where it came from: with the same streams, the same x_k and direction out of
+// it, and the same scene, every later segment and the event are the same. So a sample whose event is past x_k
+// caches the factor of F past x_k (`suffix`: F = beta_k suffix, with beta_k the throughput leaving x_k, which holds
+// every factor before and at x_k; the sampler tracks the suffix as a throughput of its own, so a colour channel the
+// prefix absorbed is still known), and a shift replays the prefix, reconnects, evaluates the scatter toward wk at
+// x_k and multiplies (GhostShift.glsl) instead of tracing the rest again. Not cached: an emitter the path reaches straight from x_k (its NEE/BSDF MIS
+// weight holds the phase or BSDF pdf at x_k, which depends on the direction into x_k; that shift traces the one
+// segment past x_k); and every shift where the scene past x_k may differ between the two domains (a temporal shift
+// while the medium changes): a reuse pass's `suffix` property says when it traces the rest again instead.
+//
 // The camera segment (segment 0, from the camera to x_1) is shifted by random replay, or, with the Initial pass's
 // `cameraShift: copy`, by keeping its end (the `camera` word): a sample whose x_1 is a medium vertex keeps the
 // distance t_1 of x_1 along the camera ray (the offset's x'_1 is at t_1 on its own ray, reached through forced nulls
@@ -44,13 +54,17 @@
 //   offset 92  uint  recon       k (bits 0-7; 0: no reconnection, the sample shifts by random replay), whether wk
 //                                is used (bit 8), the base segment's null count n (bits 9-31)
 //   offset 96  float nearField   the reconnection rule the sample was drawn with (every shift checks the same one):
-//   offset 100 float maxAbsG     near-field distance (world units), the largest |g| of a rough medium vertex, the
-//   offset 104 float minRough    smallest roughness of a rough glossy surface (diffuse surfaces are rough)
-//   offset 108 float lastJ       debug: the Jacobian of the shift that brought the sample here (1: none)
-//   offset 112 float t1          the distance of x_1 along the camera ray (camera mode kCameraToVolume)
-//   offset 116 uint  camera      how the camera segment shifts (bits 0-1: kCameraReplay, kCameraToVolume,
+//   offset 100 uint  rough       near-field distance (world units); the largest |g| of a rough medium vertex and the
+//                                smallest roughness of a rough glossy surface (diffuse surfaces are rough), packed as
+//                                two 16-bit unorms (packUnorm2x16: the Initial pass applies the packed values too)
+//   offset 104 float t1          the distance of x_1 along the camera ray (camera mode kCameraToVolume)
+//   offset 108 uint  camera      how the camera segment shifts (bits 0-1: kCameraReplay, kCameraToVolume,
 //                                kCameraThrough) and its null count n_0 in this domain (bits 2-31)
-//   offset 120 (8 bytes of padding: the struct's std430 stride is a multiple of 16)
+//   offset 112 vec3  suffix      the cached suffix (flag kReservoirCachedSuffix): the factor of F past x_k, F = beta_k
+//                                suffix (beta_k: the throughput leaving x_k along wk, the roulette excluded), which does not
+//                                depend on the path before x_k while the scene past x_k stays the same; a shift that
+//                                keeps it replays up to x_k, turns along wk and stops (restir/GhostShift.glsl)
+//   offset 124 float lastJ       debug: the Jacobian of the shift that brought the sample here (1: none)
 #ifndef GHOST_RESTIR_RESERVOIR_GLSL
 #define GHOST_RESTIR_RESERVOIR_GLSL
 
@@ -62,6 +76,8 @@ const uint kReservoirValid = 1u;        // holds a sample (M > 0 and a contribut
 const uint kReservoirShiftFailed = 2u;  // debug: the last reuse could not shift this pixel's sample somewhere
 const uint kReservoirSurfaceXk = 4u;    // the reconnection vertex is on a surface
 const uint kReservoirShifted = 8u;      // the sample was shifted here from another domain (else drawn here)
+const uint kReservoirCachedSuffix = 16u;  // `suffix` holds the factor of F past x_k (the event is past x_k and not an
+                                          // emitter reached from x_k, whose MIS weight depends on the way into x_k)
 
 // Shift mappings (ALGORITHMS.md section 4; the GhostReSTIR-Initial pass's `shift` property).
 const uint kShiftHybrid = 0u;        // replay the prefix, reconnect at the first rough pair past x_1
@@ -83,11 +99,11 @@ struct GhostReservoir {
     vec3 wk;
     uint recon;
     float nearField;
-    float maxAbsG;
-    float minRough;
-    float lastJ;
+    uint rough;
     float t1;
     uint camera;
+    vec3 suffix;
+    float lastJ;
 };
 
 GhostReservoir emptyReservoir() {
@@ -95,7 +111,8 @@ GhostReservoir emptyReservoir() {
     r.pathKey = uvec4(0u), r.F = vec3(0.0), r.W = 0.0, r.M = 0.0, r.event = 0u, r.collision = 0u, r.pHat = 0.0;
     r.x = vec3(0.0), r.settings = 0u;
     r.xk = vec3(0.0), r.jacobian = 0.0, r.wk = vec3(0.0), r.recon = 0u;
-    r.nearField = 0.0, r.maxAbsG = 0.0, r.minRough = 1.0, r.lastJ = 1.0, r.t1 = 0.0, r.camera = 0u;
+    r.nearField = 0.0, r.rough = packUnorm2x16(vec2(0.0, 1.0)), r.t1 = 0.0, r.camera = 0u, r.suffix = vec3(0.0);
+    r.lastJ = 1.0;
     return r;
 }
 
@@ -144,8 +161,10 @@ struct ReconnectionRule {
     float nearField, maxAbsG, minRough;
 };
 ReconnectionRule reservoirRule(GhostReservoir r) {
-    return ReconnectionRule(reservoirShift(r), r.nearField, r.maxAbsG, r.minRough);
+    vec2 rough = unpackUnorm2x16(r.rough);
+    return ReconnectionRule(reservoirShift(r), r.nearField, rough.x, rough.y);
 }
+bool reservoirHasSuffix(GhostReservoir r) { return (reservoirFlags(r) & kReservoirCachedSuffix) != 0u; }
 // A vertex a reconnection may use: a medium vertex with |g| <= maxAbsG, a diffuse surface or a glossy one at least
 // minRough rough (every vertex under kShiftReconnection).
 bool reconnectionRough(ReconnectionRule rule, ScatterVertex v) {

@@ -7,10 +7,13 @@
 //   (GhostReservoir.glsl) is replayed whole.
 // - Reconnection at x_k (k >= 2): vertex x'_{k-1} turns toward x_k; the segment is tracked with forced nulls on
 //   the base segment's depth sequence with its real-collision depth merged into the first ghost depth (eq. 2); x_k
-//   keeps the base's event uniform; past x_k the path leaves along the stored direction and draws the same
-//   streams. Jacobian (eq. 3): J = jacobian' / jacobian with jacobian = p(w|x_{k-1}) mu_bar(x_k) prod P_null G
-//   [p(w_k|in_k)], the offset's side computed by the sampler, the base's stored in the reservoir (both as
-//   logarithms).
+//   keeps the base's event uniform; past x_k the path leaves along the stored direction. A sample with a cached
+//   suffix (GhostReservoir.glsl) stops there: F' = beta'_k suffix, with beta'_k the offset's throughput leaving
+//   x_k (all the terms that depend on the way into x_k: the prefix, the reconnection segment's scatter weight, the
+//   phase or BSDF value and pdf at x_k); otherwise (`retrace`, or no suffix cached) it draws the same streams
+//   again up to the event. Jacobian (eq. 3): J = jacobian' / jacobian with jacobian = p(w|x_{k-1}) mu_bar(x_k)
+//   prod P_null G [p(w_k|in_k)], the offset's side computed by the sampler, the base's stored in the reservoir
+//   (both as logarithms).
 // Light samples and environment directions need no reconnection of their own: lights are sampled by area and the
 // environment by direction from the vertex stream alone, so replay reaches the same light point or direction.
 // The shift fails (F = 0) when the offset path ends before the event or has another event there, when the
@@ -54,11 +57,19 @@ uint shiftRatioBin(float pBase, float pOffsetJ) {
                                shiftRatioBin(pBase, pOffsetJ)], 1u);                                        \
     }
 
+// Counts a dispatch's shift and the segments it traced at words [first, first + 3) of a pass's counters (the
+// shifts, then a 64-bit sum of segments).
+#define GHOST_COUNT_SHIFT_COST(counters, first, pathCounters)                                                  \
+    if ((pathCounters).segments > 0u) {                                                                     \
+        atomicAdd(counters[(first)], 1u);                                                                   \
+        GHOST_ADD_COUNT64(counters, (first) + 1u, (pathCounters).segments);                                 \
+    }
+
 // What a replay looks for and what it found.
 uint gShiftType = 0u, gShiftSegment = 0u, gShiftCollision = 0u, gShiftDepth = 0u, gShiftK = 0u;
 uint gShiftLastSegment = 0u;  // the last segment the offset path reported an event on
 bool gShiftFound = false, gShiftInvalid = false, gShiftPrevRough = false;
-vec3 gShiftF = vec3(0.0), gShiftX = vec3(0.0), gShiftXk = vec3(0.0), gShiftPrevX = vec3(0.0);
+vec3 gShiftF = vec3(0.0), gShiftFsuffix = vec3(0.0), gShiftX = vec3(0.0), gShiftXk = vec3(0.0), gShiftPrevX = vec3(0.0);
 ReconnectionRule gShiftRule;
 
 // The reconnection rule on the offset path: no replayed pair may qualify, the pair (x'_{k-1}, x_k) must.
@@ -82,7 +93,7 @@ bool onPathEvent(PathEvent e) {
     if (e.segment > gShiftSegment) return false;  // past the event's segment: it is not on this path
     if (e.segment < gShiftSegment || e.type != gShiftType) return true;
     if (e.type == kPathCollisionEmission && e.collision != gShiftCollision) return e.collision < gShiftCollision;
-    gShiftFound = true, gShiftF = e.F / e.rrWeight, gShiftX = e.x;
+    gShiftFound = true, gShiftF = e.F / e.rrWeight, gShiftFsuffix = e.Fsuffix, gShiftX = e.x;
     return false;
 }
 
@@ -96,11 +107,15 @@ struct ShiftResult {
     uint nulls;       // forced nulls on the offset's reconnection segment
     float tauToEnd, tauPastEnd;
     uint outcome;     // kShift*
+    vec3 suffix;      // the sample's suffix in the offset domain (retraced: F' / beta'_k; cached: the stored one)
+    bool retraced;    // the part past x_k was traced again (no suffix cached, or `retrace`)
 };
 
 // Shifts the sample `r` to `pixel` of an output of `size` pixels, with this frame's camera or (`previous`) the
-// last frame's, with the sampler settings and reconnection rule the sample was drawn with.
-ShiftResult ghostShift(GhostReservoir r, uvec2 pixel, uvec2 size, bool previous, inout PathCounters counters) {
+// last frame's, with the sampler settings and reconnection rule the sample was drawn with; `retrace`: trace the
+// path past x_k again even when the sample caches its suffix (the scene past x_k may differ between the domains).
+ShiftResult ghostShift(GhostReservoir r, uvec2 pixel, uvec2 size, bool previous, bool retrace,
+                       inout PathCounters counters) {
     PathParams params = pathParams(reservoirMaxBounces(r), reservoirMisMode(r), false, false);
     gShiftK = reservoirK(r);
     if (gShiftK != 0u) {
@@ -108,12 +123,14 @@ ShiftResult ghostShift(GhostReservoir r, uvec2 pixel, uvec2 size, bool previous,
         params.reconnectHasDir = reservoirHasDirOut(r);
         params.reconnectSurface = (reservoirFlags(r) & kReservoirSurfaceXk) != 0u;
         params.reconnectNulls = reservoirBaseNulls(r);
+        params.reconnectStop = reservoirHasSuffix(r) && !retrace;
     }
     params.cameraMode = reservoirCameraMode(r), params.cameraT = r.t1, params.cameraNulls = reservoirCameraNulls(r);
     gShiftType = reservoirEventType(r), gShiftSegment = reservoirSegment(r), gShiftCollision = r.collision;
     gShiftDepth = reservoirPathLength(r), gShiftXk = r.xk, gShiftRule = reservoirRule(r);
     gShiftFound = false, gShiftInvalid = false, gShiftPrevRough = false, gShiftLastSegment = 0u;
-    gShiftF = vec3(0.0), gShiftX = vec3(0.0), gShiftPrevX = vec3(0.0);
+    gShiftF = vec3(0.0), gShiftFsuffix = vec3(0.0), gShiftX = vec3(0.0), gShiftPrevX = vec3(0.0);
+    gPathSuffixDepth = gShiftK;
     Rng path;
     path.key = r.pathKey, path.counter = 0u;
     traceNullScatteringPath(path, pathCameraRayOf(path, pixel, size, previous), params, counters);
@@ -121,6 +138,13 @@ ShiftResult ghostShift(GhostReservoir r, uvec2 pixel, uvec2 size, bool previous,
     ShiftResult s;
     s.F = vec3(0.0), s.x = gShiftX, s.jacobian = 0.0, s.J = 0.0;
     s.nulls = gReconnect.nulls, s.tauToEnd = gReconnect.tauToEnd, s.tauPastEnd = gReconnect.tauPastEnd;
+    s.retraced = !params.reconnectStop, s.suffix = r.suffix;
+    if (params.reconnectStop) {
+        // Stopped after leaving x_k: the event is where the cached suffix says.
+        gShiftFound = gReconnect.reached, gShiftF = gReconnect.betaOut * r.suffix, gShiftX = r.x;
+    } else if (reservoirHasSuffix(r)) {
+        s.suffix = gShiftFsuffix;  // retraced: the suffix as the offset domain has it
+    }
     bool ok = gShiftFound && !gShiftInvalid && isFiniteVec(gShiftF);
     if (reservoirHasJacobian(r)) {
         s.jacobian = gReconnect.logJacobian;
@@ -146,7 +170,7 @@ ShiftResult ghostShift(GhostReservoir r, uvec2 pixel, uvec2 size, bool previous,
 
 // The sample as it is in the domain it was shifted to.
 GhostReservoir shiftedReservoir(GhostReservoir r, ShiftResult s) {
-    r.F = s.F, r.x = s.x, r.jacobian = s.jacobian, r.lastJ = s.J;
+    r.F = s.F, r.x = s.x, r.jacobian = s.jacobian, r.lastJ = s.J, r.suffix = s.suffix;
     setReservoirFlag(r, kReservoirShifted, true);
     return r;
 }

@@ -364,7 +364,8 @@ TEST_F(GhostReSTIRTest, TemporalAndSpatialReuseIsUnbiasedOnAStaticScene) {
 // (plus 1e-3), and every 4x4 block of the runs' average image of frames 2-5 within 4.5 se. previousVolume:
 // current (this frame's volume stands in for last frame's, the paper's open option) is measured over the first 12
 // seeds and printed, not asserted: its MIS weights are a partition of unity but can give the previous frame weight for paths it could
-// not produce (Temporal.comp).
+// not produce (Temporal.comp). So is Temporal.suffix: cached (the shifts keep the suffix past x_k of the frame
+// the sample was drawn in, where the default, auto, traces it again whenever the medium changed).
 TEST_F(GhostReSTIRTest, TemporalReuseIsUnbiasedUnderCameraMotionAndAChangingMedium) {
     auto scene = loadGpuScene(writeScene("restir_motion.json", animatedScene()), kRes, kRes);
     constexpr uint32_t kFirst = 2, kRuns = 24;
@@ -390,22 +391,26 @@ TEST_F(GhostReSTIRTest, TemporalReuseIsUnbiasedUnderCameraMotionAndAChangingMedi
     combinedReference.stdError = std::sqrt(combinedReference.stdError);
     combinedReference.n = reference[0].n;
 
-    std::vector<double> exactRuns;  // per seed, for the paired difference of the two modes (same seeds)
-    for (const char* mode : {"exact", "current"}) {
-        SCOPED_TRACE(mode);
-        const bool exact = std::string(mode) == "exact";
+    std::vector<double> exactRuns;  // per seed, for the paired difference of the modes (same seeds)
+    for (const char* option : {"previousVolume exact", "previousVolume current", "suffix cached"}) {
+        SCOPED_TRACE(option);
+        const std::string name(option);
+        const bool exact = name == "previousVolume exact", cachedSuffix = name == "suffix cached";
+        const char* mode = name == "previousVolume current" ? "current" : "exact";
         std::vector<std::vector<double>> perFrame(kAnimatedFrames);
         std::vector<double> runs;
         std::vector<Image> runImages;
-        double temporalSamples = 0, changedFrames = 0, previousBytes = 0;
-        // current is a measurement: half the runs, the first seeds of exact's, for the paired difference.
+        double temporalSamples = 0, changedFrames = 0, previousBytes = 0, retracedFrames = 0;
+        // The others are measurements: half the runs, the first seeds of exact's, for the paired difference.
         const uint32_t runCount = exact ? kRuns : kRuns / 2;
         for (uint32_t seed = 0; seed < runCount; ++seed) {
             graph::RenderGraph g = ghostGraph(true, true, false, "hybrid", mode);
+            if (cachedSuffix) g.overrideProperty({"Temporal", "suffix", "cached", "test"});
             GraphRender r = renderGraph(*scene, g, "Shade.color", kAnimatedFrames, 300 + seed, animatedTime);
             expectNoTrouble(r.metrics);
             temporalSamples += r.metrics["Temporal.temporalSamples"];
             changedFrames += r.metrics["Temporal.changedVolumeFrames"];
+            retracedFrames += r.metrics["Temporal.retracedSuffixFrames"];
             previousBytes = std::max(previousBytes, r.metrics["Temporal.previousVolumeBytes"]);
             for (uint32_t f = kFirst; f < kAnimatedFrames; ++f) perFrame[f].push_back(imageMean(r.frames[f]));
             runImages.push_back(averageImage(r.frames, kFirst, kAnimatedFrames));
@@ -414,15 +419,17 @@ TEST_F(GhostReSTIRTest, TemporalReuseIsUnbiasedUnderCameraMotionAndAChangingMedi
         EXPECT_GT(temporalSamples, 0.0);
         EXPECT_GE(changedFrames, double(runCount * (kAnimatedFrames - 1))) << "the medium did not change every frame";
         EXPECT_GT(previousBytes, 0.0) << "no previous volume was kept";
+        // suffix auto (the default) traces past x_k in every frame whose medium changed; cached never does.
+        EXPECT_EQ(retracedFrames, cachedSuffix ? 0.0 : changedFrames);
         const SampleStats all = sampleStats(runs);
         const double se = std::sqrt(all.stdError * all.stdError + combinedReference.stdError * combinedReference.stdError);
-        std::printf("[ stats    ] previousVolume %s: frames %u-%u mean %.5f +- %.5f vs PathTracer %.5f +- %.5f: bias %+.2f%% "
+        std::printf("[ stats    ] %s: frames %u-%u mean %.5f +- %.5f vs PathTracer %.5f +- %.5f: bias %+.2f%% "
                     "(z = %.2f); %.0f previous samples, %.0f bytes of last frame's volume kept\n",
-                    mode, kFirst, kAnimatedFrames - 1, all.mean, all.stdError, combinedReference.mean,
+                    option, kFirst, kAnimatedFrames - 1, all.mean, all.stdError, combinedReference.mean,
                     combinedReference.stdError, 100.0 * (all.mean / combinedReference.mean - 1.0),
                     (all.mean - combinedReference.mean) / se, temporalSamples, previousBytes);
         for (uint32_t f = kFirst; f < kAnimatedFrames; ++f) {
-            const std::string what = std::string("previousVolume ") + mode + ", frame " + std::to_string(f);
+            const std::string what = name + ", frame " + std::to_string(f);
             if (exact) expectSameMean(sampleStats(perFrame[f]), reference[f - kFirst], what);
             else {
                 const SampleStats a = sampleStats(perFrame[f]);
@@ -438,13 +445,14 @@ TEST_F(GhostReSTIRTest, TemporalReuseIsUnbiasedUnderCameraMotionAndAChangingMedi
             exactRuns = runs;
         } else {
             // Both modes draw the same canonical samples (same seeds): their paired difference shows what evaluating
-            // the previous domain with this frame's volume changes, with less noise than either against the reference.
+            // the previous domain with this frame's volume (or keeping the other frame's suffix) changes, with less
+            // noise than either against the reference.
             std::vector<double> d;
             for (size_t i = 0; i < runs.size() && i < exactRuns.size(); ++i) d.push_back(runs[i] - exactRuns[i]);
             const SampleStats ds = sampleStats(d);
-            std::printf("[ stats    ] previousVolume current - exact, paired over %zu seeds, frames %u-%u: %+.5f +- %.5f "
+            std::printf("[ stats    ] %s - previousVolume exact, paired over %zu seeds, frames %u-%u: %+.5f +- %.5f "
                         "(%+.2f%% of the reference, z = %.2f)\n",
-                        d.size(), kFirst, kAnimatedFrames - 1, ds.mean, ds.stdError, 100.0 * ds.mean / combinedReference.mean,
+                        option, d.size(), kFirst, kAnimatedFrames - 1, ds.mean, ds.stdError, 100.0 * ds.mean / combinedReference.mean,
                         ds.stdError > 0 ? ds.mean / ds.stdError : 0.0);
         }
     }
@@ -516,18 +524,28 @@ TEST_F(GhostReSTIRTest, HybridShiftIsInvertibleWithReciprocalJacobians) {
         // of them, |sum| up to tens in this dense medium): float rounding of that sum, recomputed on the way back,
         // reaches a few 1e-4 (measured 1.7e-4), where a reconnection segment's stays near 1e-5.
         EXPECT_LT(m["Shade.maxReciprocityError"], std::string(camera) == "copy" ? 1e-3 : 1e-4);
+        // The cached suffix: the shift that stops at x_k finds the target and Jacobian of the one that traces the
+        // path to its event (suffixMismatches, 1e-3 relative, is 0: expectNoTrouble), for many samples; the float
+        // products differ in the last bits only (measured below 1e-4).
+        std::printf("[ stats    ] %.0f cached suffixes checked against a retrace, max relative difference %.2e\n",
+                    m["Shade.suffixChecks"], m["Shade.maxSuffixError"]);
+        EXPECT_GE(m["Shade.suffixChecks"], 1e3);
+        EXPECT_LT(m["Shade.maxSuffixError"], 1e-4);
     }
 }
 
 // The target each stage stored is the one a replay at shading finds, on every shipped scene (32x32, 3 frames, the
 // full graph with verifyTarget); no estimate is non-finite and nothing is cut short.
 TEST_F(GhostReSTIRTest, StoredTargetsMatchReplayOnShippedScenes) {
-    forEachShippedScene(32, 32, [](Scene& scene) {
+    double suffixChecks = 0;
+    forEachShippedScene(32, 32, [&](Scene& scene) {
         graph::RenderGraph g = ghostGraph(true, true, true);
         GraphRender r = renderGraph(scene, g, "Shade.color", 3, 7);
-        expectNoTrouble(r.metrics);
+        expectNoTrouble(r.metrics);  // suffixMismatches among them: a cached suffix against a retrace
         EXPECT_GT(r.metrics["Shade.verifiedSamples"], 0.0);
         expectFiniteAndLit(r.frames);
+        suffixChecks += r.metrics["Shade.suffixChecks"];
     });
+    EXPECT_GT(suffixChecks, 0.0) << "no shipped scene has a sample with a cached suffix";
 }
 
