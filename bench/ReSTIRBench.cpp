@@ -1,4 +1,4 @@
-// ghost-bench-restir: per-pass GPU time of the three methods side by side in one run (ALGORITHMS.md section 5:
+// ghost-bench-restir: per-pass GPU time of the three methods side by side in one run (docs/algorithms.md section 5:
 // where the paper says the difference shows). For every scene and graph (default: ghost_restir, baseline,
 // null_scattering on cloud, explosion, plume, street_smoke, cloud_128, cloud_512) it renders `--frames` frames
 // at `--res` (default 256x144) after the first frame (kernel compilation and history build-up), and prints

@@ -1,5 +1,5 @@
 // directLighting: next-event estimation at a scattering vertex with ratio-tracked shadow rays, and the pdf a
-// unidirectional path needs when it reaches an emitter, both under the null-scattering MIS of ALGORITHMS.md
+// unidirectional path needs when it reaches an emitter, both under the null-scattering MIS of docs/algorithms.md
 // section 2 (pbrt-v4 VolPathIntegrator with grey extinction):
 //   NEE:     L += beta * f * T_ratio * Le / (p_l + p_scatter(wi) * P_null)     (P_null = prod sigma_n / mu_bar)
 //   emitter: L += beta * Le / (r_u + r_l * p_l),  r_l = r_u / p_scatter * prod mu_bar / sigma_n (tracked nulls)

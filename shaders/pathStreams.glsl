@@ -1,4 +1,4 @@
-// pathStreams: which random stream each decision of a null-scattering path draws from (ALGORITHMS.md section 1,
+// pathStreams: which random stream each decision of a null-scattering path draws from (docs/algorithms.md section 1,
 // "Random numbers"). A path is (pixel, frame, sample index, run seed); its segment s (the flight from vertex s to
 // vertex s + 1, s = 0 from the camera) tracks with its own stream, the decisions at the vertex that ends it
 // (light choice and point, the next direction, Russian roulette) use another, and its shadow ray a third. A

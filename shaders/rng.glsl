@@ -1,6 +1,6 @@
 // rng: a counter-based random number generator. A stream is a key (a hash of pixel, frame, path index, path
 // segment and the run's seed) and a counter; draw n of a stream is hash(key, n), a pure function, so a segment's
-// draws never depend on how many draws another segment used (ALGORITHMS.md section 1: per-segment streams, whose
+// draws never depend on how many draws another segment used (docs/algorithms.md section 1: per-segment streams, whose
 // unused draws are the ghost tail), and replay can jump to any draw. Hash: pcg4d (Jarzynski & Olano 2020).
 #ifndef GHOST_RNG_GLSL
 #define GHOST_RNG_GLSL

@@ -1,4 +1,4 @@
-// PathTracer: the Null-Scattering reference (ALGORITHMS.md section 2): pbrt-v4-style volumetric path tracing
+// PathTracer: the Null-Scattering reference (docs/algorithms.md section 2): pbrt-v4-style volumetric path tracing
 // with grey extinction. Delta tracking over the majorant grid (one exponential optical depth per tentative
 // collision, per-segment random streams), emission at every tentative collision, next-event estimation with
 // ratio-tracked shadow rays and the null-scattering MIS (r_u, r_l) against phase / BSDF sampling,

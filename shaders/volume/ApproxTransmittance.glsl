@@ -1,4 +1,4 @@
-// ApproxTransmittance: the transmittances of Lin et al. 2021's Baseline (ALGORITHMS.md section 3,
+// ApproxTransmittance: the transmittances of Lin et al. 2021's Baseline (docs/algorithms.md section 3,
 // docs/baseline-notes.md), read from the density pyramid (volume/DensityPyramid.glsl, bound by DensityPyramid::bind):
 //   T*  approxTStar          regular tracking on a level, nearest lookup (candidates: conservative level 1)
 //       approxSampleDistances up to 4 free-flight distances from one traversal, pdf sigma_t*(t) T*(t)

@@ -1,5 +1,5 @@
 // MajorantDDA: walks a volume's majorant grid (framework/scene/MajorantGrid.h) along a ray, cell by cell
-// (Amanatides-Woo in the density grid's index space; t stays the world ray's parameter). ALGORITHMS.md section 1:
+// (Amanatides-Woo in the density grid's index space; t stays the world ray's parameter). docs/algorithms.md section 1:
 // one exponential optical depth per tentative collision is marched across cells, never redrawn at boundaries:
 //
 //   MajorantDDA it = majorantDDABegin(v, ray);

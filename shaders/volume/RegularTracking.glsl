@@ -1,5 +1,5 @@
-// RegularTracking: the Baseline's way through a volume (ALGORITHMS.md section 1): a DDA over the cells of a density
-// grid, summing the optical depth of each cell piece exactly. Nearest lookup: voxel c covers index space
+// RegularTracking: the Baseline's way through a volume (docs/algorithms.md section 1): a DDA over the cells of a
+// density grid, summing the optical depth of each cell piece exactly. Nearest lookup: voxel c covers index space
 // [c - 0.5, c + 0.5) with a constant sigma_t, so a piece adds sigma_t dt. Trilinear: the dual cell c between the
 // voxel centres c .. c + 1 holds the trilinear density, a cubic along the ray, whose integral Simpson's rule gives
 // exactly; exp(-sum) is then the exact transmittance of the trilinear medium delta tracking sees (the Baseline's T,

@@ -1,5 +1,5 @@
 // Tracking: delta tracking and ratio tracking of one volume along a ray, on top of the majorant-grid walk
-// (volume/MajorantDDA.glsl). ALGORITHMS.md section 1: one exponential optical depth per tentative collision,
+// (volume/MajorantDDA.glsl). docs/algorithms.md section 1: one exponential optical depth per tentative collision,
 // marched across majorant cells, never redrawn at cell boundaries; each tentative collision uses exactly two draws
 // of the segment's stream (tau, then the event uniform; ratio tracking: tau only), so a segment consumes draws
 // in proportion to its tentative collisions and its unused draws are its ghost tail.
@@ -7,7 +7,7 @@
 // Extinction is grey: sigma_t = densityScale * density, sigma_s = albedo * sigma_t, sigma_a = (1 - albedo) *
 // sigma_t (RGB), sigma_n = mu_bar - sigma_t. With an RGB albedo the event is chosen with scalar probabilities
 // avg(sigma_a) / mu_bar (absorb), avg(sigma_s) / mu_bar (scatter), sigma_n / mu_bar (null), and a scatter carries
-// the weight sigma_s / avg(sigma_s), which keeps the estimator unbiased per channel (ALGORITHMS.md section 0).
+// the weight sigma_s / avg(sigma_s), which keeps the estimator unbiased per channel (docs/algorithms.md section 0).
 #ifndef GHOST_TRACKING_GLSL
 #define GHOST_TRACKING_GLSL
 
@@ -207,7 +207,7 @@ float ratioTrackTransmittance(uint v, Ray ray, inout Rng rng) {
 // A sequence of exponential optical depths read from a stored stream the way delta tracking draws them: element
 // i is -log(1 - draw 2i) (the tau of tentative collision i; the odd draws are event uniforms). When `mergedAt` is
 // set, element mergedAt is `mergedTau` instead and every later element i reads draw 2(i + 1): the base segment's
-// real-collision depth tau_n has been merged into the first ghost depth (ALGORITHMS.md section 4, paper eq. 2:
+// real-collision depth tau_n has been merged into the first ghost depth (docs/algorithms.md section 4, paper eq. 2:
 // tau_tilde = tau_n + tau_{n+1}), so the sequence no longer mentions the real collision.
 const uint kNoMerge = 0xffffffffu;
 struct DepthSequence {

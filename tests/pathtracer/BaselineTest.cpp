@@ -1,5 +1,5 @@
 // BaselineTest: the Baseline (Lin et al. 2021's volumetric ReSTIR, method baseline of the GhostReSTIR passes;
-// ALGORITHMS.md sections 3 and 6):
+// docs/algorithms.md sections 3 and 6):
 // - without reuse (temporal and spatial off) it is unbiased: RIS with the approximate target T* and the retargeting
 //   to T~ leave W an unbiased contribution weight, and Shade evaluates F with the exact T. Its mean matches the
 //   Null-Scattering PathTracer's at the same bounce limit in every 8x8 block, on the default scene (surfaces, a

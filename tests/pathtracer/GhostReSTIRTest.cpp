@@ -1,4 +1,4 @@
-// GhostReSTIRTest: Ghost ReSTIR (passes/GhostReSTIR) is right (ALGORITHMS.md section 6):
+// GhostReSTIRTest: Ghost ReSTIR (passes/GhostReSTIR) is right (docs/algorithms.md section 6):
 // - unbiased: the image mean of Initial alone, of spatial-only reuse, and of temporal + spatial reuse on a static
 //   scene, equals the Null-Scattering PathTracer's mean on a heterogeneous anisotropic medium under a quad light and under a sky,
 //   per 4x4 block too; and under camera motion with a medium that changes every frame, against the PathTracer at
@@ -450,7 +450,7 @@ TEST_F(GhostReSTIRTest, TemporalReuseIsUnbiasedUnderCameraMotionAndAChangingMedi
     }
 }
 
-// A case where reuse must help (ALGORITHMS.md section 6): a volume lit by a small, bright quad light, where a
+// A case where reuse must help (docs/algorithms.md section 6): a volume lit by a small, bright quad light, where a
 // path tracer's next-event estimate is noisy. At an equal number of frames (8, one path per pixel each for
 // Null-Scattering; the full Ghost graph without accumulation), the mean per-frame MAPE of the last 4 frames
 // against a 512-path reference must be below 0.7 of Null-Scattering's. Both are printed.
@@ -479,8 +479,9 @@ TEST_F(GhostReSTIRTest, ReuseBeatsOnePathPerPixelAtEqualFrames) {
     EXPECT_LT(mapeGhost, 0.7 * mapeNs);
 }
 
-// The hybrid shift is invertible and its Jacobian reciprocal (ALGORITHMS.md section 6), on the GPU over many random
-// paths in the heterogeneous medium (Initial's samples, no reuse, so each sample is in the domain it was drawn in):
+// The hybrid shift is invertible and its Jacobian reciprocal (docs/algorithms.md section 6), on the GPU over many
+// random paths in the heterogeneous medium (Initial's samples, no reuse, so each sample is in the domain it was
+// drawn in):
 // - the shift of a sample into its own domain reconstructs its reconnection segment: the same n forced nulls and
 //   the crossing depth split back into the stream's tau_n and tau_{n+1} (1e-3 relative or 1e-4 absolute), the same
 //   target and the same side of the Jacobian (1e-3 relative);

@@ -1,4 +1,4 @@
-// PathTracerTest: the Null-Scattering path tracer is right (ALGORITHMS.md section 6) on small procedural scenes:
+// PathTracerTest: the Null-Scattering path tracer is right (docs/algorithms.md section 6) on small procedural scenes:
 // Beer-Lambert through an absorbing box, delta / ratio tracking against the integrated transmittance, an
 // optically thin emissive box against the emission integral, NEE-only / phase-only / MIS agreeing on a
 // heterogeneous scattering medium lit by a quad light and by the sky map, the white furnace with and without a

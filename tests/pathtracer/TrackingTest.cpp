@@ -3,7 +3,7 @@
 // ray, on an emissive heterogeneous grid and on the default scene's fog:
 // - deltaTrack's event, collision t, null count and product of null probabilities;
 // - the emission of each tentative collision (deltaTrackNext) and their sum (deltaTrack);
-// - forcedNullTrack over the ghost-merged depth sequence (ALGORITHMS.md section 4): from the base's own origin it
+// - forcedNullTrack over the ghost-merged depth sequence (docs/algorithms.md section 4): from the base's own origin it
 //   gives back the base segment exactly (n nulls, the same product, tau_n up to the real collision and tau_{n+1}
 //   past it); from an offset origin it matches the twin's count, ratio-tracking product and split.
 // Float against double: a decision may flip where a draw lands within rounding of a threshold, so at most 0.5% of
