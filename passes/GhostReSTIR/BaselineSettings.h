@@ -1,5 +1,5 @@
 // BaselineSettings: what the four GhostReSTIR passes need for their `method` property: ghost (this paper, the
-// default) or baseline (Lin et al. 2021's volumetric ReSTIR, ALGORITHMS.md section 3, docs/baseline-notes.md), the
+// default) or baseline (Lin et al. 2021's volumetric ReSTIR, docs/algorithms.md section 3, docs/baseline-notes.md), the
 // Baseline's transmittance settings with the release's defaults, its reservoir size, and the density pyramid its
 // kernels read (shared by the passes rendering one scene; its previous-frame copy is the Baseline's history).
 //

@@ -1,4 +1,4 @@
-// GhostReSTIR-Initial: the candidates of Ghost ReSTIR (ALGORITHMS.md section 4). One null-scattering path per
+// GhostReSTIR-Initial: the candidates of Ghost ReSTIR (docs/algorithms.md section 4). One null-scattering path per
 // pixel from the shared sampler (shaders/path/NullScatteringPath.glsl: delta tracking, per-segment streams,
 // NEE/phase MIS); every contribution event (NEE, emission at a tentative collision, a hit on an emitter, the
 // environment) is a candidate in primary sample space with RIS weight luminance(F); weighted reservoir sampling

@@ -1,7 +1,7 @@
-// GhostReSTIR-Shade: the pixel estimate F(Y) * W of each reservoir (ALGORITHMS.md section 4: Ghost ReSTIR needs
+// GhostReSTIR-Shade: the pixel estimate F(Y) * W of each reservoir (docs/algorithms.md section 4: Ghost ReSTIR needs
 // no re-tracing with another transmittance), and debug images of the reservoirs. With verifyTarget on, each
 // pixel's sample is also replayed in the pixel's own domain and its target compared with the stored one (the
-// consistency check of ALGORITHMS.md section 6; it costs one path per pixel).
+// consistency check of docs/algorithms.md section 6; it costs one path per pixel).
 //
 // Inputs:     reservoirs        buffer (GhostReSTIR-Spatial.reused, -Temporal or -Initial)
 // Outputs:    color             rgba32f, F * W

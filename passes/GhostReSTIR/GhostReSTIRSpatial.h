@@ -1,4 +1,4 @@
-// GhostReSTIR-Spatial: spatial reuse of Ghost ReSTIR (ALGORITHMS.md section 4). Each pixel resamples from k
+// GhostReSTIR-Spatial: spatial reuse of Ghost ReSTIR (docs/algorithms.md section 4). Each pixel resamples from k
 // random neighbours within a radius, shifted here by each sample's shift (restir/GhostShift.glsl: the camera
 // segment copied or replayed, random replay, reconnection at x_k; targets times the Jacobian), with pairwise MIS
 // against its own (canonical) sample; background pixels (no surface, no volume on

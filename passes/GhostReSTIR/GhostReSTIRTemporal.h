@@ -1,4 +1,4 @@
-// GhostReSTIR-Temporal: temporal reuse of Ghost ReSTIR (ALGORITHMS.md section 4). Each pixel's reservoir is
+// GhostReSTIR-Temporal: temporal reuse of Ghost ReSTIR (docs/algorithms.md section 4). Each pixel's reservoir is
 // combined with last frame's reservoir of the pixel it reprojects to (the G-buffer's motion vectors), shifted here
 // by the sample's shift (restir/GhostShift.glsl: replay, camera-segment copy, reconnection), with the generalized balance heuristic
 // over {current, previous} and the previous confidence capped at maxHistory x the current one. Last frame's
@@ -7,7 +7,7 @@
 // without feeding the next frame, see README "Reuse ablation"). The previous domain
 // (last frame's camera and volume) is evaluated where the MIS weights need it: by default with last frame's
 // volume buffers (SceneGpu::bindPrevious; the scene keeps them one frame longer), which makes the weights exact;
-// `previousVolume: current` evaluates it with this frame's volume instead, the paper's open option (ALGORITHMS.md
+// `previousVolume: current` evaluates it with this frame's volume instead, the paper's open option (docs/algorithms.md
 // section 4): still a partition of unity, but a weight can credit the previous frame with paths it could not
 // produce where the medium changed (kernel Temporal.comp), and it costs one more shift per pixel.
 //

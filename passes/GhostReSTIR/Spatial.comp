@@ -1,7 +1,7 @@
 #version 460
 // GhostReSTIR-Spatial kernel: one round of spatial reuse, pairwise MIS with the canonical sample (the pixel's own
 // reservoir) over k neighbours within a radius, each shifted here by the hybrid shift (restir/GhostShift.glsl;
-// targets in another domain are taken times the shift's Jacobian, ALGORITHMS.md section 4). Pair j weighs the canonical (confidence M_c / k) against neighbour j (M_j) with the balance
+// targets in another domain are taken times the shift's Jacobian, docs/algorithms.md section 4). Pair j weighs the canonical (confidence M_c / k) against neighbour j (M_j) with the balance
 // heuristic, and the pairs themselves by their confidence pi_j = (M_c / k + M_j) / (M_c + sum M_j):
 //   m_j(x_j) = pi_j M_j p_j(y_j) / (M_j p_j(y_j) + M_c / k p_c(x_j) J_j)                (x_j = y_j shifted here)
 //   m_c(y_c) = sum_j pi_j (M_c / k) p_c(y_c) / (M_j p_j(y_c') J_c + M_c / k p_c(y_c))     (y_c' = y_c shifted to j)

@@ -9,7 +9,7 @@
 // (GhostReSTIRTemporal.h, previousVolume):
 // - exact (default): phase 0 runs with last frame's volume buffers bound (SceneGpu::bindPrevious), so p_p(y_c') J'
 //   is the previous domain's own, and p_p(y_p) and y_p's Jacobian side are the stored ones (computed last frame);
-// - current (pc.reevaluatePrevious): this frame's volume stands in for last frame's (ALGORITHMS.md section 4,
+// - current (pc.reevaluatePrevious): this frame's volume stands in for last frame's (docs/algorithms.md section 4,
 //   [open]); phase 1 replays p_p(y_p) and y_p's Jacobian side the same way, so both weights use the same p_p and
 //   sum to one; the resampling weight's Jacobian keeps the side stored with x_p, the map's true base side. Where
 //   the medium changed, p_p can then be non-zero for a y the previous frame could not produce, which credits the

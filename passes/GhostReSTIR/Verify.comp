@@ -1,5 +1,5 @@
 #version 460
-// GhostReSTIR-Shade's check (property verifyTarget; ALGORITHMS.md section 6). For each pixel's sample:
+// GhostReSTIR-Shade's check (property verifyTarget; docs/algorithms.md section 6). For each pixel's sample:
 // - consistency: the shift of the sample into its own domain (the identity) reproduces the stored target and, for
 //   a mapped sample (a reconnection or a camera segment that keeps its end), the stored side of the Jacobian (both
 //   to 1e-3 relative);

@@ -1,4 +1,4 @@
-// NullScatteringPath: the one null-scattering path sampler every method calls (ALGORITHMS.md sections 2 and 4):
+// NullScatteringPath: the one null-scattering path sampler every method calls (docs/algorithms.md sections 2 and 4):
 // pbrt-v4's VolPathIntegrator with grey extinction (so r_u and r_l are scalars). Delta tracking over the majorant
 // grid with per-segment streams (pathStreams.glsl), emission at every tentative collision, next-event estimation
 // with ratio-tracked shadow rays under the null-scattering MIS against phase / BSDF sampling, quad lights,
@@ -40,7 +40,7 @@ struct PathParams {
     uint misMode;     // kMisNee, kMisPhase or kMisBoth (directLighting.glsl)
     bool regular;     // regular tracking (voxel DDA, nearest density) instead of delta / ratio tracking
     bool roulette;    // Russian roulette after the second vertex (off for a shift's replay: the target excludes it)
-    // Reconnection (a hybrid shift's offset path, ALGORITHMS.md section 4; reconnectDepth 0: none). Segments before
+    // Reconnection (a hybrid shift's offset path, docs/algorithms.md section 4; reconnectDepth 0: none). Segments before
     // reconnectDepth - 1 replay the path's streams; vertex reconnectDepth - 1 turns toward reconnectX instead of
     // sampling a direction; the segment to reconnectX is tracked with every collision forced null on the ghost-
     // reparameterized depth sequence of the stored segment (reconnectNulls: the base segment's null count, where
@@ -312,7 +312,7 @@ bool pathEmitterHit(PathState s, uint type, uint segment, vec3 x, vec3 d, uint l
 // ray left (`ray`, already turned toward reconnectX) to x_k. Fails (false) when a surface or a quad light is in the
 // way, when a surface end is not where the ray meets its first surface, or when the base's event uniform is no
 // longer a scatter at a volume end (the density there changed). The tentative collisions before x_k are forced
-// nulls on the ghost-reparameterized depth sequence (ALGORITHMS.md section 4, paper eq. 2): in F each has weight
+// nulls on the ghost-reparameterized depth sequence (docs/algorithms.md section 4, paper eq. 2): in F each has weight
 // 1, their null probabilities go into the Jacobian (|de'/de|); emission at them is not reported (no sample that
 // reconnects at x_k has its event before x_k). Then scatters at x_k as the sampler does.
 bool pathReconnectSegment(inout PathState s, inout Ray ray, Rng path, uint segment, PathParams params,

@@ -1,4 +1,4 @@
-// BaselineReservoir: the reservoir of the Baseline, Lin et al. 2021's volumetric ReSTIR (ALGORITHMS.md section 3,
+// BaselineReservoir: the reservoir of the Baseline, Lin et al. 2021's volumetric ReSTIR (docs/algorithms.md section 3,
 // docs/baseline-notes.md section 4), in the release's representation: the running sum of resampling weights, not
 // W, so that W = wSum / (pHat * M) (FinalShading.cs.slang). A sample is a path of the pixel's domain,
 // parameterized so that the reuse shift copies it with Jacobian 1: the distance `depth` of its first vertex along

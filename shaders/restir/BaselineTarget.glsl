@@ -1,5 +1,5 @@
 // BaselineTarget: the path contribution F of a Baseline sample (restir/BaselineReservoir.glsl) in a domain, with the
-// transmittance of one stage (ALGORITHMS.md section 3, docs/baseline-notes.md section 2): T~ (ray marching on a
+// transmittance of one stage (docs/algorithms.md section 3, docs/baseline-notes.md section 2): T~ (ray marching on a
 // pyramid level at a fixed step) during reuse, the exact T (trilinear at full resolution) at final shading. The
 // target is p_hat = luminance(F). A domain is one pixel of one frame: its camera ray (the sub-pixel position drawn
 // from the pixel's camera stream, the same at every stage) under that frame's camera and that frame's density.

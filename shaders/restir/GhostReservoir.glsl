@@ -1,4 +1,4 @@
-// GhostReservoir: the reservoir of Ghost ReSTIR (ALGORITHMS.md section 4) and the events it can hold. A sample is a
+// GhostReservoir: the reservoir of Ghost ReSTIR (docs/algorithms.md section 4) and the events it can hold. A sample is a
 // path in null-scattering primary sample space (its random numbers: the key of its stream set, pathStreams.glsl)
 // together with one contribution event of that path (the event's type, segment and tentative-collision index);
 // its target is p_hat = luminance(F) with F = f / p of that event without the Russian-roulette factor (the
@@ -79,7 +79,7 @@ const uint kReservoirShifted = 8u;      // the sample was shifted here from anot
 const uint kReservoirCachedSuffix = 16u;  // `suffix` holds the factor of F past x_k (the event is past x_k and not an
                                           // emitter reached from x_k, whose MIS weight depends on the way into x_k)
 
-// Shift mappings (ALGORITHMS.md section 4; the GhostReSTIR-Initial pass's `shift` property).
+// Shift mappings (docs/algorithms.md section 4; the GhostReSTIR-Initial pass's `shift` property).
 const uint kShiftHybrid = 0u;        // replay the prefix, reconnect at the first rough pair past x_1
 const uint kShiftReplay = 1u;        // random replay only
 const uint kShiftReconnection = 2u;  // reconnect as early as allowed (x_2): every vertex counts as rough

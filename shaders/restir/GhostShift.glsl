@@ -1,5 +1,5 @@
 // GhostShift: moves a Ghost ReSTIR sample into another domain (another pixel, or the previous frame's camera) and
-// evaluates its target there with the hybrid shift of ALGORITHMS.md section 4 (paper section 2.2):
+// evaluates its target there with the hybrid shift of docs/algorithms.md section 4 (paper section 2.2):
 // - Random replay of the prefix: the offset path draws the base path's random numbers (its stream key) from the
 //   offset pixel's camera ray through the same sub-pixel position, with the same sampler
 //   (path/NullScatteringPath.glsl). Per-segment streams make a different null count in one segment change no other

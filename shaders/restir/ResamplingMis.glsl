@@ -1,4 +1,4 @@
-// ResamplingMis: the MIS weights Ghost ReSTIR's reuse passes resample with (ALGORITHMS.md section 4, GRIS of Lin
+// ResamplingMis: the MIS weights Ghost ReSTIR's reuse passes resample with (docs/algorithms.md section 4, GRIS of Lin
 // et al. 2022). Each function takes the targets a sample has in the domains involved (each already times the
 // inverse shift's Jacobian, which is 1 for random replay) and the domains' confidences M. For every sample the
 // weights of all techniques sum to one wherever one of them can produce it (tests/pathtracer/GhostReSTIRTest.cpp
