@@ -15,7 +15,7 @@ const char* kPathScratch = "baselinePath";
 // + the kept samples by reconnection index k (0, 2, 3, 4 or more) and by camera-segment shift (replay, to a medium
 // vertex, through)
 constexpr uint32_t kSampleStats = 5 + kCutReasons;
-constexpr uint32_t kStatsCount = kSampleStats + 7;
+constexpr uint32_t kStatsCount = kSampleStats + 9;
 }  // namespace
 
 GhostReSTIRInitial::GhostReSTIRInitial(gpu::DevicePtr device, const Properties& props)
@@ -158,8 +158,9 @@ std::map<std::string, double> GhostReSTIRInitial::metrics() {
                                        {"collisionsPerPath", paths > 0 ? restir::counter64(&v[3]) / paths : 0.0}};
     addCutMetrics(m, "Paths", &v[5]);
     static const char* kBins[] = {"samplesK0", "samplesK2", "samplesK3", "samplesK4Plus",
-                                  "samplesCameraReplay", "samplesCameraToVolume", "samplesCameraThrough"};
-    for (uint32_t i = 0; i < 7; ++i) m[kBins[i]] = double(v[kSampleStats + i]);
+                                  "samplesCameraReplay", "samplesCameraToVolume", "samplesCameraThrough",
+                                  "samplesK0BeforeX2",   "samplesCachedSuffix"};
+    for (uint32_t i = 0; i < 9; ++i) m[kBins[i]] = double(v[kSampleStats + i]);
     return m;
 }
 

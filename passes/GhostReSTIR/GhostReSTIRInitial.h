@@ -38,7 +38,9 @@
 // Metrics: paths, discardedCandidates (non-finite), majorantViolations, collisionsPerPath, truncatedPaths and
 //          per reason cut* (shaders/limits.glsl), the kept samples by reconnection index (samplesK0, samplesK2,
 //          samplesK3, samplesK4Plus) and by camera-segment shift (samplesCameraReplay, samplesCameraToVolume,
-//          samplesCameraThrough), since the last compile. Baseline: pixels, candidates,
+//          samplesCameraThrough), of the k = 0 ones those whose event comes before a second vertex
+//          (samplesK0BeforeX2: no pair the rule could pick), the samples with a cached suffix past x_k
+//          (samplesCachedSuffix), since the last compile. Baseline: pixels, candidates,
 //          discardedCandidates, retargetLost (samples whose T~ target was 0), truncatedWalks and cut*, pyramidBytes,
 //          pyramidHistoryBytes (last frame's density kept for temporal MIS; 0 for static scenes), pyramidBuilds.
 #pragma once

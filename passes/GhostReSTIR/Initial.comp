@@ -18,9 +18,10 @@ layout(local_size_x = 8, local_size_y = 8) in;
 layout(set = 0, binding = 0, std430) writeonly buffer Reservoirs { GhostReservoir r[]; } gReservoirs;
 // [0] paths, [1] discarded (non-finite) candidates, [2] majorant violations, [3] [4] tentative collisions (64-bit),
 // [5 + b] paths cut by limits.glsl reason bit b, then the kept samples by reconnection index k (0, 2, 3, >= 4) and
-// by camera word (kCameraReplay, kCameraToVolume, kCameraThrough).
+// by camera word (kCameraReplay, kCameraToVolume, kCameraThrough), then of the k = 0 ones those whose event comes
+// before a second vertex (no pair to reconnect: the rule cannot apply), and the samples with a cached suffix.
 const uint kSampleStats = 5u + kCutCount;
-layout(set = 0, binding = 1, std430) buffer Stats { uint counters[kSampleStats + 7u]; } gStats;
+layout(set = 0, binding = 1, std430) buffer Stats { uint counters[kSampleStats + 9u]; } gStats;
 layout(push_constant) uniform Push {
     uvec2 size;
     uint frame;
@@ -156,5 +157,7 @@ void main() {
         uint k = reservoirK(gR);
         atomicAdd(gStats.counters[kSampleStats + (k == 0u ? 0u : min(k, 4u) - 1u)], 1u);
         atomicAdd(gStats.counters[kSampleStats + 4u + min(reservoirCameraMode(gR), 2u)], 1u);
+        if (k == 0u && reservoirPathLength(gR) < 2u) atomicAdd(gStats.counters[kSampleStats + 7u], 1u);
+        if (reservoirHasSuffix(gR)) atomicAdd(gStats.counters[kSampleStats + 8u], 1u);
     }
 }
