@@ -3,6 +3,7 @@
 #include <cctype>
 #include <cstdio>
 
+#include "core/File.h"
 #include "core/Log.h"
 #include "graph/GraphFile.h"
 #include "scene/SceneGpu.h"
@@ -50,6 +51,10 @@ void SceneAnimator::advance(Scene& scene, graph::GraphRunner& runner, double tim
     scene.gpu()->update(scene.update(time, frame));
     runner.setTime(time);
     if (mCuts.update(scene)) runner.resetHistory();
+}
+
+double frameTime(uint32_t frame, double fps, const std::optional<double>& fixedTime) {
+    return fixedTime ? *fixedTime : double(frame) / fps;
 }
 
 std::map<std::string, double> planMetrics(graph::ExecutionPlan& plan) {
@@ -124,6 +129,19 @@ void setDeviceMetadata(Profiler& profiler, const gpu::Device& device, const std:
     profiler.setMetadata("commit", commit);
 }
 
+void setRunMetadata(Profiler& profiler, const RunDescription& run, const gpu::Device& device) {
+    profiler.setMetadata("graph", run.graph->name());
+    profiler.setMetadata("graph_file", run.graphFile);
+    profiler.setMetadata("scene", run.sceneFile);
+    profiler.setMetadata("resolution", {run.res.width, run.res.height});
+    profiler.setMetadata("seed", run.seed);
+    setDeviceMetadata(profiler, device, run.commit);
+}
+
+uint32_t defaultWarmupFrames(uint32_t frames) {
+    return frames > 4 ? 2 : 0;
+}
+
 bool isDisplayOutput(graph::ExecutionPlan& plan, const std::string& output) {
     return plan.outputTexture(output)->format() == gpu::Format::RGBA8Unorm;
 }
@@ -134,6 +152,22 @@ void writePreview(const std::filesystem::path& path, const Image& image, bool di
         for (size_t i = 0; i < p.rgba.size(); ++i)
             if (i % 4 != 3) p.rgba[i] = linearToSrgb(p.rgba[i]);
     writePng(path, p);
+}
+
+std::vector<std::filesystem::path> writeOutputs(graph::GraphRunner& runner, const std::filesystem::path& dir) {
+    ensureDirectory(dir);
+    std::vector<std::filesystem::path> written;
+    const auto& outputs = runner.plan()->outputs();
+    for (size_t i = 0; i < outputs.size(); ++i) {
+        Image img = runner.readOutput(outputs[i]);
+        written.push_back(dir / (outputs[i] + ".exr"));
+        writeExr(written.back(), img);
+        if (i == 0) {
+            written.push_back(dir / (outputs[i] + ".png"));
+            writePreview(written.back(), img, isDisplayOutput(*runner.plan(), outputs[i]));
+        }
+    }
+    return written;
 }
 
 }  // namespace ghost::app

@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <map>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -43,6 +44,9 @@ private:
     SceneCutDetector mCuts;
 };
 
+// The scene time frame `frame` renders: `fixedTime` when set (ghost-render --time), else frame / fps.
+double frameTime(uint32_t frame, double fps, const std::optional<double>& fixedTime);
+
 // Every pass's metrics of the last frame, as "Pass.metric" (waits for the GPU).
 std::map<std::string, double> planMetrics(graph::ExecutionPlan& plan);
 // One warning per metric "Pass.truncated<What>" that is not zero: how many of the pass's paths (or pixels,
@@ -55,10 +59,23 @@ std::map<std::string, std::vector<double>> passGpuTimes(const Profiler& profiler
 
 // Profile metadata every capture carries: the device, its driver, the commit.
 void setDeviceMetadata(Profiler& profiler, const gpu::Device& device, const std::string& commit);
+// A headless run's profile set-up: frames left out (`warmup`, else 2 when more than 4 frames), the graph, its
+// file, the scene file, resolution and seed, and the device metadata.
+struct RunDescription {
+    const graph::RenderGraph* graph = nullptr;
+    std::string graphFile, sceneFile, commit;
+    Resolution res;
+    uint32_t seed = 0;
+};
+void setRunMetadata(Profiler& profiler, const RunDescription& run, const gpu::Device& device);
+uint32_t defaultWarmupFrames(uint32_t frames);
 
 // Whether a marked output is display-referred (the ToneMapper's 8-bit output) rather than linear radiance.
 bool isDisplayOutput(graph::ExecutionPlan& plan, const std::string& output);
 // A PNG of an output: display-referred values as they are, linear ones through the sRGB transfer function.
 void writePreview(const std::filesystem::path& path, const Image& image, bool displayReferred);
+// What ghost-render writes after the last frame: every marked output as DIR/<Pass>.<field>.exr and a PNG preview of
+// the first (the display output). Creates DIR; returns the files written, in order.
+std::vector<std::filesystem::path> writeOutputs(graph::GraphRunner& runner, const std::filesystem::path& dir);
 
 }  // namespace ghost::app

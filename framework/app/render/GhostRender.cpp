@@ -155,15 +155,9 @@ int run(const Options& o) {
     }
 
     Profiler profiler;
-    const uint32_t warmup = o.warmupGiven ? o.warmup : (o.frames > 4 ? 2 : 0);
-    profiler.setWarmupFrames(warmup);
+    profiler.setWarmupFrames(o.warmupGiven ? o.warmup : app::defaultWarmupFrames(o.frames));
     profiler.setTraceEnabled(!o.traceFile.empty());
-    profiler.setMetadata("graph", graph.name());
-    profiler.setMetadata("graph_file", o.graphFile);
-    profiler.setMetadata("scene", o.sceneFile);
-    profiler.setMetadata("resolution", {res.width, res.height});
-    profiler.setMetadata("seed", o.seed);
-    app::setDeviceMetadata(profiler, *device, GHOST_GIT_COMMIT);
+    app::setRunMetadata(profiler, {&graph, o.graphFile, o.sceneFile, GHOST_GIT_COMMIT, res, o.seed}, *device);
 
     graph::GraphRunner runner(device, graph, &profiler);
     runner.setResolution(res.width, res.height);
@@ -187,8 +181,9 @@ int run(const Options& o) {
             // Accumulating passes average over every frame they see: an animated scene accumulates across its
             // motion unless --time fixes the instant, and temporal history follows the motion. Only a cut (a
             // sequence looping back) resets history, and with it accumulation.
-            const double t = o.timeGiven ? double(o.time) : range ? 0.0 : double(f) / double(o.fps);
-            animator.advance(*scene, runner, t, f);
+            const std::optional<double> fixed =
+                o.timeGiven ? std::optional<double>(o.time) : range ? std::optional<double>(0.0) : std::nullopt;
+            animator.advance(*scene, runner, app::frameTime(f, o.fps, fixed), f);
         }
         runner.renderFrame();
         double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
@@ -219,18 +214,7 @@ int run(const Options& o) {
         writePartials(runner, planned, partialOutputs, *range, partialRunIdentity(o, graph, res), o.outDir);
         return finishRun(o, runner, profiler, graph, *device);
     }
-    const auto& outputs = runner.plan()->outputs();
-    for (size_t i = 0; i < outputs.size(); ++i) {
-        Image img = runner.readOutput(outputs[i]);
-        fs::path exr = fs::path(o.outDir) / (outputs[i] + ".exr");
-        writeExr(exr, img);
-        std::printf("wrote %s\n", exr.string().c_str());
-        if (i == 0) {
-            fs::path png = fs::path(o.outDir) / (outputs[i] + ".png");
-            app::writePreview(png, img, app::isDisplayOutput(*runner.plan(), outputs[i]));
-            std::printf("wrote %s\n", png.string().c_str());
-        }
-    }
+    for (const fs::path& file : app::writeOutputs(runner, o.outDir)) std::printf("wrote %s\n", file.string().c_str());
     return finishRun(o, runner, profiler, graph, *device);
 }
 
