@@ -36,13 +36,14 @@ add_library(ghost_compare STATIC
   compare/ReportHtml.cpp
   compare/ReportImages.cpp
   compare/Results.cpp
+  compare/RunComparison.cpp
   compare/SceneAssets.cpp
 )
 target_include_directories(ghost_compare PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/compare)
 target_link_libraries(ghost_compare PUBLIC ghost_app_render ghost_passes PRIVATE ghost_warnings)
 add_executable(ghost-compare compare/GhostCompare.cpp)
 target_link_libraries(ghost-compare PRIVATE ghost_compare ghost_warnings)
-target_compile_definitions(ghost-compare PRIVATE GHOST_REFERENCE_CACHE_DIR="${CMAKE_BINARY_DIR}/reference-cache")
+target_compile_definitions(ghost_compare PRIVATE GHOST_REFERENCE_CACHE_DIR="${CMAKE_BINARY_DIR}/reference-cache")
 target_include_directories(ghost-compare PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
 add_dependencies(ghost-compare ghost_git_commit)
 

@@ -43,6 +43,10 @@ void declareOptions(Cli& cli, CompareOptions& o) {
 
 std::vector<PropertyOverride> checkOptions(CompareOptions& o, const Cli& cli) {
     o.timeGiven = cli.given("--time");
+    return checkOptions(o);
+}
+
+std::vector<PropertyOverride> checkOptions(CompareOptions& o) {
     if (o.scenes.empty()) fail("option --scene FILE is required (see --help)");
     if (o.outDir.empty()) fail("option --out DIR is required (see --help)");
     if (o.equalTime && o.equalFrames) fail("options --equal-time and --equal-frames exclude each other");

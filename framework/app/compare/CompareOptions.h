@@ -46,8 +46,10 @@ struct MethodSpec {
 
 // Declares every option on the parser (targets in `o`).
 void declareOptions(Cli& cli, CompareOptions& o);
-// Checks the options that need no file (mode, counts, --out, --set syntax); throws ghost::Error.
+// Checks the options that need no file (mode, counts, --out, --set syntax); throws ghost::Error. The first takes
+// --time's presence from the command line, the second from o.timeGiven.
 std::vector<PropertyOverride> checkOptions(CompareOptions& o, const Cli& cli);
+std::vector<PropertyOverride> checkOptions(CompareOptions& o);
 // The graph files of `graphs/` by name.
 std::vector<std::string> availableGraphs(const std::filesystem::path& graphDir);
 // --graphs a,b,c: each a name in graphDir or a path to a .json file. Unknown names fail listing the available
