@@ -54,6 +54,12 @@ public:
     Camera(const CameraDesc& desc, uint32_t width, uint32_t height);
 
     bool animated() const { return mDesc.keyframes.size() > 1; }
+    const CameraDesc& desc() const { return mDesc; }
+    // New pose, field of view or keyframes (a script's edit): the next update() starts without a previous frame.
+    void setDesc(const CameraDesc& desc) {
+        mDesc = desc;
+        mHasPrevious = false;
+    }
     CameraState stateAt(double time) const;
     // A user-controlled camera (the editor's) replaces the keyframes until cleared.
     void setOverride(std::optional<CameraState> state) { mOverride = std::move(state); }

@@ -40,6 +40,11 @@ public:
 
     const SceneDesc& desc() const { return mDesc; }
     Camera& camera() { return mCamera; }
+    // Replaces the camera's pose, field of view and keyframes (desc().camera follows); the next update() uses them.
+    void setCamera(const CameraDesc& camera) {
+        mDesc.camera = camera;
+        mCamera.setDesc(camera);
+    }
     const Camera& camera() const { return mCamera; }
     std::vector<Volume>& volumes() { return mVolumes; }
     const std::vector<Volume>& volumes() const { return mVolumes; }

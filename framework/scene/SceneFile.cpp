@@ -270,6 +270,23 @@ SceneDesc parseSceneJson(const std::string& text, const fs::path& path, const Sc
     return s;
 }
 
+CameraDesc parseCameraJson(const nlohmann::json& camera, const std::string& context) {
+    const nlohmann::json wrapped = {{"camera", camera}};
+    JsonReader root(wrapped, context, "");
+    return Parser().camera(root);
+}
+
+nlohmann::json cameraToJson(const CameraDesc& c) {
+    auto v3 = [](const float3& v) { return nlohmann::json::array({v.x, v.y, v.z}); };
+    nlohmann::json j = {{"position", v3(c.position)}, {"target", v3(c.target)}, {"up", v3(c.up)}, {"fovY", c.fovY}};
+    if (!c.keyframes.empty()) {
+        j["keyframes"] = nlohmann::json::array();
+        for (const auto& k : c.keyframes)
+            j["keyframes"].push_back({{"time", k.time}, {"position", v3(k.position)}, {"target", v3(k.target)}});
+    }
+    return j;
+}
+
 SceneDesc loadSceneFile(const fs::path& path, const SceneFileOptions& options) {
     if (!fs::exists(path)) fail("scene '", path.string(), "': file not found");
     return parseSceneJson(readTextFile(path), path, options);

@@ -7,6 +7,8 @@
 #include <string>
 #include <vector>
 
+#include <nlohmann/json_fwd.hpp>
+
 #include "scene/Math.h"
 
 namespace ghost {
@@ -113,6 +115,11 @@ std::filesystem::path defaultGeneratedDir();
 std::filesystem::path defaultSharedDir();
 
 SceneDesc loadSceneFile(const std::filesystem::path& path, const SceneFileOptions& options = {});
+// A scene file's "camera" object, read with the checks and messages of parseSceneJson; `context` names where it came
+// from ("scene 'scenes/x.json'"), and messages give its key path from "camera".
+CameraDesc parseCameraJson(const nlohmann::json& camera, const std::string& context);
+// The camera as a scene file's "camera" object (keyframes only when it has any).
+nlohmann::json cameraToJson(const CameraDesc& camera);
 // Parses scene JSON text; `path` names the file in messages and anchors relative paths.
 SceneDesc parseSceneJson(const std::string& text, const std::filesystem::path& path,
                          const SceneFileOptions& options = {});
