@@ -23,6 +23,9 @@ PACKAGES=(
   googletest libgtest-dev xvfb xauth
   # ghost-compare's report: plots (matplotlib, run by the system python3), and the headless browser its test uses
   python3-matplotlib chromium
+  # the Python module `ghost` (python/): pybind11 and Python's headers, numpy arrays, its pytest tests (the
+  # examples in scripts/examples/ plot with python3-matplotlib, above, and run without it too)
+  pybind11-dev python3-dev python3-numpy python3-pytest
 )
 if [ $# -gt 0 ]; then PACKAGES=("$@"); fi
 
