@@ -19,8 +19,11 @@ target_include_directories(ghost_python PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${CM
 target_link_libraries(ghost_python PRIVATE ghost_compare ghost_app_render ghost_passes ghost_warnings)
 add_dependencies(ghost_python ghost_git_commit)
 
-# `cmake --install`: into the interpreter's platform site-packages under the install prefix.
-execute_process(COMMAND ${GHOST_MODULE_PYTHON3} -c "import sysconfig; print(sysconfig.get_path('platlib', vars={'platbase': '.'}))"
+# `cmake --install`: into the interpreter's platform site-packages under the install prefix. Debian's scheme names
+# it local/lib/python3.X/dist-packages relative to /usr, the default prefix being /usr/local already: the
+# "local/" goes (so the default install lands in /usr/local/lib/python3.X/dist-packages, on Debian's sys.path).
+execute_process(COMMAND ${GHOST_MODULE_PYTHON3} -c
+                "import sysconfig; p = sysconfig.get_path('platlib', vars={'platbase': '.'}); print(p[6:] if p.startswith('local/') else p)"
                 OUTPUT_VARIABLE GHOST_PYTHON_PLATLIB OUTPUT_STRIP_TRAILING_WHITESPACE)
 set(GHOST_PYTHON_INSTALL_DIR ${GHOST_PYTHON_PLATLIB} CACHE STRING "Where cmake --install puts the module (relative to the prefix)")
 install(TARGETS ghost_python LIBRARY DESTINATION ${GHOST_PYTHON_INSTALL_DIR})
