@@ -7,6 +7,7 @@
 #include <pybind11/stl.h>
 #include <pybind11/stl/filesystem.h>
 
+#include <cmath>
 #include <map>
 #include <memory>
 #include <mutex>
@@ -38,10 +39,19 @@ nlohmann::json toJson(py::handle v, const std::string& what) {
     if (v.is_none()) return nullptr;
     if (py::isinstance<py::bool_>(v)) return v.cast<bool>();
     if (py::isinstance<py::int_>(v)) {
-        if (PyObject_RichCompareBool(v.ptr(), py::int_(0).ptr(), Py_LT) == 1) return v.cast<int64_t>();
-        return v.cast<uint64_t>();
+        int overflow = 0;
+        const long long i = PyLong_AsLongLongAndOverflow(v.ptr(), &overflow);
+        if (!overflow) return int64_t(i);
+        const unsigned long long u = overflow > 0 ? PyLong_AsUnsignedLongLong(v.ptr()) : 0;
+        if (overflow > 0 && !PyErr_Occurred()) return uint64_t(u);
+        PyErr_Clear();
+        fail(what, ": the integer ", py::str(v).cast<std::string>(), " is out of range (64 bits)");
     }
-    if (py::isinstance<py::float_>(v)) return v.cast<double>();
+    if (py::isinstance<py::float_>(v)) {
+        const double d = v.cast<double>();
+        if (!std::isfinite(d)) fail(what, ": expected a finite number, got ", py::str(v).cast<std::string>());
+        return d;
+    }
     if (py::isinstance<py::str>(v)) return v.cast<std::string>();
     if (py::isinstance<py::dict>(v)) {
         nlohmann::json o = nlohmann::json::object();
@@ -54,7 +64,7 @@ nlohmann::json toJson(py::handle v, const std::string& what) {
         return a;
     }
     if (py::hasattr(v, "__index__")) return toJson(py::int_(py::reinterpret_borrow<py::object>(v)), what);
-    if (py::hasattr(v, "__float__")) return py::float_(py::reinterpret_borrow<py::object>(v)).cast<double>();
+    if (py::hasattr(v, "__float__")) return toJson(py::float_(py::reinterpret_borrow<py::object>(v)), what);
     fail(what, ": expected a number, bool, string, list or dict, got a value of type '",
          py::str(py::type::of(v).attr("__name__")).cast<std::string>(), "'");
 }

@@ -156,6 +156,8 @@ def test_set_checks_and_messages_are_ghost_renders(device, scene, graph):
     assert "expected PASS.PROPERTY=VALUE" in error_text(lambda: r.set("PathTracer", 1))
     assert "property 'spp'" in error_text(lambda: r.set("PathTracer.spp", 0))
     assert "--set PathTracer.mis=\"nope\"" in error_text(lambda: r.set("PathTracer.mis", "nope"))
+    assert "out of range (64 bits)" in error_text(lambda: r.set("PathTracer.spp", 2 ** 70))
+    assert "expected a finite number, got nan" in error_text(lambda: r.set("ToneMapper.exposure", float("nan")))
     assert r.get("PathTracer.spp") == 1  # the refused values left the properties as they were
     assert "no frame rendered yet" in error_text(lambda: r.output("Accumulate.output"))
     r.render(frames=1, progress=False)
