@@ -279,22 +279,28 @@ def test_compare_returns_results_json(tmp_path):
 # ---- the GIL and Ctrl-C -------------------------------------------------------------------------------------------
 
 def test_gil_is_released_while_rendering(device, scene, graph):
+    import time
     r = render(device, scene, graph, frames=1)
-    count = [0]
-    stop = threading.Event()
 
-    def spin():
-        while not stop.is_set():
-            count[0] += 1
+    def spin(seconds):  # Python work: how many loop turns this thread gets
+        turns, end = 0, time.perf_counter() + seconds
+        while time.perf_counter() < end:
+            turns += 1
+        return turns
 
-    t = threading.Thread(target=spin)
+    alone = spin(0.05) / 0.05
+    t = threading.Thread(target=lambda: r.render(frames=40, progress=False))
+    start = time.perf_counter()
     t.start()
-    before = count[0]
-    r.render(frames=4, progress=False)
-    during = count[0] - before
-    stop.set()
-    t.join()
-    assert during > 10000  # the thread ran while the frames rendered
+    turns = 0
+    while t.is_alive():
+        turns += 1
+        time.perf_counter()
+    seconds = time.perf_counter() - start
+    assert r.frame == 41
+    # Holding the GIL in C++ would stop this loop for the whole render; released, it runs (lavapipe's threads share
+    # the cores, hence the margin).
+    assert seconds > 0.02 and turns > 0.05 * alone * seconds, (turns, alone, seconds)
 
 
 CTRL_C = """
