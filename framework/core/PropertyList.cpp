@@ -179,7 +179,7 @@ bool Property::drawNumber(Ui& ui, T& value) const {
 
 bool Property::draw(Ui& ui) {
     if (mVisible && !mVisible()) return false;
-    return std::visit(
+    const bool changed = std::visit(
         [&](auto* target) -> bool {
             using T = std::remove_pointer_t<decltype(target)>;
             if constexpr (std::is_same_v<T, bool>) {
@@ -199,12 +199,59 @@ bool Property::draw(Ui& ui) {
             }
         },
         mTarget);
+    ui.tooltip(help());
+    return changed;
+}
+
+std::string Property::typeName() const {
+    return std::visit(
+        [](auto* target) -> std::string {
+            using T = std::remove_pointer_t<decltype(target)>;
+            if constexpr (std::is_same_v<T, bool>)
+                return "bool";
+            else if constexpr (std::is_same_v<T, int32_t>)
+                return "int";
+            else if constexpr (std::is_same_v<T, uint32_t>)
+                return "uint";
+            else if constexpr (std::is_same_v<T, float>)
+                return "float";
+            else if constexpr (std::is_same_v<T, std::string>)
+                return "string";
+            else if constexpr (std::is_same_v<T, std::optional<uint32_t>>)
+                return "uint (optional)";
+            else
+                return "float (optional)";
+        },
+        mTarget);
+}
+
+std::string Property::allowed() const {
+    if (!mChoices.empty()) {
+        std::string s;
+        for (const auto& c : mChoices) s += (s.empty() ? "" : ", ") + c;
+        return s;
+    }
+    return mMin || mMax ? expectation() : "";
+}
+
+std::string Property::summary() const {
+    const std::string s = typeName() + (mDefault.empty() ? ", unset by default" : ", default " + mDefault);
+    const std::string a = allowed();
+    return a.empty() ? s : s + "; " + a;
+}
+
+std::string Property::help() const {
+    return mDescription.empty() ? summary() : mDescription + "\n" + summary();
 }
 
 Property& PropertyList::add(const std::string& name, Property::Target target, const char* description) {
     GHOST_ASSERT(!find(name), "property '", name, "' declared twice");
     mProperties.push_back(Property(name, description, target));
-    return mProperties.back();
+    Property& p = mProperties.back();
+    Properties declared;
+    p.write(declared);
+    if (declared.has(name)) p.mDefault = declared.json().at(name).dump();
+    return p;
 }
 
 Property& PropertyList::add(const std::string& n, bool& v, const char* d) {

@@ -22,6 +22,10 @@
 // std::optional<float> (written only when set; the UI shows shownAs() while unset). Bounds: range(lo, hi),
 // min(lo), max(hi), positive() (> 0; integers >= 1); edits in the UI that break them are refused. The description
 // is the third argument of add() (a string literal: a braced list there is the choices).
+//
+// The list is also the pass's reference: typeName(), defaultValue(), allowed() and description() are what
+// `ghost-render --list-passes --properties` prints (and README's "Pass reference", generated from it by
+// scripts/pass_docs.py), and help() is the editor's tooltip on each widget.
 #pragma once
 
 #include <deque>
@@ -56,6 +60,17 @@ public:
         const std::string& name() const { return mName; }
         const std::string& description() const { return mDescription; }
         const std::vector<std::string>& choices() const { return mChoices; }
+        // "bool", "int", "uint", "float", "string", "uint (optional)" or "float (optional)".
+        std::string typeName() const;
+        // The value at declaration as a graph file writes it (true, 3, 0.5, "hybrid"); "" for an optional unset.
+        const std::string& defaultValue() const { return mDefault; }
+        // The values read() accepts beyond the type: "1 to 8", "a positive number", "pairwise, defensive"; ""
+        // when any value of the type is accepted.
+        std::string allowed() const;
+        // "uint, default 3; 1 to 8": type, default and allowed values in one line.
+        std::string summary() const;
+        // The description, then summary() on a line of its own (the editor's tooltip).
+        std::string help() const;
 
     private:
         friend class PropertyList;
@@ -74,7 +89,7 @@ public:
         void checkNumber(double v, const std::string& shown) const;
         void checkChoice(const std::string& v) const;
 
-        std::string mName, mDescription;
+        std::string mName, mDescription, mDefault;
         Target mTarget;
         std::vector<std::string> mChoices;
         std::optional<double> mMin, mMax;
@@ -105,6 +120,8 @@ public:
     bool renderUI(Ui& ui);
     std::vector<std::string> names() const;
     const Property* find(const std::string& name) const;
+    // Every property in the order declared (for a reference of them).
+    const std::deque<Property>& declared() const { return mProperties; }
 
 private:
     Property& add(const std::string& name, Property::Target target, const char* description);

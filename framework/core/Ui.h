@@ -29,6 +29,8 @@ public:
     virtual void text(const std::string& text) = 0;
     // Text that must stand out (a failed shader compile, with file and line).
     virtual void errorText(const std::string& text) { this->text(text); }
+    // What the widget drawn last is (a property's description, type and default): the editor shows it on hover.
+    virtual void tooltip(const std::string& text) { (void)text; }
     // A section title (a pass's name above its properties).
     virtual void heading(const std::string& title) { text(title); }
     virtual bool button(const std::string& label) {

@@ -79,6 +79,8 @@ public:
     }
     bool color(const std::string&, float*) override { return false; }
     void text(const std::string& t) override { drawn.push_back("text " + t); }
+    void tooltip(const std::string& t) override { tooltips[drawn.empty() ? "" : drawn.back()] = t; }
+    std::map<std::string, std::string> tooltips;  // by the widget drawn last ("kind label")
 
 private:
     template <typename T>
@@ -187,6 +189,39 @@ TEST(PropertyList, EditsOutsideTheBoundsAreRefused) {
     EXPECT_EQ(s.spp, 1u);
     EXPECT_EQ(s.radius, 8.f);
     EXPECT_EQ(s.offset, -2);
+}
+
+TEST(PropertyList, DescribesTypeDefaultAndAllowedValues) {
+    Settings s;
+    s.list.read(props({{"spp", 16}, {"mis", "nee"}, {"maxBounces", 3}}));
+    struct Expected {
+        const char *name, *type, *def, *allowed;
+    };
+    for (const Expected& e :
+         {Expected{"spp", "uint", "1", "1 to 4096"}, Expected{"mis", "string", "\"mis\"", "nee, phase, mis"},
+          Expected{"enabled", "bool", "true", ""}, Expected{"radius", "float", "8.0", "a positive number"},
+          Expected{"scale", "float", "1.0", ""}, Expected{"offset", "int", "-2", "-8 to 8"},
+          Expected{"file", "string", "\"\"", ""}, Expected{"maxBounces", "uint (optional)", "", "at most 1024"},
+          Expected{"frames", "uint", "64", "a positive integer"}}) {
+        const PropertyList::Property* p = s.list.find(e.name);
+        ASSERT_TRUE(p) << e.name;
+        EXPECT_EQ(p->typeName(), e.type) << e.name;
+        EXPECT_EQ(p->defaultValue(), e.def) << e.name << ": the value at declaration, not the one read";
+        EXPECT_EQ(p->allowed(), e.allowed) << e.name;
+    }
+    EXPECT_EQ(s.list.find("spp")->help(), "paths per pixel per frame\nuint, default 1; 1 to 4096");
+    EXPECT_EQ(s.list.find("maxBounces")->help(), "uint (optional), unset by default; at most 1024");
+}
+
+TEST(PropertyList, EachWidgetCarriesItsHelpAsATooltip) {
+    Settings s;
+    ScriptedUi ui;
+    s.list.renderUI(ui);
+    EXPECT_EQ(ui.tooltips["sliderInt spp"], "paths per pixel per frame\nuint, default 1; 1 to 4096");
+    EXPECT_EQ(ui.tooltips["combo mis"], "strategies\nstring, default \"mis\"; nee, phase, mis");
+    EXPECT_EQ(ui.tooltips["text file: (none)"], "an EXR\nstring, default \"\"");
+    EXPECT_EQ(ui.tooltips.count("dragInt frames"), 0u) << "a hidden property has no widget to explain";
+    EXPECT_EQ(ui.tooltips.size(), 9u) << "one per visible property";
 }
 
 TEST(PropertyOverride, ParsesJsonValuesAndBareWords) {

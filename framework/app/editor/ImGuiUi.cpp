@@ -56,6 +56,16 @@ void ImGuiUi::errorText(const std::string& text) {
     ImGui::PopStyleColor();
 }
 
+// Shown while the last item is hovered, wrapped (a property's description can run to a few sentences).
+void ImGuiUi::tooltip(const std::string& text) {
+    if (text.empty() || !ImGui::IsItemHovered()) return;
+    ImGui::BeginTooltip();
+    ImGui::PushTextWrapPos(ImGui::GetFontSize() * 32.f);
+    ImGui::TextUnformatted(text.c_str());
+    ImGui::PopTextWrapPos();
+    ImGui::EndTooltip();
+}
+
 void ImGuiUi::heading(const std::string& title) {
     ImGui::Separator();
     ImGui::TextUnformatted(title.c_str());

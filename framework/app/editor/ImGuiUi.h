@@ -16,6 +16,7 @@ public:
     bool color(const std::string& label, float rgb[3]) override;
     void text(const std::string& text) override;
     void errorText(const std::string& text) override;
+    void tooltip(const std::string& text) override;
     void heading(const std::string& title) override;
     bool button(const std::string& label) override;
 };
