@@ -1,5 +1,7 @@
 #include "graph/GraphFile.h"
 
+#include <algorithm>
+
 #include "core/File.h"
 #include "core/JsonReader.h"
 
@@ -84,5 +86,14 @@ json graphToJson(const RenderGraph& g) {
 std::string graphToText(const RenderGraph& g) { return graphToJson(g).dump(2) + "\n"; }
 
 void saveGraph(const RenderGraph& g, const fs::path& path) { writeTextFile(path, graphToText(g)); }
+
+std::vector<fs::path> graphFilesIn(const fs::path& dir) {
+    std::vector<fs::path> files;
+    if (fs::is_directory(dir))
+        for (const auto& e : fs::directory_iterator(dir))
+            if (e.path().extension() == ".json") files.push_back(e.path());
+    std::sort(files.begin(), files.end());
+    return files;
+}
 
 }  // namespace ghost::graph

@@ -15,6 +15,7 @@
 
 #include <filesystem>
 #include <string>
+#include <vector>
 
 #include "graph/RenderGraph.h"
 
@@ -25,5 +26,7 @@ RenderGraph graphFromJson(const nlohmann::json& json, const std::string& fileLab
 nlohmann::json graphToJson(const RenderGraph& graph);
 std::string graphToText(const RenderGraph& graph);  // what save writes
 void saveGraph(const RenderGraph& graph, const std::filesystem::path& path);
+// The graph files (*.json) directly in `dir`, e.g. graphs/, sorted by path; none when `dir` is not a directory.
+std::vector<std::filesystem::path> graphFilesIn(const std::filesystem::path& dir);
 
 }  // namespace ghost::graph

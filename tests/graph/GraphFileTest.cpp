@@ -14,14 +14,6 @@ namespace fs = std::filesystem;
 
 namespace {
 
-std::vector<fs::path> graphFiles() {
-    std::vector<fs::path> files;
-    for (const auto& e : fs::directory_iterator(fs::path(GHOST_SOURCE_DIR) / "graphs"))
-        if (e.path().extension() == ".json") files.push_back(e.path());
-    std::sort(files.begin(), files.end());
-    return files;
-}
-
 std::string loadError(const std::string& text) {
     fs::path p = test::tempDir("graphfile") / "bad.json";
     writeTextFile(p, text);
@@ -37,7 +29,7 @@ std::string loadError(const std::string& text) {
 }  // namespace
 
 TEST(GraphFile, EveryShippedGraphRoundTripsExactly) {
-    auto files = graphFiles();
+    auto files = graphFilesIn(fs::path(GHOST_SOURCE_DIR) / "graphs");
     ASSERT_FALSE(files.empty());
     for (const auto& f : files) {
         SCOPED_TRACE(f.string());
@@ -50,13 +42,22 @@ TEST(GraphFile, EveryShippedGraphRoundTripsExactly) {
     }
 }
 
+TEST(GraphFile, GraphFilesInListsTheJsonFilesOfAFolderSorted) {
+    const fs::path dir = test::tempDir("graphfiles");
+    for (const char* name : {"b.json", "a.json", "notes.txt"}) writeTextFile(dir / name, "{}");
+    fs::create_directories(dir / "sub");
+    writeTextFile(dir / "sub" / "c.json", "{}");
+    EXPECT_EQ(graphFilesIn(dir), (std::vector<fs::path>{dir / "a.json", dir / "b.json"})) << "not recursive";
+    EXPECT_TRUE(graphFilesIn(dir / "missing").empty());
+}
+
 class GraphFileGpu : public test::GpuTest {};
 
 TEST_F(GraphFileGpu, EveryShippedGraphSavesIdenticallyAfterItsPassesAreBuilt) {
     // Each pass's properties() must mirror what it was constructed from, so a graph saved from the editor loads
     // back identically. Passes that need a scene are compiled only once scenes exist; skip those that say so.
     passes::registerBuiltinPasses();
-    for (const auto& f : graphFiles()) {
+    for (const auto& f : graphFilesIn(fs::path(GHOST_SOURCE_DIR) / "graphs")) {
         SCOPED_TRACE(f.string());
         RenderGraph g = loadGraph(f);
         CompileOptions o;

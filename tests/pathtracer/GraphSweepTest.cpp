@@ -24,9 +24,8 @@ namespace {
 // The graph files in graphs/, sorted (listed when the test binary starts, so a new graph is a new test).
 std::vector<std::string> graphFiles() {
     std::vector<std::string> graphs;
-    for (const auto& entry : fs::directory_iterator(fs::path(GHOST_SOURCE_DIR) / "graphs"))
-        if (entry.path().extension() == ".json") graphs.push_back(entry.path().stem().string());
-    std::sort(graphs.begin(), graphs.end());
+    for (const auto& f : graph::graphFilesIn(fs::path(GHOST_SOURCE_DIR) / "graphs"))
+        graphs.push_back(f.stem().string());
     return graphs;
 }
 

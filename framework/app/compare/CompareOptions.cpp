@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "core/Error.h"
+#include "graph/GraphFile.h"
 #include "scene/SceneFile.h"
 
 namespace ghost::compare {
@@ -64,15 +65,6 @@ std::vector<PropertyOverride> checkOptions(CompareOptions& o, const Cli& cli) {
     return overrides;
 }
 
-std::vector<std::string> availableGraphs(const fs::path& graphDir) {
-    std::vector<std::string> names;
-    if (fs::is_directory(graphDir))
-        for (const auto& e : fs::directory_iterator(graphDir))
-            if (e.path().extension() == ".json") names.push_back(e.path().stem().string());
-    std::sort(names.begin(), names.end());
-    return names;
-}
-
 std::vector<MethodSpec> resolveGraphs(const std::string& list, const fs::path& graphDir) {
     std::vector<MethodSpec> methods;
     std::set<std::string> seen;
@@ -87,7 +79,8 @@ std::vector<MethodSpec> resolveGraphs(const std::string& list, const fs::path& g
         if (!fs::is_regular_file(m.file)) {
             if (isFile) fail("option --graphs: graph file '", item, "' not found");
             std::string names;
-            for (const auto& n : availableGraphs(graphDir)) names += (names.empty() ? "" : ", ") + n;
+            for (const auto& f : graph::graphFilesIn(graphDir))
+                names += (names.empty() ? "" : ", ") + f.stem().string();
             fail("option --graphs: unknown graph '", item, "' (graphs in ", graphDir.string(), ": ", names, ")");
         }
         if (!seen.insert(m.name).second) fail("option --graphs: method '", m.name, "' given twice");

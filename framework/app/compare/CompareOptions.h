@@ -48,8 +48,6 @@ struct MethodSpec {
 void declareOptions(Cli& cli, CompareOptions& o);
 // Checks the options that need no file (mode, counts, --out, --set syntax); throws ghost::Error.
 std::vector<PropertyOverride> checkOptions(CompareOptions& o, const Cli& cli);
-// The graph files of `graphs/` by name.
-std::vector<std::string> availableGraphs(const std::filesystem::path& graphDir);
 // --graphs a,b,c: each a name in graphDir or a path to a .json file. Unknown names fail listing the available
 // graphs; a repeated method fails too.
 std::vector<MethodSpec> resolveGraphs(const std::string& list, const std::filesystem::path& graphDir);

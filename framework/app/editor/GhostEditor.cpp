@@ -19,9 +19,7 @@ namespace {
 
 std::vector<std::string> defaultGraphFiles() {
     std::vector<std::string> files;
-    for (const auto& e : fs::directory_iterator(fs::path(GHOST_SOURCE_DIR) / "graphs"))
-        if (e.path().extension() == ".json") files.push_back(e.path().string());
-    std::sort(files.begin(), files.end());
+    for (const auto& f : graph::graphFilesIn(fs::path(GHOST_SOURCE_DIR) / "graphs")) files.push_back(f.string());
     // Open on the Null-Scattering graph, the cheapest complete method (a ReSTIR graph traces several paths per
     // pixel, slow on a CPU device); the others compile when first chosen.
     auto ns = std::find_if(files.begin(), files.end(), [](const std::string& f) { return fs::path(f).stem() == "null_scattering"; });
