@@ -3,6 +3,7 @@ add_library(ghost_graph STATIC
   GraphCompiler.cpp
   GraphFile.cpp
   GraphRunner.cpp
+  PassReference.cpp
   PassRegistry.cpp
   RenderGraph.cpp
   RenderPass.cpp

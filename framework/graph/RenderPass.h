@@ -92,6 +92,8 @@ public:
     virtual Properties properties() const { return mProperties.write(); }
     // The properties the pass accepts, for "unknown property" errors and --set; empty: not declared.
     virtual std::vector<std::string> propertyNames() const { return mProperties.names(); }
+    // The declared properties with their types, defaults, bounds and descriptions (the pass reference).
+    const PropertyList& propertyList() const { return mProperties; }
     // Scalars the pass measured on the last frame (e.g. ErrorMeasure's MAPE), by name; may wait for the GPU.
     // ghost-render prints them and writes them to the profile's metadata as "<Pass>.<name>".
     virtual std::map<std::string, double> metrics() { return {}; }

@@ -104,6 +104,24 @@ TEST(GhostRender, ListsPassTypes) {
     EXPECT_NE(r.output.find("Blur"), std::string::npos) << r.output;
 }
 
+TEST(GhostRender, ListsEachPassesPropertiesFromItsDeclarations) {
+    auto r = run("--list-passes --properties --format markdown");
+    ASSERT_EQ(r.code, 0) << r.output;
+    EXPECT_NE(r.output.find("### `Blur`"), std::string::npos) << r.output;
+    EXPECT_NE(r.output.find("| `radius` | uint | `2` | at most 32 | half window size in pixels"), std::string::npos)
+        << r.output;
+    EXPECT_NE(r.output.find("| `shift` | string | `\"hybrid\"` | hybrid, replay, reconnection |"), std::string::npos)
+        << r.output;
+    for (const char* bad :
+         {"--properties", "--list-passes --format markdown", "--list-passes --properties --format xml"}) {
+        r = run(bad);
+        EXPECT_NE(r.code, 0) << bad;
+        EXPECT_NE(r.output.find("option --"), std::string::npos) << bad << ": " << r.output;
+    }
+    EXPECT_NE(run("--list-passes --properties --format xml").output.find("expected text or markdown, got 'xml'"),
+              std::string::npos);
+}
+
 TEST(GhostRender, SetOverridesPassProperties) {
     fs::path out = test::tempDir("render_set");
     // Brightness 0 makes the pattern black, and so its blur; a bare word and JSON both parse.

@@ -24,6 +24,7 @@
 #include "core/Log.h"
 #include "core/Profiler.h"
 #include "graph/GraphRunner.h"
+#include "graph/PassReference.h"
 #include "scene/Scene.h"
 
 using namespace ghost;
@@ -32,14 +33,14 @@ namespace fs = std::filesystem;
 namespace {
 
 struct Options {
-    std::string graphFile, sceneFile, outDir = "out", profileFile, traceFile, deviceName, sampleRange;
+    std::string graphFile, sceneFile, outDir = "out", profileFile, traceFile, deviceName, sampleRange, format;
     std::vector<std::string> sets;  // --set PASS.PROPERTY=VALUE
     uint32_t frames = 1, spp = 0, seed = 0, warmup = 0;
     float fps = 24.f;
     float time = -1.f;  // --time: one fixed instant for every frame
     Resolution res{256, 256};
-    bool validation = false, listPasses = false, dumpPlan = false, warmupGiven = false, resGiven = false,
-         timeGiven = false, framesGiven = false;
+    bool validation = false, listPasses = false, listProperties = false, dumpPlan = false, warmupGiven = false,
+         resGiven = false, timeGiven = false, framesGiven = false;
 };
 
 int finishRun(const Options& o, graph::GraphRunner& runner, Profiler& profiler, const graph::RenderGraph& graph,
@@ -113,13 +114,31 @@ void writePartials(graph::GraphRunner& runner, const std::map<std::string, doubl
     }
 }
 
-int run(const Options& o) {
-    if (o.listPasses) {
+gpu::DevicePtr createDevice(const Options& o) {
+    gpu::DeviceDesc desc;
+    desc.nameFilter = o.deviceName;
+    desc.validation = o.validation;
+    return gpu::Device::create(desc);
+}
+
+// --list-passes: the pass types; with --properties each one's properties, read from a pass made on the device.
+int listPasses(const Options& o) {
+    if (!o.listProperties) {
+        if (!o.format.empty()) fail("option --format goes with --properties (the reference of each pass's properties)");
         std::printf("pass types:\n");
         for (const auto& p : graph::PassRegistry::global().list())
             std::printf("  %-16s %s\n", p.type.c_str(), p.description.c_str());
         return 0;
     }
+    const auto format = graph::parseReferenceFormat(o.format.empty() ? "text" : o.format, "--format");
+    std::fputs(graph::passReference(graph::PassRegistry::global(), createDevice(o), format).c_str(), stdout);
+    return 0;
+}
+
+int run(const Options& o) {
+    if (o.listPasses) return listPasses(o);
+    if (o.listProperties || !o.format.empty())
+        fail("option ", o.listProperties ? "--properties" : "--format", " goes with --list-passes");
     if (o.graphFile.empty()) fail("--graph FILE is required (see --help)");
     // Checked before anything renders, not after the last frame.
     if (fs::exists(o.outDir) && !fs::is_directory(o.outDir))
@@ -140,10 +159,7 @@ int run(const Options& o) {
     checkSampleIndexRange(graph, range ? range->end : o.frames, range ? "option --sample-range: '" + o.sampleRange + "'"
                                                                        : "option --frames: " + std::to_string(o.frames));
 
-    gpu::DeviceDesc desc;
-    desc.nameFilter = o.deviceName;
-    desc.validation = o.validation;
-    auto device = gpu::Device::create(desc);
+    auto device = createDevice(o);
 
     // The scene: loaded (sequences wait for each frame, so renders are repeatable), uploaded, its resolution the
     // default. Loader errors name the file and the entry and end the program with exit code 1.
@@ -287,6 +303,9 @@ int main(int argc, char** argv) {
             .flag("--validation", o.validation, "enable Vulkan validation; any message makes the exit code 2")
             .option("--device", o.deviceName, "NAME", "pick the device whose name contains NAME (or GHOST_DEVICE)")
             .flag("--list-passes", o.listPasses, "list the pass types and exit")
+            .flag("--properties", o.listProperties,
+                  "with --list-passes: each pass's properties (type, default, allowed values, description)")
+            .option("--format", o.format, "text|markdown", "with --properties: plain text (default) or Markdown tables")
             .flag("--dump-plan", o.dumpPlan, "print the compiled execution plan");
         if (!cli.parse(argc, argv)) return 0;
         o.warmupGiven = cli.given("--warmup");
