@@ -25,8 +25,8 @@ void registerBuiltinPasses(graph::PassRegistry& r) {
     r.add<GBuffer>("GBuffer", "primary surfaces through the BVH: position, normals, material id, view direction, motion");
     r.add<PathTracer>("PathTracer", "null-scattering volumetric path tracer (delta/ratio tracking, NEE/phase MIS): the reference");
     r.add<GhostReSTIRInitial>("GhostReSTIR-Initial", "Ghost ReSTIR candidates: one null-scattering path per pixel, its events resampled");
-    r.add<GhostReSTIRTemporal>("GhostReSTIR-Temporal", "Ghost ReSTIR temporal reuse (random replay in null-scattering PSS)");
-    r.add<GhostReSTIRSpatial>("GhostReSTIR-Spatial", "Ghost ReSTIR spatial reuse, pairwise MIS with the canonical sample");
+    r.add<GhostReSTIRTemporal>("GhostReSTIR-Temporal", "Ghost ReSTIR temporal reuse: last frame's sample shifted here (hybrid shift), generalized balance heuristic");
+    r.add<GhostReSTIRSpatial>("GhostReSTIR-Spatial", "Ghost ReSTIR spatial reuse: neighbours' samples shifted here (hybrid shift), defensive pairwise MIS");
     r.add<GhostReSTIRShade>("GhostReSTIR-Shade", "Ghost ReSTIR final shading F * W, and reservoir debug images");
     r.add<ImageSource>("ImageSource", "an image from an EXR file or from code, e.g. to measure or tone-map it");
     r.add<ErrorMeasure>("ErrorMeasure", "per-pixel error against a reference, and MAPE / relative MSE");

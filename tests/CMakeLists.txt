@@ -25,4 +25,10 @@ if(GHOST_TEST_PYTHON3)
   add_test(NAME docs_citations
            COMMAND ${GHOST_TEST_PYTHON3} ${CMAKE_SOURCE_DIR}/scripts/check_docs.py ${CMAKE_SOURCE_DIR})
   set_tests_properties(docs_citations PROPERTIES TIMEOUT 60)
+  # README's "Pass reference" equals what the passes declare (scripts/pass_docs.py --check runs ghost-render
+  # --list-passes --properties, which makes one pass of each type on the device).
+  add_test(NAME pass_docs
+           COMMAND ${GHOST_TEST_PYTHON3} ${CMAKE_SOURCE_DIR}/scripts/pass_docs.py --check
+                   --ghost-render $<TARGET_FILE:ghost-render> --readme ${CMAKE_SOURCE_DIR}/README.md)
+  set_tests_properties(pass_docs PROPERTIES TIMEOUT 300)
 endif()

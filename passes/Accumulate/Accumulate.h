@@ -6,9 +6,7 @@
 //
 // Inputs:     input    float 2D texture (a frame's estimate)
 // Outputs:    output   rgba32f, the mean so far
-// Properties: mode   (string, "infinite")  infinite: average every frame; fixed: stop after `frames`; off: pass
-//                                          the input through
-//             frames (uint, 64)            frame count for mode "fixed"
+// Properties: declared in Accumulate.cpp; README "Pass reference" (ghost-render --list-passes --properties).
 #pragma once
 
 #include "graph/RenderPass.h"

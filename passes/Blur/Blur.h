@@ -3,8 +3,7 @@
 //
 // Inputs:     input    any float 2D texture
 // Outputs:    output   rgba32f, output resolution
-// Properties: radius (uint, 2)  half window size in pixels (0 copies the input)
-//             sigma  (float, 1.5) Gaussian standard deviation in pixels
+// Properties: declared in Blur.cpp; README "Pass reference" (ghost-render --list-passes --properties).
 #pragma once
 
 #include "graph/RenderPass.h"

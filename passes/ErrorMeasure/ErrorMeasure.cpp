@@ -16,7 +16,9 @@ constexpr uint32_t kGroupSize = 8;
 
 ErrorMeasure::ErrorMeasure(gpu::DevicePtr device, const Properties& props)
     : RenderPass(std::move(device)), mPartials(mDevice, 1, "ErrorMeasure.partials") {
-    mProperties.add(kReferenceFile, mReferenceFile, "EXR of the reference (used when 'reference' is unconnected)");
+    mProperties.add(kReferenceFile, mReferenceFile,
+                    "EXR of the reference, read at construction (relative to the working directory); used when "
+                    "'reference' is unconnected");
     mProperties.read(props);
     if (!mReferenceFile.empty()) {
         Image ref = readExr(mReferenceFile);  // errors name the file

@@ -8,7 +8,7 @@
 // Inputs:     input      float 2D texture (the image to measure)
 //             reference  float 2D texture (optional; used when connected, else referenceFile)
 // Outputs:    error      rgba32f per-pixel MAPE term per channel (alpha: the pixel's mean over RGB)
-// Properties: referenceFile (string, "")  EXR read at construction (relative to the working directory)
+// Properties: declared in ErrorMeasure.cpp; README "Pass reference" (ghost-render --list-passes --properties).
 #pragma once
 
 #include <map>

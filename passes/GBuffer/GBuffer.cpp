@@ -15,7 +15,7 @@ const char* kJitter = "jitter";
 }  // namespace
 
 GBuffer::GBuffer(gpu::DevicePtr device, const Properties& props) : RenderPass(std::move(device)) {
-    mProperties.add(kJitter, mJitter, "offset primary rays by the camera's sub-pixel jitter");
+    mProperties.add(kJitter, mJitter, "offset primary rays by the camera's sub-pixel jitter (Halton 2,3)");
     mProperties.read(props);
     mKernel = createKernel("GBuffer.comp");
 }

@@ -10,7 +10,7 @@
 //             materialId   r32ui     material index, 0xffffffff on a miss
 //             motion       rg32f     previous pixel position minus this one, in pixels (misses: the direction
 //                                    reprojected at infinity)
-// Properties: jitter (bool, false)  offset primary rays by the camera's sub-pixel jitter (Halton 2,3)
+// Properties: declared in GBuffer.cpp; README "Pass reference" (ghost-render --list-passes --properties).
 #pragma once
 
 #include "graph/RenderPass.h"

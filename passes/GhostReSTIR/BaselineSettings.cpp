@@ -21,7 +21,9 @@ void BaselineSettings::declare(PropertyList& list, bool tilde, Scene* const* sce
             .shownAs([this] { return double(this->bounces()); })
             .visibleIf([this] { return baseline(); });
     if (!tilde) return;
-    option(list, "tildeLevel", tildeLevel, 1, "Baseline: T~ of reuse, density pyramid level (release: 1)").range(0, 7);
+    option(list, "tildeLevel", tildeLevel, 1,
+           "Baseline: T~ of reuse, density pyramid level (release mSpatialVisibilityMipLevel: 1)")
+        .range(0, 7);
     option(list, "tildeStep", tildeStep, 1.f,
            "Baseline: T~ of reuse, ray-marching step in voxels of that level (release: 1)")
         .range(0.05, 16.0)

@@ -3,14 +3,10 @@
 // Baseline's transmittance settings with the release's defaults, its reservoir size, and the density pyramid its
 // kernels read (shared by the passes rendering one scene; its previous-frame copy is the Baseline's history).
 //
-// Properties (shown in the editor for method baseline; written to a graph file only when set):
-//   method      (string, "ghost")  ghost | baseline
-//   tildeLevel  (uint, 1)          T~ of the reuse stages: pyramid level (release mSpatialVisibilityMipLevel)
-//   tildeStep   (float, 1)         and step in voxels of that level (release tStepScale 1 at mip 1)
-//   maxBounces  (uint, the scene's render.maxBounces, else 8)  Temporal, Spatial, Shade: scattering vertices
-//                                  per path, B; the Initial pass has its own (its path settings'). It sizes the
-//                                  reservoirs (36 + 12 (B - 1) bytes), so the four passes must agree: leave it
-//                                  unset to follow the scene, or set the same value on all four.
+// Its properties (method; tildeLevel and tildeStep; maxBounces) are declared in BaselineSettings.cpp and listed
+// per pass in README "Pass reference"; the Baseline's are shown in the editor for method baseline and written to a
+// graph file only when set. maxBounces (B) sizes the reservoirs (36 + 12 (B - 1) bytes), so the four passes must
+// agree: leave it unset to follow the scene, or set the same value on all four.
 // The Initial pass adds its candidate settings (GhostReSTIRInitial.h).
 #pragma once
 

@@ -24,7 +24,7 @@ GhostReSTIRInitial::GhostReSTIRInitial(gpu::DevicePtr device, const Properties& 
     mProperties.add("shift", mShift, {"hybrid", "replay", "reconnection"},
                     "shift mapping of the samples: replay the prefix and reconnect at the first rough pair past x_1"
                     " (hybrid), replay whole paths (replay), or reconnect at x_2 whatever the roughness"
-                    " (reconnection)");
+                    " (reconnection); stored with each sample, so every reuse pass shifts it the same way");
     mProperties.add("cameraShift", mCameraShift, {"replay", "copy"},
                     "method ghost: how a shift traces the camera segment: replay delta tracking from the offset's camera ray, or keep"
                     " its end (copy: x_1 at the same distance along the offset's ray through forced nulls, or no real"
@@ -37,7 +37,9 @@ GhostReSTIRInitial::GhostReSTIRInitial(gpu::DevicePtr device, const Properties& 
         .range(0.0f, 1.0f);
     mBaseline.declare(mProperties, true, &mScene, false);
     mBaseline.bounceSource = &mPath.maxBounces;
-    mBaseline.option(mProperties, "candidates", mCandidates, 4, "Baseline: distance samples per pixel (release: 4)")
+    mBaseline
+        .option(mProperties, "candidates", mCandidates, 4,
+                "Baseline: distance samples per pixel (release mInitialM: 4)")
         .range(1, 16);
     mBaseline
         .option(mProperties, "starLevel", mStarLevel, 1,
@@ -55,7 +57,8 @@ GhostReSTIRInitial::GhostReSTIRInitial(gpu::DevicePtr device, const Properties& 
         .range(1, 8);
     mProperties
         .add("indirectLevel", mIndirectLevel,
-             "Baseline: T* and distance sampling after a bounce, conservative level (default: starLevel + 1)")
+             "Baseline: T* and distance sampling after a bounce, conservative level (default: starLevel + 1, "
+             "the release's useCoarserGridForIndirectBounce)")
         .range(0, 7)
         .shownAs([this] { return double(indirectLevel()); })
         .visibleIf([this] { return mBaseline.baseline(); });

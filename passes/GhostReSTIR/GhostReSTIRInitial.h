@@ -9,27 +9,9 @@
 //
 // Inputs:     none (needs a scene on the GPU)
 // Outputs:    reservoirs  buffer, one GhostReservoir per pixel
-// Properties: maxBounces (uint, the scene's render.maxBounces, else 8)  scattering vertices per path
-//             mis        (string, "mis")  nee | phase | mis: which strategies reach emitters (as the PathTracer)
-//             method     (string, "ghost")  ghost | baseline (Lin et al. 2021: BaselineInitial.comp, see below)
-//             shift      (string, "hybrid")  hybrid | replay | reconnection (restir/GhostShift.glsl); stored with
-//                        each sample with the rule below, so every reuse pass shifts it the same way
-//             cameraShift (string, "replay")  replay | copy: a shift replays delta tracking from the offset's camera
-//                        ray, or (copy) keeps the camera segment's end: x_1 at the base's distance along the offset's
-//                        camera ray through forced nulls, or no real collision on it (restir/GhostReservoir.glsl)
-//             nearField  (float, unset: 1% of the scene bounds' diagonal)  reconnect only across longer segments
-//             maxAnisotropy (float, 0.9)  medium vertices with |g| at most this are rough
-//             minRoughness  (float, 0.3)  glossy surfaces from this roughness on are rough (diffuse always)
-// Method baseline (docs/baseline-notes.md section 3; the release's defaults; written only when set):
-//             candidates    (uint, 4)      distance samples per pixel, up to 4 per traversal (release mInitialM)
-//             starLevel     (uint, 1)      T* and distance sampling: conservative pyramid level, nearest
-//             neeLevel      (uint, 2)      candidates' shadow rays: T~ pyramid level (release lighting mip)
-//             neeStep       (float, 1.5)   and step in voxels of that level (release scale 2 at mip 2)
-//             tildeLevel, tildeStep (1, 1) T~ of the retargeting after RIS (BaselineSettings.h)
-//             pyramidLevels (uint, 4)      levels of the density pyramid (release scripts: 4 to 7)
-//             indirectLevel (uint, starLevel + 1 within the pyramid)  T* and distance sampling after a bounce
-//                                          (the release's useCoarserGridForIndirectBounce, on by default)
-//             rouletteFrom  (uint, 3)      Russian roulette in the medium from this vertex on (release: 3; 0 off)
+// Properties: declared in GhostReSTIRInitial.cpp, PathSettings.cpp and BaselineSettings.cpp; README "Pass
+//             reference" (ghost-render --list-passes --properties).
+// Method baseline (docs/baseline-notes.md section 3): its settings are unset by default (the release's values).
 //   maxBounces is B, as for the Ghost method (unset: the scene's render.maxBounces; the release ran 1, and 2 on
 //   its explosion), and sizes the reservoirs: a BaselineReservoir of 36 + 12 (B - 1) bytes, so the Temporal,
 //   Spatial and Shade passes must have the same B (BaselineSettings.h). mis is unused (the Baseline samples

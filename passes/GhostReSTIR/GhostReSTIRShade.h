@@ -10,9 +10,9 @@
 //             debugPathLength   rgba32f, the sample's path length (scattering vertices)
 //             debugShiftFailed  rgba32f, 1 where the last temporal shift into the pixel failed
 //             debugReconnection rgba32f, the sample's reconnection vertex index k (0: shifted by replay alone)
-// Properties: verifyTarget (bool, false), verifyOffsetX/Y (int, 3 and 2): see Verify.comp  (method ghost)
-//             method       (string, "ghost")  ghost | baseline (Lin et al. 2021: BaselineShade.comp, F evaluated
-//                          with the exact transmittance T at full resolution, times W = wSum / (p_hat M))
+// Properties: declared in GhostReSTIRShade.cpp; README "Pass reference" (ghost-render --list-passes --properties).
+// Method baseline (Lin et al. 2021): BaselineShade.comp, F evaluated with the exact transmittance T at full
+// resolution, times W = wSum / (p_hat M).
 // Metrics: nonFiniteEstimates, storedTargetMismatches (p_hat != luminance(F) as stored), and with verifyTarget
 //          verifiedSamples, targetMismatches (replayed p_hat differs from the stored one by more than 1e-3),
 //          verifiedReconnections, jacobianMismatches, verifiedOwnDomain, segmentMismatches (the identity shift did

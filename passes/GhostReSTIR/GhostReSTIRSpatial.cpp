@@ -19,10 +19,13 @@ constexpr uint32_t kStatsCount = kShiftCost + restir::kShiftCostWords;
 
 GhostReSTIRSpatial::GhostReSTIRSpatial(gpu::DevicePtr device, const Properties& props)
     : GhostPass(std::move(device), "GhostReSTIR-Spatial", kStatsCount) {
-    mProperties.add("enabled", mEnabled, "resample from neighbouring pixels");
+    mProperties.add("enabled", mEnabled, "resample from neighbouring pixels (off: the input is copied through)");
     mProperties.add("neighbours", mNeighbours, "neighbours per pixel and round").range(1, 8);
-    mProperties.add("radius", mRadius, "neighbourhood radius in pixels").range(1.f, 256.f).slider(1.f, 64.f);
-    mProperties.add("rounds", mRounds, "rounds of spatial reuse").range(1, 2);
+    mProperties
+        .add("radius", mRadius, "neighbourhood radius in pixels (20 until 2026-12-21; README \"Reuse ablation\")")
+        .range(1.f, 256.f)
+        .slider(1.f, 64.f);
+    mProperties.add("rounds", mRounds, "rounds of spatial reuse (the second reuses the first's output)").range(1, 2);
     mProperties.add("mis", mMis, {"pairwise", "defensive"},
                     "method ghost: MIS weights, pairwise (each pair splits its share by the balance heuristic), or defensive (the "
                     "pixel's own sample keeps its confidence share whatever the neighbours' targets; "

@@ -1,24 +1,17 @@
 // GhostReSTIR-Spatial: spatial reuse of Ghost ReSTIR (docs/algorithms.md section 4). Each pixel resamples from k
-// random neighbours within a radius, shifted here by each sample's shift (restir/GhostShift.glsl: the camera
-// segment copied or replayed, random replay, reconnection at x_k; targets times the Jacobian), with pairwise MIS
-// against its own (canonical) sample; background pixels (no surface, no volume on
-// the camera ray) keep their sample. The kernel (Spatial.comp) states the weights; one dispatch per neighbour and
-// one for the canonical sample, so each dispatch traces at most two paths.
+// random neighbours within a radius, shifted here by each sample's shift (restir/GhostShift.glsl; by default the
+// hybrid shift: random replay of the prefix, the camera segment replayed or copied, then reconnection at x_k, the
+// first rough pair; targets times the Jacobian), with pairwise MIS against its own (canonical) sample, by default
+// defensive (`mis`); background pixels (no surface, no volume on the camera ray) keep their sample. The kernel
+// (Spatial.comp) states the weights; one dispatch per neighbour and one for the canonical sample, so each dispatch
+// traces at most two paths.
 //
 // Inputs:     reservoirs  buffer, the reservoirs to reuse (GhostReSTIR-Temporal or -Initial)
 //             posW        rgba32f, the G-buffer's world positions (GBuffer.posW; w < 0 marks a miss)
 // Outputs:    reused      buffer, the resampled reservoirs
-// Properties: enabled    (bool, true)   off: the input is copied through
-//             neighbours (uint, 3)      k, 1 to 8
-//             radius     (float, 4)     pixels (20 until 2026-12-21: a third of a 64-pixel image; README "Reuse ablation")
-//             rounds     (uint, 1)      1 or 2 (the second reuses the first's output)
-//             mis        (string, "defensive")  defensive | pairwise: the resampling MIS weights (ResamplingMis.glsl;
-//                        defensive: the pixel's own sample keeps its confidence share whatever the neighbours' targets)
-//             suffix     (string, "cached")  cached | retrace: past the reconnection vertex a shift multiplies by
-//                        the sample's cached suffix (restir/GhostReservoir.glsl) or traces the path again
-//             method     (string, "ghost")  ghost | baseline (Lin et al. 2021: BaselineSpatial.comp, neighbours + 1
-//                        taps including the pixel on an R2 sequence, depth-and-light copy, Talbot MIS; the release
-//                        uses 3 neighbours, radius 10); tildeLevel, tildeStep: its T~ (BaselineSettings.h)
+// Properties: declared in GhostReSTIRSpatial.cpp; README "Pass reference" (ghost-render --list-passes --properties).
+// Method baseline (Lin et al. 2021): BaselineSpatial.comp, neighbours + 1 taps including the pixel on an R2
+// sequence, depth-and-light copy, Talbot MIS (the release uses 3 neighbours, radius 10).
 // Metrics: neighbourShifts, failedShifts, replayCollisions, truncatedReplays and per reason cut*
 //          (shaders/limits.glsl); the neighbours' samples shifted here by outcome (shift.success, .endedEarly,
 //          .otherEvent, .ruleChanged, .blocked, .notScatter, .badJacobian, .noNeighbour) and the successful ones by

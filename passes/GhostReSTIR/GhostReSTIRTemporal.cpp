@@ -19,11 +19,14 @@ constexpr uint32_t kStatsCount = kShiftCost + restir::kShiftCostWords;
 
 GhostReSTIRTemporal::GhostReSTIRTemporal(gpu::DevicePtr device, const Properties& props)
     : GhostPass(std::move(device), "GhostReSTIR-Temporal", kStatsCount) {
-    mProperties.add("enabled", mEnabled, "reuse last frame's reservoirs");
-    mProperties.add("maxHistory", mMaxHistory, "previous M capped at maxHistory x current M").positive().slider(1.f, 100.f, true);
+    mProperties.add("enabled", mEnabled, "reuse last frame's reservoirs (off: this frame's pass through)");
+    mProperties
+        .add("maxHistory", mMaxHistory, "previous M capped at maxHistory x current M (the release's Baseline: 4)")
+        .positive()
+        .slider(1.f, 100.f, true);
     mProperties.add("previousVolume", mPreviousVolume, {"exact", "current"},
                     "the volume the previous frame's domain is evaluated with when the medium changed: last frame's "
-                    "(exact) or this frame's (the paper's open option)");
+                    "(exact) or this frame's (the paper's open option); static media: no difference");
     mProperties.add("suffix", mSuffix, {"auto", "cached", "retrace"},
                     "method ghost: past the reconnection vertex a shift multiplies by the sample's cached suffix "
                     "(cached), traces the path again (retrace), or caches unless the medium changed since last frame "

@@ -1,8 +1,10 @@
 // GhostReSTIR-Temporal: temporal reuse of Ghost ReSTIR (docs/algorithms.md section 4). Each pixel's reservoir is
 // combined with last frame's reservoir of the pixel it reprojects to (the G-buffer's motion vectors), shifted here
-// by the sample's shift (restir/GhostShift.glsl: replay, camera-segment copy, reconnection), with the generalized balance heuristic
-// over {current, previous} and the previous confidence capped at maxHistory x the current one. Last frame's
-// reservoirs come through a history edge: the Spatial pass's output, or this pass's own `history` output (a copy of
+// by the sample's shift (restir/GhostShift.glsl; by default the hybrid shift: random replay of the prefix, the
+// camera segment replayed or copied, then reconnection at x_k, the first rough pair; `suffix` says when the path
+// past x_k is traced again), with the generalized balance heuristic over {current, previous} and the previous
+// confidence capped at maxHistory x the current one. Last frame's reservoirs come
+// through a history edge: the Spatial pass's output, or this pass's own `history` output (a copy of
 // what it combined, before spatial reuse; graphs/ghost_restir.json takes that: spatial reuse then improves the image
 // without feeding the next frame, see README "Reuse ablation"). The previous domain
 // (last frame's camera and volume) is evaluated where the MIS weights need it: by default with last frame's
@@ -15,17 +17,9 @@
 // Inputs:     prevReservoirs  buffer, last frame's reservoirs (a history edge)
 //             motion          rg32f, the G-buffer's motion vectors (GBuffer.motion)
 // Outputs:    history         buffer, a copy of the combined reservoirs (a history edge's source)
-// Properties: enabled    (bool, true)    off: this frame's reservoirs pass through
-//             maxHistory (float, 20)     previous M capped at maxHistory x current M (the release's Baseline: 4)
-//             previousVolume (string, "exact")  exact | current: the volume the previous domain is evaluated
-//                        with when the medium changed since last frame (see above; static media: no difference)
-//             suffix     (string, "auto")  auto | cached | retrace: past the reconnection vertex a shift
-//                        multiplies by the sample's cached suffix (restir/GhostReservoir.glsl), or traces the path
-//                        again; auto retraces in frames where the medium changed since the last (the cached suffix
-//                        is then the other frame's medium: biased), caches otherwise
-//             method     (string, "ghost")  ghost | baseline (Lin et al. 2021: BaselineTemporal.comp reprojects
-//                        the sample's first vertex, copies depth and light sample, Talbot MIS with last frame's
-//                        camera and density); tildeLevel, tildeStep: its T~ (BaselineSettings.h)
+// Properties: declared in GhostReSTIRTemporal.cpp; README "Pass reference" (ghost-render --list-passes --properties).
+// Method baseline (Lin et al. 2021): BaselineTemporal.comp reprojects the sample's first vertex, copies depth and
+// light sample, Talbot MIS with last frame's camera and density.
 // Metrics: temporalSamples (pixels with a previous sample), failedShifts, replayCollisions, truncatedReplays and
 //          per reason cut* (shaders/limits.glsl), shift.* / shiftRatio.* / inverseShift.* as the Spatial pass's
 //          (noNeighbour: the previous pixel off the image), since the last compile; changedVolumeFrames (frames whose medium

@@ -8,7 +8,8 @@ const char* kFile = "file";
 }  // namespace
 
 ImageSource::ImageSource(gpu::DevicePtr device, const Properties& props) : RenderPass(std::move(device)) {
-    mProperties.add(kFile, mFile, "EXR to output (\"\": set in code)");
+    mProperties.add(kFile, mFile,
+                    "EXR to output, read at construction (relative to the working directory); \"\": set in code");
     mProperties.read(props);
     if (!mFile.empty()) mImage = readExr(mFile);  // errors name the file
 }

@@ -4,7 +4,7 @@
 // have the output resolution. It is uploaded every frame (a staging copy: meant for small images and few frames).
 //
 // Outputs:    output   rgba32f, output resolution: the image
-// Properties: file (string, "")  EXR read at construction (relative to the working directory); "" = set in code
+// Properties: declared in ImageSource.cpp; README "Pass reference" (ghost-render --list-passes --properties).
 #pragma once
 
 #include "core/Image.h"

@@ -37,19 +37,24 @@ constexpr double kAutoCollisionBudget = 64.0;
 PathTracer::PathTracer(gpu::DevicePtr device, const Properties& props)
     : RenderPass(std::move(device)), mStats(mDevice, kStatsCount, "PathTracer.stats") {
     mProperties.add(kSpp, mSpp, "paths per pixel per frame").range(1, kMaxSpp).slider(1, 64);
-    mProperties.add(kPathsPerThread, mPathsPerThread,
-                    "paths one thread traces per dispatch, each started as the last ends (fewer idle SIMD lanes); 0: "
-                    "automatic (on lavapipe from the collisions per path, within its loop limit)")
+    mProperties
+        .add(kPathsPerThread, mPathsPerThread,
+             "paths one thread traces per dispatch, each started as the last ends (fewer idle SIMD lanes); 0: "
+             "automatic (on lavapipe from the collisions per path, within its loop limit); images do not depend "
+             "on it")
         .range(0, kMaxPathsPerThread)
         .slider(0, 32);
     mPath.declare(mProperties, &mScene);
-    mProperties.add(kTracking, mTracking, kTrackings, "delta: null scattering; regular: the Baseline's voxel DDA");
+    mProperties.add(kTracking, mTracking, kTrackings,
+                    "delta: delta tracking, ratio-tracked shadow rays (null scattering); regular: the Baseline's "
+                    "voxel DDA over the nearest-lookup density (exact optical depths, cost grows with resolution)");
     mProperties.add(kLookup, mLookup, kLookups,
                     "density at tentative collisions: stochastic: one voxel drawn with the trilinear weights "
-                    "(unbiased, 1 fetch); trilinear: the weighted 8 voxels (8 fetches)");
+                    "(unbiased, 1 fetch); trilinear: the weighted 8 voxels (8 fetches); emission and temperature stay "
+                    "trilinear");
     mProperties.add(kSampler, mSampler, kSamplers,
                     "random draws: independent: hashed streams; sobol: a pixel's samples stratified (Owen-scrambled "
-                    "Sobol, shaders/qmc.glsl), lower noise at the same spp");
+                    "Sobol, shaders/qmc.glsl), lower noise at the same spp; the sample index is frame * spp + path");
     mProperties.read(props);
 }
 

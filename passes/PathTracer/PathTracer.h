@@ -8,34 +8,16 @@
 // camera with a random sub-pixel position per path. The path itself is the shared sampler
 // shaders/path/NullScatteringPath.glsl (the ReSTIR passes draw and replay the same paths); the kernel sums its
 // events. Scenes with more than one volume are refused (the tracking of overlapping media is not written yet).
+// pathsPerThread > 1 regenerates paths: one loop over segments starts a thread's next path as soon as one ends
+// (ceil(spp / pathsPerThread) dispatches a frame; 0: pathsPerThread(), bounded by lavapipe's loop limiter). The
+// stochastic lookup draws one of the 8 voxels around a tentative collision with its trilinear weight from a stream
+// of its own: an unbiased estimate of the trilinear density in [0, mu_bar], all delta and ratio tracking need (the
+// blackbody is not linear in temperature, so emission stays trilinear). The sobol sampler gives a path's first
+// draws of each stream as Owen-scrambled Sobol points shuffled per pixel (independent: pcg4d hashes).
 //
 // Inputs:     none (needs a scene on the GPU: ghost-render --scene FILE)
 // Outputs:    color    rgba32f, output resolution: this frame's mean radiance over `spp` paths per pixel
-// Properties: spp        (uint, 1)          paths per pixel per frame
-//             pathsPerThread (uint, 0)      paths one thread traces per dispatch, in one loop over segments that
-//                                            starts its next path as soon as one ends (path regeneration: fewer
-//                                            idle SIMD lanes); ceil(spp / pathsPerThread) dispatches per frame.
-//                                            Images do not depend on it (the same bits). 0: automatic, see
-//                                            pathsPerThread() (lavapipe's loop limiter bounds it: PathTracer.comp).
-//             maxBounces (uint, the scene's render.maxBounces, else 8)  scattering vertices per path; absent
-//                                            from properties() unless set
-//             mis        (string, "mis")    nee | phase | mis: which strategies reach emitters
-//             tracking   (string, "delta")  delta: delta tracking, ratio-tracked shadow rays (null scattering);
-//                                            regular: the Baseline's voxel DDA over the nearest-lookup density
-//                                            (exact optical depths; cost grows with resolution), for comparison
-//             lookup     (string, "stochastic") density at delta / ratio tracking's tentative collisions:
-//                                            stochastic: one of the 8 voxels around the point, drawn with its
-//                                            trilinear weight from a stream of its own (1 NanoVDB fetch; an
-//                                            unbiased estimate of the trilinear density in [0, mu_bar], which is
-//                                            all delta and ratio tracking need); trilinear: the weighted 8
-//                                            (8 fetches). Emission and temperature stay trilinear (the blackbody
-//                                            is not linear in temperature).
-//             sampler    (string, "sobol")  independent: every draw hashes its stream (pcg4d);
-//                                            sobol: a path's first draws of each stream are Owen-scrambled Sobol
-//                                            points shuffled per pixel (shaders/qmc.glsl): a pixel's samples
-//                                            stratified in every pair drawn together (sub-pixel position, light
-//                                            point, direction) and every single draw. Unbiased either way; the
-//                                            sample index is frame * spp + path, so frames continue a sequence.
+// Properties: declared in PathTracer.cpp; README "Pass reference" (ghost-render --list-passes --properties).
 // Random streams: hash(pixel, frame, path, segment, RenderContext::seed) with the plan's frame index.
 // Metrics: discardedPaths (non-finite, dropped), majorantViolations (sigma_t > mu_bar seen), paths,
 //          collisionsPerPath, truncatedPaths and per reason cutMajorantWalk, cutTentativeCollisions,

@@ -15,8 +15,12 @@ const char* kSurfaceLight = "surfaceLight";
 SceneDebug::SceneDebug(gpu::DevicePtr device, const Properties& props) : RenderPass(std::move(device)) {
     mProperties.add(kExposure, mExposure, "multiplies the output").min(0).slider(0.0, 16.0);
     mProperties.add(kSteps, mSteps, "ray-march steps per volume").range(1, 1024);
-    mProperties.add(kVolumeLight, mVolumeLight, "radiance of the light volumes scatter").min(0).slider(0.0, 4.0);
-    mProperties.add(kSurfaceLight, mSurfaceLight, "headlight and sky on surfaces").min(0).slider(0.0, 4.0);
+    mProperties.add(kVolumeLight, mVolumeLight, "radiance of the white light from above that volumes scatter")
+        .min(0)
+        .slider(0.0, 4.0);
+    mProperties.add(kSurfaceLight, mSurfaceLight, "strength of the headlight and sky term on surfaces")
+        .min(0)
+        .slider(0.0, 4.0);
     mProperties.read(props);
     mKernel = createKernel("SceneDebug.comp");
 }

@@ -6,10 +6,7 @@
 //
 // Inputs:     none (needs a scene uploaded with SceneGpu::attach: ghost-render --scene FILE)
 // Outputs:    color    rgba32f, output resolution, linear radiance
-// Properties: exposure     (float, 1.0)  multiplies the output
-//             steps        (uint, 64)    ray-march steps per volume (1..1024)
-//             volumeLight  (float, 1.0)  radiance of the white light from above that volumes scatter
-//             surfaceLight (float, 1.0)  strength of the headlight and sky term on surfaces
+// Properties: declared in SceneDebug.cpp; README "Pass reference" (ghost-render --list-passes --properties).
 #pragma once
 
 #include "graph/RenderPass.h"

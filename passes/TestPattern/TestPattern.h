@@ -2,9 +2,7 @@
 // checkerboard and a disc that moves with the frame index.
 //
 // Outputs:    output   rgba32f, output resolution
-// Properties: checkerSize (uint, 8)  checker cell size in pixels
-//             speed       (float, 1) disc speed in pixels per frame
-//             brightness  (float, 1) scale of the whole image
+// Properties: declared in TestPattern.cpp; README "Pass reference" (ghost-render --list-passes --properties).
 #pragma once
 
 #include "graph/RenderPass.h"

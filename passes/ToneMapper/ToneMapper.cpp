@@ -15,7 +15,8 @@ const std::vector<std::string> kOperators = {"linear", "reinhard", "aces"};
 
 ToneMapper::ToneMapper(gpu::DevicePtr device, const Properties& props) : RenderPass(std::move(device)) {
     mProperties.add(kExposure, mExposure, "stops: the input is scaled by 2^exposure").slider(-10.0, 10.0);
-    mProperties.add(kOperator, mOperator, kOperators, "the tone curve");
+    mProperties.add(kOperator, mOperator, kOperators,
+                    "the tone curve: linear (clamp), reinhard (x / (1 + x)), aces (Narkowicz's fit)");
     mProperties.add(kSrgb, mSrgb, "apply the sRGB transfer function");
     mProperties.read(props);
     mKernel = createKernel("ToneMapper.comp");

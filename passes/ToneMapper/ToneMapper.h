@@ -2,9 +2,7 @@
 //
 // Inputs:     input    float 2D texture (linear radiance)
 // Outputs:    output   rgba8, display-referred (sRGB-encoded values), what PNGs and the window show
-// Properties: exposure (float, 0)          stops: the input is scaled by 2^exposure
-//             operator (string, "aces")    linear (clamp), reinhard (x / (1 + x)), aces (Narkowicz's fit)
-//             srgb     (bool, true)        apply the sRGB transfer function (false: store the curve's output)
+// Properties: declared in ToneMapper.cpp; README "Pass reference" (ghost-render --list-passes --properties).
 #pragma once
 
 #include "graph/RenderPass.h"
