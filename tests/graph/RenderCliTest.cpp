@@ -104,7 +104,7 @@ TEST(GhostRender, ListsPassTypes) {
     EXPECT_NE(r.output.find("Blur"), std::string::npos) << r.output;
 }
 
-TEST(GhostRender, ListsEachPassesPropertiesFromItsDeclarations) {
+TEST(GhostRender, ListsThePropertiesOfEachPassFromItsDeclarations) {
     auto r = run("--list-passes --properties --format markdown");
     ASSERT_EQ(r.code, 0) << r.output;
     EXPECT_NE(r.output.find("### `Blur`"), std::string::npos) << r.output;
