@@ -180,7 +180,7 @@ py::dict passTypes(const std::shared_ptr<PyDevice>& d) {
             const nlohmann::json defaults = pass->properties().json();
             for (const std::string& name : pass->propertyNames()) {
                 py::dict p;
-                const PropertyList::Property* decl = pass->declaredProperties().find(name);
+                const PropertyList::Property* decl = pass->propertyList().find(name);
                 p["doc"] = decl ? decl->description() : "";
                 p["choices"] = decl ? decl->choices() : std::vector<std::string>{};
                 p["default"] = defaults.contains(name) ? toPython(defaults[name]) : py::none();

@@ -50,8 +50,6 @@ void declareOptions(Cli& cli, CompareOptions& o);
 // --time's presence from the command line, the second from o.timeGiven.
 std::vector<PropertyOverride> checkOptions(CompareOptions& o, const Cli& cli);
 std::vector<PropertyOverride> checkOptions(CompareOptions& o);
-// The graph files of `graphs/` by name.
-std::vector<std::string> availableGraphs(const std::filesystem::path& graphDir);
 // --graphs a,b,c: each a name in graphDir or a path to a .json file. Unknown names fail listing the available
 // graphs; a repeated method fails too.
 std::vector<MethodSpec> resolveGraphs(const std::string& list, const std::filesystem::path& graphDir);
