@@ -172,7 +172,7 @@ TEST(GhostCompare, EqualTimeMatchesTheOtherMethodsGpuTime) {
     EXPECT_LE(spp, 10u) << et;
     EXPECT_EQ(j["scenes"][0]["methods"][1]["spp"], spp);
     EXPECT_NE(r.output.find("equal time with four_spp"), std::string::npos) << r.output;
-    // The measured ratio is printed; off by more than 10%, the run is calibrated again from itself.
+    // The measured ratio is printed; off by more than 10%, the run is calibrated again from itself and one more run.
     const size_t measured = r.output.find("/null_scattering: measured ");
     ASSERT_NE(measured, std::string::npos) << r.output;
     EXPECT_NE(r.output.find("x the target", measured), std::string::npos) << r.output;

@@ -152,17 +152,7 @@ EqualTimeChoice Comparison::chooseEqualTimeSpp(SceneResult& sr, Scene& scene, co
         choice.spp = 1;
         return choice;
     }
-    auto calibrate = [&](uint32_t spp) {
-        graph::RenderGraph g = methodGraph(m, spp);
-        GraphRunRequest req;
-        req.times.assign(4, sr.times.front());
-        req.seed = mOptions.seed + 7919;  // calibration images are thrown away
-        req.readEveryFrame = false;
-        req.label = sr.name + "/" + m.name + " calibration at " + std::to_string(spp) + " spp";
-        auto run = runGraph(mDevice, scene, g, mOptions.res, req);
-        choice.calibrations.push_back(calibrationOf(run.timings, samplerPasses(g), spp));
-        return choice.calibrations.back();
-    };
+    auto calibrate = [&](uint32_t spp) { return calibrateAt(sr, scene, m, spp, choice); };
     Calibration c1 = calibrate(1);
     uint32_t n = sppForTime(choice.targetMs, c1.overheadMs, c1.samplerMs);
     if (n > 1) {
@@ -173,6 +163,19 @@ EqualTimeChoice Comparison::chooseEqualTimeSpp(SceneResult& sr, Scene& scene, co
                  m.name.c_str(), choice.matched.c_str(), choice.targetMs, n);
     choice.spp = n;
     return choice;
+}
+
+Calibration Comparison::calibrateAt(SceneResult& sr, Scene& scene, const MethodSpec& m, uint32_t spp,
+                                     EqualTimeChoice& choice) {
+    graph::RenderGraph g = methodGraph(m, spp);
+    GraphRunRequest req;
+    req.times.assign(4, sr.times.front());
+    req.seed = mOptions.seed + 7919;  // calibration images are thrown away
+    req.readEveryFrame = false;
+    req.label = sr.name + "/" + m.name + " calibration at " + std::to_string(spp) + " spp";
+    auto run = runGraph(mDevice, scene, g, mOptions.res, req);
+    choice.calibrations.push_back(calibrationOf(run.timings, samplerPasses(g), spp));
+    return choice.calibrations.back();
 }
 
 MethodResult Comparison::checkEqualTime(SceneResult& sr, Scene& scene, const MethodSpec& m, EqualTimeChoice& choice,
@@ -190,8 +193,12 @@ MethodResult Comparison::checkEqualTime(SceneResult& sr, Scene& scene, const Met
     for (const auto& [pass, ms] : measured.passMedianMs)
         (std::find(samplers.begin(), samplers.end(), pass) != samplers.end() ? c.samplerMs : c.overheadMs) += ms;
     choice.calibrations.push_back(c);
-    const uint32_t n = sppForTime(choice.targetMs, c.overheadMs, c.samplerMs / double(c.spp));
-    std::fprintf(stderr, "  %s/%s: off by more than %.0f%%: calibrated again from that run: %u paths per pixel\n",
+    // A busy machine only adds time, and one run's median can carry a burst of it (3 frames): measure that spp once
+    // more and keep the cheaper of the two per-path costs, so that one slow run does not move the choice.
+    const Calibration remeasured = calibrateAt(sr, scene, m, measured.spp, choice);
+    const double perPath = std::min(c.samplerMs, remeasured.samplerMs) / double(c.spp);
+    const uint32_t n = sppForTime(choice.targetMs, std::min(c.overheadMs, remeasured.overheadMs), perPath);
+    std::fprintf(stderr, "  %s/%s: off by more than %.0f%%: calibrated again from that run and one more: %u paths per pixel\n",
                  sr.name.c_str(), m.name.c_str(), kEqualTimeTolerance * 100, n);
     if (n == measured.spp) return measured;
     choice.spp = n;

@@ -71,6 +71,9 @@ private:
     graph::RenderGraph methodGraph(const MethodSpec& m, uint32_t spp) const;
     MethodResult renderMethod(SceneResult& scene, Scene& loaded, const MethodSpec& m, uint32_t spp);
     EqualTimeChoice chooseEqualTimeSpp(SceneResult& scene, Scene& loaded, const MethodSpec& m);
+    // A calibration run of `m` at `spp` paths per pixel (4 frames, images thrown away), added to choice.calibrations.
+    Calibration calibrateAt(SceneResult& scene, Scene& loaded, const MethodSpec& m, uint32_t spp,
+                            EqualTimeChoice& choice);
     // Prints the measured time's ratio to the target; when it is off by more than kEqualTimeTolerance (a
     // calibration under load can miss by 30%), calibrates again from the run itself and renders once more.
     MethodResult checkEqualTime(SceneResult& scene, Scene& loaded, const MethodSpec& m, EqualTimeChoice& choice,
