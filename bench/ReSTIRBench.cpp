@@ -9,11 +9,13 @@
 // frame ms over the null_scattering graph's, one path per pixel, in the same run) and what its reuse passes' shifts
 // traced (segments per shift, GhostShift.glsl). --set PASS.PROP=V applies to every graph that has the pass (e.g.
 // PathTracer.maxBounces and Initial.maxBounces); --variant NAME:PASS.PROP=V[,PASS.PROP=V] adds a row of the
-// ghost_restir graph with those properties (e.g. retrace:Temporal.suffix=retrace,Spatial.suffix=retrace). Not run
+// ghost_restir graph with those properties (e.g. retrace:Temporal.suffix=retrace,Spatial.suffix=retrace). --lanes
+// compiles the kernels with GHOST_LANE_STATS and adds the SIMD lane occupancy of the Temporal and Spatial replays
+// (GhostShift.glsl GHOST_COUNT_SHIFT_COST; the counting costs time, so compare times from runs without it). Not run
 // by CI.
 //
 //   ghost-bench-restir [--res 256x144] [--frames 8] [--scenes a,b] [--graphs a,b] [--set P.Q=V]... [--variant ...]...
-//                      [--json FILE] [--device NAME]
+//                      [--lanes] [--json FILE] [--device NAME]
 #include <algorithm>
 #include <cstdio>
 #include <filesystem>
@@ -93,6 +95,7 @@ int run(int argc, char** argv) {
     std::string graphs = "ghost_restir,baseline,null_scattering";
     std::string jsonFile, deviceName;
     std::vector<std::string> sets, variants;
+    bool lanes = false;
     Cli cli("ghost-bench-restir", "Per-pass GPU time of Ghost ReSTIR, the Baseline and Null-Scattering, side by side.");
     cli.option("--res", res, "WxH", "resolution (default 256x144)")
         .option("--frames", frames, "N", "frames measured after the first (default 8)")
@@ -102,6 +105,7 @@ int run(int argc, char** argv) {
         .option("--set", sets, "PASS.PROPERTY=VALUE", "set a pass property in every graph that has the pass (repeatable)")
         .option("--variant", variants, "NAME:PASS.PROPERTY=VALUE[,...]",
                 "also measure the ghost_restir graph with these properties, as row ghost_restir[NAME] (repeatable)")
+        .flag("--lanes", lanes, "compile with GHOST_LANE_STATS and print the replays' SIMD lane occupancy")
         .option("--json", jsonFile, "FILE", "also write the figures as JSON")
         .option("--device", deviceName, "NAME", "the device whose name contains NAME");
     if (!cli.parse(argc, argv)) return 0;
@@ -135,6 +139,11 @@ int run(int argc, char** argv) {
     gpu::DeviceDesc desc;
     desc.nameFilter = deviceName;
     gpu::DevicePtr device = gpu::Device::create(desc);
+    if (lanes) {
+        std::vector<gpu::ShaderDefine> d = device->shaderCompiler().deviceDefines();
+        d.push_back({"GHOST_LANE_STATS", ""});
+        device->shaderCompiler().setDeviceDefines(std::move(d));
+    }
     passes::registerBuiltinPasses();
     std::printf("device: %s (%s %s); %ux%u, median of %u frames after the first, GPU ms\n\n", device->info().name.c_str(),
                 device->info().driverName.c_str(), device->info().driverInfo.c_str(), res.width, res.height, frames);
@@ -156,6 +165,11 @@ int run(int argc, char** argv) {
                 auto metric = [&](const std::string& k) { return r.metrics.count(k) ? r.metrics.at(k) : -1.0; };
                 const double segT = metric("Temporal.segmentsPerShift"), segS = metric("Spatial.segmentsPerShift");
                 std::string seg = segT < 0 && segS < 0 ? "" : oneDecimal(segT) + ", " + oneDecimal(segS);
+                const double laneT = metric("Temporal.laneOccupancy"), laneS = metric("Spatial.laneOccupancy");
+                if (laneT >= 0 || laneS >= 0)
+                    seg += "; lane occupancy " + oneDecimal(100 * laneT) + "%, " + oneDecimal(100 * laneS) + "%";
+                if (const double lanePT = metric("PathTracer.laneOccupancy"); lanePT >= 0)
+                    seg += "lane occupancy " + oneDecimal(100 * lanePT) + "% (PathTracer)";
                 std::printf("| %s | %s | %.1f | %s | %s |\n", scene.c_str(), graph.c_str(), r.frameMs, passes.c_str(),
                             seg.c_str());
                 json["runs"].push_back({{"scene", scene},

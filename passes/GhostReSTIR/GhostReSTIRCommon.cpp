@@ -31,6 +31,8 @@ void addShiftCostMetrics(std::map<std::string, double>& m, const uint32_t* words
     m["shifts"] = shifts;
     m["shiftSegments"] = segments;
     m["segmentsPerShift"] = shifts > 0 ? segments / shifts : 0.0;
+    const double laneWork = counter64(&words[3]), groupWork = counter64(&words[5]);
+    if (groupWork > 0) m["laneOccupancy"] = laneWork / groupWork;
 }
 
 SceneGpu& requireGhostScene(Scene* scene, const std::string& pass, const std::string& type) {

@@ -35,8 +35,8 @@ constexpr uint32_t kShiftStatsWords = kShiftOutcomes + 2 * kShiftRatioBins;
 // Adds `prefix`.<outcome> and `prefix`Ratio.<replay|mapped>.<bin> for the block at `words`.
 void addShiftMetrics(std::map<std::string, double>& m, const std::string& prefix, const uint32_t* words);
 // The cost of a pass's shifts (GhostShift.glsl GHOST_COUNT_SHIFT_COST: kShiftCostWords words): shifts, shiftSegments
-// (segments they traced) and segmentsPerShift.
-constexpr uint32_t kShiftCostWords = 3;
+// (segments they traced), segmentsPerShift, and laneOccupancy where the device compiles with GHOST_LANE_STATS.
+constexpr uint32_t kShiftCostWords = 7;
 void addShiftCostMetrics(std::map<std::string, double>& m, const uint32_t* words);
 
 // A 64-bit counter the kernels keep as two words (low, high).

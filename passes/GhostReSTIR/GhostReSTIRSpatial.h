@@ -17,7 +17,8 @@
 //          .otherEvent, .ruleChanged, .blocked, .notScatter, .badJacobian, .noNeighbour) and the successful ones by
 //          how far the target moved (shiftRatio.<replay|mapped>.<bin>: |log2 p_here |J| / p_there| below 1/16,
 //          1/4, 1, 2, 4, or above), and the same for the canonical sample's inverse shifts (inverseShift.*);
-//          shifts, shiftSegments, segmentsPerShift (what the shifts traced); since the last compile.
+//          shifts, shiftSegments, segmentsPerShift (what the shifts traced), laneOccupancy (GHOST_LANE_STATS
+//          builds: the replays' SIMD lane occupancy); since the last compile.
 #pragma once
 
 #include "GhostReSTIRCommon.h"

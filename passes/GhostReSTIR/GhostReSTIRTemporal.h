@@ -25,7 +25,8 @@
 //          (noNeighbour: the previous pixel off the image), since the last compile; changedVolumeFrames (frames whose medium
 //          changed since the frame before, since the pass was made), previousVolumeBytes (last frame's volume buffers kept, last frame),
 //          retracedSuffixFrames (frames whose shifts traced past x_k, since the pass was made); shifts,
-//          shiftSegments, segmentsPerShift (what the shifts traced, since the last compile).
+//          shiftSegments, segmentsPerShift (what the shifts traced), laneOccupancy (GHOST_LANE_STATS builds: the
+//          replays' SIMD lane occupancy), since the last compile.
 #pragma once
 
 #include "GhostReSTIRCommon.h"

@@ -27,10 +27,10 @@ layout(set = 0, binding = 3) uniform sampler2D gPosW;
 // [4 + kCutCount] neighbour shifts that reconnect, [5 + kCutCount] of them failed, then from 6 + kCutCount the
 // outcomes of the neighbours' samples shifted here (GHOST_COUNT_SHIFT, kShiftStatsWords words) and after them those
 // of the canonical sample shifted to the neighbours (the MIS weights' inverse shifts).
-// Then the cost of the shifts: [kCost] shifts traced, [kCost + 1] [kCost + 2] segments they traced (64-bit).
+// Then the cost of the shifts from kCost (GHOST_COUNT_SHIFT_COST: shifts traced, the segments they traced, lanes).
 const uint kForwardShifts = 6u + kCutCount, kInverseShifts = kForwardShifts + kShiftStatsWords;
 const uint kCost = kInverseShifts + kShiftStatsWords;
-layout(set = 0, binding = 4, std430) buffer Stats { uint counters[kCost + 3u]; } gStats;
+layout(set = 0, binding = 4, std430) buffer Stats { uint counters[kCost + kShiftCostWords]; } gStats;
 layout(push_constant) uniform Push {
     uvec2 size;
     uint frame;

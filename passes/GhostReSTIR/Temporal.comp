@@ -30,10 +30,10 @@ layout(set = 0, binding = 2, std430) buffer State { vec4 s[]; } gState;
 // [4 + b] replays cut by limits.glsl reason bit b, [4 + kCutCount] previous samples that reconnect, [5 + kCutCount]
 // of them failed; from 6 + kCutCount the outcomes of the previous samples shifted here (GHOST_COUNT_SHIFT,
 // kShiftStatsWords words), then those of the current samples shifted to the previous pixel (the inverse shifts).
-// Then the cost of the shifts: [kCost] shifts traced, [kCost + 1] [kCost + 2] segments they traced (64-bit).
+// Then the cost of the shifts from kCost (GHOST_COUNT_SHIFT_COST: shifts traced, the segments they traced, lanes).
 const uint kForwardShifts = 6u + kCutCount, kInverseShifts = kForwardShifts + kShiftStatsWords;
 const uint kCost = kInverseShifts + kShiftStatsWords;
-layout(set = 0, binding = 4, std430) buffer Stats { uint counters[kCost + 3u]; } gStats;
+layout(set = 0, binding = 4, std430) buffer Stats { uint counters[kCost + kShiftCostWords]; } gStats;
 layout(push_constant) uniform Push {
     uvec2 size;
     uint frame;

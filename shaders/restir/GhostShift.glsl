@@ -25,6 +25,10 @@
 // A kernel that includes this file gets its onPathEvent (it must not define another).
 #ifndef GHOST_RESTIR_SHIFT_GLSL
 #define GHOST_RESTIR_SHIFT_GLSL
+// (The kernels include this file first, so the extension comes before any other token.)
+#ifdef GHOST_LANE_STATS
+#extension GL_KHR_shader_subgroup_arithmetic : require
+#endif
 
 #include "path/NullScatteringPath.glsl"
 #include "restir/GhostReservoir.glsl"
@@ -57,12 +61,31 @@ uint shiftRatioBin(float pBase, float pOffsetJ) {
                                shiftRatioBin(pBase, pOffsetJ)], 1u);                                        \
     }
 
-// Counts a dispatch's shift and the segments it traced at words [first, first + 3) of a pass's counters (the
-// shifts, then a 64-bit sum of segments).
+// Counts a dispatch's shift and the segments it traced at words [first, first + kShiftCostWords) of a pass's
+// counters: the shifts, a 64-bit sum of segments, and with the device define GHOST_LANE_STATS (benchmarks:
+// ghost-bench-restir --lanes) the lane work and group work of the shift (64 bits each; work = the replay's tentative
+// collisions + segments, group work = the subgroup size times its busiest active lane's), whose ratio is the
+// SIMD lane occupancy of the replays (lanes that returned early, off the image or with nothing to shift, are not in
+// it).
+const uint kShiftCostWords = 7u;
+#ifdef GHOST_LANE_STATS
+#define GHOST_COUNT_LANES(counters, first, pathCounters)                                                       \
+    {                                                                                                       \
+        uint ghostWork_ = (pathCounters).collisions + (pathCounters).segments;                              \
+        uint ghostBusiest_ = subgroupMax(ghostWork_);                                                       \
+        GHOST_ADD_COUNT64(counters, (first) + 3u, ghostWork_);                                              \
+        if (subgroupElect()) GHOST_ADD_COUNT64(counters, (first) + 5u, ghostBusiest_ * gl_SubgroupSize);   \
+    }
+#else
+#define GHOST_COUNT_LANES(counters, first, pathCounters)
+#endif
 #define GHOST_COUNT_SHIFT_COST(counters, first, pathCounters)                                                  \
-    if ((pathCounters).segments > 0u) {                                                                     \
-        atomicAdd(counters[(first)], 1u);                                                                   \
-        GHOST_ADD_COUNT64(counters, (first) + 1u, (pathCounters).segments);                                 \
+    {                                                                                                       \
+        GHOST_COUNT_LANES(counters, first, pathCounters)                                                    \
+        if ((pathCounters).segments > 0u) {                                                                 \
+            atomicAdd(counters[(first)], 1u);                                                               \
+            GHOST_ADD_COUNT64(counters, (first) + 1u, (pathCounters).segments);                             \
+        }                                                                                                   \
     }
 
 // What a replay looks for and what it found.
