@@ -35,6 +35,12 @@ void addShiftCostMetrics(std::map<std::string, double>& m, const uint32_t* words
     if (groupWork > 0) m["laneOccupancy"] = laneWork / groupWork;
 }
 
+void addReuseShiftMetrics(std::map<std::string, double>& m, const std::vector<uint32_t>& counters) {
+    addShiftMetrics(m, "shift", &counters[kReuseForwardShifts]);
+    addShiftMetrics(m, "inverseShift", &counters[kReuseForwardShifts + kShiftStatsWords]);
+    addShiftCostMetrics(m, &counters[kReuseCost]);
+}
+
 SceneGpu& requireGhostScene(Scene* scene, const std::string& pass, const std::string& type) {
     SceneGpu& gpu = requireSceneGpu(scene, pass, type);
     if (scene->volumes().size() > 1)

@@ -38,6 +38,13 @@ void addShiftMetrics(std::map<std::string, double>& m, const std::string& prefix
 // (segments they traced), segmentsPerShift, and laneOccupancy where the device compiles with GHOST_LANE_STATS.
 constexpr uint32_t kShiftCostWords = 7;
 void addShiftCostMetrics(std::map<std::string, double>& m, const uint32_t* words);
+// The counters of the two reuse passes (Temporal.comp, Spatial.comp; GhostShift.glsl kReuse*): 6 + kCutReasons words
+// of the pass's own, the forward shifts' outcomes, the inverse shifts' outcomes, the shifts' cost.
+constexpr uint32_t kReuseForwardShifts = 6 + kCutReasons;
+constexpr uint32_t kReuseCost = kReuseForwardShifts + 2 * kShiftStatsWords;
+constexpr uint32_t kReuseStatsCount = kReuseCost + kShiftCostWords;
+// shift.*, shiftRatio.*, inverseShift.*, inverseShiftRatio.* and the cost metrics from a reuse pass's counters.
+void addReuseShiftMetrics(std::map<std::string, double>& m, const std::vector<uint32_t>& counters);
 
 // A 64-bit counter the kernels keep as two words (low, high).
 inline double counter64(const uint32_t* words) { return double(uint64_t(words[0]) | (uint64_t(words[1]) << 32)); }

@@ -11,14 +11,10 @@ const char* kPosW = "posW";
 const char* kReused = "reused";
 const char* kState = "state";
 const char* kFirstRound = "firstRound";
-// + reconnection shifts, of them failed, + the shift outcomes (forward, then inverse)
-constexpr uint32_t kShiftStats = 4 + kCutReasons + 2;
-constexpr uint32_t kShiftCost = kShiftStats + 2 * restir::kShiftStatsWords;  // + the shifts' cost
-constexpr uint32_t kStatsCount = kShiftCost + restir::kShiftCostWords;
 }  // namespace
 
 GhostReSTIRSpatial::GhostReSTIRSpatial(gpu::DevicePtr device, const Properties& props)
-    : GhostPass(std::move(device), "GhostReSTIR-Spatial", kStatsCount) {
+    : GhostPass(std::move(device), "GhostReSTIR-Spatial", restir::kReuseStatsCount) {
     mProperties.add("enabled", mEnabled, "resample from neighbouring pixels (off: the input is copied through)");
     mProperties.add("neighbours", mNeighbours, "neighbours per pixel and round").range(1, 8);
     mProperties
@@ -106,9 +102,7 @@ std::map<std::string, double> GhostReSTIRSpatial::metrics() {
     addCutMetrics(m, "Replays", &v[4]);
     m["reconnectionShifts"] = double(v[4 + kCutReasons]);
     m["failedReconnectionShifts"] = double(v[5 + kCutReasons]);
-    restir::addShiftMetrics(m, "shift", &v[kShiftStats]);
-    restir::addShiftMetrics(m, "inverseShift", &v[kShiftStats + restir::kShiftStatsWords]);
-    restir::addShiftCostMetrics(m, &v[kShiftCost]);
+    restir::addReuseShiftMetrics(m, v);
     return m;
 }
 

@@ -11,14 +11,10 @@ const char* kPrevReservoirs = "prevReservoirs";
 const char* kMotion = "motion";
 const char* kState = "state";
 const char* kHistory = "history";
-// + reconnection shifts, of them failed, + the shift outcomes (forward, then inverse)
-constexpr uint32_t kShiftStats = 4 + kCutReasons + 2;
-constexpr uint32_t kShiftCost = kShiftStats + 2 * restir::kShiftStatsWords;  // + the shifts' cost
-constexpr uint32_t kStatsCount = kShiftCost + restir::kShiftCostWords;
 }  // namespace
 
 GhostReSTIRTemporal::GhostReSTIRTemporal(gpu::DevicePtr device, const Properties& props)
-    : GhostPass(std::move(device), "GhostReSTIR-Temporal", kStatsCount) {
+    : GhostPass(std::move(device), "GhostReSTIR-Temporal", restir::kReuseStatsCount) {
     mProperties.add("enabled", mEnabled, "reuse last frame's reservoirs (off: this frame's pass through)");
     mProperties
         .add("maxHistory", mMaxHistory, "previous M capped at maxHistory x current M (the release's Baseline: 4)")
@@ -121,9 +117,7 @@ std::map<std::string, double> GhostReSTIRTemporal::metrics() {
     addCutMetrics(m, "Replays", &v[4]);
     m["reconnectionShifts"] = double(v[4 + kCutReasons]);
     m["failedReconnectionShifts"] = double(v[5 + kCutReasons]);
-    restir::addShiftMetrics(m, "shift", &v[kShiftStats]);
-    restir::addShiftMetrics(m, "inverseShift", &v[kShiftStats + restir::kShiftStatsWords]);
-    restir::addShiftCostMetrics(m, &v[kShiftCost]);
+    restir::addReuseShiftMetrics(m, v);
     m["changedVolumeFrames"] = double(mChangedVolumeFrames);
     m["retracedSuffixFrames"] = double(mRetracedSuffixFrames);
     m["previousVolumeBytes"] = double(mPreviousVolumeBytes);

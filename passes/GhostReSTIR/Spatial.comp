@@ -27,10 +27,8 @@ layout(set = 0, binding = 3) uniform sampler2D gPosW;
 // [4 + kCutCount] neighbour shifts that reconnect, [5 + kCutCount] of them failed, then from 6 + kCutCount the
 // outcomes of the neighbours' samples shifted here (GHOST_COUNT_SHIFT, kShiftStatsWords words) and after them those
 // of the canonical sample shifted to the neighbours (the MIS weights' inverse shifts).
-// Then the cost of the shifts from kCost (GHOST_COUNT_SHIFT_COST: shifts traced, the segments they traced, lanes).
-const uint kForwardShifts = 6u + kCutCount, kInverseShifts = kForwardShifts + kShiftStatsWords;
-const uint kCost = kInverseShifts + kShiftStatsWords;
-layout(set = 0, binding = 4, std430) buffer Stats { uint counters[kCost + kShiftCostWords]; } gStats;
+// Then the cost of the shifts from kReuseCost (GHOST_COUNT_SHIFT_COST: shifts traced, the segments they traced, lanes).
+layout(set = 0, binding = 4, std430) buffer Stats { uint counters[kReuseStatsWords]; } gStats;
 layout(push_constant) uniform Push {
     uvec2 size;
     uint frame;
@@ -106,7 +104,7 @@ void main() {
             // p_j(T^-1(y_c)) |J|, kept in state.w for the next phase.
             state.w = ghostTargetPdf(sh.F) * sh.J;
             if (reservoirValid(c)) {
-                GHOST_COUNT_SHIFT(gStats.counters, kInverseShifts, sh.outcome, reservoirHasJacobian(c), c.pHat, state.w);
+                GHOST_COUNT_SHIFT(gStats.counters, kReuseInverseShifts, sh.outcome, reservoirHasJacobian(c), c.pHat, state.w);
             }
         } else if (M_j > 0.0) {
             // Neighbour j's sample here: p_c(T(x_j)) |J|; its resampling weight and the canonical's term.
@@ -120,7 +118,7 @@ void main() {
                                           : pairwiseCanonicalTerm(c.M, pc.neighbours, M_j, M_sum, c.pHat, state.w);
             state.z += M_j;
             if (reservoirValid(nb)) {
-                GHOST_COUNT_SHIFT(gStats.counters, kForwardShifts, s_j.outcome, reservoirHasJacobian(nb), nb.pHat, pc_xj);
+                GHOST_COUNT_SHIFT(gStats.counters, kReuseForwardShifts, s_j.outcome, reservoirHasJacobian(nb), nb.pHat, pc_xj);
                 atomicAdd(gStats.counters[0], 1u);
                 if (!(pc_xj > 0.0)) atomicAdd(gStats.counters[1], 1u);
                 if (reservoirK(nb) != 0u) {
@@ -131,7 +129,7 @@ void main() {
         } else if (pc.phase % 2u == 1u) {
             // Not a technique: its pair's share goes to the canonical.
             if (pc.defensive == 0u) state.y += pairwiseCanonicalTerm(c.M, pc.neighbours, 0.0, M_sum, c.pHat, 0.0);
-            atomicAdd(gStats.counters[kForwardShifts + kShiftNoNeighbour], 1u);
+            atomicAdd(gStats.counters[kReuseForwardShifts + kShiftNoNeighbour], 1u);
         }
         state.x = s.wSum;
         gState.s[index] = state;
@@ -151,5 +149,5 @@ void main() {
     }
     GHOST_ADD_COUNT64(gStats.counters, 2u, counters.collisions);
     GHOST_COUNT_CUTS(gStats.counters, 4u);
-    GHOST_COUNT_SHIFT_COST(gStats.counters, kCost, counters);
+    GHOST_COUNT_SHIFT_COST(gStats.counters, kReuseCost, counters);
 }

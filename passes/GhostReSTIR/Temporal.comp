@@ -30,10 +30,8 @@ layout(set = 0, binding = 2, std430) buffer State { vec4 s[]; } gState;
 // [4 + b] replays cut by limits.glsl reason bit b, [4 + kCutCount] previous samples that reconnect, [5 + kCutCount]
 // of them failed; from 6 + kCutCount the outcomes of the previous samples shifted here (GHOST_COUNT_SHIFT,
 // kShiftStatsWords words), then those of the current samples shifted to the previous pixel (the inverse shifts).
-// Then the cost of the shifts from kCost (GHOST_COUNT_SHIFT_COST: shifts traced, the segments they traced, lanes).
-const uint kForwardShifts = 6u + kCutCount, kInverseShifts = kForwardShifts + kShiftStatsWords;
-const uint kCost = kInverseShifts + kShiftStatsWords;
-layout(set = 0, binding = 4, std430) buffer Stats { uint counters[kCost + kShiftCostWords]; } gStats;
+// Then the cost of the shifts from kReuseCost (GHOST_COUNT_SHIFT_COST: shifts traced, the segments they traced, lanes).
+layout(set = 0, binding = 4, std430) buffer Stats { uint counters[kReuseStatsWords]; } gStats;
 layout(push_constant) uniform Push {
     uvec2 size;
     uint frame;
@@ -53,7 +51,7 @@ void main() {
     vec2 prevPos = vec2(p) + 0.5 + texelFetch(gMotion, ivec2(p), 0).xy;
     ivec2 q = ivec2(floor(prevPos));
     if (pc.historyValid == 0u || any(lessThan(q, ivec2(0))) || any(greaterThanEqual(q, ivec2(pc.size)))) {
-        if (pc.phase == 2u && pc.historyValid != 0u) atomicAdd(gStats.counters[kForwardShifts + kShiftNoNeighbour], 1u);
+        if (pc.phase == 2u && pc.historyValid != 0u) atomicAdd(gStats.counters[kReuseForwardShifts + kShiftNoNeighbour], 1u);
         return;
     }
     GhostReservoir prev = gPrevious.r[uint(q.y) * pc.size.x + uint(q.x)];
@@ -77,12 +75,12 @@ void main() {
         if (pc.phase == 0u) state.x = ghostTargetPdf(sh.F) * sh.J;
         else if (prevValid) state.y = ghostTargetPdf(sh.F), state.z = sh.jacobian;
         if (pc.phase == 0u && curValid) {
-            GHOST_COUNT_SHIFT(gStats.counters, kInverseShifts, sh.outcome, reservoirHasJacobian(c), c.pHat, state.x);
+            GHOST_COUNT_SHIFT(gStats.counters, kReuseInverseShifts, sh.outcome, reservoirHasJacobian(c), c.pHat, state.x);
         }
         gState.s[index] = state;
         GHOST_ADD_COUNT64(gStats.counters, 2u, counters.collisions);
         GHOST_COUNT_CUTS(gStats.counters, 4u);
-        GHOST_COUNT_SHIFT_COST(gStats.counters, kCost, counters);
+        GHOST_COUNT_SHIFT_COST(gStats.counters, kReuseCost, counters);
         return;
     }
     float pp_yc = state.x, pp_yp = state.y, jacobianPrev = state.z;  // jacobianPrev: a log, as stored
@@ -113,7 +111,7 @@ void main() {
     gCurrent.r[index] = out_;
 
     if (prevValid) {
-        GHOST_COUNT_SHIFT(gStats.counters, kForwardShifts, s_p.outcome, reservoirHasJacobian(prev), prev.pHat, pc_xp);
+        GHOST_COUNT_SHIFT(gStats.counters, kReuseForwardShifts, s_p.outcome, reservoirHasJacobian(prev), prev.pHat, pc_xp);
     }
     if (prevValid) atomicAdd(gStats.counters[0], 1u);
     if (failed) atomicAdd(gStats.counters[1], 1u);
@@ -123,5 +121,5 @@ void main() {
     }
     GHOST_ADD_COUNT64(gStats.counters, 2u, counters.collisions);
     GHOST_COUNT_CUTS(gStats.counters, 4u);
-    GHOST_COUNT_SHIFT_COST(gStats.counters, kCost, counters);
+    GHOST_COUNT_SHIFT_COST(gStats.counters, kReuseCost, counters);
 }

@@ -68,6 +68,10 @@ uint shiftRatioBin(float pBase, float pOffsetJ) {
 // SIMD lane occupancy of the replays (lanes that returned early, off the image or with nothing to shift, are not in
 // it).
 const uint kShiftCostWords = 7u;
+// The counters of the two reuse passes (Temporal.comp, Spatial.comp; GhostReSTIRCommon.h kReuse*): the pass's own
+// words before kReuseForwardShifts, then the outcomes of the samples shifted here, of the inverse shifts, the cost.
+const uint kReuseForwardShifts = 6u + kCutCount, kReuseInverseShifts = kReuseForwardShifts + kShiftStatsWords;
+const uint kReuseCost = kReuseInverseShifts + kShiftStatsWords, kReuseStatsWords = kReuseCost + kShiftCostWords;
 #ifdef GHOST_LANE_STATS
 #define GHOST_COUNT_LANES(counters, first, pathCounters)                                                       \
     {                                                                                                       \
@@ -130,8 +134,7 @@ struct ShiftResult {
     uint nulls;       // forced nulls on the offset's reconnection segment
     float tauToEnd, tauPastEnd;
     uint outcome;     // kShift*
-    vec3 suffix;      // the sample's suffix in the offset domain (retraced: F' / beta'_k; cached: the stored one)
-    bool retraced;    // the part past x_k was traced again (no suffix cached, or `retrace`)
+    vec3 suffix;      // the sample's suffix in the offset domain (retraced: the offset path's; cached: the stored one)
 };
 
 // Shifts the sample `r` to `pixel` of an output of `size` pixels, with this frame's camera or (`previous`) the
@@ -161,7 +164,7 @@ ShiftResult ghostShift(GhostReservoir r, uvec2 pixel, uvec2 size, bool previous,
     ShiftResult s;
     s.F = vec3(0.0), s.x = gShiftX, s.jacobian = 0.0, s.J = 0.0;
     s.nulls = gReconnect.nulls, s.tauToEnd = gReconnect.tauToEnd, s.tauPastEnd = gReconnect.tauPastEnd;
-    s.retraced = !params.reconnectStop, s.suffix = r.suffix;
+    s.suffix = r.suffix;
     if (params.reconnectStop) {
         // Stopped after leaving x_k: the event is where the cached suffix says.
         gShiftFound = gReconnect.reached, gShiftF = gReconnect.betaOut * r.suffix, gShiftX = r.x;
