@@ -152,11 +152,10 @@ EqualTimeChoice Comparison::chooseEqualTimeSpp(SceneResult& sr, Scene& scene, co
         choice.spp = 1;
         return choice;
     }
-    auto calibrate = [&](uint32_t spp) { return calibrateAt(sr, scene, m, spp, choice); };
-    Calibration c1 = calibrate(1);
+    Calibration c1 = calibrateAt(sr, scene, m, 1, choice);
     uint32_t n = sppForTime(choice.targetMs, c1.overheadMs, c1.samplerMs);
     if (n > 1) {
-        Calibration cn = calibrate(n);
+        Calibration cn = calibrateAt(sr, scene, m, n, choice);
         n = sppForTime(choice.targetMs, c1.overheadMs, cn.samplerMs / double(cn.spp));
     }
     std::fprintf(stderr, "  %s/%s: equal time with %s (%.2f ms GPU per frame): %u paths per pixel\n", sr.name.c_str(),
