@@ -163,11 +163,7 @@ int benchLevers(const gpu::DevicePtr& device, std::vector<fs::path> files, uint3
     // A device whose PathTracer kernels also count lane occupancy (subgroup operations; the counts cost time, so
     // the timed runs use the others).
     gpu::DevicePtr laneDevice = gpu::Device::create({});
-    {
-        std::vector<gpu::ShaderDefine> d = laneDevice->shaderCompiler().deviceDefines();
-        d.push_back({"GHOST_LANE_STATS", ""});
-        laneDevice->shaderCompiler().setDeviceDefines(std::move(d));
-    }
+    laneDevice->shaderCompiler().addDeviceDefine({"GHOST_LANE_STATS", ""});
     for (const fs::path& f : files) {
         std::vector<Result> sums(levers.size());
         for (int r = 0; r < repeats; ++r)

@@ -135,15 +135,23 @@ int run(int argc, char** argv) {
         graphSpecs.push_back(spec);
     }
     if (sceneFiles.empty() || graphSpecs.empty()) fail("options --scenes and --graphs: expected at least one name each");
+    // An override no measured graph has a pass for would be dropped without a word: refuse it (--set: no graph has
+    // the pass; a variant's: ghost_restir has not).
+    std::vector<graph::RenderGraph> loaded;
+    for (const GraphSpec& spec : graphSpecs) loaded.push_back(graph::loadGraph(spec.file));
+    for (const PropertyOverride& o : common)
+        if (std::none_of(loaded.begin(), loaded.end(), [&](const auto& g) { return g.findPass(o.pass) != nullptr; }))
+            fail("option ", o.option, ": no measured graph has a pass '", o.pass, "'");
+    for (size_t i = 0; i < graphSpecs.size(); ++i)
+        for (size_t k = common.size(); k < graphSpecs[i].overrides.size(); ++k)
+            if (!loaded[i].findPass(graphSpecs[i].overrides[k].pass))
+                fail("option ", graphSpecs[i].overrides[k].option, ": graphs/ghost_restir.json has no pass '",
+                     graphSpecs[i].overrides[k].pass, "'");
 
     gpu::DeviceDesc desc;
     desc.nameFilter = deviceName;
     gpu::DevicePtr device = gpu::Device::create(desc);
-    if (lanes) {
-        std::vector<gpu::ShaderDefine> d = device->shaderCompiler().deviceDefines();
-        d.push_back({"GHOST_LANE_STATS", ""});
-        device->shaderCompiler().setDeviceDefines(std::move(d));
-    }
+    if (lanes) device->shaderCompiler().addDeviceDefine({"GHOST_LANE_STATS", ""});
     passes::registerBuiltinPasses();
     std::printf("device: %s (%s %s); %ux%u, median of %u frames after the first, GPU ms\n\n", device->info().name.c_str(),
                 device->info().driverName.c_str(), device->info().driverInfo.c_str(), res.width, res.height, frames);

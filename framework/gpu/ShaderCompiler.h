@@ -78,6 +78,7 @@ public:
     // Defines added to every compile (after the source's own) and to its cache key: what the device supports,
     // e.g. GHOST_DYNAMIC_BUFFER_INDEXING (Device sets them once, before any compile).
     void setDeviceDefines(std::vector<ShaderDefine> defines) { mDeviceDefines = std::move(defines); }
+    void addDeviceDefine(ShaderDefine define) { mDeviceDefines.push_back(std::move(define)); }
     const std::vector<ShaderDefine>& deviceDefines() const { return mDeviceDefines; }
     void setCacheDir(std::filesystem::path dir) { mCacheDir = std::move(dir); }
     const std::filesystem::path& cacheDir() const { return mCacheDir; }
