@@ -3,8 +3,12 @@
 // motion vector from the previous frame's view-projection. The motion vector reprojects what the pixel sees: where
 // the primary ray's transmittance through the medium falls to one half when it does before the surface (or before
 // leaving the medium on a miss), else the surface hit, else a point far along the ray (the environment moves with
-// the camera's rotation only). Temporal reuse of both ReSTIR methods reads it.
+// the camera's rotation only). Temporal reuse of both ReSTIR methods reads it. posW's w on a miss says whether the
+// camera ray crosses a medium (gbuffer.glsl): with pc.densityBackground, whether the rays through the pixel's centre
+// and corners meet a surface or a non-zero density of any volume (the pixel's footprint, as far as five rays see it);
+// else whether the centre's ray meets any volume's bounds.
 #include "camera.glsl"
+#include "gbuffer.glsl"
 #include "scene/Surface.glsl"
 #include "volume/RegularTracking.glsl"
 
@@ -24,6 +28,51 @@ float medianMediumDepth(Ray ray) {
     return kInf;
 }
 
+// True when the density tracking sees is zero all along `ray` in every volume: no path along this ray has a real
+// collision. Majorant cells of zero are skipped; inside the others a regular walk integrates the trilinear density
+// exactly (zero wherever it is, a nearest or stochastic lookup is zero too). A walk its guard or the driver's loop
+// limit ends counts as a medium, so the answer errs only toward "medium".
+bool noDensityAlong(Ray ray) {
+    for (uint v = 0u; v < gScene.volumeCount; ++v) {
+        MajorantDDA it = majorantDDABegin(v, ray);
+        float t0, t1, mu_bar;
+        int cells = 0;
+        for (; cells < kMaxMajorantSteps && majorantNextSegment(it, t0, t1, mu_bar); ++cells) {
+            if (!(mu_bar > 0.0)) continue;
+            RegularWalk w;
+            if (!regularWalkBegin(regularFullResolution(v, true), makeRay(ray.o, ray.d, t0, t1), w)) continue;
+            float a, b, tau;
+            for (uint i = 0u; i < kMaxRegularTrilinearSteps && regularNextPiece(w, a, b, tau); ++i)
+                if (tau > 0.0) return false;
+            if (!regularWalkDone(w)) return false;
+        }
+        if (it.running) return false;
+    }
+    return true;
+}
+
+// True when no path through pixel p can meet anything but the environment, as far as the rays through its centre
+// (`centre`, known to miss every surface) and its four corners tell: none hits a surface or crosses a non-zero
+// density. Conservative where a driver's loop limit ends the loop early (then not background).
+bool pixelSeesOnlyEnvironment(CameraGpuData cam, uvec2 p, Ray centre) {
+    uint clear = 0u;
+    for (uint k = 0u; k < 5u; ++k) {
+        Ray r = k == 0u ? centre : cameraRay(cam, vec2(p) + vec2(float((k - 1u) & 1u), float((k - 1u) >> 1u)));
+        if (k > 0u && bvhAnyHit(r)) break;
+        if (!noDensityAlong(r)) break;
+        ++clear;
+    }
+    return clear == 5u;
+}
+
+// True when the ray meets the bounds of some volume.
+bool meetsVolumeBounds(Ray ray) {
+    float t0, t1;
+    for (uint v = 0u; v < gScene.volumeCount; ++v)
+        if (volumeClipRay(sceneVolume(v), ray, t0, t1)) return true;
+    return false;
+}
+
 // Previous minus current pixel position of world point x (0 when it was behind the previous camera).
 vec2 motionOf(CameraGpuData cam, vec3 x, vec2 pixel) {
     float w;
@@ -38,7 +87,7 @@ layout(binding = 2, rgba32f) uniform writeonly image2D gFaceNormalW;
 layout(binding = 3, rgba32f) uniform writeonly image2D gViewW;
 layout(binding = 4, r32ui) uniform writeonly uimage2D gMaterialId;
 layout(binding = 5, rg32f) uniform writeonly image2D gMotion;
-layout(push_constant) uniform Push { uvec2 size; uint jitter; } pc;
+layout(push_constant) uniform Push { uvec2 size; uint jitter; uint densityBackground; } pc;
 
 void main() {
     uvec2 p = gl_GlobalInvocationID.xy;
@@ -63,7 +112,8 @@ void main() {
         vec3 seen = isinf(tMedium) ? s.position : ray.o + tMedium * ray.d;
         imageStore(gMotion, ip, vec4(motionOf(cam, seen, pixel), 0.0, 0.0));
     } else {
-        imageStore(gPosW, ip, vec4(0.0, 0.0, 0.0, -1.0));
+        bool throughMedium = pc.densityBackground != 0u ? !pixelSeesOnlyEnvironment(cam, p, ray) : meetsVolumeBounds(ray);
+        imageStore(gPosW, ip, vec4(0.0, 0.0, 0.0, throughMedium ? kGBufferMissNotBackground : kGBufferBackground));
         imageStore(gNormalW, ip, vec4(0.0));
         imageStore(gFaceNormalW, ip, vec4(0.0));
         imageStore(gMaterialId, ip, uvec4(0xffffffffu));

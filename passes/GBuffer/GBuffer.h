@@ -1,9 +1,12 @@
 // GBuffer: primary visibility through the scene's BVH, for the passes that shade or reuse per pixel (ReSTIR's
-// temporal reprojection needs the motion vectors). Misses (the ray escapes past every surface) have w = -1 in
-// posW and material 0xffffffff; volumes are not part of the G-buffer (they are sampled along the ray).
+// temporal reprojection needs the motion vectors). Misses (the ray escapes past every surface) have material
+// 0xffffffff and in posW w = -1 when the pixel is background (the environment alone: no surface and no medium on
+// the rays through its centre and corners) or -2 when not (property `background` says which test;
+// shaders/gbuffer.glsl); volumes are not part of the G-buffer otherwise (they are sampled along the ray).
 //
 // Inputs:     none (needs a scene uploaded with SceneGpu::attach)
-// Outputs:    posW         rgba32f   world position; w = distance along the primary ray, -1 on a miss
+// Outputs:    posW         rgba32f   world position; w = distance along the primary ray, -1 on a background miss,
+//                                    -2 on another miss
 //             normW        rgba32f   shading normal (xyz), facing the camera
 //             faceNormalW  rgba32f   geometric normal (xyz), facing the camera
 //             viewW        rgba32f   unit direction from the point toward the camera (xyz; the ray's reverse)
@@ -27,6 +30,7 @@ public:
 
 private:
     bool mJitter = false;
+    std::string mBackground = "density";
     Scene* mScene = nullptr;
     gpu::ComputePipelinePtr mKernel;
 };

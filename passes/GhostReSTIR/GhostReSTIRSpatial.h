@@ -7,7 +7,8 @@
 // traces at most two paths.
 //
 // Inputs:     reservoirs  buffer, the reservoirs to reuse (GhostReSTIR-Temporal or -Initial)
-//             posW        rgba32f, the G-buffer's world positions (GBuffer.posW; w < 0 marks a miss)
+//             posW        rgba32f, the G-buffer's world positions (GBuffer.posW; w = -1 marks a background pixel,
+//                         shaders/gbuffer.glsl: not reused and no neighbour)
 // Outputs:    reused      buffer, the resampled reservoirs
 // Properties: declared in GhostReSTIRSpatial.cpp; README "Pass reference" (ghost-render --list-passes --properties).
 // Method baseline (Lin et al. 2021): BaselineSpatial.comp, neighbours + 1 taps including the pixel on an R2

@@ -9,6 +9,7 @@ namespace {
 const char* kReservoirs = "reservoirs";
 const char* kPrevReservoirs = "prevReservoirs";
 const char* kMotion = "motion";
+const char* kPosW = "posW";
 const char* kState = "state";
 const char* kHistory = "history";
 }  // namespace
@@ -38,6 +39,8 @@ graph::RenderPassReflection GhostReSTIRTemporal::reflect(const graph::CompileDat
     r.addInOut(kReservoirs, "this frame's reservoirs, combined with last frame's in place").buffer(bytes);
     r.addInput(kPrevReservoirs, "last frame's final reservoirs (history edge)").buffer(bytes);
     r.addInput(kMotion, "motion vectors: previous pixel minus this one").texture2D();
+    if (!mBaseline.baseline())
+        r.addInput(kPosW, "G-buffer world positions (w = -1: background, kept as it is)").texture2D();
     r.addInternal(kState, "per pixel between the shift dispatches: the previous domain's targets").buffer(16);
     r.addOutput(kHistory,
                 "a copy of the combined reservoirs, before any spatial reuse: the history edge's source when the "
@@ -75,6 +78,7 @@ void GhostReSTIRTemporal::combine(graph::RenderContext& ctx, const graph::Render
         vars["Previous"] = data.buffer(kPrevReservoirs);
         vars["State"] = data.buffer(kState);
         bindSampled(vars, "gMotion", data.texture(kMotion));
+        bindSampled(vars, "gPosW", data.texture(kPosW));
         vars["Stats"] = mStats.buffer();
         vars["pc"]["frame"] = uint32_t(ctx.frame);
         vars["pc"]["seed"] = ctx.seed;

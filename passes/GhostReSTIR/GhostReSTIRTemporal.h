@@ -16,6 +16,8 @@
 // InOut:      reservoirs      buffer, this frame's reservoirs (GhostReSTIR-Initial), combined in place
 // Inputs:     prevReservoirs  buffer, last frame's reservoirs (a history edge)
 //             motion          rg32f, the G-buffer's motion vectors (GBuffer.motion)
+//             posW            rgba32f, the G-buffer's world positions (GBuffer.posW; method ghost only): a background
+//                             pixel (w = -1, shaders/gbuffer.glsl) keeps this frame's sample
 // Outputs:    history         buffer, a copy of the combined reservoirs (a history edge's source)
 // Properties: declared in GhostReSTIRTemporal.cpp; README "Pass reference" (ghost-render --list-passes --properties).
 // Method baseline (Lin et al. 2021): BaselineTemporal.comp reprojects the sample's first vertex, copies depth and

@@ -7,14 +7,16 @@
 //   m_c(y_c) = sum_j pi_j (M_c / k) p_c(y_c) / (M_j p_j(y_c') J_c + M_c / k p_c(y_c))     (y_c' = y_c shifted to j)
 // so that the weights of every sample sum to one; with pc.defensive the canonical keeps M_c / M_sum and each pair
 // splits M_j / M_sum (restir/ResamplingMis.glsl, defensive pairwise MIS). Resampling weights w = m p_c J W; W_out = sum w / p_c(Y); M_out =
-// M_c + sum M_j. A neighbour outside the image or on a background pixel (no surface and no volume on its camera
-// ray) is no technique (M_j = 0); background pixels keep their own sample.
+// M_c + sum M_j. A neighbour outside the image or on a background pixel (no surface and no medium on its camera
+// ray: GBuffer.posW, gbuffer.glsl) is no technique (M_j = 0); background pixels keep their own sample, whose
+// estimate has no variance there (another pixel's W would bring its noise in).
 // The host dispatches pc.phase = 0 .. 2k - 1 (neighbour j: 2j shifts the canonical sample to j, 2j + 1 shifts j's
 // sample here) and then pc.phase = 2k (the canonical and the final weight): one shift per dispatch, since a loop
 // around several would itself be a top-level loop that the driver's limit cuts (limits.glsl).
 // The running state per pixel is the output reservoir (the candidate chosen so far) and gState.
 #include "restir/GhostShift.glsl"
 #include "restir/ResamplingMis.glsl"
+#include "gbuffer.glsl"
 
 layout(local_size_x = 8, local_size_y = 8) in;
 layout(set = 0, binding = 0, std430) readonly buffer Input { GhostReservoir r[]; } gInput;
@@ -41,15 +43,9 @@ layout(push_constant) uniform Push {
     uint retraceSuffix;  // 1: trace every path past x_k again (suffix: retrace)
 } pc;
 
-// No surface under the pixel and no volume on its camera ray: nothing to reuse.
-bool isBackground(uvec2 pixel) {
-    if (texelFetch(gPosW, ivec2(pixel), 0).w >= 0.0) return false;
-    Ray ray = cameraRay(gScene.camera, (vec2(pixel) + 0.5) * gScene.camera.resolution / vec2(pc.size));
-    float t0, t1;
-    for (uint v = 0u; v < gScene.volumeCount; ++v)
-        if (volumeClipRay(sceneVolume(v), ray, t0, t1)) return false;
-    return true;
-}
+// No surface under the pixel and no medium on its camera ray (the G-buffer's test, gbuffer.glsl): its own sample is
+// the environment's exact value, nothing to reuse.
+bool isBackground(uvec2 pixel) { return gbufferIsBackground(texelFetch(gPosW, ivec2(pixel), 0).w); }
 
 // Neighbour j of pixel p this frame and round (uniform on the disk of radius pc.radius, never p itself), and its
 // confidence (0: no technique).
@@ -71,7 +67,7 @@ void main() {
     uint index = p.y * pc.size.x + p.x;
     GhostReservoir c = gInput.r[index];
     if (isBackground(p)) {
-        if (pc.phase == 2u * pc.neighbours) gOutput.r[index] = c;
+        if (pc.phase == 2u * pc.neighbours) setReservoirFlag(c, kReservoirBackground, true), gOutput.r[index] = c;
         return;
     }
     // Confidences of every technique (each dispatch recomputes the same neighbours).
@@ -145,6 +141,7 @@ void main() {
             out_.W = 0.0, out_.F = vec3(0.0), out_.pHat = 0.0;
             setReservoirFlag(out_, kReservoirValid, false);
         }
+        setReservoirFlag(out_, kReservoirBackground, false);  // this pixel is not background
         gOutput.r[index] = out_;
     }
     GHOST_ADD_COUNT64(gStats.counters, 2u, counters.collisions);

@@ -15,15 +15,23 @@
 //   the medium changed, p_p can then be non-zero for a y the previous frame could not produce, which credits the
 //   previous technique with mass it never delivers (the bias GhostReSTIRTest measures).
 // For a static volume both are the same and phase 1 is skipped.
+// A background pixel (no surface and no medium on its camera ray: GBuffer.posW, gbuffer.glsl) sees the environment
+// alone, so its own estimate has no variance (but for the environment's variation over the pixel): it reuses a
+// previous sample only when that was stored at a background pixel too (kReservoirBackground, set here on every
+// output), else keeps this frame's, since a medium pixel's sample would bring its W's noise in (under camera motion
+// the previous pixel often saw the medium). Whether the previous technique exists is so a function of the two
+// frames' geometry, never of a sample.
 // The host dispatches the kernel once per shift (pc.phase); one call of the path code in the kernel.
 #include "restir/GhostShift.glsl"
 #include "restir/ResamplingMis.glsl"
+#include "gbuffer.glsl"
 
 layout(local_size_x = 8, local_size_y = 8) in;
 // This frame's reservoirs, combined in place (each thread reads and writes its own pixel only).
 layout(set = 0, binding = 0, std430) buffer Current { GhostReservoir r[]; } gCurrent;
 layout(set = 0, binding = 1, std430) readonly buffer Previous { GhostReservoir r[]; } gPrevious;
 layout(set = 0, binding = 3) uniform sampler2D gMotion;
+layout(set = 0, binding = 5) uniform sampler2D gPosW;
 // Per pixel between phases: x = p_p(y_c') J', y = p_p(y_p), z = log of y_p's Jacobian side (previous domain).
 layout(set = 0, binding = 2, std430) buffer State { vec4 s[]; } gState;
 // [0] pixels with a previous sample, [1] shifts of the previous sample that failed, [2] [3] collisions (64-bit),
@@ -47,14 +55,20 @@ void main() {
     uvec2 p = gl_GlobalInvocationID.xy;
     if (any(greaterThanEqual(p, pc.size))) return;
     uint index = p.y * pc.size.x + p.x;
+    bool background = gbufferIsBackground(texelFetch(gPosW, ivec2(p), 0).w);
     GhostReservoir c = gCurrent.r[index];
     vec2 prevPos = vec2(p) + 0.5 + texelFetch(gMotion, ivec2(p), 0).xy;
     ivec2 q = ivec2(floor(prevPos));
     if (pc.historyValid == 0u || any(lessThan(q, ivec2(0))) || any(greaterThanEqual(q, ivec2(pc.size)))) {
         if (pc.phase == 2u && pc.historyValid != 0u) atomicAdd(gStats.counters[kReuseForwardShifts + kShiftNoNeighbour], 1u);
+        if (pc.phase == 2u) setReservoirFlag(c, kReservoirBackground, background), gCurrent.r[index] = c;
         return;
     }
     GhostReservoir prev = gPrevious.r[uint(q.y) * pc.size.x + uint(q.x)];
+    if (background && (reservoirFlags(prev) & kReservoirBackground) == 0u) {
+        if (pc.phase == 2u) setReservoirFlag(c, kReservoirBackground, true), gCurrent.r[index] = c;
+        return;
+    }
     float M_c = c.M, M_p = min(prev.M, pc.maxHistory * c.M);
     PathCounters counters = pathCountersInit();
 
@@ -108,6 +122,7 @@ void main() {
     }
     bool failed = prevValid && !(pc_xp > 0.0);
     setReservoirFlag(out_, kReservoirShiftFailed, failed);
+    setReservoirFlag(out_, kReservoirBackground, background);
     gCurrent.r[index] = out_;
 
     if (prevValid) {

@@ -78,6 +78,8 @@ const uint kReservoirSurfaceXk = 4u;    // the reconnection vertex is on a surfa
 const uint kReservoirShifted = 8u;      // the sample was shifted here from another domain (else drawn here)
 const uint kReservoirCachedSuffix = 16u;  // `suffix` holds the factor of F past x_k (the event is past x_k and not an
                                           // emitter reached from x_k, whose MIS weight depends on the way into x_k)
+const uint kReservoirBackground = 32u;   // stored at a background pixel (GBuffer.posW, gbuffer.glsl: no surface and no
+                                          // medium on its camera ray) of that frame; set by the reuse passes
 
 // Shift mappings (docs/algorithms.md section 4; the GhostReSTIR-Initial pass's `shift` property).
 const uint kShiftHybrid = 0u;        // replay the prefix, reconnect at the first rough pair past x_1

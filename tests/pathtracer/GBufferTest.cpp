@@ -1,6 +1,7 @@
 // GBufferTest: the GBuffer pass against the CPU: on a floor quad seen from above at an angle, every pixel's
 // position, hit distance, normals, material id and view direction match the CPU camera ray's intersection with the
-// plane; pixels above the horizon are misses; a static camera has zero motion; a pixel seeing a medium is reprojected
+// plane; pixels above the horizon are misses (background, w = -1, unless a ray through a corner of the pixel hits
+// the floor: w = -2); a static camera has zero motion; a pixel seeing a medium is reprojected
 // from the depth where its transmittance falls to one half.
 #include <gtest/gtest.h>
 
@@ -44,7 +45,7 @@ TEST_F(GBufferTest, PrimaryHitsMatchTheCpuCameraAndPlane) {
     }
     Image pos = runner.readOutput("G.posW"), n = runner.readOutput("G.normW"), view = runner.readOutput("G.viewW");
     Image mat = runner.readOutput("G.materialId"), motion = runner.readOutput("G.motion");
-    int hits = 0, misses = 0;
+    int hits = 0, misses = 0, footprintHits = 0;
     for (uint32_t y = 0; y < 16; ++y)
         for (uint32_t x = 0; x < 24; ++x) {
             const Ray r = scene->camera().primaryRay(float(x) + 0.5f, float(y) + 0.5f);
@@ -66,12 +67,29 @@ TEST_F(GBufferTest, PrimaryHitsMatchTheCpuCameraAndPlane) {
                 EXPECT_EQ(mat.pixel(x, y)[0], float(scene->mesh().materialIds.front()));  // read back as float(uint)
             } else if (offFloor) {
                 ++misses;
-                EXPECT_EQ(pos.pixel(x, y)[3], -1.f);
+                // Background (-1) unless a ray through one of the pixel's corners hits the floor (-2: a miss that
+                // is not background); corners within 0.05 of the floor's edge are not judged.
+                int cornerHits = 0, cornerUnclear = 0;
+                for (int k = 0; k < 4; ++k) {
+                    const Ray c = scene->camera().primaryRay(float(x + (k & 1)), float(y + (k >> 1)));
+                    const float tc = c.d.y < 0.f ? -c.o.y / c.d.y : -1.f;
+                    const float3 pc = c.o + c.d * tc;
+                    const float edge = std::max(std::abs(pc.x), std::abs(pc.z));
+                    if (tc > 0.f && edge < 1.95f) ++cornerHits;
+                    else if (tc > 0.f && edge <= 2.05f) ++cornerUnclear;
+                }
+                if (cornerHits > 0) {
+                    ++footprintHits;
+                    EXPECT_EQ(pos.pixel(x, y)[3], -2.f);
+                } else if (cornerUnclear == 0) {
+                    EXPECT_EQ(pos.pixel(x, y)[3], -1.f);
+                }
                 EXPECT_EQ(mat.pixel(x, y)[0], float(0xffffffffu));
             }
         }
     EXPECT_GT(hits, 100);
     EXPECT_GT(misses, 20);
+    EXPECT_GT(footprintHits, 0) << "no miss pixel had the floor in its footprint: the -2 case went untested";
 }
 
 // A pixel that sees a dense medium and no surface is reprojected from where the medium is (the depth where the

@@ -104,6 +104,7 @@ graph::RenderGraph ghostGraph(bool temporal, bool spatial, bool verify, const st
         tp.set("previousVolume", previousVolume);
         g.addPass("Temporal", "GhostReSTIR-Temporal", tp);
         g.addEdge("GBuffer.motion", "Temporal.motion");
+        g.addEdge("GBuffer.posW", "Temporal.posW");
         g.addEdge("Initial.reservoirs", "Temporal.reservoirs");
         g.addEdge("Temporal.reservoirs", "Spatial.reservoirs");
         g.addEdge(history == "spatial" ? "Spatial.reused" : "Temporal.history", "Temporal.prevReservoirs", true);
@@ -455,6 +456,78 @@ TEST_F(GhostReSTIRTest, TemporalReuseIsUnbiasedUnderCameraMotionAndAChangingMedi
                         option, d.size(), kFirst, kAnimatedFrames - 1, ds.mean, ds.stdError, 100.0 * ds.mean / combinedReference.mean,
                         ds.stdError > 0 ? ds.mean / ds.stdError : 0.0);
         }
+    }
+}
+
+// No new noise where there was none: where every path through a pixel sees a constant sky through the empty part
+// of a volume's box, the pixel's own estimate is exact in every frame, and reuse must leave it so (another pixel's
+// W would bring that pixel's noise in). A sphere of medium inside a box that fills the view, under a constant sky;
+// the pixels whose whole footprint (9 x 9 camera rays and the four corners', the trilinear density integrated on
+// the CPU) meets no density. For a static and a translating camera (about 0.9 pixels per frame), every such pixel of every frame of
+// the whole graph (temporal + spatial reuse) equals Initial alone's (same seed), and that is the sky, to 1e-5
+// relative (float rounding of the resampling weights where a background pixel reuses its own history). Today's
+// code changed up to 0.9x the sky on the shipped smoke scene; deterministic, no statistics.
+TEST_F(GhostReSTIRTest, ReuseAddsNoNoiseWherePathsSeeOnlyTheEnvironment) {
+    const fs::path vdb = writeVdb("restir_sphere48.vdb", {"density"}, 48, [](const std::string&, int i, int j, int k) {
+        const float dx = float(i) - 23.5f, dy = float(j) - 23.5f, dz = float(k) - 23.5f;
+        if (dx * dx + dy * dy + dz * dz > 17.f * 17.f) return 0.f;
+        return 0.6f + 0.3f * std::sin(0.5f * float(i + 2 * j) + 0.3f * float(k));
+    });
+    const float sky[3] = {0.6f, 0.7f, 1.0f};
+    constexpr uint32_t kSize = 32, kFrames = 8;
+    for (const bool moving : {false, true}) {
+        SCOPED_TRACE(moving ? "translating camera" : "static camera");
+        const std::string camera = moving
+            ? R"("camera": {"position": [-0.15, 0.0, 1.9], "target": [-0.15, 0.0, 0.0], "fovY": 26, "keyframes": [)"
+              R"({"time": 0.0, "position": [-0.15, 0.0, 1.9], "target": [-0.15, 0.0, 0.0]},)"
+              R"({"time": 0.5, "position": [0.15, 0.0, 1.9], "target": [0.15, 0.0, 0.0]}]})"
+            : R"("camera": {"position": [0.0, 0.0, 1.9], "target": [0.0, 0.0, 0.0], "fovY": 26})";
+        auto scene = loadGpuScene(
+            writeScene(std::string("restir_empty_box_") + (moving ? "moving" : "static") + ".json",
+                       "{" + camera + ",\n\"volumes\": [{\"name\": \"sphere\", \"file\": \"" + vdb.string() +
+                           "\", \"transform\": {\"scale\": 0.0208333, \"translate\": [-0.5, -0.5, -0.5]}, "
+                           "\"densityScale\": 6.0, \"albedo\": [0.9, 0.8, 0.7], \"anisotropy\": 0.5}],\n"
+                           "\"environment\": {\"color\": [0.6, 0.7, 1.0]},\n"
+                           "\"render\": {\"resolution\": [32, 32], \"maxBounces\": 3}\n}\n"),
+            kSize, kSize);
+        const FrameTime timeOf = [moving](uint32_t f) { return moving ? double(f) / 24.0 : 0.0; };
+        graph::RenderGraph initialOnly = ghostGraph(false, false, false);
+        GraphRender initial = renderGraph(*scene, initialOnly, "Shade.color", kFrames, 7, timeOf);
+        graph::RenderGraph whole = ghostGraph(true, true, false);
+        GraphRender reused = renderGraph(*scene, whole, "Shade.color", kFrames, 7, timeOf);
+        expectNoTrouble(reused.metrics);
+        EXPECT_GT(reused.metrics["Spatial.shift.success"], 0.0) << "no spatial reuse happened at all";
+        EXPECT_GT(reused.metrics["Temporal.temporalSamples"], 0.0) << "no temporal reuse happened at all";
+        uint32_t empty = 0, changed = 0, skyMismatches = 0;
+        double worst = 0;
+        for (uint32_t f = 0; f < kFrames; ++f) {
+            scene->update(timeOf(f), f);  // the CPU camera at frame f
+            for (uint32_t y = 0; y < kSize; ++y)
+                for (uint32_t x = 0; x < kSize; ++x) {
+                    auto clearRay = [&](const Ray& r) { return integrateRay(*scene, r, 1024).T == 1.0 ? 1.0 : 0.0; };
+                    double clear = pixelFootprintMean(*scene, x, y, 9, clearRay);
+                    for (int k = 0; k < 4; ++k)
+                        clear = std::min(clear, clearRay(scene->camera().primaryRay(float(x + (k & 1)), float(y + (k >> 1)))));
+                    if (clear < 1.0) continue;
+                    ++empty;
+                    const float* a = initial.frames[f].pixel(x, y);
+                    const float* b = reused.frames[f].pixel(x, y);
+                    for (int c = 0; c < 3; ++c) {
+                        if (std::abs(a[c] - sky[c]) > 1e-5f * sky[c]) ++skyMismatches;
+                        const double d = std::abs(double(b[c]) - double(a[c])) / double(sky[c]);
+                        worst = std::max(worst, d);
+                        if (d > 1e-5) {
+                            ++changed;
+                            break;
+                        }
+                    }
+                }
+        }
+        std::printf("[ stats    ] %s: %u (pixel, frame) pairs see only the sky; reuse changed %u of them (largest "
+                    "change %.3g of the sky)\n", moving ? "translating camera" : "static camera", empty, changed, worst);
+        EXPECT_GT(empty, kFrames * 100u) << "the scene has too few pixels that see the sky alone to test anything";
+        EXPECT_EQ(skyMismatches, 0u) << "Initial alone is not exact where the paths see only the sky";
+        EXPECT_EQ(changed, 0u) << "reuse added noise where the pixel's own estimate had none";
     }
 }
 
