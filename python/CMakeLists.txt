@@ -47,4 +47,9 @@ if(GHOST_BUILD_TESTS)
     set_tests_properties(python_example_${name} PROPERTIES ENVIRONMENT "${GHOST_PYTHON_TEST_ENV};MPLBACKEND=Agg"
                          LABELS "python;examples" TIMEOUT 1200)
   endforeach()
+  # Reuse leaves background pixels as Initial alone renders them (README "No new noise where there was none").
+  add_test(NAME background_noise_script
+           COMMAND ${GHOST_MODULE_PYTHON3} ${CMAKE_SOURCE_DIR}/scripts/background_noise.py --res 24x24 --frames 4 --check
+           WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+  set_tests_properties(background_noise_script PROPERTIES ENVIRONMENT "${GHOST_PYTHON_TEST_ENV}" LABELS python TIMEOUT 900)
 endif()

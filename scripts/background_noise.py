@@ -9,8 +9,11 @@ prints, as a Markdown table, the share of those pixel-frames where the whole gra
 alone's (same seed) by more than 1% of the sky, and the largest difference, per rule and per group, for a static
 camera (the scene's keyframes removed) and the scene's own (moving) camera.
 
+With --check it exits 1 when any background pixel-frame changed by more than 1% under the density rule (the rule's
+promise; CTest background_noise_script runs it small).
+
   usage: PYTHONPATH=build/python /usr/bin/python3 scripts/background_noise.py [--scene scenes/smoke_pan.json]
-         [--res 64x64] [--frames 16]
+         [--res 64x64] [--frames 16] [--check]
 """
 import argparse
 import json
@@ -26,6 +29,7 @@ def main():
     ap.add_argument("--scene", default="scenes/smoke_pan.json")
     ap.add_argument("--res", default="64x64")
     ap.add_argument("--frames", type=int, default=16)
+    ap.add_argument("--check", action="store_true")
     a = ap.parse_args()
     try:
         res = tuple(int(v) for v in a.res.split("x"))
@@ -77,6 +81,7 @@ def main():
     print("| camera | Initial exact | of them background | changed, bounds | changed, density | background ones, "
           "bounds | background ones, density | the others, density |")
     print("|---|---|---|---|---|---|---|---|")
+    broken = []
     for static in (True, False):
         inits = [run(static, off, seed=s)[0] for s in (1, 2, 3)]
         exact = np.all([np.abs(i - env).max(axis=3) <= 1e-5 * env.max() for i in inits], axis=0)
@@ -91,6 +96,12 @@ def main():
                share(rel["bounds"], exact & background), share(rel["density"], exact & background),
                share(rel["density"], exact & ~background)]
         print("| " + " | ".join(row) + " |")
+        kept = (exact & background)[half:]
+        if not kept.any() or (rel["density"][half:][kept] > 0.01).any():
+            broken.append(row[0])
+    if a.check and broken:
+        sys.exit(f"background_noise: reuse changed background pixels (or there were none) with the density rule: "
+                 f"{', '.join(broken)}")
 
 
 if __name__ == "__main__":
