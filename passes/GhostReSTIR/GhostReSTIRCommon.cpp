@@ -3,7 +3,6 @@
 #include <filesystem>
 
 #include "core/Error.h"
-#include "scene/DensityPyramid.h"
 #include "scene/Scene.h"
 #include "scene/SceneGpu.h"
 
@@ -15,38 +14,24 @@ gpu::ComputePipelinePtr createGhostKernel(const gpu::DevicePtr& device, const st
         device, {fs::path(GHOST_SOURCE_DIR) / "passes/GhostReSTIR" / file, {}, {}, true}, "GhostReSTIR/" + file);
 }
 
-void addShiftMetrics(std::map<std::string, double>& m, const std::string& prefix, const uint32_t* words) {
-    static const char* outcomes[kShiftOutcomes] = {"success",      "endedEarly", "otherEvent", "ruleChanged",
-                                                   "blocked",      "notScatter", "badJacobian", "noNeighbour"};
-    static const char* bins[kShiftRatioBins] = {"lt0.0625", "lt0.25", "lt1", "lt2", "lt4", "ge4"};
-    for (uint32_t i = 0; i < kShiftOutcomes; ++i) m[prefix + "." + outcomes[i]] = double(words[i]);
-    for (uint32_t kind = 0; kind < 2; ++kind)
-        for (uint32_t b = 0; b < kShiftRatioBins; ++b)
-            m[prefix + "Ratio." + (kind ? "mapped." : "replay.") + bins[b]] =
-                double(words[kShiftOutcomes + kind * kShiftRatioBins + b]);
-}
-
-void addShiftCostMetrics(std::map<std::string, double>& m, const uint32_t* words) {
-    const double shifts = double(words[0]), segments = counter64(&words[1]);
-    m["shifts"] = shifts;
-    m["shiftSegments"] = segments;
-    m["segmentsPerShift"] = shifts > 0 ? segments / shifts : 0.0;
-    const double laneWork = counter64(&words[3]), groupWork = counter64(&words[5]);
-    if (groupWork > 0) m["laneOccupancy"] = laneWork / groupWork;
-}
-
-void addReuseShiftMetrics(std::map<std::string, double>& m, const std::vector<uint32_t>& counters) {
-    addShiftMetrics(m, "shift", &counters[kReuseForwardShifts]);
-    addShiftMetrics(m, "inverseShift", &counters[kReuseForwardShifts + kShiftStatsWords]);
-    addShiftCostMetrics(m, &counters[kReuseCost]);
-}
-
 SceneGpu& requireGhostScene(Scene* scene, const std::string& pass, const std::string& type) {
     SceneGpu& gpu = requireSceneGpu(scene, pass, type);
     if (scene->volumes().size() > 1)
         fail("pass '", pass, "' (", type, "): scene '", scene->desc().sourceFile.string(), "' has ",
              scene->volumes().size(), " volumes; the path sampler tracks one medium (volume 0) so far");
     return gpu;
+}
+
+bool GhostPass::renderUI(Ui& ui) {
+    const bool changed = RenderPass::renderUI(ui);
+    if (changed) choose();
+    ui.text(status());
+    return changed;
+}
+
+void GhostPass::declareMethod() {
+    mProperties.add("method", mMethod, {"ghost", "baseline"},
+                    "ReSTIR method (ghost: this paper; baseline: Lin et al. 2021)");
 }
 
 SceneGpu& GhostPass::beginFrame(graph::RenderContext& ctx, bool* restarted) {
@@ -57,20 +42,6 @@ SceneGpu& GhostPass::beginFrame(graph::RenderContext& ctx, bool* restarted) {
         mResetStats = false;
     }
     return gpu;
-}
-
-gpu::ShaderVars GhostPass::baselineVars(graph::RenderContext& ctx, SceneGpu& scene, const char* file, uint32_t levels) {
-    mBaseline.check(name(), type());
-    if (!mBaselineKernel) mBaselineKernel = createGhostKernel(mDevice, file);
-    mPyramid = updatedPyramid(mDevice, scene, *ctx.cmd, ctx.globalFrame, levels);
-    gpu::ShaderVars vars(mBaselineKernel);
-    scene.bind(vars);
-    mPyramid->bind(vars);
-    vars["Stats"] = mStats.buffer();
-    vars["pc"]["frame"] = uint32_t(ctx.frame);
-    vars["pc"]["seed"] = ctx.seed;
-    vars["pc"]["maxBounces"] = mBaseline.bounces();
-    return vars;
 }
 
 }  // namespace ghost::passes::restir

@@ -1,13 +1,17 @@
-// GhostReSTIRCommon: what the four Ghost ReSTIR passes share: the reservoir's size (its layout is documented in
-// shaders/restir/GhostReservoir.glsl), their kernels (passes/GhostReSTIR/*.comp) and the scene check. Their cut
-// counters become metrics through passes/WalkCuts.h.
+// GhostReSTIRCommon: what the four GhostReSTIR nodes (GhostReSTIR-Initial, -Temporal, -Spatial, -Shade) share,
+// whichever method they run. A node declares the properties both methods have and holds one delegate per method,
+// each with its kernels and properties in a folder of its own: ghost/ (this paper, docs/algorithms.md section 4)
+// and baseline/ (Lin et al. 2021, docs/algorithms.md section 3). The node's `method` property picks the delegate
+// (GhostPass::choose, the one place that reads it); the node binds the fields both methods' kernels have and
+// dispatches, the delegate binds its own and counts. Here: that interface (StageMethod), the node's base (scene,
+// counters), the kernels' folder and the scene check. Cut counters become metrics through passes/WalkCuts.h.
 #pragma once
 
 #include <map>
+#include <memory>
 #include <string>
 #include <vector>
 
-#include "BaselineSettings.h"
 #include "WalkCuts.h"
 #include "gpu/GpuReadback.h"
 #include "graph/RenderPass.h"
@@ -18,65 +22,122 @@ class SceneGpu;
 
 namespace ghost::passes::restir {
 
-constexpr uint32_t kReservoirBytes = 128;  // GhostReservoir, std430 (shaders/restir/GhostReservoir.glsl)
+// The fields of the four nodes, by the names graph files use (the node declares them, the delegates bind them).
+namespace field {
+inline constexpr const char* kReservoirs = "reservoirs";  // every node
+inline constexpr const char* kState = "state";            // Temporal, Spatial: per pixel between dispatches
+inline constexpr const char* kPosW = "posW";              // Temporal (method ghost), Spatial
+inline constexpr const char* kVerifyState = "verifyState";  // Shade (verifyTarget)
+}  // namespace field
 
-// A kernel of passes/GhostReSTIR/.
+// A kernel of passes/GhostReSTIR/: `file` relative to it (ghost/Initial.comp, baseline/BaselineShade.comp).
 gpu::ComputePipelinePtr createGhostKernel(const gpu::DevicePtr& device, const std::string& file);
 
 // The scene on the GPU, or an error naming the pass; scenes with more than one volume are refused (the path
 // sampler tracks volume 0).
 SceneGpu& requireGhostScene(Scene* scene, const std::string& pass, const std::string& type);
 
-// How the reuse passes' shifts ended (shaders/restir/GhostShift.glsl kShift*, GHOST_COUNT_SHIFT): one word per
-// outcome, then successful shifts by |log2| of how far the shifted target moved (p_offset |J| / p_base), for
-// samples shifted by replay alone and for mapped ones (a reconnection or a camera segment that keeps its end).
-constexpr uint32_t kShiftOutcomes = 8, kShiftRatioBins = 6;
-constexpr uint32_t kShiftStatsWords = kShiftOutcomes + 2 * kShiftRatioBins;
-// Adds `prefix`.<outcome> and `prefix`Ratio.<replay|mapped>.<bin> for the block at `words`.
-void addShiftMetrics(std::map<std::string, double>& m, const std::string& prefix, const uint32_t* words);
-// The cost of a pass's shifts (GhostShift.glsl GHOST_COUNT_SHIFT_COST: kShiftCostWords words): shifts, shiftSegments
-// (segments they traced), segmentsPerShift, and laneOccupancy where the device compiles with GHOST_LANE_STATS.
-constexpr uint32_t kShiftCostWords = 7;
-void addShiftCostMetrics(std::map<std::string, double>& m, const uint32_t* words);
-// The counters of the two reuse passes (Temporal.comp, Spatial.comp; GhostShift.glsl kReuse*): 6 + kCutReasons words
-// of the pass's own, the forward shifts' outcomes, the inverse shifts' outcomes, the shifts' cost.
-constexpr uint32_t kReuseForwardShifts = 6 + kCutReasons;
-constexpr uint32_t kReuseCost = kReuseForwardShifts + 2 * kShiftStatsWords;
-constexpr uint32_t kReuseStatsCount = kReuseCost + kShiftCostWords;
-// shift.*, shiftRatio.*, inverseShift.*, inverseShiftRatio.* and the cost metrics from a reuse pass's counters.
-void addReuseShiftMetrics(std::map<std::string, double>& m, const std::vector<uint32_t>& counters);
-
 // A 64-bit counter the kernels keep as two words (low, high).
 inline double counter64(const uint32_t* words) { return double(uint64_t(words[0]) | (uint64_t(words[1]) << 32)); }
 
-// What every Ghost ReSTIR pass has: the scene, its main kernel, and counters its kernels add to since the last
-// compile (read back without stalling a frame).
+// One method's half of a node (ghost/Ghost<Stage>, baseline/Baseline<Stage>). Each frame the node asks for the
+// number of dispatches, then for each the kernel's variables with what only this method binds; it binds the rest.
+class StageMethod {
+public:
+    virtual ~StageMethod() = default;
+    // After the node's properties are read: builds the kernels the method makes up front.
+    virtual void load() {}
+    // Bytes per pixel of the reservoirs the method's kernels read and write.
+    virtual uint32_t reservoirBytes() const = 0;
+    // The method's own fields, added at the place the node's reflect() calls it.
+    virtual void reflect(graph::RenderPassReflection&) const {}
+    // Starts this frame's work (per round for Spatial): how many dispatches it takes.
+    virtual uint32_t begin(SceneGpu&) { return 1; }
+    // The variables of dispatch `index` (0 .. begin() - 1).
+    virtual gpu::ShaderVars vars(graph::RenderContext& ctx, const graph::RenderData& data, SceneGpu& scene,
+                                 uint32_t index) = 0;
+    // After the node's dispatches (`restarted`: the first frame since a compile).
+    virtual void finish(graph::RenderContext&, const graph::RenderData&, SceneGpu&, bool /*restarted*/) {}
+    virtual std::map<std::string, double> metrics() = 0;
+    // The editor's line under the properties ("": the node's own).
+    virtual std::string status() const { return {}; }
+};
+
+// What every GhostReSTIR node has: the scene, the `method` property, and counters its kernels add to since the
+// last compile (read back without stalling a frame; one buffer sized for the larger of the two methods' counters).
+// The delegates reach the node through the public part.
 class GhostPass : public graph::RenderPass {
 public:
     GhostPass(gpu::DevicePtr device, const std::string& type, uint32_t counters)
         : RenderPass(std::move(device)), mStats(mDevice, counters, type + ".stats") {}
     void compile(const graph::CompileData&) override { mResetStats = true; }
-    void setScene(Scene* scene) override { mScene = scene, mPyramid.reset(); }
+    void setScene(Scene* scene) override { mScene = scene; }
+    std::map<std::string, double> metrics() override { return mActive->metrics(); }
+    // The properties; a change may be to `method`, so the delegate is chosen again.
+    bool renderUI(Ui& ui) override;
 
-protected:
+    // For the delegates:
+    // Whether `method` is the delegate the node runs (a delegate's properties are shown only then).
+    bool runs(const StageMethod& method) const { return mActive == &method; }
     // The scene on the GPU (requireGhostScene), with the counters zeroed on the first frame after a compile
-    // (`restarted` then says so, for counters of the pass's own).
+    // (`restarted` then says so).
     SceneGpu& beginFrame(graph::RenderContext& ctx, bool* restarted = nullptr);
     // The last completed counters when `wait` is false (the UI), else the newest submitted ones (metrics).
     const std::vector<uint32_t>& counters(bool wait) const { return wait ? mStats.read().values : mStats.latest().values; }
+    const gpu::BufferPtr& statsBuffer() const { return mStats.buffer(); }
+    Scene* scene() const { return mScene; }
+    Scene* const* sceneSlot() const { return &mScene; }  // for the defaults a property shows
+    const gpu::DevicePtr& device() const { return mDevice; }
+    void bindTexture(gpu::ShaderVars& vars, const std::string& name, const gpu::TexturePtr& texture) const {
+        bindSampled(vars, name, texture);
+    }
+    void dispatch(graph::RenderContext& ctx, const graph::RenderData& data, gpu::ShaderVars& vars) const {
+        dispatchOverOutput(ctx, data, vars);
+    }
 
-    // Method baseline: the kernel passes/GhostReSTIR/<file> (made on first use) with the scene and the density
-    // pyramid (updated for this frame, at least `levels` levels) bound, and the pass's counters as "Stats".
-    gpu::ShaderVars baselineVars(graph::RenderContext& ctx, SceneGpu& scene, const char* file, uint32_t levels = 1);
+protected:
+    StageMethod& active() const { return *mActive; }
+    // The editor's line under the properties (by default the delegate's).
+    virtual std::string status() const { return mActive->status(); }
+    // The end of the node's constructor, after the properties both methods share: makes the delegates (each
+    // declaring its properties, `method` between them), reads the properties, builds the kernels made up front and
+    // chooses. `shared` is what the node passes both delegates beyond itself and its property list.
+    template <typename Ghost, typename Baseline, typename... Shared>
+    void makeMethods(const Properties& props, Shared&... shared) {
+        mGhost = std::make_unique<Ghost>(*this, mProperties, shared...);
+        declareMethod();
+        mBaseline = std::make_unique<Baseline>(*this, mProperties, shared...);
+        mProperties.read(props);
+        mGhost->load();
+        mBaseline->load();
+        choose();
+    }
+    // Runs the frame's dispatches of the chosen delegate, each with `bind` adding the node's fields.
+    template <typename Bind>
+    void dispatchAll(graph::RenderContext& ctx, const graph::RenderData& data, SceneGpu& scene, Bind&& bind) {
+        const uint32_t count = mActive->begin(scene);
+        for (uint32_t i = 0; i < count; ++i) {
+            gpu::ShaderVars vars = mActive->vars(ctx, data, scene, i);
+            vars["Stats"] = mStats.buffer();
+            bind(vars, i);
+            dispatchOverOutput(ctx, data, vars);
+        }
+    }
+    void recordStats(graph::RenderContext& ctx) { mStats.record(*ctx.cmd, ctx.globalFrame); }
 
     Scene* mScene = nullptr;
-    gpu::ComputePipelinePtr mKernel;
     gpu::GpuReadback<uint32_t> mStats;
-    BaselineSettings mBaseline;                // the `method` property, and the Baseline's T~ settings
-    std::shared_ptr<DensityPyramid> mPyramid;  // method baseline: the scene's pyramid (held while the pass uses it)
-    gpu::ComputePipelinePtr mBaselineKernel;
 
 private:
+    // Adds `method` (ghost: this paper; baseline: Lin et al. 2021).
+    void declareMethod();
+    // The delegate `method` names: after the properties are read, and again when the editor changed one. The one
+    // place that reads `method`.
+    void choose() { mActive = mMethod == "baseline" ? mBaseline.get() : mGhost.get(); }
+
+    std::string mMethod = "ghost";
+    std::unique_ptr<StageMethod> mGhost, mBaseline;
+    StageMethod* mActive = nullptr;
     bool mResetStats = true;
 };
 

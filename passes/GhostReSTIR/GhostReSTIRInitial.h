@@ -5,17 +5,18 @@
 // keeps one. The reservoir (shaders/restir/GhostReservoir.glsl, 128 bytes) holds the path's stream key, the event,
 // F, W and M = 1, the sampler settings every later replay of the sample uses, and the path's reconnection vertex
 // for the hybrid shift (the first rough pair past x_1) and how its camera segment shifts (cameraShift), with this
-// domain's side of the Jacobian.
+// domain's side of the Jacobian (kernel ghost/Initial.comp, host side ghost/GhostInitial.*).
 //
 // Inputs:     none (needs a scene on the GPU)
 // Outputs:    reservoirs  buffer, one GhostReservoir per pixel
-// Properties: declared in GhostReSTIRInitial.cpp, PathSettings.cpp and BaselineSettings.cpp; README "Pass
+// Properties: declared in PathSettings.cpp (maxBounces, mis: both methods), ghost/GhostInitial.cpp,
+//             GhostReSTIRCommon.cpp (method) and baseline/BaselineInitial.cpp and BaselineStage.cpp; README "Pass
 //             reference" (ghost-render --list-passes --properties).
-// Method baseline (docs/baseline-notes.md section 3): its settings are unset by default (the release's values).
-//   maxBounces is B, as for the Ghost method (unset: the scene's render.maxBounces; the release ran 1, and 2 on
-//   its explosion), and sizes the reservoirs: a BaselineReservoir of 36 + 12 (B - 1) bytes, so the Temporal,
-//   Spatial and Shade passes must have the same B (BaselineSettings.h). mis is unused (the Baseline samples
-//   lights only, NEE at every vertex).
+// Method baseline (docs/baseline-notes.md section 3; baseline/BaselineInitial.*): its settings are unset by default
+//   (the release's values). maxBounces is B, as for the Ghost method (unset: the scene's render.maxBounces; the
+//   release ran 1, and 2 on its explosion), and sizes the reservoirs: a BaselineReservoir of 36 + 12 (B - 1)
+//   bytes, so the Temporal, Spatial and Shade passes must have the same B (baseline/BaselineStage.h). mis is unused
+//   (the Baseline samples lights only, NEE at every vertex).
 // Random streams: salted kSaltReSTIRInitial (pathStreams.glsl), so a PathTracer in the same graph is independent.
 // Metrics: paths, discardedCandidates (non-finite), majorantViolations, collisionsPerPath, truncatedPaths and
 //          per reason cut* (shaders/limits.glsl), the kept samples by reconnection index (samplesK0, samplesK2,
@@ -38,24 +39,9 @@ public:
     std::string type() const override { return "GhostReSTIR-Initial"; }
     graph::RenderPassReflection reflect(const graph::CompileData& data) const override;
     void execute(graph::RenderContext& ctx, const graph::RenderData& data) override;
-    bool renderUI(Ui& ui) override;
-    std::map<std::string, double> metrics() override;
-    uint32_t maxBounces() const;
-    uint32_t shiftMode() const;
-    float nearField() const;  // world units
 
 private:
-    void executeBaseline(graph::RenderContext& ctx, const graph::RenderData& data);
-
-    PathSettings mPath;  // maxBounces, mis: stored in every reservoir for its replays
-    std::string mShift = "hybrid";
-    std::string mCameraShift = "replay";
-    std::optional<float> mNearField;
-    float mMaxAbsG = 0.9f;
-    float mMinRough = 0.3f;
-    std::optional<uint32_t> mCandidates, mStarLevel, mNeeLevel, mPyramidLevels, mIndirectLevel, mRouletteFrom;
-    uint32_t indirectLevel() const;  // method baseline: mIndirectLevel, else starLevel + 1 within the pyramid
-    std::optional<float> mNeeStep;
+    PathSettings mPath;  // maxBounces (B of either method), mis
 };
 
 }  // namespace ghost::passes

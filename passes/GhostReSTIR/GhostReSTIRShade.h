@@ -1,7 +1,7 @@
 // GhostReSTIR-Shade: the pixel estimate F(Y) * W of each reservoir (docs/algorithms.md section 4: Ghost ReSTIR needs
 // no re-tracing with another transmittance), and debug images of the reservoirs. With verifyTarget on, each
 // pixel's sample is also replayed in the pixel's own domain and its target compared with the stored one (the
-// consistency check of docs/algorithms.md section 6; it costs one path per pixel).
+// consistency check of docs/algorithms.md section 6; it costs one path per pixel; host side ghost/GhostShade.*).
 //
 // Inputs:     reservoirs        buffer (GhostReSTIR-Spatial.reused, -Temporal or -Initial)
 // Outputs:    color             rgba32f, F * W
@@ -10,9 +10,10 @@
 //             debugPathLength   rgba32f, the sample's path length (scattering vertices)
 //             debugShiftFailed  rgba32f, 1 where the last temporal shift into the pixel failed
 //             debugReconnection rgba32f, the sample's reconnection vertex index k (0: shifted by replay alone)
-// Properties: declared in GhostReSTIRShade.cpp; README "Pass reference" (ghost-render --list-passes --properties).
-// Method baseline (Lin et al. 2021): BaselineShade.comp, F evaluated with the exact transmittance T at full
-// resolution, times W = wSum / (p_hat M).
+// Properties: declared in ghost/GhostShade.cpp and baseline/BaselineStage.cpp (and `method` in
+//             GhostReSTIRCommon.cpp); README "Pass reference" (ghost-render --list-passes --properties).
+// Method baseline (Lin et al. 2021): baseline/BaselineShade.comp, F evaluated with the exact transmittance T at
+// full resolution, times W = wSum / (p_hat M).
 // Metrics: nonFiniteEstimates, storedTargetMismatches (p_hat != luminance(F) as stored), and with verifyTarget
 //          verifiedSamples, targetMismatches (replayed p_hat differs from the stored one by more than 1e-3),
 //          verifiedReconnections, jacobianMismatches, verifiedOwnDomain, segmentMismatches (the identity shift did
@@ -34,14 +35,9 @@ public:
     std::string type() const override { return "GhostReSTIR-Shade"; }
     graph::RenderPassReflection reflect(const graph::CompileData& data) const override;
     void execute(graph::RenderContext& ctx, const graph::RenderData& data) override;
-    bool renderUI(Ui& ui) override;
-    std::map<std::string, double> metrics() override;
 
 private:
-    bool mVerify = false;
-    int32_t mVerifyOffsetX = 3, mVerifyOffsetY = 2;
-    gpu::ComputePipelinePtr mVerifyKernel;
-    gpu::GpuReadback<uint32_t> mChecks;
+    std::string status() const override;
 };
 
 }  // namespace ghost::passes

@@ -1,116 +1,76 @@
 #include "GhostReSTIRSpatial.h"
 
-#include "scene/Scene.h"
-#include "scene/SceneGpu.h"
+#include <algorithm>
+
+#include "baseline/BaselineSpatial.h"
+#include "ghost/GhostSpatial.h"
 
 namespace ghost::passes {
 
 namespace {
-const char* kReservoirs = "reservoirs";
-const char* kPosW = "posW";
 const char* kReused = "reused";
-const char* kState = "state";
 const char* kFirstRound = "firstRound";
 }  // namespace
 
+using namespace restir;
+
 GhostReSTIRSpatial::GhostReSTIRSpatial(gpu::DevicePtr device, const Properties& props)
-    : GhostPass(std::move(device), "GhostReSTIR-Spatial", restir::kReuseStatsCount) {
-    mProperties.add("enabled", mEnabled, "resample from neighbouring pixels (off: the input is copied through)");
-    mProperties.add("neighbours", mNeighbours, "neighbours per pixel and round").range(1, 8);
+    : GhostPass(std::move(device), "GhostReSTIR-Spatial",
+                std::max(kReuseStatsCount, kBaselineReuseStatsCount)) {
+    mProperties.add("enabled", mSettings.enabled, "resample from neighbouring pixels (off: the input is copied through)");
+    mProperties.add("neighbours", mSettings.neighbours, "neighbours per pixel and round").range(1, 8);
     mProperties
-        .add("radius", mRadius, "neighbourhood radius in pixels (20 until 2026-12-21; README \"Reuse ablation\")")
+        .add("radius", mSettings.radius,
+             "neighbourhood radius in pixels (20 until 2026-12-21; README \"Reuse ablation\")")
         .range(1.f, 256.f)
         .slider(1.f, 64.f);
-    mProperties.add("rounds", mRounds, "rounds of spatial reuse (the second reuses the first's output)").range(1, 2);
-    mProperties.add("mis", mMis, {"pairwise", "defensive"},
-                    "method ghost: MIS weights, pairwise (each pair splits its share by the balance heuristic), or defensive (the "
-                    "pixel's own sample keeps its confidence share whatever the neighbours' targets; "
-                    "shaders/restir/ResamplingMis.glsl)");
-    mProperties.add("suffix", mSuffix, {"cached", "retrace"},
-                    "method ghost: past the reconnection vertex a shift multiplies by the sample's cached suffix "
-                    "(cached: one frame's scene, exact) or traces the path again (retrace: for comparison)");
-    mBaseline.declare(mProperties, true, &mScene);
-    mProperties.read(props);
-    mKernel = restir::createGhostKernel(mDevice, "Spatial.comp");
+    mProperties.add("rounds", mSettings.rounds, "rounds of spatial reuse (the second reuses the first's output)")
+        .range(1, 2);
+    makeMethods<GhostSpatial, BaselineSpatial>(props, mSettings);
 }
 
 graph::RenderPassReflection GhostReSTIRSpatial::reflect(const graph::CompileData&) const {
     graph::RenderPassReflection r;
-    const uint32_t bytes = mBaseline.reservoirBytes();
-    r.addInput(kReservoirs, "the reservoirs to reuse").buffer(bytes);
-    r.addInput(kPosW, "G-buffer world positions (w < 0: no surface)").texture2D();
+    const uint32_t bytes = active().reservoirBytes();
+    r.addInput(field::kReservoirs, "the reservoirs to reuse").buffer(bytes);
+    r.addInput(field::kPosW, "G-buffer world positions (w < 0: no surface)").texture2D();
     r.addOutput(kReused, "the resampled reservoirs").buffer(bytes);
-    r.addInternal(kState, "per pixel: resampling weight sum, canonical MIS weight, M").buffer(16);
+    r.addInternal(field::kState, "per pixel: resampling weight sum, canonical MIS weight, M").buffer(16);
     r.addInternal(kFirstRound, "the first round's output when there are two").buffer(bytes);
     return r;
 }
 
 void GhostReSTIRSpatial::execute(graph::RenderContext& ctx, const graph::RenderData& data) {
-    SceneGpu& sceneGpu = beginFrame(ctx);
-    const gpu::BufferPtr& input = data.buffer(kReservoirs);
+    SceneGpu& scene = beginFrame(ctx);
+    const gpu::BufferPtr& input = data.buffer(field::kReservoirs);
     const gpu::BufferPtr& output = data.buffer(kReused);
-    if (!mEnabled) {
+    if (!mSettings.enabled) {
         ctx.cmd->copyBuffer(*input, *output, input->size());
         return;
     }
-    for (uint32_t round = 0; round < mRounds; ++round) {
+    for (uint32_t round = 0; round < mSettings.rounds; ++round) {
         const gpu::BufferPtr& in = round == 0 ? input : data.buffer(kFirstRound);
-        const gpu::BufferPtr& out = round + 1 == mRounds ? output : data.buffer(kFirstRound);
-        // Spatial.comp: one shift per dispatch (2k + 1 dispatches); BaselineSpatial.comp: one per neighbour.
-        const uint32_t lastPhase = mBaseline.baseline() ? mNeighbours : 2 * mNeighbours;
-        for (uint32_t phase = 0; phase <= lastPhase; ++phase) {
-            gpu::ShaderVars vars =
-                mBaseline.baseline() ? baselineVars(ctx, sceneGpu, "BaselineSpatial.comp") : gpu::ShaderVars(mKernel);
-            if (mBaseline.baseline()) {
-                vars["pc"]["tildeLevel"] = mBaseline.level();
-                vars["pc"]["tildeStep"] = mBaseline.step();
-            } else {
-                sceneGpu.bind(vars);
-            }
+        const gpu::BufferPtr& out = round + 1 == mSettings.rounds ? output : data.buffer(kFirstRound);
+        // One shift per dispatch: 2k + 1 of ghost/Spatial.comp, k + 1 of baseline/BaselineSpatial.comp.
+        dispatchAll(ctx, data, scene, [&](gpu::ShaderVars& vars, uint32_t phase) {
             vars["Input"] = in;
             vars["Output"] = out;
-            vars["State"] = data.buffer(kState);
-            bindSampled(vars, "gPosW", data.texture(kPosW));
-            vars["Stats"] = mStats.buffer();
+            vars["State"] = data.buffer(field::kState);
+            bindSampled(vars, "gPosW", data.texture(field::kPosW));
             vars["pc"]["frame"] = uint32_t(ctx.frame);
             vars["pc"]["seed"] = ctx.seed;
-            vars["pc"]["neighbours"] = mNeighbours;
-            vars["pc"]["radius"] = mRadius;
+            vars["pc"]["neighbours"] = mSettings.neighbours;
+            vars["pc"]["radius"] = mSettings.radius;
             vars["pc"]["round"] = round;
             vars["pc"]["phase"] = phase;
-            if (!mBaseline.baseline()) {
-                vars["pc"]["defensive"] = mMis == "defensive" ? 1u : 0u;
-                vars["pc"]["retraceSuffix"] = mSuffix == "retrace" ? 1u : 0u;
-            }
-            dispatchOverOutput(ctx, data, vars);
-        }
+        });
     }
-    mStats.record(*ctx.cmd, ctx.globalFrame);
+    recordStats(ctx);
 }
 
-std::map<std::string, double> GhostReSTIRSpatial::metrics() {
-    const auto& v = counters(true);
-    if (mBaseline.baseline()) {
-        std::map<std::string, double> m = {
-            {"neighbourShifts", double(v[0])}, {"failedShifts", double(v[1])}, {"truncatedWalks", double(v[2])}};
-        addCutMetrics(m, "Pixels", &v[3]);
-        return m;
-    }
-    std::map<std::string, double> m = {{"neighbourShifts", double(v[0])},
-                                       {"failedShifts", double(v[1])},
-                                       {"replayCollisions", restir::counter64(&v[2])}};
-    addCutMetrics(m, "Replays", &v[4]);
-    m["reconnectionShifts"] = double(v[4 + kCutReasons]);
-    m["failedReconnectionShifts"] = double(v[5 + kCutReasons]);
-    restir::addReuseShiftMetrics(m, v);
-    return m;
-}
-
-bool GhostReSTIRSpatial::renderUI(Ui& ui) {
-    const bool changed = RenderPass::renderUI(ui);
+std::string GhostReSTIRSpatial::status() const {
     const auto& v = counters(false);
-    ui.text("neighbour shifts " + std::to_string(v[0]) + ", failed " + std::to_string(v[1]));
-    return changed;
+    return "neighbour shifts " + std::to_string(v[0]) + ", failed " + std::to_string(v[1]);
 }
 
 }  // namespace ghost::passes

@@ -3,16 +3,17 @@
 // hybrid shift: random replay of the prefix, the camera segment replayed or copied, then reconnection at x_k, the
 // first rough pair; targets times the Jacobian), with pairwise MIS against its own (canonical) sample, by default
 // defensive (`mis`); background pixels (no surface, no volume on the camera ray) keep their sample. The kernel
-// (Spatial.comp) states the weights; one dispatch per neighbour and one for the canonical sample, so each dispatch
-// traces at most two paths.
+// (ghost/Spatial.comp) states the weights; one dispatch per neighbour and one for the canonical sample, so each
+// dispatch traces at most two paths (host side ghost/GhostSpatial.*).
 //
 // Inputs:     reservoirs  buffer, the reservoirs to reuse (GhostReSTIR-Temporal or -Initial)
 //             posW        rgba32f, the G-buffer's world positions (GBuffer.posW; w = -1 marks a background pixel,
 //                         shaders/gbuffer.glsl: not reused and no neighbour)
 // Outputs:    reused      buffer, the resampled reservoirs
-// Properties: declared in GhostReSTIRSpatial.cpp; README "Pass reference" (ghost-render --list-passes --properties).
-// Method baseline (Lin et al. 2021): BaselineSpatial.comp, neighbours + 1 taps including the pixel on an R2
-// sequence, depth-and-light copy, Talbot MIS (the release uses 3 neighbours, radius 10).
+// Properties: declared in GhostReSTIRSpatial.cpp (enabled, neighbours, radius, rounds), ghost/GhostSpatial.cpp and
+//             baseline/BaselineStage.cpp; README "Pass reference" (ghost-render --list-passes --properties).
+// Method baseline (Lin et al. 2021): baseline/BaselineSpatial.comp, neighbours + 1 taps including the pixel on an
+// R2 sequence, depth-and-light copy, Talbot MIS (the release uses 3 neighbours, radius 10).
 // Metrics: neighbourShifts, failedShifts, replayCollisions, truncatedReplays and per reason cut*
 //          (shaders/limits.glsl); the neighbours' samples shifted here by outcome (shift.success, .endedEarly,
 //          .otherEvent, .ruleChanged, .blocked, .notScatter, .badJacobian, .noNeighbour) and the successful ones by
@@ -26,22 +27,28 @@
 
 namespace ghost::passes {
 
+namespace restir {
+
+// The properties both methods' spatial reuse has.
+struct SpatialSettings {
+    bool enabled = true;
+    uint32_t neighbours = 3;
+    float radius = 4.f;
+    uint32_t rounds = 1;
+};
+}  // namespace restir
+
 class GhostReSTIRSpatial : public restir::GhostPass {
 public:
     GhostReSTIRSpatial(gpu::DevicePtr device, const Properties& props);
     std::string type() const override { return "GhostReSTIR-Spatial"; }
     graph::RenderPassReflection reflect(const graph::CompileData& data) const override;
     void execute(graph::RenderContext& ctx, const graph::RenderData& data) override;
-    bool renderUI(Ui& ui) override;
-    std::map<std::string, double> metrics() override;
 
 private:
-    bool mEnabled = true;
-    uint32_t mNeighbours = 3;
-    float mRadius = 4.f;
-    uint32_t mRounds = 1;
-    std::string mMis = "defensive";
-    std::string mSuffix = "cached";
+    std::string status() const override;
+
+    restir::SpatialSettings mSettings;
 };
 
 }  // namespace ghost::passes

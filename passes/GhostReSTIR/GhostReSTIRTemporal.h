@@ -11,7 +11,8 @@
 // volume buffers (SceneGpu::bindPrevious; the scene keeps them one frame longer), which makes the weights exact;
 // `previousVolume: current` evaluates it with this frame's volume instead, the paper's open option (docs/algorithms.md
 // section 4): still a partition of unity, but a weight can credit the previous frame with paths it could not
-// produce where the medium changed (kernel Temporal.comp), and it costs one more shift per pixel.
+// produce where the medium changed (kernel ghost/Temporal.comp, host side ghost/GhostTemporal.*), and it costs one
+// more shift per pixel.
 //
 // InOut:      reservoirs      buffer, this frame's reservoirs (GhostReSTIR-Initial), combined in place
 // Inputs:     prevReservoirs  buffer, last frame's reservoirs (a history edge)
@@ -19,9 +20,10 @@
 //             posW            rgba32f, the G-buffer's world positions (GBuffer.posW; method ghost only): a background
 //                             pixel (w = -1, shaders/gbuffer.glsl) keeps this frame's sample
 // Outputs:    history         buffer, a copy of the combined reservoirs (a history edge's source)
-// Properties: declared in GhostReSTIRTemporal.cpp; README "Pass reference" (ghost-render --list-passes --properties).
-// Method baseline (Lin et al. 2021): BaselineTemporal.comp reprojects the sample's first vertex, copies depth and
-// light sample, Talbot MIS with last frame's camera and density.
+// Properties: declared in GhostReSTIRTemporal.cpp (enabled, maxHistory), ghost/GhostTemporal.cpp and
+//             baseline/BaselineStage.cpp; README "Pass reference" (ghost-render --list-passes --properties).
+// Method baseline (Lin et al. 2021): baseline/BaselineTemporal.comp reprojects the sample's first vertex, copies
+// depth and light sample, Talbot MIS with last frame's camera and density (baseline/BaselineTemporal.*).
 // Metrics: temporalSamples (pixels with a previous sample), failedShifts, replayCollisions, truncatedReplays and
 //          per reason cut* (shaders/limits.glsl), shift.* / shiftRatio.* / inverseShift.* as the Spatial pass's
 //          (noNeighbour: the previous pixel off the image), since the last compile; changedVolumeFrames (frames whose medium
@@ -41,17 +43,12 @@ public:
     std::string type() const override { return "GhostReSTIR-Temporal"; }
     graph::RenderPassReflection reflect(const graph::CompileData& data) const override;
     void execute(graph::RenderContext& ctx, const graph::RenderData& data) override;
-    void combine(graph::RenderContext& ctx, const graph::RenderData& data);
-    void executeBaseline(graph::RenderContext& ctx, const graph::RenderData& data);
-    bool renderUI(Ui& ui) override;
-    std::map<std::string, double> metrics() override;
 
 private:
+    std::string status() const override;
+
     bool mEnabled = true;
     float mMaxHistory = 20.f;
-    std::string mPreviousVolume = "exact";
-    std::string mSuffix = "auto";
-    uint64_t mChangedVolumeFrames = 0, mPreviousVolumeBytes = 0, mRetracedSuffixFrames = 0;
 };
 
 }  // namespace ghost::passes

@@ -81,7 +81,7 @@ void PathTracer::compile(const graph::CompileData&) {
     buildKernel();
 }
 
-uint32_t PathTracer::maxBounces() const { return mPath.maxBouncesFor(mScene); }
+uint32_t PathTracer::maxBounces() const { return mPath.maxBounces.of(mScene); }
 
 uint32_t PathTracer::pathsPerThread() const {
     if (mPathsPerThread > 0) return mPathsPerThread;
@@ -109,13 +109,10 @@ void PathTracer::execute(graph::RenderContext& ctx, const graph::RenderData& dat
         sceneGpu.bind(vars);
         vars["gOutput"] = data.texture(kColor);
         vars["Stats"] = mStats.buffer();
-        vars["pc"]["frame"] = uint32_t(ctx.frame);
-        vars["pc"]["seed"] = ctx.seed;
+        mPath.setPushConstants(vars, ctx, mScene);
         vars["pc"]["spp"] = mSpp;
         vars["pc"]["sampleIndex"] = s;
         vars["pc"]["paths"] = std::min(perThread, mSpp - s);
-        vars["pc"]["maxBounces"] = maxBounces();
-        vars["pc"]["misMode"] = mPath.misMode();
         vars["pc"]["regular"] = mTracking == "regular" ? 1u : 0u;
         dispatchOverOutput(ctx, data, vars);
     }

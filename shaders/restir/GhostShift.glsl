@@ -68,8 +68,9 @@ uint shiftRatioBin(float pBase, float pOffsetJ) {
 // SIMD lane occupancy of the replays (lanes that returned early, off the image or with nothing to shift, are not in
 // it).
 const uint kShiftCostWords = 7u;
-// The counters of the two reuse passes (Temporal.comp, Spatial.comp; GhostReSTIRCommon.h kReuse*): the pass's own
-// words before kReuseForwardShifts, then the outcomes of the samples shifted here, of the inverse shifts, the cost.
+// The counters of the two reuse passes (ghost/Temporal.comp, ghost/Spatial.comp; passes/GhostReSTIR/ghost/GhostStage.h
+// kReuse*): the pass's own words before kReuseForwardShifts, then the outcomes of the samples shifted here, of the
+// inverse shifts, the cost.
 const uint kReuseForwardShifts = 6u + kCutCount, kReuseInverseShifts = kReuseForwardShifts + kShiftStatsWords;
 const uint kReuseCost = kReuseInverseShifts + kShiftStatsWords, kReuseStatsWords = kReuseCost + kShiftCostWords;
 #ifdef GHOST_LANE_STATS

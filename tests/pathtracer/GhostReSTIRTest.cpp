@@ -365,7 +365,7 @@ TEST_F(GhostReSTIRTest, TemporalAndSpatialReuseIsUnbiasedOnAStaticScene) {
 // (plus 1e-3), and every 4x4 block of the runs' average image of frames 2-5 within 4.5 se. previousVolume:
 // current (this frame's volume stands in for last frame's, the paper's open option) is measured over the first 12
 // seeds and printed, not asserted: its MIS weights are a partition of unity but can give the previous frame weight for paths it could
-// not produce (Temporal.comp). So is Temporal.suffix: cached (the shifts keep the suffix past x_k of the frame
+// not produce (ghost/Temporal.comp). So is Temporal.suffix: cached (the shifts keep the suffix past x_k of the frame
 // the sample was drawn in, where the default, auto, traces it again whenever the medium changed).
 TEST_F(GhostReSTIRTest, TemporalReuseIsUnbiasedUnderCameraMotionAndAChangingMedium) {
     auto scene = loadGpuScene(writeScene("restir_motion.json", animatedScene()), kRes, kRes);

@@ -1,0 +1,71 @@
+#include "GhostInitial.h"
+
+#include "scene/Scene.h"
+#include "scene/SceneGpu.h"
+
+namespace ghost::passes::restir {
+
+GhostInitial::GhostInitial(GhostPass& node, PropertyList& list, const PathSettings& path)
+    : GhostStage(node, "Initial.comp"), mPath(path) {
+    list.add("shift", mShift, {"hybrid", "replay", "reconnection"},
+             "shift mapping of the samples: replay the prefix and reconnect at the first rough pair past x_1"
+             " (hybrid), replay whole paths (replay), or reconnect at x_2 whatever the roughness"
+             " (reconnection); stored with each sample, so every reuse pass shifts it the same way");
+    list.add("cameraShift", mCameraShift, {"replay", "copy"},
+             "method ghost: how a shift traces the camera segment: replay delta tracking from the offset's camera ray, or keep"
+             " its end (copy: x_1 at the same distance along the offset's ray through forced nulls, or no real"
+             " collision; shaders/restir/GhostReservoir.glsl)");
+    list.add("nearField", mNearField,
+             "reconnect only across more than this distance (world units; unset: 1% of the scene's diagonal)")
+        .range(0.0f, 1e6f);
+    list.add("maxAnisotropy", mMaxAbsG, "a medium vertex is rough when |g| is at most this").range(0.0f, 1.0f);
+    list.add("minRoughness", mMinRough, "a glossy surface vertex is rough from this roughness on (diffuse: always)")
+        .range(0.0f, 1.0f);
+}
+
+uint32_t GhostInitial::shiftMode() const {
+    // shaders/restir/GhostReservoir.glsl kShiftHybrid, kShiftReplay, kShiftReconnection
+    return mShift == "replay" ? 1u : mShift == "reconnection" ? 2u : 0u;
+}
+
+float GhostInitial::nearField() const {
+    if (mNearField) return *mNearField;
+    const Scene* scene = mNode.scene();
+    if (!scene) return 0.0f;
+    const Bounds3f b = scene->bounds();
+    return b.empty() ? 0.0f : 0.01f * length(b.diagonal());
+}
+
+gpu::ShaderVars GhostInitial::vars(graph::RenderContext& ctx, const graph::RenderData&, SceneGpu& scene, uint32_t) {
+    gpu::ShaderVars vars(mKernel);
+    scene.bind(vars);
+    mPath.setPushConstants(vars, ctx, mNode.scene());
+    vars["pc"]["shift"] = shiftMode();
+    vars["pc"]["nearField"] = nearField();
+    vars["pc"]["maxAbsG"] = mMaxAbsG;
+    vars["pc"]["minRough"] = mMinRough;
+    vars["pc"]["cameraCopy"] = mCameraShift == "copy" ? 1u : 0u;
+    return vars;
+}
+
+std::map<std::string, double> GhostInitial::metrics() {
+    const auto& v = mNode.counters(true);
+    const double paths = v[0];
+    std::map<std::string, double> m = {{"paths", paths},
+                                       {"discardedCandidates", double(v[1])},
+                                       {"majorantViolations", double(v[2])},
+                                       {"collisionsPerPath", paths > 0 ? counter64(&v[3]) / paths : 0.0}};
+    addCutMetrics(m, "Paths", &v[5]);
+    static const char* kBins[] = {"samplesK0", "samplesK2", "samplesK3", "samplesK4Plus",
+                                  "samplesCameraReplay", "samplesCameraToVolume", "samplesCameraThrough",
+                                  "samplesK0BeforeX2",   "samplesCachedSuffix"};
+    for (uint32_t i = 0; i < 9; ++i) m[kBins[i]] = double(v[kInitialSampleStats + i]);
+    return m;
+}
+
+std::string GhostInitial::status() const {
+    const auto& v = mNode.counters(false);
+    return "paths " + std::to_string(v[0]) + ", discarded candidates " + std::to_string(v[1]);
+}
+
+}  // namespace ghost::passes::restir

@@ -1,0 +1,33 @@
+#include "GhostSpatial.h"
+
+#include "GhostReSTIR/GhostReSTIRSpatial.h"
+#include "scene/SceneGpu.h"
+
+namespace ghost::passes::restir {
+
+GhostSpatial::GhostSpatial(GhostPass& node, PropertyList& list, const SpatialSettings& settings)
+    : GhostStage(node, "Spatial.comp"), mSettings(settings) {
+    list.add("mis", mMis, {"pairwise", "defensive"},
+             "method ghost: MIS weights, pairwise (each pair splits its share by the balance heuristic), or defensive (the "
+             "pixel's own sample keeps its confidence share whatever the neighbours' targets; "
+             "shaders/restir/ResamplingMis.glsl)");
+    list.add("suffix", mSuffix, {"cached", "retrace"},
+             "method ghost: past the reconnection vertex a shift multiplies by the sample's cached suffix "
+             "(cached: one frame's scene, exact) or traces the path again (retrace: for comparison)");
+}
+
+uint32_t GhostSpatial::begin(SceneGpu&) { return 2 * mSettings.neighbours + 1; }
+
+gpu::ShaderVars GhostSpatial::vars(graph::RenderContext&, const graph::RenderData&, SceneGpu& scene, uint32_t) {
+    gpu::ShaderVars vars(mKernel);
+    scene.bind(vars);
+    vars["pc"]["defensive"] = mMis == "defensive" ? 1u : 0u;
+    vars["pc"]["retraceSuffix"] = mSuffix == "retrace" ? 1u : 0u;
+    return vars;
+}
+
+std::map<std::string, double> GhostSpatial::metrics() {
+    return reuseShiftMetrics("neighbourShifts", mNode.counters(true));
+}
+
+}  // namespace ghost::passes::restir

@@ -1,0 +1,48 @@
+// GhostStage: what the four delegates of method ghost (this paper, docs/algorithms.md section 4) share: the
+// reservoir's size (its layout is documented in shaders/restir/GhostReservoir.glsl), the node they work for and
+// their main kernel (passes/GhostReSTIR/ghost/<Stage>.comp), and the counters of the two reuse passes' shifts.
+#pragma once
+
+#include "GhostReSTIR/GhostReSTIRCommon.h"
+
+namespace ghost::passes::restir {
+
+constexpr uint32_t kReservoirBytes = 128;  // GhostReservoir, std430 (shaders/restir/GhostReservoir.glsl)
+
+// How the reuse passes' shifts ended (shaders/restir/GhostShift.glsl kShift*, GHOST_COUNT_SHIFT): one word per
+// outcome, then successful shifts by |log2| of how far the shifted target moved (p_offset |J| / p_base), for
+// samples shifted by replay alone and for mapped ones (a reconnection or a camera segment that keeps its end).
+constexpr uint32_t kShiftOutcomes = 8, kShiftRatioBins = 6;
+constexpr uint32_t kShiftStatsWords = kShiftOutcomes + 2 * kShiftRatioBins;
+// The cost of a pass's shifts (GhostShift.glsl GHOST_COUNT_SHIFT_COST: kShiftCostWords words).
+constexpr uint32_t kShiftCostWords = 7;
+// The counters of the two reuse passes (ghost/Temporal.comp, ghost/Spatial.comp; GhostShift.glsl kReuse*):
+// 6 + kCutReasons words of the pass's own, the forward shifts' outcomes, the inverse shifts' outcomes, the shifts'
+// cost.
+constexpr uint32_t kReuseForwardShifts = 6 + kCutReasons;
+constexpr uint32_t kReuseCost = kReuseForwardShifts + 2 * kShiftStatsWords;
+constexpr uint32_t kReuseStatsCount = kReuseCost + kShiftCostWords;
+
+// The metrics of a reuse pass's counters: `shifted` (the samples shifted here: temporalSamples, neighbourShifts),
+// failedShifts, replayCollisions, truncatedReplays and cut*, reconnectionShifts, failedReconnectionShifts;
+// shift.<outcome> and shiftRatio.<replay|mapped>.<bin> of the forward shifts, inverseShift.* and
+// inverseShiftRatio.* of the inverse ones; shifts, shiftSegments (segments they traced), segmentsPerShift, and
+// laneOccupancy where the device compiles with GHOST_LANE_STATS.
+std::map<std::string, double> reuseShiftMetrics(const char* shifted, const std::vector<uint32_t>& counters);
+
+class GhostStage : public StageMethod {
+public:
+    uint32_t reservoirBytes() const override { return kReservoirBytes; }
+    void load() override { mKernel = createGhostKernel(mNode.device(), "ghost/" + mFile); }
+
+protected:
+    GhostStage(GhostPass& node, std::string kernel) : mNode(node), mFile(std::move(kernel)) {}
+
+    GhostPass& mNode;
+    gpu::ComputePipelinePtr mKernel;
+
+private:
+    std::string mFile;
+};
+
+}  // namespace ghost::passes::restir

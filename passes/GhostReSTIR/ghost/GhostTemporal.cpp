@@ -1,0 +1,57 @@
+#include "GhostTemporal.h"
+
+#include "scene/SceneGpu.h"
+
+namespace ghost::passes::restir {
+
+GhostTemporal::GhostTemporal(GhostPass& node, PropertyList& list) : GhostStage(node, "Temporal.comp") {
+    list.add("previousVolume", mPreviousVolume, {"exact", "current"},
+             "the volume the previous frame's domain is evaluated with when the medium changed: last frame's "
+             "(exact) or this frame's (the paper's open option); static media: no difference");
+    list.add("suffix", mSuffix, {"auto", "cached", "retrace"},
+             "method ghost: past the reconnection vertex a shift multiplies by the sample's cached suffix "
+             "(cached), traces the path again (retrace), or caches unless the medium changed since last frame "
+             "(auto: exact under animation; shaders/restir/GhostReservoir.glsl)");
+}
+
+void GhostTemporal::reflect(graph::RenderPassReflection& r) const {
+    r.addInput(field::kPosW, "G-buffer world positions (w = -1: background, kept as it is)").texture2D();
+}
+
+uint32_t GhostTemporal::begin(SceneGpu& scene) {
+    // Did the medium change since last frame (a sequence moved on)? Then the previous domain is evaluated with last
+    // frame's volume buffers (exact), or re-evaluated with this frame's (previousVolume: current).
+    const bool changed = scene.volumesChanged();
+    mReevaluate = changed && mPreviousVolume == "current";
+    mChangedVolumeFrames += changed ? 1 : 0;
+    mRetrace = mSuffix == "retrace" || (mSuffix == "auto" && changed);
+    mRetracedSuffixFrames += mRetrace ? 1 : 0;
+    mPreviousVolumeBytes = scene.previousVolumeBytes();
+    // One dispatch per shift (Temporal.comp): the current sample to the previous pixel, the previous sample at its
+    // own pixel (only when re-evaluating), then the previous sample here and the combination.
+    return mReevaluate ? 3 : 2;
+}
+
+gpu::ShaderVars GhostTemporal::vars(graph::RenderContext&, const graph::RenderData& data, SceneGpu& scene,
+                                    uint32_t index) {
+    const uint32_t phase = mReevaluate || index == 0 ? index : 2;
+    gpu::ShaderVars vars(mKernel);
+    if (phase < 2 && !mReevaluate) scene.bindPrevious(vars);  // the previous domain as it was
+    else scene.bind(vars);
+    vars["State"] = data.buffer(field::kState);
+    mNode.bindTexture(vars, "gPosW", data.texture(field::kPosW));
+    vars["pc"]["reevaluatePrevious"] = mReevaluate ? 1u : 0u;
+    vars["pc"]["phase"] = phase;
+    vars["pc"]["retraceSuffix"] = mRetrace ? 1u : 0u;
+    return vars;
+}
+
+std::map<std::string, double> GhostTemporal::metrics() {
+    std::map<std::string, double> m = reuseShiftMetrics("temporalSamples", mNode.counters(true));
+    m["changedVolumeFrames"] = double(mChangedVolumeFrames);
+    m["retracedSuffixFrames"] = double(mRetracedSuffixFrames);
+    m["previousVolumeBytes"] = double(mPreviousVolumeBytes);
+    return m;
+}
+
+}  // namespace ghost::passes::restir
