@@ -28,6 +28,7 @@
 #include "directLighting.glsl"
 #include "path/CameraSegment.glsl"
 #include "pathStreams.glsl"
+#include "scene/Emission.glsl"
 #include "scene/Surface.glsl"
 
 // Segments one path may take (every segment but the last ends at a scattering vertex, so maxBounces bounds it
@@ -488,10 +489,10 @@ bool pathSegment(inout PathState s, inout Ray ray, Rng path, uint segment, PathP
 
     // A quad light: its radiance (with MIS), and the path ends (quads are opaque).
     if (onQuad) {
-        PackedLight l = gSceneLights.lights[quad];
-        vec3 p = ray.o + tQuad * ray.d, n = normalize(cross(l.e1, l.e2));
+        vec3 n, p = ray.o + tQuad * ray.d;
+        vec3 Le = areaLightRadianceAlong(quad, ray.d, n);
         float p_l = lightChoicePdf(quad, s.prevX, p, n, ray.d);
-        pathEmitterHit(s, kPathEmitterHit, segment, p, ray.d, quad, areaLightRadiance(l, n, -ray.d), p_l, params, d);
+        pathEmitterHit(s, kPathEmitterHit, segment, p, ray.d, quad, Le, p_l, params, d);
         return false;
     }
 
@@ -505,16 +506,14 @@ bool pathSegment(inout PathState s, inout Ray ray, Rng path, uint segment, PathP
     // A surface: emission of emissive triangles (with MIS), then scatter by the BSDF.
     SurfaceHit sh = surfaceAt(ray, hit);
     Material m = sceneMaterial(sh.material);
-    uint li = triangleLightIndex(sh.triangle);
+    vec3 Le, n;
+    uint li = surfaceEmission(sh, m, ray.d, Le, n);
     if (li != 0xffffffffu) {
-        PackedLight l = gSceneLights.lights[li];
-        vec3 n = normalize(cross(l.e1, l.e2));
         float p_l = lightChoicePdf(li, s.prevX, sh.position, n, ray.d);
-        if (!pathEmitterHit(s, kPathEmitterHit, segment, sh.position, ray.d, li, areaLightRadiance(l, n, -ray.d), p_l, params, d))
-            return false;
-    } else if (maxComponent(m.emission) > 0.0) {
+        if (!pathEmitterHit(s, kPathEmitterHit, segment, sh.position, ray.d, li, Le, p_l, params, d)) return false;
+    } else if (maxComponent(Le) > 0.0) {
         PathEvent e = pathEventInit(kPathSurfaceEmission, s, segment, sh.position, ray.d);
-        pathEventF(e, s, m.emission / s.r_u);
+        pathEventF(e, s, Le / s.r_u);
         e.nulls = d.nulls, e.P_null = d.P_null, e.logP_null = d.logP_null;
         if (!onPathEvent(e)) return false;
     }

@@ -24,6 +24,7 @@
 #include "directLighting.glsl"
 #include "pathStreams.glsl"
 #include "restir/BaselineReservoir.glsl"
+#include "scene/Emission.glsl"
 #include "scene/Surface.glsl"
 
 // The camera ray of a domain: pixel `pixel` of an output of `size` pixels in frame `frame` (ctx.frame), with this
@@ -51,9 +52,9 @@ BaselineRayEnd baselineRayEnd(Ray ray) {
     bool onSurface;
     uint quad;
     float t = closestSurfaceOrQuad(ray, hit, onSurface, quad);
+    vec3 n;
     if (quad != 0xffffffffu) {  // quads are opaque emitters
-        PackedLight l = gSceneLights.lights[quad];
-        e.t = t, e.emission = areaLightRadiance(l, normalize(cross(l.e1, l.e2)), -ray.d);
+        e.t = t, e.emission = areaLightRadianceAlong(quad, ray.d, n);
         return e;
     }
     if (!onSurface) {
@@ -62,13 +63,7 @@ BaselineRayEnd baselineRayEnd(Ray ray) {
     }
     SurfaceHit sh = surfaceAt(ray, hit);
     Material m = sceneMaterial(sh.material);
-    uint li = triangleLightIndex(sh.triangle);
-    if (li != 0xffffffffu) {
-        PackedLight l = gSceneLights.lights[li];
-        e.emission = areaLightRadiance(l, normalize(cross(l.e1, l.e2)), -ray.d);
-    } else {
-        e.emission = m.emission, e.emitterIsLight = false;
-    }
+    e.emitterIsLight = surfaceEmission(sh, m, ray.d, e.emission, n) != 0xffffffffu;
     e.t = hit.t, e.surface = true;
     e.vertex = surfaceVertex(sh.position, ray.d, sh.shadingNormal, sh.geometricNormal, m);
     return e;
