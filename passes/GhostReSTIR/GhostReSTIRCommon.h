@@ -22,12 +22,18 @@ class SceneGpu;
 
 namespace ghost::passes::restir {
 
-// The fields of the four nodes, by the names graph files use (the node declares them, the delegates bind them).
+// The fields of the four nodes, by the names graph files use (the nodes and the delegates declare them, both bind
+// them).
 namespace field {
-inline constexpr const char* kReservoirs = "reservoirs";  // every node
-inline constexpr const char* kState = "state";            // Temporal, Spatial: per pixel between dispatches
-inline constexpr const char* kPosW = "posW";              // Temporal (method ghost), Spatial
-inline constexpr const char* kVerifyState = "verifyState";  // Shade (verifyTarget)
+inline constexpr const char* kReservoirs = "reservoirs";          // every node
+inline constexpr const char* kPrevReservoirs = "prevReservoirs";  // Temporal: last frame's (a history edge)
+inline constexpr const char* kMotion = "motion";                  // Temporal
+inline constexpr const char* kPosW = "posW";                      // Temporal (method ghost), Spatial
+inline constexpr const char* kState = "state";                    // Temporal, Spatial: per pixel between dispatches
+inline constexpr const char* kHistory = "history";                // Temporal
+inline constexpr const char* kReused = "reused";                  // Spatial
+inline constexpr const char* kFirstRound = "firstRound";          // Spatial: the first of two rounds
+inline constexpr const char* kVerifyState = "verifyState";        // Shade (verifyTarget)
 }  // namespace field
 
 // A kernel of passes/GhostReSTIR/: `file` relative to it (ghost/Initial.comp, baseline/BaselineShade.comp).

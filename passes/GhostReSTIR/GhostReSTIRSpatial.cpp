@@ -7,12 +7,8 @@
 
 namespace ghost::passes {
 
-namespace {
-const char* kReused = "reused";
-const char* kFirstRound = "firstRound";
-}  // namespace
-
 using namespace restir;
+using namespace restir::field;
 
 GhostReSTIRSpatial::GhostReSTIRSpatial(gpu::DevicePtr device, const Properties& props)
     : GhostPass(std::move(device), "GhostReSTIR-Spatial",
@@ -32,17 +28,17 @@ GhostReSTIRSpatial::GhostReSTIRSpatial(gpu::DevicePtr device, const Properties& 
 graph::RenderPassReflection GhostReSTIRSpatial::reflect(const graph::CompileData&) const {
     graph::RenderPassReflection r;
     const uint32_t bytes = active().reservoirBytes();
-    r.addInput(field::kReservoirs, "the reservoirs to reuse").buffer(bytes);
-    r.addInput(field::kPosW, "G-buffer world positions (w < 0: no surface)").texture2D();
+    r.addInput(kReservoirs, "the reservoirs to reuse").buffer(bytes);
+    r.addInput(kPosW, "G-buffer world positions (w < 0: no surface)").texture2D();
     r.addOutput(kReused, "the resampled reservoirs").buffer(bytes);
-    r.addInternal(field::kState, "per pixel: resampling weight sum, canonical MIS weight, M").buffer(16);
+    r.addInternal(kState, "per pixel: resampling weight sum, canonical MIS weight, M").buffer(16);
     r.addInternal(kFirstRound, "the first round's output when there are two").buffer(bytes);
     return r;
 }
 
 void GhostReSTIRSpatial::execute(graph::RenderContext& ctx, const graph::RenderData& data) {
     SceneGpu& scene = beginFrame(ctx);
-    const gpu::BufferPtr& input = data.buffer(field::kReservoirs);
+    const gpu::BufferPtr& input = data.buffer(kReservoirs);
     const gpu::BufferPtr& output = data.buffer(kReused);
     if (!mSettings.enabled) {
         ctx.cmd->copyBuffer(*input, *output, input->size());
@@ -55,8 +51,8 @@ void GhostReSTIRSpatial::execute(graph::RenderContext& ctx, const graph::RenderD
         dispatchAll(ctx, data, scene, [&](gpu::ShaderVars& vars, uint32_t phase) {
             vars["Input"] = in;
             vars["Output"] = out;
-            vars["State"] = data.buffer(field::kState);
-            bindSampled(vars, "gPosW", data.texture(field::kPosW));
+            vars["State"] = data.buffer(kState);
+            bindSampled(vars, "gPosW", data.texture(kPosW));
             vars["pc"]["frame"] = uint32_t(ctx.frame);
             vars["pc"]["seed"] = ctx.seed;
             vars["pc"]["neighbours"] = mSettings.neighbours;

@@ -8,13 +8,8 @@
 
 namespace ghost::passes {
 
-namespace {
-const char* kPrevReservoirs = "prevReservoirs";
-const char* kMotion = "motion";
-const char* kHistory = "history";
-}  // namespace
-
 using namespace restir;
+using namespace restir::field;
 
 GhostReSTIRTemporal::GhostReSTIRTemporal(gpu::DevicePtr device, const Properties& props)
     : GhostPass(std::move(device), "GhostReSTIR-Temporal",
@@ -30,11 +25,11 @@ GhostReSTIRTemporal::GhostReSTIRTemporal(gpu::DevicePtr device, const Properties
 graph::RenderPassReflection GhostReSTIRTemporal::reflect(const graph::CompileData&) const {
     graph::RenderPassReflection r;
     const uint32_t bytes = active().reservoirBytes();
-    r.addInOut(field::kReservoirs, "this frame's reservoirs, combined with last frame's in place").buffer(bytes);
+    r.addInOut(kReservoirs, "this frame's reservoirs, combined with last frame's in place").buffer(bytes);
     r.addInput(kPrevReservoirs, "last frame's final reservoirs (history edge)").buffer(bytes);
     r.addInput(kMotion, "motion vectors: previous pixel minus this one").texture2D();
     active().reflect(r);
-    r.addInternal(field::kState, "per pixel between the shift dispatches: the previous domain's targets").buffer(16);
+    r.addInternal(kState, "per pixel between the shift dispatches: the previous domain's targets").buffer(16);
     r.addOutput(kHistory,
                 "a copy of the combined reservoirs, before any spatial reuse: the history edge's source when the "
                 "graph feeds the next frame's temporal reuse from here instead of from the Spatial pass")
@@ -46,7 +41,7 @@ void GhostReSTIRTemporal::execute(graph::RenderContext& ctx, const graph::Render
     SceneGpu& scene = beginFrame(ctx);
     if (mEnabled) {  // else the reservoirs pass through untouched
         dispatchAll(ctx, data, scene, [&](gpu::ShaderVars& vars, uint32_t) {
-            vars["Current"] = data.buffer(field::kReservoirs);
+            vars["Current"] = data.buffer(kReservoirs);
             vars["Previous"] = data.buffer(kPrevReservoirs);
             bindSampled(vars, "gMotion", data.texture(kMotion));
             vars["pc"]["frame"] = uint32_t(ctx.frame);
@@ -56,7 +51,7 @@ void GhostReSTIRTemporal::execute(graph::RenderContext& ctx, const graph::Render
         });
         recordStats(ctx);
     }
-    const gpu::BufferPtr& reservoirs = data.buffer(field::kReservoirs);
+    const gpu::BufferPtr& reservoirs = data.buffer(kReservoirs);
     ctx.cmd->copyBuffer(*reservoirs, *data.buffer(kHistory), reservoirs->size());
 }
 
