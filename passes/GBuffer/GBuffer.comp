@@ -54,10 +54,11 @@ bool noDensityAlong(Ray ray) {
 // True when no path through pixel p can meet anything but the environment, as far as the rays through its centre
 // (`centre`, known to miss every surface) and its four corners tell: none hits a surface or crosses a non-zero
 // density. Conservative where a driver's loop limit ends the loop early (then not background).
-bool pixelSeesOnlyEnvironment(CameraGpuData cam, uvec2 p, Ray centre) {
+bool pixelSeesOnlyEnvironment(CameraGpuData cam, uvec2 p, Ray centre, vec2 scale) {
     uint clear = 0u;
     for (uint k = 0u; k < 5u; ++k) {
-        Ray r = k == 0u ? centre : cameraRay(cam, vec2(p) + vec2(float((k - 1u) & 1u), float((k - 1u) >> 1u)));
+        Ray r = k == 0u ? centre
+                        : cameraRay(cam, (vec2(p) + vec2(float((k - 1u) & 1u), float((k - 1u) >> 1u))) * scale);
         if (k > 0u && bvhAnyHit(r)) break;
         if (!noDensityAlong(r)) break;
         ++clear;
@@ -73,10 +74,11 @@ bool meetsVolumeBounds(Ray ray) {
     return false;
 }
 
-// Previous minus current pixel position of world point x (0 when it was behind the previous camera).
-vec2 motionOf(CameraGpuData cam, vec3 x, vec2 pixel) {
+// Previous minus current pixel position of world point x, in output pixels (0 when it was behind the previous
+// camera); `scale`: camera pixels per output pixel (main).
+vec2 motionOf(CameraGpuData cam, vec3 x, vec2 pixel, vec2 scale) {
     float w;
-    vec2 prev = cameraProjectToPixel(cam.prevViewProj, x, cam.resolution, w);
+    vec2 prev = cameraProjectToPixel(cam.prevViewProj, x, cam.resolution, w) / scale;
     return w > 0.0 ? prev - pixel : vec2(0.0);
 }
 
@@ -93,7 +95,10 @@ void main() {
     uvec2 p = gl_GlobalInvocationID.xy;
     if (any(greaterThanEqual(p, pc.size))) return;
     CameraGpuData cam = gScene.camera;
-    Ray ray = cameraPrimaryRay(cam, p, pc.jitter != 0u);
+    // The output can be smaller than the camera's resolution (the editor's render scale): output position q is
+    // camera position q * scale, as the path sampler's camera rays take it (pathCameraRayOf).
+    vec2 scale = cam.resolution / vec2(pc.size);
+    Ray ray = cameraRay(cam, (vec2(p) + 0.5 + (pc.jitter != 0u ? cam.jitter : vec2(0.0))) * scale);
     vec2 pixel = vec2(p) + 0.5;
     ivec2 ip = ivec2(p);
     imageStore(gViewW, ip, vec4(-ray.d, 0.0));
@@ -110,15 +115,15 @@ void main() {
         imageStore(gFaceNormalW, ip, vec4(s.geometricNormal, 0.0));
         imageStore(gMaterialId, ip, uvec4(s.material));
         vec3 seen = isinf(tMedium) ? s.position : ray.o + tMedium * ray.d;
-        imageStore(gMotion, ip, vec4(motionOf(cam, seen, pixel), 0.0, 0.0));
+        imageStore(gMotion, ip, vec4(motionOf(cam, seen, pixel, scale), 0.0, 0.0));
     } else {
-        bool throughMedium = pc.densityBackground != 0u ? !pixelSeesOnlyEnvironment(cam, p, ray) : meetsVolumeBounds(ray);
+        bool throughMedium = pc.densityBackground != 0u ? !pixelSeesOnlyEnvironment(cam, p, ray, scale) : meetsVolumeBounds(ray);
         imageStore(gPosW, ip, vec4(0.0, 0.0, 0.0, throughMedium ? kGBufferMissNotBackground : kGBufferBackground));
         imageStore(gNormalW, ip, vec4(0.0));
         imageStore(gFaceNormalW, ip, vec4(0.0));
         imageStore(gMaterialId, ip, uvec4(0xffffffffu));
         // A miss seen through no dense medium moves with the camera's rotation only: a point far along the ray.
         vec3 seen = isinf(tMedium) ? cam.position + ray.d * 1.0e4 : ray.o + tMedium * ray.d;
-        imageStore(gMotion, ip, vec4(motionOf(cam, seen, pixel), 0.0, 0.0));
+        imageStore(gMotion, ip, vec4(motionOf(cam, seen, pixel, scale), 0.0, 0.0));
     }
 }

@@ -2,7 +2,10 @@
 // temporal reprojection needs the motion vectors). Misses (the ray escapes past every surface) have material
 // 0xffffffff and in posW w = -1 when the pixel is background (the environment alone: no surface and no medium on
 // the rays through its centre and corners) or -2 when not (property `background` says which test;
-// shaders/gbuffer.glsl); volumes are not part of the G-buffer otherwise (they are sampled along the ray).
+// shaders/gbuffer.glsl); volumes are not part of the G-buffer otherwise (they are sampled along the ray). An
+// output smaller than the camera's resolution (the editor's render scale) is the same image: output pixel p is
+// camera position (p + 0.5) x camera resolution / output size, as the path sampler's rays take it, and motion is
+// in output pixels.
 //
 // Inputs:     none (needs a scene uploaded with SceneGpu::attach)
 // Outputs:    posW         rgba32f   world position; w = distance along the primary ray, -1 on a background miss,

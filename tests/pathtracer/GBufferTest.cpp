@@ -2,7 +2,8 @@
 // position, hit distance, normals, material id and view direction match the CPU camera ray's intersection with the
 // plane; pixels above the horizon are misses (background, w = -1, unless a ray through a corner of the pixel hits
 // the floor: w = -2); a static camera has zero motion; a pixel seeing a medium is reprojected
-// from the depth where its transmittance falls to one half.
+// from the depth where its transmittance falls to one half; all of it also with an output at half the camera's
+// resolution (the editor's render scale).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -33,63 +34,73 @@ TEST_F(GBufferTest, PrimaryHitsMatchTheCpuCameraAndPlane) {
                                                          "\"render\": {\"resolution\": [24, 16]}}\n"),
                               24, 16);
     passes::registerBuiltinPasses();
-    graph::RenderGraph g("gbuffer_test");
-    g.addPass("G", "GBuffer", {});
-    for (const char* f : {"G.posW", "G.normW", "G.faceNormalW", "G.viewW", "G.materialId", "G.motion"}) g.markOutput(f);
-    graph::GraphRunner runner(device, g);
-    runner.setResolution(24, 16);
-    runner.setScene(scene.get());
-    for (uint32_t f = 0; f < 2; ++f) {
-        scene->gpu()->update(scene->update(0.0, f));
-        runner.renderFrame();
-    }
-    Image pos = runner.readOutput("G.posW"), n = runner.readOutput("G.normW"), view = runner.readOutput("G.viewW");
-    Image mat = runner.readOutput("G.materialId"), motion = runner.readOutput("G.motion");
-    int hits = 0, misses = 0, footprintHits = 0;
-    for (uint32_t y = 0; y < 16; ++y)
-        for (uint32_t x = 0; x < 24; ++x) {
-            const Ray r = scene->camera().primaryRay(float(x) + 0.5f, float(y) + 0.5f);
-            const float t = r.d.y < 0.f ? -r.o.y / r.d.y : -1.f;
-            const float3 p = r.o + r.d * t;
-            const bool onFloor = t > 0.f && std::abs(p.x) < 1.95f && std::abs(p.z) < 1.95f;
-            const bool offFloor = t < 0.f || std::abs(p.x) > 2.05f || std::abs(p.z) > 2.05f;
-            SCOPED_TRACE("pixel " + std::to_string(x) + ", " + std::to_string(y));
-            EXPECT_NEAR(view.pixel(x, y)[1], -r.d.y, 1e-5f);
-            EXPECT_NEAR(motion.pixel(x, y)[0], 0.f, 1e-3f);  // float projection error only
-            EXPECT_NEAR(motion.pixel(x, y)[1], 0.f, 1e-3f);
-            if (onFloor) {
-                ++hits;
-                EXPECT_NEAR(pos.pixel(x, y)[0], p.x, 1e-4f);
-                EXPECT_NEAR(pos.pixel(x, y)[2], p.z, 1e-4f);
-                EXPECT_NEAR(pos.pixel(x, y)[1], 0.f, 1e-5f);
-                EXPECT_NEAR(pos.pixel(x, y)[3], t, 1e-4f * t);
-                EXPECT_NEAR(n.pixel(x, y)[1], 1.f, 1e-5f);
-                EXPECT_EQ(mat.pixel(x, y)[0], float(scene->mesh().materialIds.front()));  // read back as float(uint)
-            } else if (offFloor) {
-                ++misses;
-                // Background (-1) unless a ray through one of the pixel's corners hits the floor (-2: a miss that
-                // is not background); corners within 0.05 of the floor's edge are not judged.
-                int cornerHits = 0, cornerUnclear = 0;
-                for (int k = 0; k < 4; ++k) {
-                    const Ray c = scene->camera().primaryRay(float(x + (k & 1)), float(y + (k >> 1)));
-                    const float tc = c.d.y < 0.f ? -c.o.y / c.d.y : -1.f;
-                    const float3 pc = c.o + c.d * tc;
-                    const float edge = std::max(std::abs(pc.x), std::abs(pc.z));
-                    if (tc > 0.f && edge < 1.95f) ++cornerHits;
-                    else if (tc > 0.f && edge <= 2.05f) ++cornerUnclear;
-                }
-                if (cornerHits > 0) {
-                    ++footprintHits;
-                    EXPECT_EQ(pos.pixel(x, y)[3], -2.f);
-                } else if (cornerUnclear == 0) {
-                    EXPECT_EQ(pos.pixel(x, y)[3], -1.f);
-                }
-                EXPECT_EQ(mat.pixel(x, y)[0], float(0xffffffffu));
-            }
+    // At the camera's resolution, and at half of it (the editor's render scale): output pixel (x, y) is camera
+    // position ((x + 0.5) s, (y + 0.5) s).
+    for (const uint32_t s : {1u, 2u}) {
+        SCOPED_TRACE("output at 1/" + std::to_string(s) + " of the camera's resolution");
+        const uint32_t W = 24 / s, H = 16 / s;
+        graph::RenderGraph g("gbuffer_test");
+        g.addPass("G", "GBuffer", {});
+        for (const char* f : {"G.posW", "G.normW", "G.faceNormalW", "G.viewW", "G.materialId", "G.motion"})
+            g.markOutput(f);
+        graph::GraphRunner runner(device, g);
+        runner.setResolution(W, H);
+        runner.setScene(scene.get());
+        for (uint32_t f = 0; f < 2; ++f) {
+            scene->gpu()->update(scene->update(0.0, f));
+            runner.renderFrame();
         }
-    EXPECT_GT(hits, 100);
-    EXPECT_GT(misses, 20);
-    EXPECT_GT(footprintHits, 0) << "no miss pixel had the floor in its footprint: the -2 case went untested";
+        Image pos = runner.readOutput("G.posW"), n = runner.readOutput("G.normW"), view = runner.readOutput("G.viewW");
+        Image mat = runner.readOutput("G.materialId"), motion = runner.readOutput("G.motion");
+        int hits = 0, misses = 0, footprintHits = 0;
+        for (uint32_t y = 0; y < H; ++y)
+            for (uint32_t x = 0; x < W; ++x) {
+                const Ray r = scene->camera().primaryRay((float(x) + 0.5f) * float(s), (float(y) + 0.5f) * float(s));
+                const float t = r.d.y < 0.f ? -r.o.y / r.d.y : -1.f;
+                const float3 p = r.o + r.d * t;
+                const bool onFloor = t > 0.f && std::abs(p.x) < 1.95f && std::abs(p.z) < 1.95f;
+                const bool offFloor = t < 0.f || std::abs(p.x) > 2.05f || std::abs(p.z) > 2.05f;
+                SCOPED_TRACE("pixel " + std::to_string(x) + ", " + std::to_string(y));
+                EXPECT_NEAR(view.pixel(x, y)[1], -r.d.y, 1e-5f);
+                EXPECT_NEAR(motion.pixel(x, y)[0], 0.f, 1e-3f);  // float projection error only
+                EXPECT_NEAR(motion.pixel(x, y)[1], 0.f, 1e-3f);
+                if (onFloor) {
+                    ++hits;
+                    EXPECT_NEAR(pos.pixel(x, y)[0], p.x, 1e-4f);
+                    EXPECT_NEAR(pos.pixel(x, y)[2], p.z, 1e-4f);
+                    EXPECT_NEAR(pos.pixel(x, y)[1], 0.f, 1e-5f);
+                    EXPECT_NEAR(pos.pixel(x, y)[3], t, 1e-4f * t);
+                    EXPECT_NEAR(n.pixel(x, y)[1], 1.f, 1e-5f);
+                    EXPECT_EQ(mat.pixel(x, y)[0],
+                              float(scene->mesh().materialIds.front()));  // read back as float(uint)
+                } else if (offFloor) {
+                    ++misses;
+                    // Background (-1) unless a ray through one of the pixel's corners hits the floor (-2: a miss that
+                    // is not background); corners within 0.05 of the floor's edge are not judged.
+                    int cornerHits = 0, cornerUnclear = 0;
+                    for (int k = 0; k < 4; ++k) {
+                        const Ray c = scene->camera().primaryRay(float((x + (k & 1)) * s), float((y + (k >> 1)) * s));
+                        const float tc = c.d.y < 0.f ? -c.o.y / c.d.y : -1.f;
+                        const float3 pc = c.o + c.d * tc;
+                        const float edge = std::max(std::abs(pc.x), std::abs(pc.z));
+                        if (tc > 0.f && edge < 1.95f)
+                            ++cornerHits;
+                        else if (tc > 0.f && edge <= 2.05f)
+                            ++cornerUnclear;
+                    }
+                    if (cornerHits > 0) {
+                        ++footprintHits;
+                        EXPECT_EQ(pos.pixel(x, y)[3], -2.f);
+                    } else if (cornerUnclear == 0) {
+                        EXPECT_EQ(pos.pixel(x, y)[3], -1.f);
+                    }
+                    EXPECT_EQ(mat.pixel(x, y)[0], float(0xffffffffu));
+                }
+            }
+        EXPECT_GT(hits, 100 / int(s * s));
+        EXPECT_GT(misses, 20 / int(s * s));
+        EXPECT_GT(footprintHits, 0) << "no miss pixel had the floor in its footprint: the -2 case went untested";
+    }
 }
 
 // A pixel that sees a dense medium and no surface is reprojected from where the medium is (the depth where the
@@ -97,43 +108,50 @@ TEST_F(GBufferTest, PrimaryHitsMatchTheCpuCameraAndPlane) {
 // sideways by dx its motion is f dx / z (f: the focal length in pixels, z: that point's view depth), which a point
 // at infinity would make zero; a pixel that sees only the environment keeps (nearly) zero motion.
 TEST_F(GBufferTest, MotionOfAMediumPixelFollowsTheMedianDepth) {
-    const fs::path vdb = writeVdb("gbuffer_box.vdb", {"density"}, 16, [](const std::string&, int, int, int) { return 1.0f; });
+    const fs::path vdb =
+        writeVdb("gbuffer_box.vdb", {"density"}, 16, [](const std::string&, int, int, int) { return 1.0f; });
     const float sigma_t = 40.f;
     auto scene = loadGpuScene(
         writeScene("gbuffer_medium.json",
                    "{\"camera\": {\"position\": [0, 0, 3], \"target\": [0, 0, 0], \"fovY\": 40,\n"
                    "  \"keyframes\": [{\"time\": 0, \"position\": [0, 0, 3], \"target\": [0, 0, 0]},\n"
                    "                 {\"time\": 1, \"position\": [0.4, 0, 3], \"target\": [0.4, 0, 0]}]},\n"
-                   "\"volumes\": [{\"file\": \"" + vdb.string() + "\", \"densityScale\": 40, \"transform\": {\"scale\": 0.0625,"
-                   " \"translate\": [-0.46875, -0.46875, -0.46875]}}],\n"
-                   "\"environment\": {\"color\": [1, 1, 1]}, \"render\": {\"resolution\": [16, 16]}}\n"),
+                   "\"volumes\": [{\"file\": \"" +
+                       vdb.string() +
+                       "\", \"densityScale\": 40, \"transform\": {\"scale\": 0.0625,"
+                       " \"translate\": [-0.46875, -0.46875, -0.46875]}}],\n"
+                       "\"environment\": {\"color\": [1, 1, 1]}, \"render\": {\"resolution\": [16, 16]}}\n"),
         16, 16);
     passes::registerBuiltinPasses();
-    graph::RenderGraph g("gbuffer_medium_test");
-    g.addPass("G", "GBuffer", {});
-    g.markOutput("G.motion");
-    graph::GraphRunner runner(device, g);
-    runner.setResolution(16, 16);
-    runner.setScene(scene.get());
-    const double times[2] = {0.0, 0.5};
-    for (uint32_t f = 0; f < 2; ++f) {
-        scene->gpu()->update(scene->update(times[f], f));
-        runner.renderFrame();
-    }
-    const Image motion = runner.readOutput("G.motion");
-    const float dx = scene->camera().stateAt(times[1]).position.x - scene->camera().stateAt(times[0]).position.x;
-    ASSERT_GT(dx, 0.05f);
-    const float focal = 8.f / std::tan(20.f * 3.14159265f / 180.f);
-    const float z = 2.5f + std::log(2.f) / sigma_t;  // the front face at z = 0.5, then ln 2 of optical depth
-    const float expected = focal * dx / z;
-    for (uint32_t x = 7; x <= 8; ++x)
-        for (uint32_t y = 7; y <= 8; ++y) {
-            SCOPED_TRACE("pixel " + std::to_string(x) + ", " + std::to_string(y));
-            EXPECT_NEAR(motion.pixel(x, y)[0], expected, 0.03f * expected);
-            EXPECT_NEAR(motion.pixel(x, y)[1], 0.f, 0.02f);
+    // At the camera's resolution and at half of it (motion in output pixels: half as many).
+    for (const uint32_t n : {16u, 8u}) {
+        SCOPED_TRACE("output " + std::to_string(n) + "x" + std::to_string(n) + ", camera 16x16");
+        graph::RenderGraph g("gbuffer_medium_test");
+        g.addPass("G", "GBuffer", {});
+        g.markOutput("G.motion");
+        graph::GraphRunner runner(device, g);
+        runner.setResolution(n, n);
+        runner.setScene(scene.get());
+        const double times[2] = {0.0, 0.5};
+        for (uint32_t f = 0; f < 2; ++f) {
+            scene->gpu()->update(scene->update(times[f], f));
+            runner.renderFrame();
         }
-    std::printf("[ motion   ] medium pixel: %.4f px (expected f dx / z = %.4f); environment pixel: %.5f px\n",
-                motion.pixel(8, 8)[0], expected, motion.pixel(0, 0)[0]);
-    EXPECT_NEAR(motion.pixel(0, 0)[0], 0.f, 0.01f);
-    EXPECT_NEAR(motion.pixel(0, 0)[1], 0.f, 0.01f);
+        const Image motion = runner.readOutput("G.motion");
+        const float dx = scene->camera().stateAt(times[1]).position.x - scene->camera().stateAt(times[0]).position.x;
+        ASSERT_GT(dx, 0.05f);
+        const float focal = 8.f / std::tan(20.f * 3.14159265f / 180.f);
+        const float z = 2.5f + std::log(2.f) / sigma_t;  // the front face at z = 0.5, then ln 2 of optical depth
+        const float expected = focal * dx / z * float(n) / 16.f;
+        for (uint32_t x = n / 2 - 1; x <= n / 2; ++x)
+            for (uint32_t y = n / 2 - 1; y <= n / 2; ++y) {
+                SCOPED_TRACE("pixel " + std::to_string(x) + ", " + std::to_string(y));
+                EXPECT_NEAR(motion.pixel(x, y)[0], expected, 0.03f * expected);
+                EXPECT_NEAR(motion.pixel(x, y)[1], 0.f, 0.02f);
+            }
+        std::printf("[ motion   ] medium pixel: %.4f px (expected f dx / z = %.4f); environment pixel: %.5f px\n",
+                    motion.pixel(n / 2, n / 2)[0], expected, motion.pixel(0, 0)[0]);
+        EXPECT_NEAR(motion.pixel(0, 0)[0], 0.f, 0.01f);
+        EXPECT_NEAR(motion.pixel(0, 0)[1], 0.f, 0.01f);
+    }
 }
