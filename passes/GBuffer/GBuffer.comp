@@ -66,14 +66,6 @@ bool pixelSeesOnlyEnvironment(CameraGpuData cam, uvec2 p, Ray centre, vec2 scale
     return clear == 5u;
 }
 
-// True when the ray meets the bounds of some volume.
-bool meetsVolumeBounds(Ray ray) {
-    float t0, t1;
-    for (uint v = 0u; v < gScene.volumeCount; ++v)
-        if (volumeClipRay(sceneVolume(v), ray, t0, t1)) return true;
-    return false;
-}
-
 // Previous minus current pixel position of world point x, in output pixels (0 when it was behind the previous
 // camera); `scale`: camera pixels per output pixel (main).
 vec2 motionOf(CameraGpuData cam, vec3 x, vec2 pixel, vec2 scale) {
@@ -117,7 +109,7 @@ void main() {
         vec3 seen = isinf(tMedium) ? s.position : ray.o + tMedium * ray.d;
         imageStore(gMotion, ip, vec4(motionOf(cam, seen, pixel, scale), 0.0, 0.0));
     } else {
-        bool throughMedium = pc.densityBackground != 0u ? !pixelSeesOnlyEnvironment(cam, p, ray, scale) : meetsVolumeBounds(ray);
+        bool throughMedium = pc.densityBackground != 0u ? !pixelSeesOnlyEnvironment(cam, p, ray, scale) : rayMeetsVolumeBounds(ray);
         imageStore(gPosW, ip, vec4(0.0, 0.0, 0.0, throughMedium ? kGBufferMissNotBackground : kGBufferBackground));
         imageStore(gNormalW, ip, vec4(0.0));
         imageStore(gFaceNormalW, ip, vec4(0.0));

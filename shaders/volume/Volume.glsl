@@ -100,4 +100,12 @@ bool volumeClipRay(SceneVolume vol, Ray ray, out float t0, out float t1) {
     return rayClipBox(ray, vol.params.boundsMin, vol.params.boundsMax, t0, t1);
 }
 
+// True when the ray meets the world bounds of some volume of the scene.
+bool rayMeetsVolumeBounds(Ray ray) {
+    float t0, t1;
+    for (uint v = 0u; v < gScene.volumeCount; ++v)
+        if (volumeClipRay(sceneVolume(v), ray, t0, t1)) return true;
+    return false;
+}
+
 #endif

@@ -52,11 +52,7 @@ bool tapPixel(uvec2 p, uint j, out uvec2 t) {
 
 // No surface under the pixel and no volume on its camera ray: nothing to reuse.
 bool isBackground(uvec2 pixel, Ray cam) {
-    if (texelFetch(gPosW, ivec2(pixel), 0).w >= 0.0) return false;
-    float t0, t1;
-    for (uint v = 0u; v < gScene.volumeCount; ++v)
-        if (volumeClipRay(sceneVolume(v), cam, t0, t1)) return false;
-    return true;
+    return texelFetch(gPosW, ivec2(pixel), 0).w < 0.0 && !rayMeetsVolumeBounds(cam);
 }
 
 void main() {
