@@ -59,14 +59,15 @@ void main() {
     GhostReservoir c = gCurrent.r[index];
     vec2 prevPos = vec2(p) + 0.5 + texelFetch(gMotion, ivec2(p), 0).xy;
     ivec2 q = ivec2(floor(prevPos));
-    if (pc.historyValid == 0u || any(lessThan(q, ivec2(0))) || any(greaterThanEqual(q, ivec2(pc.size)))) {
-        if (pc.phase == 2u && pc.historyValid != 0u) atomicAdd(gStats.counters[kReuseForwardShifts + kShiftNoNeighbour], 1u);
+    bool onImage = all(greaterThanEqual(q, ivec2(0))) && all(lessThan(q, ivec2(pc.size)));
+    GhostReservoir prev = emptyReservoir();
+    if (pc.historyValid != 0u && onImage) prev = gPrevious.r[uint(q.y) * pc.size.x + uint(q.x)];
+    // No previous technique: no history, the previous pixel off the image, or a background pixel whose previous
+    // sample was not stored at one. This frame's sample stays, flagged as this pixel is.
+    if (pc.historyValid == 0u || !onImage || (background && (reservoirFlags(prev) & kReservoirBackground) == 0u)) {
+        if (pc.phase == 2u && pc.historyValid != 0u && !onImage)
+            atomicAdd(gStats.counters[kReuseForwardShifts + kShiftNoNeighbour], 1u);
         if (pc.phase == 2u) setReservoirFlag(c, kReservoirBackground, background), gCurrent.r[index] = c;
-        return;
-    }
-    GhostReservoir prev = gPrevious.r[uint(q.y) * pc.size.x + uint(q.x)];
-    if (background && (reservoirFlags(prev) & kReservoirBackground) == 0u) {
-        if (pc.phase == 2u) setReservoirFlag(c, kReservoirBackground, true), gCurrent.r[index] = c;
         return;
     }
     float M_c = c.M, M_p = min(prev.M, pc.maxHistory * c.M);
