@@ -11,7 +11,9 @@ cached reference per frame time):
   ns_N            graphs/null_scattering.json at N paths per pixel (--ns-spp, default 1,2,4,8,16,32)
   plus baseline (--baseline) and variants of the whole graph (--variant NAME:PASS.PROP=V[,PASS.PROP=V...]; the
   item history=spatial|temporal takes the next frame's temporal history from the Spatial pass's output or from the
-  Temporal pass's own copy, whichever graphs/ghost_restir.json does).
+  Temporal pass's own copy, whichever graphs/ghost_restir.json does; movingHistory=spatial|temporal|none feeds
+  Temporal.prevReservoirsMoving, the history read in frames whose camera moved or medium changed, from the Spatial
+  pass, the Temporal pass, or nothing (those frames then read prevReservoirs too).
 Then it reports, over the frames of --window (default: the second half):
   - each method's mean per-frame MAPE and relMSE;
   - each ReSTIR method's effective paths per pixel: the Null-Scattering path count of equal MAPE, interpolated in
@@ -105,6 +107,10 @@ def parse_set(text, option):
         if value not in ("spatial", "temporal"):
             fail(f"{option}: history=spatial|temporal, got '{text}'")
         return "@history", "", value
+    if key == "movingHistory":
+        if value not in ("spatial", "temporal", "none"):
+            fail(f"{option}: movingHistory=spatial|temporal|none, got '{text}'")
+        return "@movingHistory", "", value
     p, dot, prop = key.partition(".")
     if not sep or not dot or not p or not prop:
         fail(f"{option}: expected PASS.PROPERTY=VALUE, got '{text}'")
@@ -128,6 +134,12 @@ def apply_sets(graph, sets, what):
             if edge is None:
                 fail(f"{what}: graph '{graph['name']}' has no history edge into Temporal.prevReservoirs")
             edge["from"] = "Spatial.reused" if value == "spatial" else "Temporal.history"
+            continue
+        if p == "@movingHistory":
+            graph["edges"] = [e for e in graph["edges"] if e["to"] != "Temporal.prevReservoirsMoving"]
+            if value != "none":
+                graph["edges"].append({"from": "Spatial.reused" if value == "spatial" else "Temporal.history",
+                                       "history": True, "to": "Temporal.prevReservoirsMoving"})
             continue
         node = next((n for n in graph["passes"] if n["name"] == p), None)
         if node is None:

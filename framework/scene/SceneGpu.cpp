@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <cstring>
 
 #include "core/Error.h"
 #include "core/Log.h"
@@ -293,6 +294,10 @@ void SceneGpu::update(const SceneChanges& changes) {
     std::copy(std::begin(mGrids), std::end(mGrids), std::begin(mPrevGrids));
     mVolumesChanged = !changes.volumes.empty() || changes.volumeParams;
     if (mVolumesChanged) uploadVolumes(false, changes.volumes);
+}
+
+bool SceneGpu::cameraMoved() const {
+    return std::memcmp(&mParams.camera.viewProj, &mParams.camera.prevViewProj, sizeof(mParams.camera.viewProj)) != 0;
 }
 
 uint64_t SceneGpu::previousVolumeBytes() const {

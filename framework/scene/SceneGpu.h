@@ -86,6 +86,9 @@ public:
     void bindPrevious(gpu::ShaderVars& vars) const;
     // Whether the last update() replaced any volume's data (a sequence moved to another frame, an edited medium).
     bool volumesChanged() const { return mVolumesChanged; }
+    // Whether this frame's camera differs from the previous frame's (view-projection matrices not bit-equal): a
+    // temporal shift is then not the identity.
+    bool cameraMoved() const;
     // Bytes kept alive only for bindPrevious (0 when the last update changed no volume).
     uint64_t previousVolumeBytes() const;
 

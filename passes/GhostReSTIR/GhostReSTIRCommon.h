@@ -27,6 +27,8 @@ namespace ghost::passes::restir {
 namespace field {
 inline constexpr const char* kReservoirs = "reservoirs";          // every node
 inline constexpr const char* kPrevReservoirs = "prevReservoirs";  // Temporal: last frame's (a history edge)
+// Temporal, optional: last frame's reservoirs for frames whose shift is not the identity (a history edge)
+inline constexpr const char* kPrevReservoirsMoving = "prevReservoirsMoving";
 inline constexpr const char* kMotion = "motion";                  // Temporal
 inline constexpr const char* kPosW = "posW";                      // Temporal (method ghost), Spatial
 inline constexpr const char* kState = "state";                    // Temporal, Spatial: per pixel between dispatches

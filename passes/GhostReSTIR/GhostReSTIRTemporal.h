@@ -3,7 +3,8 @@
 // by the sample's shift (restir/GhostShift.glsl; by default the hybrid shift: random replay of the prefix, the
 // camera segment replayed or copied, then reconnection at x_k, the first rough pair; `suffix` says when the path
 // past x_k is traced again), with the generalized balance heuristic over {current, previous} and the previous
-// confidence capped at maxHistory x the current one. Last frame's reservoirs come
+// confidence capped at maxHistory x the current one, or at maxHistoryMoving x in frames whose shift is not the
+// identity (the camera moved or the medium changed: README "Reuse ablation"). Last frame's reservoirs come
 // through a history edge: the Spatial pass's output, or this pass's own `history` output (a copy of
 // what it combined, before spatial reuse; graphs/ghost_restir.json takes that: spatial reuse then improves the image
 // without feeding the next frame, see README "Reuse ablation"). The previous domain
@@ -16,11 +17,13 @@
 //
 // InOut:      reservoirs      buffer, this frame's reservoirs (GhostReSTIR-Initial), combined in place
 // Inputs:     prevReservoirs  buffer, last frame's reservoirs (a history edge)
+//             prevReservoirsMoving  buffer, optional: read instead in frames whose shift is not the identity (a
+//                             history edge; graphs/ghost_restir.json feeds it from Spatial.reused)
 //             motion          rg32f, the G-buffer's motion vectors (GBuffer.motion)
 //             posW            rgba32f, the G-buffer's world positions (GBuffer.posW; method ghost only): a background
 //                             pixel (w = -1, shaders/gbuffer.glsl) keeps this frame's sample
 // Outputs:    history         buffer, a copy of the combined reservoirs (a history edge's source)
-// Properties: declared in GhostReSTIRTemporal.cpp (enabled, maxHistory), ghost/GhostTemporal.cpp and
+// Properties: declared in GhostReSTIRTemporal.cpp (enabled, maxHistory, maxHistoryMoving), ghost/GhostTemporal.cpp and
 //             baseline/BaselineStage.cpp; README "Pass reference" (ghost-render --list-passes --properties).
 // Method baseline (Lin et al. 2021): baseline/BaselineTemporal.comp reprojects the sample's first vertex, copies
 // depth and light sample, Talbot MIS with last frame's camera and density (baseline/BaselineTemporal.*).
@@ -28,7 +31,8 @@
 //          per reason cut* (shaders/limits.glsl), shift.* / shiftRatio.* / inverseShift.* as the Spatial pass's
 //          (noNeighbour: the previous pixel off the image), since the last compile; changedVolumeFrames (frames whose medium
 //          changed since the frame before, since the pass was made), previousVolumeBytes (last frame's volume buffers kept, last frame),
-//          retracedSuffixFrames (frames whose shifts traced past x_k, since the pass was made); shifts,
+//          retracedSuffixFrames (frames whose shifts traced past x_k, since the pass was made), movingFrames
+//          (frames with a history that used maxHistoryMoving, since the pass was made); shifts,
 //          shiftSegments, segmentsPerShift (what the shifts traced), laneOccupancy (GHOST_LANE_STATS builds: the
 //          replays' SIMD lane occupancy), since the last compile.
 #pragma once
@@ -43,12 +47,15 @@ public:
     std::string type() const override { return "GhostReSTIR-Temporal"; }
     graph::RenderPassReflection reflect(const graph::CompileData& data) const override;
     void execute(graph::RenderContext& ctx, const graph::RenderData& data) override;
+    std::map<std::string, double> metrics() override;
 
 private:
     std::string status() const override;
 
     bool mEnabled = true;
     float mMaxHistory = 20.f;
+    float mMaxHistoryMoving = 5.f;
+    uint64_t mMovingFrames = 0;  // frames that used mMaxHistoryMoving, since the pass was made
 };
 
 }  // namespace ghost::passes

@@ -48,6 +48,7 @@ graph::RenderGraph baselineGraph(bool temporal, bool spatial, uint32_t bounces) 
     Properties tp = method;
     tp.set("enabled", temporal);
     tp.set("maxHistory", 4.0f);
+    tp.set("maxHistoryMoving", 4.0f);
     g.addPass("Temporal", "GhostReSTIR-Temporal", tp);
     Properties sp = method;
     sp.set("enabled", spatial);

@@ -108,6 +108,8 @@ graph::RenderGraph ghostGraph(bool temporal, bool spatial, bool verify, const st
         g.addEdge("Initial.reservoirs", "Temporal.reservoirs");
         g.addEdge("Temporal.reservoirs", "Spatial.reservoirs");
         g.addEdge(history == "spatial" ? "Spatial.reused" : "Temporal.history", "Temporal.prevReservoirs", true);
+        // As graphs/ghost_restir.json: frames whose camera moved or medium changed read the Spatial pass's output.
+        if (history == "temporal") g.addEdge("Spatial.reused", "Temporal.prevReservoirsMoving", true);
     } else {
         g.addEdge("Initial.reservoirs", "Spatial.reservoirs");
     }
@@ -558,6 +560,50 @@ TEST_F(GhostReSTIRTest, ReuseBeatsOnePathPerPixelAtEqualFrames) {
     std::printf("[ stats    ] per-frame MAPE at 32x32, frames 5-8: Ghost ReSTIR %.3f, Null-Scattering 1 spp %.3f (ratio %.2f)\n",
                 mapeGhost, mapeNs, mapeGhost / mapeNs);
     EXPECT_LT(mapeGhost, 0.7 * mapeNs);
+}
+
+// Under camera motion the temporal shift is not the identity: each frame some of the history's shifts fail (the
+// replayed path has no such event) and take the history's share of the pixel with them, which a long history
+// then spreads over many frames. The defaults cap the history at maxHistoryMoving (5) in such frames and read it
+// from the Spatial pass's output (prevReservoirsMoving), so spatial reuse refills what failed. On the moving smoke
+// (scenes/smoke_pan.json at 32x32, frames 8-15 of 16) the whole graph's per-frame MAPE must be lower than with the
+// static rule in every frame (cap 20, history from the Temporal pass: the code before), paired over 6 fixed seeds, by
+// more than 3 standard errors of the paired difference (a one-sided z test; the reuse ablation at 64x64 measured
+// 0.140 -> 0.105). The moving rule must have been used in every frame with a history.
+TEST_F(GhostReSTIRTest, UnderCameraMotionAShortHistoryFedBySpatialReuseLowersTheError) {
+    constexpr uint32_t kSize = 32, kFrames = 16, kFirst = 8, kSeeds = 6;
+    auto scene = loadGpuScene(fs::path(GHOST_SOURCE_DIR) / "scenes" / "smoke_pan.json", kSize, kSize);
+    const FrameTime timeOf = [](uint32_t f) { return double(f) / 24.0; };
+    std::vector<Image> references;
+    for (uint32_t f = kFirst; f < kFrames; ++f) {
+        std::vector<Image> images;
+        pathTracerRun(*scene, 32, timeOf(f), &images);  // 32 frames of 8 paths
+        Image ref = images[0];
+        for (size_t j = 1; j < images.size(); ++j)
+            for (size_t i = 0; i < ref.rgba.size(); ++i) ref.rgba[i] += images[j].rgba[i];
+        for (float& v : ref.rgba) v /= float(images.size());
+        references.push_back(ref);
+    }
+    std::vector<double> diffs;
+    double meanNew = 0, meanOld = 0;
+    for (uint32_t seed = 0; seed < kSeeds; ++seed) {
+        double err[2] = {0, 0};
+        for (int old = 0; old < 2; ++old) {
+            graph::RenderGraph g = ghostGraph(true, true, false, "hybrid", "exact", "", old ? "temporal-only" : "temporal");
+            if (old) g.overrideProperty({"Temporal", "maxHistoryMoving", 20.0, "test"});
+            GraphRender r = renderGraph(*scene, g, "Shade.color", kFrames, 900 + seed, timeOf);
+            expectNoTrouble(r.metrics);
+            EXPECT_EQ(r.metrics["Temporal.movingFrames"], double(kFrames - 1));
+            for (uint32_t f = kFirst; f < kFrames; ++f) err[old] += mape(r.frames[f], references[f - kFirst]) / double(kFrames - kFirst);
+        }
+        diffs.push_back(err[0] - err[1]);
+        meanNew += err[0] / kSeeds, meanOld += err[1] / kSeeds;
+    }
+    const SampleStats d = sampleStats(diffs);
+    std::printf("[ stats    ] smoke_pan 32x32, frames %u-%u, per-frame MAPE: defaults %.4f, static rule %.4f; paired "
+                "difference %+.4f +- %.4f (z = %.2f)\n",
+                kFirst, kFrames - 1, meanNew, meanOld, d.mean, d.stdError, d.stdError > 0 ? d.mean / d.stdError : 0.0);
+    EXPECT_LT(d.mean, -3.0 * d.stdError);
 }
 
 // The hybrid shift is invertible and its Jacobian reciprocal (docs/algorithms.md section 6), on the GPU over many

@@ -14,6 +14,11 @@ GhostSpatial::GhostSpatial(GhostPass& node, PropertyList& list, const SpatialSet
     list.add("suffix", mSuffix, {"cached", "retrace"},
              "method ghost: past the reconnection vertex a shift multiplies by the sample's cached suffix "
              "(cached: one frame's scene, exact) or traces the path again (retrace: for comparison)");
+    list.add("neighbourConfidence", mNeighbourConfidence,
+             "method ghost: K > 0 counts a neighbour's confidence M as M K / (M + K) candidates of this pixel (its "
+             "shift adds noise that a longer history does not average away; 0: M as it is; README, Reuse ablation)")
+        .min(0.0)
+        .slider(0.f, 32.f);
 }
 
 uint32_t GhostSpatial::begin(SceneGpu&) { return 2 * mSettings.neighbours + 1; }
@@ -23,6 +28,7 @@ gpu::ShaderVars GhostSpatial::vars(graph::RenderContext&, const graph::RenderDat
     scene.bind(vars);
     vars["pc"]["defensive"] = mMis == "defensive" ? 1u : 0u;
     vars["pc"]["retraceSuffix"] = mSuffix == "retrace" ? 1u : 0u;
+    vars["pc"]["neighbourConfidence"] = mNeighbourConfidence;
     return vars;
 }
 

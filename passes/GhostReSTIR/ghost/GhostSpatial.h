@@ -1,6 +1,7 @@
 // GhostSpatial: GhostReSTIR-Spatial's method ghost (kernel ghost/Spatial.comp; see GhostReSTIRSpatial.h): one
 // dispatch per shift, 2k + 1 a round (each neighbour's sample shifted here, the canonical sample shifted there);
-// its properties choose the MIS weights (mis) and whether the path past x_k is traced again (suffix).
+// its properties choose the MIS weights (mis), how much a neighbour's history counts here (neighbourConfidence) and
+// whether the path past x_k is traced again (suffix).
 #pragma once
 
 #include "GhostStage.h"
@@ -21,6 +22,7 @@ private:
     const SpatialSettings& mSettings;
     std::string mMis = "defensive";
     std::string mSuffix = "cached";
+    float mNeighbourConfidence = 0.f;  // 0: a neighbour's M as it is
 };
 
 }  // namespace ghost::passes::restir

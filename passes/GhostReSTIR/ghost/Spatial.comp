@@ -41,7 +41,18 @@ layout(push_constant) uniform Push {
     uint phase;       // 0 .. 2k - 1: neighbour phase / 2 (even: canonical there, odd: its sample here); 2k: final
     uint defensive;   // 1: defensive pairwise MIS (restir/ResamplingMis.glsl), 0: pairwise
     uint retraceSuffix;  // 1: trace every path past x_k again (suffix: retrace)
+    float neighbourConfidence;  // K > 0: a neighbour's confidence M_j counts as M_j K / (M_j + K); 0: as M_j
 } pc;
+
+// A neighbour's confidence as this pixel's technique. Its reservoir estimates its own pixel with the variance of M_j
+// candidates, sigma^2 / M_j, and the shift to this pixel adds a variance s^2 of its own (the shifted target is not
+// the pixel's: a ratio of transmittance estimates, a near reconnection's 1 / d^2, another integrand), so as an
+// estimate of this pixel it is worth sigma^2 / (sigma^2 / M_j + s^2) = M_j K / (M_j + K) candidates, K = sigma^2 /
+// s^2: a long history stops counting past K. The canonical has no shift. A constant per reservoir, the same in
+// every weight that uses it, so the weights stay a partition of unity (README, Reuse ablation).
+float neighbourConfidence(float M_j) {
+    return pc.neighbourConfidence > 0.0 && M_j > 0.0 ? M_j * pc.neighbourConfidence / (M_j + pc.neighbourConfidence) : M_j;
+}
 
 // No surface under the pixel and no medium on its camera ray (the G-buffer's test, gbuffer.glsl): its own sample is
 // the environment's exact value, nothing to reuse.
@@ -57,7 +68,7 @@ uvec2 neighbourPixel(uvec2 p, uint j, out float M_j) {
     M_j = 0.0;
     if (any(lessThan(n, ivec2(0))) || any(greaterThanEqual(n, ivec2(pc.size))) || all(equal(uvec2(n), p))) return p;
     if (isBackground(uvec2(n))) return p;
-    M_j = gInput.r[uint(n.y) * pc.size.x + uint(n.x)].M;
+    M_j = neighbourConfidence(gInput.r[uint(n.y) * pc.size.x + uint(n.x)].M);
     return uvec2(n);
 }
 
