@@ -544,10 +544,7 @@ TEST_F(GhostReSTIRTest, ReuseBeatsOnePathPerPixelAtEqualFrames) {
     Properties refProps;
     refProps.set("spp", 32u);
     RenderResult ref = renderPathTracer(*scene, refProps, 16, 501);
-    Image reference = ref.frames[0];
-    for (size_t f = 1; f < ref.frames.size(); ++f)
-        for (size_t i = 0; i < reference.rgba.size(); ++i) reference.rgba[i] += ref.frames[f].rgba[i];
-    for (float& v : reference.rgba) v /= float(ref.frames.size());
+    const Image reference = averageImage(ref.frames, 0, ref.frames.size());
 
     Properties one;
     one.set("spp", 1u);
@@ -578,11 +575,7 @@ TEST_F(GhostReSTIRTest, UnderCameraMotionAShortHistoryFedBySpatialReuseLowersThe
     for (uint32_t f = kFirst; f < kFrames; ++f) {
         std::vector<Image> images;
         pathTracerRun(*scene, 32, timeOf(f), &images);  // 32 frames of 8 paths
-        Image ref = images[0];
-        for (size_t j = 1; j < images.size(); ++j)
-            for (size_t i = 0; i < ref.rgba.size(); ++i) ref.rgba[i] += images[j].rgba[i];
-        for (float& v : ref.rgba) v /= float(images.size());
-        references.push_back(ref);
+        references.push_back(averageImage(images, 0, images.size()));
     }
     std::vector<double> diffs;
     double meanNew = 0, meanOld = 0;
