@@ -4,7 +4,8 @@
 // camera segment replayed or copied, then reconnection at x_k, the first rough pair; `suffix` says when the path
 // past x_k is traced again), with the generalized balance heuristic over {current, previous} and the previous
 // confidence capped at maxHistory x the current one, or at maxHistoryMoving x in frames whose shift is not the
-// identity (the camera moved or the medium changed: README "Reuse ablation"). Last frame's reservoirs come
+// identity (the camera moved or the medium changed: README "Reuse ablation"); where it is the identity, method
+// ghost traces no shift at all (staticShift). Last frame's reservoirs come
 // through a history edge: the Spatial pass's output, or this pass's own `history` output (a copy of
 // what it combined, before spatial reuse; graphs/ghost_restir.json takes that: spatial reuse then improves the image
 // without feeding the next frame, see README "Reuse ablation"). The previous domain
@@ -32,7 +33,9 @@
 //          (noNeighbour: the previous pixel off the image), since the last compile; changedVolumeFrames (frames whose medium
 //          changed since the frame before, since the pass was made), previousVolumeBytes (last frame's volume buffers kept, last frame),
 //          retracedSuffixFrames (frames whose shifts traced past x_k, since the pass was made), movingFrames
-//          (frames with a history that used maxHistoryMoving, since the pass was made); shifts,
+//          (frames with a history that used maxHistoryMoving, since the pass was made), identityFrames (frames
+//          whose shift was taken as the identity, tracing nothing: staticShift identity under a still camera and
+//          medium, since the pass was made); shifts,
 //          shiftSegments, segmentsPerShift (what the shifts traced), laneOccupancy (GHOST_LANE_STATS builds: the
 //          replays' SIMD lane occupancy), since the last compile.
 #pragma once

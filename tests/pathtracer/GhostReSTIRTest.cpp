@@ -599,6 +599,51 @@ TEST_F(GhostReSTIRTest, UnderCameraMotionAShortHistoryFedBySpatialReuseLowersThe
     EXPECT_LT(d.mean, -3.0 * d.stdError);
 }
 
+// Under a still camera and medium the temporal shift is the identity (Temporal.staticShift: identity, the default):
+// the pass then traces no shift and takes the stored targets as the offsets'. On the static quad-light scene
+// (32x32, 8 frames, the whole graph) that must trace nothing in Temporal (Temporal.shifts 0, every frame counted in
+// identityFrames) and give the images of tracing both shifts (staticShift: replay, which reproduces each stored
+// target up to float rounding: a resampling choice can flip only where a random number falls within that rounding
+// of a threshold): at least 99.5% of the pixel values of frames 1-7 within 1e-4 relative of replay's, and the
+// frames' mean relative difference below 1e-3. Wrong weights, a lost history or a sample kept from the wrong pixel
+// change most pixels.
+TEST_F(GhostReSTIRTest, UnderAStillCameraTheTemporalShiftIsTheIdentityAndTracesNothing) {
+    constexpr uint32_t kSize = 32, kFrames = 8;
+    auto scene = loadGpuScene(writeScene("restir_identity.json", restirScene(kQuadLight)), kSize, kSize);
+    GraphRender runs[2];
+    for (int replay = 0; replay < 2; ++replay) {
+        graph::RenderGraph g = ghostGraph(true, true, false);
+        if (replay) g.overrideProperty({"Temporal", "staticShift", "replay", "test"});
+        runs[replay] = renderGraph(*scene, g, "Shade.color", kFrames, 4242);
+        expectNoTrouble(runs[replay].metrics);
+    }
+    auto& id = runs[0].metrics;
+    auto& re = runs[1].metrics;
+    EXPECT_EQ(id["Temporal.identityFrames"], double(kFrames));
+    EXPECT_EQ(id["Temporal.shifts"], 0.0);
+    EXPECT_GT(id["Temporal.temporalSamples"], 0.5 * kSize * kSize * (kFrames - 1)) << "the history was not reused";
+    EXPECT_EQ(re["Temporal.identityFrames"], 0.0);
+    EXPECT_GT(re["Temporal.shifts"], 0.0);
+    EXPECT_EQ(id["Temporal.temporalSamples"], re["Temporal.temporalSamples"]);
+    size_t values = 0, close = 0;
+    double relSum = 0;
+    for (uint32_t f = 1; f < kFrames; ++f)
+        for (uint32_t y = 0; y < kSize; ++y)
+            for (uint32_t x = 0; x < kSize; ++x)
+                for (int c = 0; c < 3; ++c) {
+                    const double a = runs[0].frames[f].pixel(x, y)[c], b = runs[1].frames[f].pixel(x, y)[c];
+                    const double rel = std::abs(a - b) / std::max(std::abs(b), 1e-6);
+                    ++values;
+                    close += rel <= 1e-4 ? 1 : 0;
+                    relSum += std::min(rel, 10.0);
+                }
+    std::printf("[ stats    ] identity vs replayed temporal shift, frames 1-%u: %zu of %zu values within 1e-4, mean "
+                "relative difference %.2e; Spatial shifts %.0f / %.0f\n",
+                kFrames - 1, close, values, relSum / double(values), id["Spatial.shifts"], re["Spatial.shifts"]);
+    EXPECT_GE(double(close), 0.995 * double(values));
+    EXPECT_LT(relSum / double(values), 1e-3);
+}
+
 // The hybrid shift is invertible and its Jacobian reciprocal (docs/algorithms.md section 6), on the GPU over many
 // random paths in the heterogeneous medium (Initial's samples, no reuse, so each sample is in the domain it was
 // drawn in):

@@ -12,6 +12,11 @@ GhostTemporal::GhostTemporal(GhostPass& node, PropertyList& list) : GhostStage(n
              "method ghost: past the reconnection vertex a shift multiplies by the sample's cached suffix "
              "(cached), traces the path again (retrace), or caches unless the medium changed since last frame "
              "(auto: exact under animation; shaders/restir/GhostReservoir.glsl)");
+    list.add("staticShift", mStaticShift, {"identity", "replay"},
+             "method ghost: in a frame whose camera and medium did not change, the previous pixel's domain is this "
+             "pixel's, so the shift is the identity (J = 1, the stored targets are the offset's): identity takes it "
+             "as that and traces no shift; replay traces both shifts as under motion (the same result up to float "
+             "rounding, at the cost of two path replays per pixel)");
 }
 
 void GhostTemporal::reflect(graph::RenderPassReflection& r) const {
@@ -22,6 +27,14 @@ uint32_t GhostTemporal::begin(SceneGpu& scene) {
     // Did the medium change since last frame (a sequence moved on)? Then the previous domain is evaluated with last
     // frame's volume buffers (exact), or re-evaluated with this frame's (previousVolume: current).
     const bool changed = scene.volumesChanged();
+    // Nothing moved: the previous sample is already in this pixel's domain, and this one in the previous pixel's.
+    mIdentity = mStaticShift == "identity" && !changed && !scene.cameraMoved();
+    mIdentityFrames += mIdentity ? 1 : 0;
+    if (mIdentity) {
+        mReevaluate = mRetrace = false;
+        mPreviousVolumeBytes = 0;
+        return 1;  // the combination only (phase 2)
+    }
     mReevaluate = changed && mPreviousVolume == "current";
     mChangedVolumeFrames += changed ? 1 : 0;
     mRetrace = mSuffix == "retrace" || (mSuffix == "auto" && changed);
@@ -34,7 +47,7 @@ uint32_t GhostTemporal::begin(SceneGpu& scene) {
 
 gpu::ShaderVars GhostTemporal::vars(graph::RenderContext&, const graph::RenderData& data, SceneGpu& scene,
                                     uint32_t index) {
-    const uint32_t phase = mReevaluate || index == 0 ? index : 2;
+    const uint32_t phase = mIdentity ? 2 : mReevaluate || index == 0 ? index : 2;
     gpu::ShaderVars vars(mKernel);
     if (phase < 2 && !mReevaluate) scene.bindPrevious(vars);  // the previous domain as it was
     else scene.bind(vars);
@@ -43,6 +56,7 @@ gpu::ShaderVars GhostTemporal::vars(graph::RenderContext&, const graph::RenderDa
     vars["pc"]["reevaluatePrevious"] = mReevaluate ? 1u : 0u;
     vars["pc"]["phase"] = phase;
     vars["pc"]["retraceSuffix"] = mRetrace ? 1u : 0u;
+    vars["pc"]["identity"] = mIdentity ? 1u : 0u;
     return vars;
 }
 
@@ -51,6 +65,7 @@ std::map<std::string, double> GhostTemporal::metrics() {
     m["changedVolumeFrames"] = double(mChangedVolumeFrames);
     m["retracedSuffixFrames"] = double(mRetracedSuffixFrames);
     m["previousVolumeBytes"] = double(mPreviousVolumeBytes);
+    m["identityFrames"] = double(mIdentityFrames);
     return m;
 }
 
