@@ -24,6 +24,11 @@ GhostReSTIRShade::GhostReSTIRShade(gpu::DevicePtr device, const Properties& prop
 graph::RenderPassReflection GhostReSTIRShade::reflect(const graph::CompileData&) const {
     graph::RenderPassReflection r;
     r.addInput(field::kReservoirs, "the final reservoirs").buffer(active().reservoirBytes());
+    r.addInput(field::kEstimate,
+               "optional: the last resampling's expected estimate (GhostReSTIR-Spatial.estimate), shown where its "
+               "alpha is 1 instead of F * W (method ghost)")
+        .texture2D()
+        .flags(graph::Field::Optional);
     r.addOutput(kColor, "F * W: this frame's estimate").texture2D().format(gpu::Format::RGBA32Float);
     r.addOutput(kDebug[0], "confidence M").texture2D().format(gpu::Format::RGBA32Float);
     r.addOutput(kDebug[1], "contribution weight W").texture2D().format(gpu::Format::RGBA32Float);
@@ -43,6 +48,18 @@ void GhostReSTIRShade::execute(graph::RenderContext& ctx, const graph::RenderDat
         vars["Reservoirs"] = data.buffer(field::kReservoirs);
         vars["gColor"] = data.texture(kColor);
         for (int i = 0; i < kDebugCount; ++i) vars[kDebugVars[i]] = data.texture(kDebug[i]);
+        if (vars.has("gEstimate")) {  // method ghost
+            const bool has = data.has(field::kEstimate);
+            if (!has && !mNoEstimate) {
+                gpu::TextureDesc td;
+                td.name = "GhostReSTIR-Shade.noEstimate";
+                mNoEstimate = device()->createTexture(td);
+                const float zero[4] = {0.f, 0.f, 0.f, 0.f};
+                device()->upload(*mNoEstimate, zero, sizeof(zero));
+            }
+            bindTexture(vars, "gEstimate", has ? data.texture(field::kEstimate) : mNoEstimate);
+            vars["pc"]["hasEstimate"] = has ? 1u : 0u;
+        }
     });
     recordStats(ctx);
     active().finish(ctx, data, scene, restarted);

@@ -4,7 +4,9 @@
 // consistency check of docs/algorithms.md section 6; it costs one path per pixel; host side ghost/GhostShade.*).
 //
 // Inputs:     reservoirs        buffer (GhostReSTIR-Spatial.reused, -Temporal or -Initial)
-// Outputs:    color             rgba32f, F * W
+//             estimate          rgba32f, optional (GhostReSTIR-Spatial.estimate; method ghost): where its alpha is
+//                               1, color is it (the expected value of F * W over the last resampling's choice)
+// Outputs:    color             rgba32f, F * W (or the estimate)
 //             debugM            rgba32f, the reservoir's confidence M (grey)
 //             debugW            rgba32f, its contribution weight W
 //             debugPathLength   rgba32f, the sample's path length (scattering vertices)
@@ -38,6 +40,8 @@ public:
 
 private:
     std::string status() const override;
+
+    gpu::TexturePtr mNoEstimate;  // 1x1, alpha 0: bound when `estimate` is not connected
 };
 
 }  // namespace ghost::passes

@@ -33,6 +33,12 @@ graph::RenderPassReflection GhostReSTIRSpatial::reflect(const graph::CompileData
     r.addOutput(kReused, "the resampled reservoirs").buffer(bytes);
     r.addInternal(kState, "per pixel: resampling weight sum, canonical MIS weight, M").buffer(16);
     r.addInternal(kFirstRound, "the first round's output when there are two").buffer(bytes);
+    r.addOutput(kEstimate,
+                "the expected value of the last resampling's choice over its candidates (alpha 1; method ghost with "
+                "estimate: expected), or alpha 0 where the reservoir's own F * W stands (Shade.estimate)")
+        .texture2D()
+        .format(gpu::Format::RGBA32Float);
+    r.addInternal(kEstimateSum, "per pixel between dispatches: the candidates' weighted contributions").buffer(16);
     return r;
 }
 
@@ -40,6 +46,9 @@ void GhostReSTIRSpatial::execute(graph::RenderContext& ctx, const graph::RenderD
     SceneGpu& scene = beginFrame(ctx);
     const gpu::BufferPtr& input = data.buffer(kReservoirs);
     const gpu::BufferPtr& output = data.buffer(kReused);
+    // Alpha 0: the Shade pass shades the reservoir's own F * W (method ghost's kernel writes alpha 1 over it where
+    // it computed the expected value).
+    ctx.cmd->clearTexture(*data.texture(kEstimate), {0.f, 0.f, 0.f, 0.f});
     if (!mSettings.enabled) {
         ctx.cmd->copyBuffer(*input, *output, input->size());
         return;
@@ -52,6 +61,11 @@ void GhostReSTIRSpatial::execute(graph::RenderContext& ctx, const graph::RenderD
             vars["Input"] = in;
             vars["Output"] = out;
             vars["State"] = data.buffer(kState);
+            if (vars.has("gEstimate")) {  // method ghost
+                vars["EstimateSum"] = data.buffer(kEstimateSum);
+                vars["gEstimate"] = data.texture(kEstimate);
+                vars["pc"]["lastRound"] = round + 1 == mSettings.rounds ? 1u : 0u;
+            }
             bindSampled(vars, "gPosW", data.texture(kPosW));
             vars["pc"]["frame"] = uint32_t(ctx.frame);
             vars["pc"]["seed"] = ctx.seed;

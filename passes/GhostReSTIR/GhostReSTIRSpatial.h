@@ -10,6 +10,11 @@
 //             posW        rgba32f, the G-buffer's world positions (GBuffer.posW; w = -1 marks a background pixel,
 //                         shaders/gbuffer.glsl: not reused and no neighbour)
 // Outputs:    reused      buffer, the resampled reservoirs
+//             estimate    rgba32f, the expected value over the last resampling's candidates of the estimate F * W
+//                         of the one it chose (method ghost, estimate: expected; alpha 1), else alpha 0: the
+//                         sum of every candidate's MIS-weighted contribution, the choice's conditional
+//                         expectation, so the same luminance as F * W (the target is luminance) with less colour
+//                         noise; Shade.estimate shows it
 // Properties: declared in GhostReSTIRSpatial.cpp (enabled, neighbours, radius, rounds), ghost/GhostSpatial.cpp and
 //             baseline/BaselineStage.cpp; README "Pass reference" (ghost-render --list-passes --properties).
 // Method baseline (Lin et al. 2021): baseline/BaselineSpatial.comp, neighbours + 1 taps including the pixel on an

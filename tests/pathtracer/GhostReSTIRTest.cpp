@@ -114,6 +114,7 @@ graph::RenderGraph ghostGraph(bool temporal, bool spatial, bool verify, const st
         g.addEdge("Initial.reservoirs", "Spatial.reservoirs");
     }
     g.addEdge("Spatial.reused", "Shade.reservoirs");
+    g.addEdge("Spatial.estimate", "Shade.estimate");  // as graphs/ghost_restir.json
     g.markOutput("Shade.color");
     return g;
 }
@@ -642,6 +643,59 @@ TEST_F(GhostReSTIRTest, UnderAStillCameraTheTemporalShiftIsTheIdentityAndTracesN
                 kFrames - 1, close, values, relSum / double(values), id["Spatial.shifts"], re["Spatial.shifts"]);
     EXPECT_GE(double(close), 0.995 * double(values));
     EXPECT_LT(relSum / double(values), 1e-3);
+}
+
+// The Spatial pass's expected estimate (Spatial.estimate: expected, the default; Shade shows it): the sum of the
+// last resampling's candidates' MIS-weighted contributions, the conditional expectation of the chosen sample's
+// F * W over the choice. On the sky-lit blob (coloured albedo under a blue sky, 32x32, the whole graph, frames
+// 2-7 of 8, 4 fixed seeds) the reservoirs are the same with either setting (same seed), so: every pixel's
+// luminance must equal F * W's within 1e-4 relative (the target is luminance, so the choice only ever changed the
+// colour), and the per-frame MAPE against a 512-path reference must be lower than with estimate: sample, paired
+// over the 24 frames, by more than 3 standard errors of the paired difference (one-sided z test). A wrong weight
+// changes the luminance; an estimate that were not the expectation would not lower the error in every pairing.
+TEST_F(GhostReSTIRTest, TheExpectedEstimateKeepsTheLuminanceAndLowersTheColourNoise) {
+    constexpr uint32_t kSize = 32, kFrames = 8, kFirst = 2, kSeeds = 4;
+    auto scene = loadGpuScene(writeScene("restir_expected.json", restirScene(kLightings[1].json)), kSize, kSize);
+    Properties refProps;
+    refProps.set("spp", 32u);
+    RenderResult ref = renderPathTracer(*scene, refProps, 16, 733);
+    const Image reference = averageImage(ref.frames, 0, ref.frames.size());
+    std::vector<double> diffs;
+    double mapeExpected = 0, mapeSample = 0, worstLum = 0;
+    size_t lit = 0;
+    for (uint32_t seed = 0; seed < kSeeds; ++seed) {
+        GraphRender runs[2];
+        for (int sample = 0; sample < 2; ++sample) {
+            graph::RenderGraph g = ghostGraph(true, true, false);
+            if (sample) g.overrideProperty({"Spatial", "estimate", "sample", "test"});
+            runs[sample] = renderGraph(*scene, g, "Shade.color", kFrames, 610 + seed);
+            expectNoTrouble(runs[sample].metrics);
+        }
+        for (uint32_t f = kFirst; f < kFrames; ++f) {
+            const Image& e = runs[0].frames[f];
+            const Image& c = runs[1].frames[f];
+            for (uint32_t y = 0; y < kSize; ++y)
+                for (uint32_t x = 0; x < kSize; ++x) {
+                    const float* a = e.pixel(x, y);
+                    const float* b = c.pixel(x, y);
+                    const double la = 0.2126 * a[0] + 0.7152 * a[1] + 0.0722 * a[2];
+                    const double lb = 0.2126 * b[0] + 0.7152 * b[1] + 0.0722 * b[2];
+                    if (lb > 1e-6) ++lit, worstLum = std::max(worstLum, std::abs(la - lb) / lb);
+                }
+            const double me = mape(e, reference), ms = mape(c, reference);
+            diffs.push_back(me - ms);
+            mapeExpected += me / double(kSeeds * (kFrames - kFirst));
+            mapeSample += ms / double(kSeeds * (kFrames - kFirst));
+        }
+    }
+    const SampleStats d = sampleStats(diffs);
+    std::printf("[ stats    ] sky-lit blob 32x32, frames %u-%u, %u seeds: per-frame MAPE expected %.4f, sample %.4f; "
+                "paired difference %+.4f +- %.4f (z = %.2f); largest luminance difference %.2e over %zu lit pixels\n",
+                kFirst, kFrames - 1, kSeeds, mapeExpected, mapeSample, d.mean, d.stdError,
+                d.stdError > 0 ? d.mean / d.stdError : 0.0, worstLum, lit);
+    EXPECT_GT(lit, size_t(kSize * kSize));
+    EXPECT_LT(worstLum, 1e-4);
+    EXPECT_LT(d.mean, -3.0 * d.stdError);
 }
 
 // The hybrid shift is invertible and its Jacobian reciprocal (docs/algorithms.md section 6), on the GPU over many

@@ -19,6 +19,11 @@ GhostSpatial::GhostSpatial(GhostPass& node, PropertyList& list, const SpatialSet
              "shift adds noise that a longer history does not average away; 0: M as it is; README, Reuse ablation)")
         .min(0.0)
         .slider(0.f, 32.f);
+    list.add("estimate", mEstimate, {"expected", "sample"},
+             "method ghost: the pixel's estimate written to the estimate output: the expected value of the last "
+             "resampling's choice over its candidates (expected: the sum of their MIS-weighted contributions, the "
+             "same luminance as the chosen sample's F * W, less colour noise), or none (sample: Shade shades the "
+             "chosen sample's F * W)");
 }
 
 uint32_t GhostSpatial::begin(SceneGpu&) { return 2 * mSettings.neighbours + 1; }
@@ -29,6 +34,7 @@ gpu::ShaderVars GhostSpatial::vars(graph::RenderContext&, const graph::RenderDat
     vars["pc"]["defensive"] = mMis == "defensive" ? 1u : 0u;
     vars["pc"]["retraceSuffix"] = mSuffix == "retrace" ? 1u : 0u;
     vars["pc"]["neighbourConfidence"] = mNeighbourConfidence;
+    vars["pc"]["expected"] = mEstimate == "expected" ? 1u : 0u;
     return vars;
 }
 

@@ -23,6 +23,7 @@ private:
     std::string mMis = "defensive";
     std::string mSuffix = "cached";
     float mNeighbourConfidence = 0.f;  // 0: a neighbour's M as it is
+    std::string mEstimate = "expected";
 };
 
 }  // namespace ghost::passes::restir

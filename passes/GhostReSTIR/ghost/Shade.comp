@@ -1,7 +1,9 @@
 #version 460
 // GhostReSTIR-Shade kernel: the pixel estimate F(Y) * W of each reservoir (Ghost ReSTIR needs no re-tracing with
 // another transmittance), and debug images of the reservoir: M, W, the sample's path length and whether the last
-// reuse failed to shift a sample here (each in rgb). A non-finite estimate is dropped and counted.
+// reuse failed to shift a sample here (each in rgb). A non-finite estimate is dropped and counted. Where the Spatial
+// pass computed the expected value of its choice (gEstimate, alpha 1: the same luminance, less colour noise), that is
+// the colour instead.
 #include "restir/GhostReservoir.glsl"
 
 layout(local_size_x = 8, local_size_y = 8) in;
@@ -13,13 +15,18 @@ layout(set = 0, binding = 4, rgba32f) uniform writeonly image2D gDebugPathLength
 layout(set = 0, binding = 5, rgba32f) uniform writeonly image2D gDebugShiftFailed;
 layout(set = 0, binding = 7, rgba32f) uniform writeonly image2D gDebugReconnection;
 layout(set = 0, binding = 6, std430) buffer Stats { uint counters[2]; } gStats;  // [0] non-finite, [1] F/pHat mismatches
-layout(push_constant) uniform Push { uvec2 size; } pc;
+layout(set = 0, binding = 8) uniform sampler2D gEstimate;
+layout(push_constant) uniform Push { uvec2 size; uint hasEstimate; } pc;
 
 void main() {
     uvec2 p = gl_GlobalInvocationID.xy;
     if (any(greaterThanEqual(p, pc.size))) return;
     GhostReservoir r = gReservoirs.r[p.y * pc.size.x + p.x];
     vec3 L = reservoirValid(r) ? r.F * r.W : vec3(0.0);
+    if (pc.hasEstimate != 0u) {
+        vec4 e = texelFetch(gEstimate, ivec2(p), 0);
+        if (e.w > 0.0) L = e.xyz;
+    }
     if (!isFiniteVec(L)) {
         L = vec3(0.0);
         atomicAdd(gStats.counters[0], 1u);

@@ -14,6 +14,11 @@
 // sample here) and then pc.phase = 2k (the canonical and the final weight): one shift per dispatch, since a loop
 // around several would itself be a top-level loop that the driver's limit cuts (limits.glsl).
 // The running state per pixel is the output reservoir (the candidate chosen so far) and gState.
+// With pc.expected (in the last round) the pass also writes gEstimate: the expected value of F(Y) W_out over the
+// choice, sum over the candidates of w_i F_i / p_c(x_i) = sum of m_i J_i W_i F_i (x_i shifted here, F_i its F
+// here). Since p_c is the luminance of F, its luminance is sum w_i, F(Y) W_out's own; it differs only in colour,
+// where it averages the candidates' instead of keeping one (a conditional expectation: never a larger variance,
+// unbiased as F(Y) W_out is).
 #include "restir/GhostShift.glsl"
 #include "restir/ResamplingMis.glsl"
 #include "gbuffer.glsl"
@@ -31,6 +36,9 @@ layout(set = 0, binding = 3) uniform sampler2D gPosW;
 // of the canonical sample shifted to the neighbours (the MIS weights' inverse shifts).
 // Then the cost of the shifts from kReuseCost (GHOST_COUNT_SHIFT_COST: shifts traced, the segments they traced, lanes).
 layout(set = 0, binding = 4, std430) buffer Stats { uint counters[kReuseStatsWords]; } gStats;
+// Per pixel between dispatches (pc.expected): xyz = the neighbours' weighted contributions so far.
+layout(set = 0, binding = 5, std430) buffer EstimateSum { vec4 s[]; } gEstimateSum;
+layout(set = 0, binding = 6, rgba32f) uniform writeonly image2D gEstimate;
 layout(push_constant) uniform Push {
     uvec2 size;
     uint frame;
@@ -42,6 +50,8 @@ layout(push_constant) uniform Push {
     uint defensive;   // 1: defensive pairwise MIS (restir/ResamplingMis.glsl), 0: pairwise
     uint retraceSuffix;  // 1: trace every path past x_k again (suffix: retrace)
     float neighbourConfidence;  // K > 0: a neighbour's confidence M_j counts as M_j K / (M_j + K); 0: as M_j
+    uint expected;    // 1: write gEstimate (the host's estimate: expected) in the last round
+    uint lastRound;   // 1: this round's output is the pass's
 } pc;
 
 // A neighbour's confidence as this pixel's technique. Its reservoir estimates its own pixel with the variance of M_j
@@ -94,8 +104,10 @@ void main() {
     Rng choice = rngSegment(pathStreamSalted(p, pc.frame, 2u + pc.round, pc.seed, kSaltReSTIRReuse), 100u + pc.phase);
     ReservoirStream s = ReservoirStream(state.x, 0.0);
     PathCounters counters = pathCountersInit();
+    bool expected = pc.expected != 0u && pc.lastRound != 0u;
 
     if (pc.phase < 2u * pc.neighbours) {
+        vec3 contribution = vec3(0.0);  // m_j J_j W_j F_j of neighbour j's sample here (odd phases)
         uint j = pc.phase / 2u;
         float M_j = Ms[j];
         bool toNeighbour = pc.phase % 2u == 0u;
@@ -121,6 +133,7 @@ void main() {
                 : pc.defensive != 0u ? defensiveNeighbourWeight(c.M, M_j, M_sum, nb.pHat, pc_xj)
                                      : pairwiseNeighbourWeight(c.M, pc.neighbours, M_j, M_sum, nb.pHat, pc_xj);
             if (streamCandidate(s, m_j * pc_xj * nb.W, rngNext(choice))) gOutput.r[index] = shiftedReservoir(nb, s_j);
+            if (m_j * pc_xj * nb.W > 0.0) contribution = m_j * s_j.J * nb.W * s_j.F;
             state.y += pc.defensive != 0u ? defensiveCanonicalTerm(c.M, M_j, M_sum, c.pHat, state.w)
                                           : pairwiseCanonicalTerm(c.M, pc.neighbours, M_j, M_sum, c.pHat, state.w);
             state.z += M_j;
@@ -140,6 +153,11 @@ void main() {
         }
         state.x = s.wSum;
         gState.s[index] = state;
+        if (expected && pc.phase % 2u == 1u) {
+            vec4 sum = pc.phase == 1u ? vec4(0.0) : gEstimateSum.s[index];
+            if (isFiniteVec(contribution)) sum.xyz += contribution;
+            gEstimateSum.s[index] = sum;
+        }
     } else {
         // The canonical sample, then the final weight.
         GhostReservoir out_ = gOutput.r[index];
@@ -154,6 +172,12 @@ void main() {
         }
         setReservoirFlag(out_, kReservoirBackground, false);  // this pixel is not background
         gOutput.r[index] = out_;
+        if (expected) {
+            vec3 sum = gEstimateSum.s[index].xyz;
+            vec3 own = state.y * c.pHat * c.W > 0.0 ? state.y * c.W * c.F : vec3(0.0);  // w_c F_c / p_c(y_c)
+            if (isFiniteVec(own)) sum += own;
+            imageStore(gEstimate, ivec2(p), vec4(s.wSum > 0.0 ? sum : vec3(0.0), 1.0));
+        }
     }
     GHOST_ADD_COUNT64(gStats.counters, 2u, counters.collisions);
     GHOST_COUNT_CUTS(gStats.counters, 4u);
