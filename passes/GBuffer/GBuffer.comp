@@ -5,8 +5,9 @@
 // leaving the medium on a miss), else the surface hit, else a point far along the ray (the environment moves with
 // the camera's rotation only). Temporal reuse of both ReSTIR methods reads it. posW's w on a miss says whether the
 // camera ray crosses a medium (gbuffer.glsl): with pc.densityBackground, whether the rays through the pixel's centre
-// and corners meet a surface or a non-zero density of any volume (the pixel's footprint, as far as five rays see it);
-// else whether the centre's ray meets any volume's bounds.
+// and corners meet a surface or a non-zero density of any volume (the pixel's footprint, as far as five rays see it;
+// each corner traced once per workgroup and shared by its four pixels); else whether the centre's ray meets any
+// volume's bounds.
 #include "camera.glsl"
 #include "gbuffer.glsl"
 #include "scene/Surface.glsl"
@@ -51,20 +52,18 @@ bool noDensityAlong(Ray ray) {
     return true;
 }
 
-// True when no path through pixel p can meet anything but the environment, as far as the rays through its centre
-// (`centre`, known to miss every surface) and its four corners tell: none hits a surface or crosses a non-zero
-// density. Conservative where a driver's loop limit ends the loop early (then not background).
-bool pixelSeesOnlyEnvironment(CameraGpuData cam, uvec2 p, Ray centre, vec2 scale) {
-    uint clear = 0u;
-    for (uint k = 0u; k < 5u; ++k) {
-        Ray r = k == 0u ? centre
-                        : cameraRay(cam, (vec2(p) + vec2(float((k - 1u) & 1u), float((k - 1u) >> 1u))) * scale);
-        if (k > 0u && bvhAnyHit(r)) break;
-        if (!noDensityAlong(r)) break;
-        ++clear;
-    }
-    return clear == 5u;
+// True when the ray through pixel corner c (output pixel coordinates: corner (x, y) is pixel (x, y)'s top-left one)
+// hits no surface and crosses no non-zero density.
+bool cornerIsClear(CameraGpuData cam, uvec2 c, vec2 scale) {
+    Ray r = cameraRay(cam, vec2(c) * scale);
+    return !bvhAnyHit(r) && noDensityAlong(r);
 }
+
+// A corner's ray is shared by four pixels: each workgroup of 8 x 8 pixels traces its 9 x 9 corners once, into
+// shared memory (about 1.3 rays per pixel instead of four), and only when one of its pixels missed every surface.
+const uint kGroup = 8u, kCorners = (kGroup + 1u) * (kGroup + 1u);
+shared uint sCornerClear[kCorners];
+shared uint sAnyMiss;
 
 // Previous minus current pixel position of world point x, in output pixels (0 when it was behind the previous
 // camera); `scale`: camera pixels per output pixel (main).
@@ -74,7 +73,7 @@ vec2 motionOf(CameraGpuData cam, vec3 x, vec2 pixel, vec2 scale) {
     return w > 0.0 ? prev - pixel : vec2(0.0);
 }
 
-layout(local_size_x = 8, local_size_y = 8) in;
+layout(local_size_x = kGroup, local_size_y = kGroup) in;
 layout(binding = 0, rgba32f) uniform writeonly image2D gPosW;
 layout(binding = 1, rgba32f) uniform writeonly image2D gNormalW;
 layout(binding = 2, rgba32f) uniform writeonly image2D gFaceNormalW;
@@ -85,18 +84,29 @@ layout(push_constant) uniform Push { uvec2 size; uint jitter; uint densityBackgr
 
 void main() {
     uvec2 p = gl_GlobalInvocationID.xy;
-    if (any(greaterThanEqual(p, pc.size))) return;
+    bool inside = all(lessThan(p, pc.size));
+    if (gl_LocalInvocationIndex == 0u) sAnyMiss = 0u;
+    barrier();
     CameraGpuData cam = gScene.camera;
     // The output can be smaller than the camera's resolution (the editor's render scale): output position q is
     // camera position q * scale, as the path sampler's camera rays take it (pathCameraRayOf).
     vec2 scale = cam.resolution / vec2(pc.size);
     Ray ray = cameraRay(cam, (vec2(p) + 0.5 + (pc.jitter != 0u ? cam.jitter : vec2(0.0))) * scale);
+    TriangleHit hit;
+    bool onSurface = inside && bvhClosestHit(ray, hit);
+    if (inside && !onSurface) atomicOr(sAnyMiss, 1u);
+    barrier();
+    // Background test (pc.densityBackground): the group's corners, where one of its pixels needs them.
+    if (pc.densityBackground != 0u && sAnyMiss != 0u)
+        for (uint i = gl_LocalInvocationIndex; i < kCorners; i += kGroup * kGroup)
+            sCornerClear[i] = cornerIsClear(cam, gl_WorkGroupID.xy * kGroup + uvec2(i % (kGroup + 1u), i / (kGroup + 1u)),
+                                            scale) ? 1u : 0u;
+    barrier();
+    if (!inside) return;
     vec2 pixel = vec2(p) + 0.5;
     ivec2 ip = ivec2(p);
     imageStore(gViewW, ip, vec4(-ray.d, 0.0));
 
-    TriangleHit hit;
-    bool onSurface = bvhClosestHit(ray, hit);
     Ray mediumRay = ray;
     if (onSurface) mediumRay.tMax = hit.t;
     float tMedium = medianMediumDepth(mediumRay);
@@ -109,7 +119,14 @@ void main() {
         vec3 seen = isinf(tMedium) ? s.position : ray.o + tMedium * ray.d;
         imageStore(gMotion, ip, vec4(motionOf(cam, seen, pixel, scale), 0.0, 0.0));
     } else {
-        bool throughMedium = pc.densityBackground != 0u ? !pixelSeesOnlyEnvironment(cam, p, ray, scale) : rayMeetsVolumeBounds(ray);
+        // Background: no path through the pixel can meet anything but the environment, as far as the rays through
+        // its four corners and its centre (known to miss every surface) tell. Conservative where a driver's loop
+        // limit ends a walk early (then not background).
+        uvec2 l = gl_LocalInvocationID.xy;
+        uint corner = l.y * (kGroup + 1u) + l.x;
+        bool cornersClear = sCornerClear[corner] != 0u && sCornerClear[corner + 1u] != 0u &&
+                            sCornerClear[corner + kGroup + 1u] != 0u && sCornerClear[corner + kGroup + 2u] != 0u;
+        bool throughMedium = pc.densityBackground != 0u ? !(cornersClear && noDensityAlong(ray)) : rayMeetsVolumeBounds(ray);
         imageStore(gPosW, ip, vec4(0.0, 0.0, 0.0, throughMedium ? kGBufferMissNotBackground : kGBufferBackground));
         imageStore(gNormalW, ip, vec4(0.0));
         imageStore(gFaceNormalW, ip, vec4(0.0));

@@ -61,7 +61,7 @@ void GhostReSTIRTemporal::execute(graph::RenderContext& ctx, const graph::Render
             vars["Current"] = data.buffer(kReservoirs);
             vars["Previous"] = data.buffer(moving && data.has(kPrevReservoirsMoving) ? kPrevReservoirsMoving
                                                                                      : kPrevReservoirs);
-            bindSampled(vars, "gMotion", data.texture(kMotion));
+            if (vars.has("gMotion")) bindSampled(vars, "gMotion", data.texture(kMotion));  // not where nothing moved
             vars["pc"]["frame"] = uint32_t(ctx.frame);
             vars["pc"]["seed"] = ctx.seed;
             vars["pc"]["historyValid"] = data.historyValid() ? 1u : 0u;

@@ -19,6 +19,11 @@ GhostTemporal::GhostTemporal(GhostPass& node, PropertyList& list) : GhostStage(n
              "rounding, at the cost of two path replays per pixel)");
 }
 
+void GhostTemporal::load() {
+    GhostStage::load();
+    mIdentityKernel = createGhostKernel(mNode.device(), "ghost/TemporalIdentity.comp");
+}
+
 void GhostTemporal::reflect(graph::RenderPassReflection& r) const {
     r.addInput(field::kPosW, "G-buffer world positions (w = -1: background, kept as it is)").texture2D();
 }
@@ -33,7 +38,7 @@ uint32_t GhostTemporal::begin(SceneGpu& scene) {
     if (mIdentity) {
         mReevaluate = mRetrace = false;
         mPreviousVolumeBytes = 0;
-        return 1;  // the combination only (phase 2)
+        return 1;  // the combination only (ghost/TemporalIdentity.comp)
     }
     mReevaluate = changed && mPreviousVolume == "current";
     mChangedVolumeFrames += changed ? 1 : 0;
@@ -47,7 +52,12 @@ uint32_t GhostTemporal::begin(SceneGpu& scene) {
 
 gpu::ShaderVars GhostTemporal::vars(graph::RenderContext&, const graph::RenderData& data, SceneGpu& scene,
                                     uint32_t index) {
-    const uint32_t phase = mIdentity ? 2 : mReevaluate || index == 0 ? index : 2;
+    if (mIdentity) {  // the previous reservoirs, the current ones, the confidences: nothing of the scene
+        gpu::ShaderVars vars(mIdentityKernel);
+        mNode.bindTexture(vars, "gPosW", data.texture(field::kPosW));
+        return vars;
+    }
+    const uint32_t phase = mReevaluate || index == 0 ? index : 2;
     gpu::ShaderVars vars(mKernel);
     if (phase < 2 && !mReevaluate) scene.bindPrevious(vars);  // the previous domain as it was
     else scene.bind(vars);
@@ -56,7 +66,6 @@ gpu::ShaderVars GhostTemporal::vars(graph::RenderContext&, const graph::RenderDa
     vars["pc"]["reevaluatePrevious"] = mReevaluate ? 1u : 0u;
     vars["pc"]["phase"] = phase;
     vars["pc"]["retraceSuffix"] = mRetrace ? 1u : 0u;
-    vars["pc"]["identity"] = mIdentity ? 1u : 0u;
     return vars;
 }
 

@@ -19,11 +19,13 @@ public:
     gpu::ShaderVars vars(graph::RenderContext& ctx, const graph::RenderData& data, SceneGpu& scene,
                          uint32_t index) override;
     std::map<std::string, double> metrics() override;
+    void load() override;
 
 private:
     std::string mPreviousVolume = "exact";
     std::string mSuffix = "auto";
     std::string mStaticShift = "identity";
+    gpu::ComputePipelinePtr mIdentityKernel;  // ghost/TemporalIdentity.comp: the identity frames' combination
     bool mReevaluate = false, mRetrace = false, mIdentity = false;  // this frame's
     uint64_t mChangedVolumeFrames = 0, mPreviousVolumeBytes = 0, mRetracedSuffixFrames = 0, mIdentityFrames = 0;
 };

@@ -15,10 +15,8 @@
 //   the medium changed, p_p can then be non-zero for a y the previous frame could not produce, which credits the
 //   previous technique with mass it never delivers (the bias GhostReSTIRTest measures).
 // For a static volume both are the same and phase 1 is skipped.
-// Under a still camera and medium (pc.identity, the host's staticShift: identity) the previous pixel is this pixel
-// and its domain this pixel's domain: the shift is the identity map with J = 1, so p_c(x_p) = p_p(y_p) and
-// p_p(y_c') = p_c(y_c) are the targets stored with the two samples, and only phase 2 runs, tracing nothing. The
-// weights are then the confidences' ratios, and the previous sample is kept as it is.
+// Under a still camera and medium (the host's staticShift: identity) the host runs ghost/TemporalIdentity.comp
+// instead, which traces nothing.
 // A background pixel (no surface and no medium on its camera ray: GBuffer.posW, gbuffer.glsl) sees the environment
 // alone, so its own estimate has no variance (but for the environment's variation over the pixel): it reuses a
 // previous sample only when that was stored at a background pixel too (kReservoirBackground, set here on every
@@ -27,8 +25,8 @@
 // frames' geometry, never of a sample.
 // The host dispatches the kernel once per shift (pc.phase); one call of the path code in the kernel.
 #include "restir/GhostShift.glsl"
-#include "restir/ResamplingMis.glsl"
 #include "gbuffer.glsl"
+#include "TemporalCombine.glsl"
 
 layout(local_size_x = 8, local_size_y = 8) in;
 // This frame's reservoirs, combined in place (each thread reads and writes its own pixel only).
@@ -53,7 +51,6 @@ layout(push_constant) uniform Push {
     float maxHistory;         // previous M capped at maxHistory * M_c
     uint phase;               // 0, 1 (only when reevaluatePrevious), 2
     uint retraceSuffix;       // 1: trace the path past x_k again (the medium changed, or suffix: retrace)
-    uint identity;            // 1: nothing moved since last frame; the shift is the identity (phase 2 only)
 } pc;
 
 void main() {
@@ -63,9 +60,7 @@ void main() {
     bool background = gbufferIsBackground(texelFetch(gPosW, ivec2(p), 0).w);
     GhostReservoir c = gCurrent.r[index];
     vec2 prevPos = vec2(p) + 0.5 + texelFetch(gMotion, ivec2(p), 0).xy;
-    // The identity: a still camera sees through each pixel what it saw last frame (a G-buffer with jitter on gives a
-    // motion of up to half a pixel here, which is not a move).
-    ivec2 q = pc.identity != 0u ? ivec2(p) : ivec2(floor(prevPos));
+    ivec2 q = ivec2(floor(prevPos));
     bool onImage = all(greaterThanEqual(q, ivec2(0))) && all(lessThan(q, ivec2(pc.size)));
     GhostReservoir prev = emptyReservoir();
     if (pc.historyValid != 0u && onImage) prev = gPrevious.r[uint(q.y) * pc.size.x + uint(q.x)];
@@ -90,12 +85,7 @@ void main() {
     // The one call of the path code (each call site inlines a whole path).
     ShiftResult sh;
     sh.F = vec3(0.0), sh.J = 0.0, sh.jacobian = 0.0;
-    if (pc.identity != 0u) {
-        // The previous sample as the identity shift leaves it; state as phases 0 and 1 would have left it.
-        sh.F = prev.F, sh.x = prev.x, sh.jacobian = prev.jacobian, sh.J = 1.0, sh.suffix = prev.suffix;
-        sh.outcome = kShiftSuccess;
-        state = vec4(curValid ? c.pHat : 0.0, prev.pHat, prev.jacobian, 0.0);
-    } else if (pc.phase == 0u ? curValid : prevValid)
+    if (pc.phase == 0u ? curValid : prevValid)
         sh = ghostShift(pc.phase == 0u ? c : prev, pc.phase < 2u ? uvec2(q) : p, pc.size, pc.phase < 2u,
                         pc.retraceSuffix != 0u, counters);
     if (pc.phase < 2u) {
@@ -118,27 +108,12 @@ void main() {
     float J_mis = !reservoirHasJacobian(prev) || !(s_p.J > 0.0) ? s_p.J : exp(s_p.jacobian - jacobianPrev);
     float pc_xp_mis = ghostTargetPdf(s_p.F) * J_mis;
 
-    // Resampling weights and the choice.
-    Rng choice = rngSegment(pathStreamSalted(p, pc.frame, 1u, pc.seed, kSaltReSTIRReuse), 0u);
-    float m_c = balanceWeight2(M_c, c.pHat, M_p, pp_yc);
-    float m_p = prevValid && pp_yp > 0.0 ? balanceWeight2(M_p, pp_yp, M_c, pc_xp_mis) : 0.0;
-    ReservoirStream s = ReservoirStream(0.0, 0.0);
-    GhostReservoir out_ = c;
-    streamCandidate(s, m_c * c.pHat * c.W, rngNext(choice));
-    if (streamCandidate(s, m_p * pc_xp * prev.W, rngNext(choice))) out_ = shiftedReservoir(prev, s_p);
-    out_.M = M_c + M_p;
-    out_.pHat = ghostTargetPdf(out_.F);
-    out_.W = out_.pHat > 0.0 ? s.wSum / out_.pHat : 0.0;
-    if (!(out_.W > 0.0) || !isFiniteVec(out_.F)) {
-        out_.W = 0.0, out_.F = vec3(0.0), out_.pHat = 0.0;
-        setReservoirFlag(out_, kReservoirValid, false);
-    }
-    bool failed = prevValid && !(pc_xp > 0.0);
-    setReservoirFlag(out_, kReservoirShiftFailed, failed);
-    setReservoirFlag(out_, kReservoirBackground, background);
-    gCurrent.r[index] = out_;
+    // Resampling weights and the choice (TemporalCombine.glsl).
+    gCurrent.r[index] = temporalCombine(c, prev, shiftedReservoir(prev, s_p), M_c, M_p, pp_yc, pp_yp, pc_xp,
+                                        pc_xp_mis, p, pc.frame, pc.seed, background);
 
-    if (prevValid && pc.identity == 0u) {  // an identity is no shift: the outcome tables count traced ones only
+    bool failed = prevValid && !(pc_xp > 0.0);
+    if (prevValid) {
         GHOST_COUNT_SHIFT(gStats.counters, kReuseForwardShifts, s_p.outcome, reservoirHasJacobian(prev), prev.pHat, pc_xp);
     }
     if (prevValid) atomicAdd(gStats.counters[0], 1u);
