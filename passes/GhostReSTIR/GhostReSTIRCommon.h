@@ -128,7 +128,7 @@ protected:
         const uint32_t count = mActive->begin(scene);
         for (uint32_t i = 0; i < count; ++i) {
             gpu::ShaderVars vars = mActive->vars(ctx, data, scene, i);
-            vars["Stats"] = mStats.buffer();
+            if (vars.has("Stats")) vars["Stats"] = mStats.buffer();  // a kernel that counts nothing has none
             bind(vars, i);
             dispatchOverOutput(ctx, data, vars);
         }

@@ -56,7 +56,7 @@ private:
     std::string status() const override;
 
     bool mEnabled = true;
-    float mMaxHistory = 20.f;
+    float mMaxHistory = 40.f;  // 20 until 2026-12-24 (README, Reuse ablation)
     float mMaxHistoryMoving = 5.f;
     uint64_t mMovingFrames = 0;  // frames that used mMaxHistoryMoving, since the pass was made
 };

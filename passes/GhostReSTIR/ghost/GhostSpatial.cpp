@@ -28,8 +28,16 @@ GhostSpatial::GhostSpatial(GhostPass& node, PropertyList& list, const SpatialSet
 
 uint32_t GhostSpatial::begin(SceneGpu&) { return 2 * mSettings.neighbours + 1; }
 
-gpu::ShaderVars GhostSpatial::vars(graph::RenderContext&, const graph::RenderData&, SceneGpu& scene, uint32_t) {
-    gpu::ShaderVars vars(mKernel);
+void GhostSpatial::load() {
+    GhostStage::load();
+    mFinalKernel = createGhostKernel(mNode.device(), "ghost/SpatialFinal.comp");
+}
+
+gpu::ShaderVars GhostSpatial::vars(graph::RenderContext&, const graph::RenderData&, SceneGpu& scene, uint32_t index) {
+    // Dispatches 0 .. 2k - 1 trace the neighbours' shifts; the last one (the canonical, the final weight) traces
+    // nothing and runs a kernel without the path code.
+    const bool final = index == 2 * mSettings.neighbours;
+    gpu::ShaderVars vars(final ? mFinalKernel : mKernel);
     scene.bind(vars);
     vars["pc"]["defensive"] = mMis == "defensive" ? 1u : 0u;
     vars["pc"]["retraceSuffix"] = mSuffix == "retrace" ? 1u : 0u;

@@ -17,6 +17,7 @@ public:
     gpu::ShaderVars vars(graph::RenderContext& ctx, const graph::RenderData& data, SceneGpu& scene,
                          uint32_t index) override;
     std::map<std::string, double> metrics() override;
+    void load() override;
 
 private:
     const SpatialSettings& mSettings;
@@ -24,6 +25,7 @@ private:
     std::string mSuffix = "cached";
     float mNeighbourConfidence = 0.f;  // 0: a neighbour's M as it is
     std::string mEstimate = "expected";
+    gpu::ComputePipelinePtr mFinalKernel;  // ghost/SpatialFinal.comp: the last dispatch
 };
 
 }  // namespace ghost::passes::restir

@@ -11,8 +11,9 @@
 // ray: GBuffer.posW, gbuffer.glsl) is no technique (M_j = 0); background pixels keep their own sample, whose
 // estimate has no variance there (another pixel's W would bring its noise in).
 // The host dispatches pc.phase = 0 .. 2k - 1 (neighbour j: 2j shifts the canonical sample to j, 2j + 1 shifts j's
-// sample here) and then pc.phase = 2k (the canonical and the final weight): one shift per dispatch, since a loop
-// around several would itself be a top-level loop that the driver's limit cuts (limits.glsl).
+// sample here) and then ghost/SpatialFinal.comp (pc.phase = 2k: the canonical and the final weight, no path code):
+// one shift per dispatch, since a loop around several would itself be a top-level loop that the driver's limit cuts
+// (limits.glsl).
 // The running state per pixel is the output reservoir (the candidate chosen so far) and gState.
 // With pc.expected (in the last round) the pass also writes gEstimate: the expected value of F(Y) W_out over the
 // choice, sum over the candidates of w_i F_i / p_c(x_i) = sum of m_i J_i W_i F_i (x_i shifted here, F_i its F
@@ -21,38 +22,8 @@
 // unbiased as F(Y) W_out is).
 #include "restir/GhostShift.glsl"
 #include "restir/ResamplingMis.glsl"
-#include "gbuffer.glsl"
 
-layout(local_size_x = 8, local_size_y = 8) in;
-layout(set = 0, binding = 0, std430) readonly buffer Input { GhostReservoir r[]; } gInput;
-layout(set = 0, binding = 1, std430) buffer Output { GhostReservoir r[]; } gOutput;
-// Per pixel: x = sum of resampling weights so far, y = the canonical's MIS weight so far, z = M so far, w = the
-// canonical's target at the current neighbour (times the Jacobian).
-layout(set = 0, binding = 2, std430) buffer State { vec4 s[]; } gState;
-layout(set = 0, binding = 3) uniform sampler2D gPosW;
-// [0] neighbour shifts tried, [1] of them failed, [2] [3] collisions (64-bit), [4 + b] replays cut (limits.glsl),
-// [4 + kCutCount] neighbour shifts that reconnect, [5 + kCutCount] of them failed, then from 6 + kCutCount the
-// outcomes of the neighbours' samples shifted here (GHOST_COUNT_SHIFT, kShiftStatsWords words) and after them those
-// of the canonical sample shifted to the neighbours (the MIS weights' inverse shifts).
-// Then the cost of the shifts from kReuseCost (GHOST_COUNT_SHIFT_COST: shifts traced, the segments they traced, lanes).
-layout(set = 0, binding = 4, std430) buffer Stats { uint counters[kReuseStatsWords]; } gStats;
-// Per pixel between dispatches (pc.expected): xyz = the neighbours' weighted contributions so far.
-layout(set = 0, binding = 5, std430) buffer EstimateSum { vec4 s[]; } gEstimateSum;
-layout(set = 0, binding = 6, rgba32f) uniform writeonly image2D gEstimate;
-layout(push_constant) uniform Push {
-    uvec2 size;
-    uint frame;
-    uint seed;
-    uint neighbours;  // k
-    float radius;     // pixels
-    uint round;
-    uint phase;       // 0 .. 2k - 1: neighbour phase / 2 (even: canonical there, odd: its sample here); 2k: final
-    uint defensive;   // 1: defensive pairwise MIS (restir/ResamplingMis.glsl), 0: pairwise
-    uint retraceSuffix;  // 1: trace every path past x_k again (suffix: retrace)
-    float neighbourConfidence;  // K > 0: a neighbour's confidence M_j counts as M_j K / (M_j + K); 0: as M_j
-    uint expected;    // 1: write gEstimate (the host's estimate: expected) in the last round
-    uint lastRound;   // 1: this round's output is the pass's
-} pc;
+#include "SpatialBindings.glsl"
 
 // A neighbour's confidence as this pixel's technique. Its reservoir estimates its own pixel with the variance of M_j
 // candidates, sigma^2 / M_j, and the shift to this pixel adds a variance s^2 of its own (the shifted target is not
@@ -64,9 +35,6 @@ float neighbourConfidence(float M_j) {
     return pc.neighbourConfidence > 0.0 && M_j > 0.0 ? M_j * pc.neighbourConfidence / (M_j + pc.neighbourConfidence) : M_j;
 }
 
-// No surface under the pixel and no medium on its camera ray (the G-buffer's test, gbuffer.glsl): its own sample is
-// the environment's exact value, nothing to reuse.
-bool isBackground(uvec2 pixel) { return gbufferIsBackground(texelFetch(gPosW, ivec2(pixel), 0).w); }
 
 // Neighbour j of pixel p this frame and round (uniform on the disk of radius pc.radius, never p itself), and its
 // confidence (0: no technique).
@@ -87,10 +55,7 @@ void main() {
     if (any(greaterThanEqual(p, pc.size))) return;
     uint index = p.y * pc.size.x + p.x;
     GhostReservoir c = gInput.r[index];
-    if (isBackground(p)) {
-        if (pc.phase == 2u * pc.neighbours) setReservoirFlag(c, kReservoirBackground, true), gOutput.r[index] = c;
-        return;
-    }
+    if (isBackground(p)) return;  // SpatialFinal.comp keeps its sample
     // Confidences of every technique (each dispatch recomputes the same neighbours).
     float Ms[8];
     uvec2 ns[8];
@@ -106,7 +71,7 @@ void main() {
     PathCounters counters = pathCountersInit();
     bool expected = pc.expected != 0u && pc.lastRound != 0u;
 
-    if (pc.phase < 2u * pc.neighbours) {
+    {
         vec3 contribution = vec3(0.0);  // m_j J_j W_j F_j of neighbour j's sample here (odd phases)
         uint j = pc.phase / 2u;
         float M_j = Ms[j];
@@ -157,26 +122,6 @@ void main() {
             vec4 sum = pc.phase == 1u ? vec4(0.0) : gEstimateSum.s[index];
             if (isFiniteVec(contribution)) sum.xyz += contribution;
             gEstimateSum.s[index] = sum;
-        }
-    } else {
-        // The canonical sample, then the final weight.
-        GhostReservoir out_ = gOutput.r[index];
-        if (state.x == 0.0) out_ = c;  // no neighbour chosen yet (or none)
-        if (streamCandidate(s, state.y * c.pHat * c.W, rngNext(choice))) out_ = c;
-        out_.M = state.z;
-        out_.pHat = ghostTargetPdf(out_.F);
-        out_.W = out_.pHat > 0.0 ? s.wSum / out_.pHat : 0.0;
-        if (!(out_.W > 0.0) || !isFiniteVec(out_.F)) {
-            out_.W = 0.0, out_.F = vec3(0.0), out_.pHat = 0.0;
-            setReservoirFlag(out_, kReservoirValid, false);
-        }
-        setReservoirFlag(out_, kReservoirBackground, false);  // this pixel is not background
-        gOutput.r[index] = out_;
-        if (expected) {
-            vec3 sum = gEstimateSum.s[index].xyz;
-            vec3 own = state.y * c.pHat * c.W > 0.0 ? state.y * c.W * c.F : vec3(0.0);  // w_c F_c / p_c(y_c)
-            if (isFiniteVec(own)) sum += own;
-            imageStore(gEstimate, ivec2(p), vec4(s.wSum > 0.0 ? sum : vec3(0.0), 1.0));
         }
     }
     GHOST_ADD_COUNT64(gStats.counters, 2u, counters.collisions);

@@ -1,0 +1,43 @@
+#version 460
+// GhostReSTIR-Spatial's last dispatch of a round (pc.phase = 2k; ghost/Spatial.comp runs the neighbour phases and
+// states the weights): the pixel's own (canonical) sample as the last candidate, with the MIS weight the neighbour
+// phases summed in gState.y, then the final weight W_out = sum w / p_c(Y) and M_out = M_c + sum M_j, and with
+// pc.expected (last round) the expected estimate (the neighbours' weighted contributions, summed in gEstimateSum,
+// plus the canonical's). A background pixel keeps its sample, flagged. No path is traced here, so this is a kernel of
+// its own: the neighbour kernel inlines whole paths, and on lavapipe each dispatch of it costs milliseconds even
+// where it traces nothing.
+#include "pathStreams.glsl"
+#include "SpatialBindings.glsl"
+
+void main() {
+    uvec2 p = gl_GlobalInvocationID.xy;
+    if (any(greaterThanEqual(p, pc.size))) return;
+    uint index = p.y * pc.size.x + p.x;
+    GhostReservoir c = gInput.r[index];
+    if (isBackground(p)) {
+        setReservoirFlag(c, kReservoirBackground, true);
+        gOutput.r[index] = c;
+        return;
+    }
+    vec4 state = gState.s[index];
+    Rng choice = rngSegment(pathStreamSalted(p, pc.frame, 2u + pc.round, pc.seed, kSaltReSTIRReuse), 100u + pc.phase);
+    ReservoirStream s = ReservoirStream(state.x, 0.0);
+    GhostReservoir out_ = c;
+    if (state.x != 0.0) out_ = gOutput.r[index];  // else no neighbour was chosen (or there was none)
+    if (streamCandidate(s, state.y * c.pHat * c.W, rngNext(choice))) out_ = c;
+    out_.M = state.z;
+    out_.pHat = ghostTargetPdf(out_.F);
+    out_.W = out_.pHat > 0.0 ? s.wSum / out_.pHat : 0.0;
+    if (!(out_.W > 0.0) || !isFiniteVec(out_.F)) {
+        out_.W = 0.0, out_.F = vec3(0.0), out_.pHat = 0.0;
+        setReservoirFlag(out_, kReservoirValid, false);
+    }
+    setReservoirFlag(out_, kReservoirBackground, false);  // this pixel is not background
+    gOutput.r[index] = out_;
+    if (pc.expected != 0u && pc.lastRound != 0u) {
+        vec3 sum = gEstimateSum.s[index].xyz;
+        vec3 own = state.y * c.pHat * c.W > 0.0 ? state.y * c.W * c.F : vec3(0.0);  // w_c F_c / p_c(y_c)
+        if (isFiniteVec(own)) sum += own;
+        imageStore(gEstimate, ivec2(p), vec4(s.wSum > 0.0 ? sum : vec3(0.0), 1.0));
+    }
+}
