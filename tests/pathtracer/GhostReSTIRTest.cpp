@@ -79,10 +79,11 @@ std::string animatedScene(bool cameraMoves = true, bool mediumMoves = true) {
 
 // The Ghost ReSTIR graph of graphs/ghost_restir.json without accumulation (output: Shade.color). cameraShift ""
 // keeps the Initial pass's default; history "temporal" feeds the next frame's temporal reuse from the Temporal
-// pass's own copy (as graphs/ghost_restir.json does), "spatial" from the Spatial pass's output.
+// pass's own copy (as graphs/ghost_restir.json does), "spatial" from the Spatial pass's output. estimateEdge: Shade
+// shows the Spatial pass's expected estimate (as graphs/ghost_restir.json), else F * W.
 graph::RenderGraph ghostGraph(bool temporal, bool spatial, bool verify, const std::string& shift = "hybrid",
                               const std::string& previousVolume = "exact", const std::string& cameraShift = "",
-                              const std::string& history = "temporal") {
+                              const std::string& history = "temporal", bool estimateEdge = true) {
     passes::registerBuiltinPasses();
     graph::RenderGraph g("ghost_restir_test");
     g.addPass("GBuffer", "GBuffer", Properties());
@@ -114,7 +115,7 @@ graph::RenderGraph ghostGraph(bool temporal, bool spatial, bool verify, const st
         g.addEdge("Initial.reservoirs", "Spatial.reservoirs");
     }
     g.addEdge("Spatial.reused", "Shade.reservoirs");
-    g.addEdge("Spatial.estimate", "Shade.estimate");  // as graphs/ghost_restir.json
+    if (estimateEdge) g.addEdge("Spatial.estimate", "Shade.estimate");  // as graphs/ghost_restir.json
     g.markOutput("Shade.color");
     return g;
 }
@@ -653,6 +654,7 @@ TEST_F(GhostReSTIRTest, UnderAStillCameraTheTemporalShiftIsTheIdentityAndTracesN
 // colour), and the per-frame MAPE against a 512-path reference must be lower than with estimate: sample, paired
 // over the 24 frames, by more than 3 standard errors of the paired difference (one-sided z test). A wrong weight
 // changes the luminance; an estimate that were not the expectation would not lower the error in every pairing.
+// Without the edge Spatial.estimate -> Shade.estimate, Shade must show exactly estimate: sample's images.
 TEST_F(GhostReSTIRTest, TheExpectedEstimateKeepsTheLuminanceAndLowersTheColourNoise) {
     constexpr uint32_t kSize = 32, kFrames = 8, kFirst = 2, kSeeds = 4;
     auto scene = loadGpuScene(writeScene("restir_expected.json", restirScene(kLightings[1].json)), kSize, kSize);
@@ -670,6 +672,14 @@ TEST_F(GhostReSTIRTest, TheExpectedEstimateKeepsTheLuminanceAndLowersTheColourNo
             if (sample) g.overrideProperty({"Spatial", "estimate", "sample", "test"});
             runs[sample] = renderGraph(*scene, g, "Shade.color", kFrames, 610 + seed);
             expectNoTrouble(runs[sample].metrics);
+        }
+        if (seed == 0) {
+            graph::RenderGraph g = ghostGraph(true, true, false, "hybrid", "exact", "", "temporal", false);
+            GraphRender unconnected = renderGraph(*scene, g, "Shade.color", kFrames, 610 + seed);
+            for (uint32_t f = 0; f < kFrames; ++f)
+                EXPECT_EQ(0, std::memcmp(unconnected.frames[f].rgba.data(), runs[1].frames[f].rgba.data(),
+                                         runs[1].frames[f].rgba.size() * sizeof(float)))
+                    << "frame " << f << ": Shade without the estimate edge is not F * W";
         }
         for (uint32_t f = kFirst; f < kFrames; ++f) {
             const Image& e = runs[0].frames[f];
