@@ -194,4 +194,16 @@ bool streamCandidate(inout ReservoirStream s, float w, float u) {
     return u * s.wSum < w;
 }
 
+// The end of a resampling step (temporal and spatial reuse): the chosen sample r with confidence M and W = wSum /
+// p_hat(F(r)); where there is no weight, or F is not finite, an invalid empty sample that keeps M.
+void finishReservoir(inout GhostReservoir r, float M, float wSum) {
+    r.M = M;
+    r.pHat = ghostTargetPdf(r.F);
+    r.W = r.pHat > 0.0 ? wSum / r.pHat : 0.0;
+    if (!(r.W > 0.0) || !isFiniteVec(r.F)) {
+        r.W = 0.0, r.F = vec3(0.0), r.pHat = 0.0;
+        setReservoirFlag(r, kReservoirValid, false);
+    }
+}
+
 #endif

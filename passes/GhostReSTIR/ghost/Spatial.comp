@@ -15,11 +15,12 @@
 // one shift per dispatch, since a loop around several would itself be a top-level loop that the driver's limit cuts
 // (limits.glsl).
 // The running state per pixel is the output reservoir (the candidate chosen so far) and gState.
-// With pc.expected (in the last round) the pass also writes gEstimate: the expected value of F(Y) W_out over the
-// choice, sum over the candidates of w_i F_i / p_c(x_i) = sum of m_i J_i W_i F_i (x_i shifted here, F_i its F
-// here). Since p_c is the luminance of F, its luminance is sum w_i, F(Y) W_out's own; it differs only in colour,
-// where it averages the candidates' instead of keeping one (a conditional expectation: never a larger variance,
-// unbiased as F(Y) W_out is).
+// With pc.expected (in the last round) the neighbour phases also sum the neighbours' terms of the expected value of
+// F(Y) W_out over the choice in gEstimateSum, and SpatialFinal.comp adds the canonical's and writes gEstimate: sum
+// over the candidates of w_i F_i / p_c(x_i) = sum of m_i J_i W_i F_i (x_i shifted here, F_i its F here). Since p_c
+// is the luminance of F, its luminance is sum w_i, F(Y) W_out's own; it differs only in colour, where it averages
+// the candidates' instead of keeping one (a conditional expectation: never a larger variance, unbiased as F(Y) W_out
+// is).
 #include "restir/GhostShift.glsl"
 #include "restir/ResamplingMis.glsl"
 
@@ -34,7 +35,6 @@
 float neighbourConfidence(float M_j) {
     return pc.neighbourConfidence > 0.0 && M_j > 0.0 ? M_j * pc.neighbourConfidence / (M_j + pc.neighbourConfidence) : M_j;
 }
-
 
 // Neighbour j of pixel p this frame and round (uniform on the disk of radius pc.radius, never p itself), and its
 // confidence (0: no technique).
@@ -71,58 +71,56 @@ void main() {
     PathCounters counters = pathCountersInit();
     bool expected = pc.expected != 0u && pc.lastRound != 0u;
 
-    {
-        vec3 contribution = vec3(0.0);  // m_j J_j W_j F_j of neighbour j's sample here (odd phases)
-        uint j = pc.phase / 2u;
-        float M_j = Ms[j];
-        bool toNeighbour = pc.phase % 2u == 0u;
-        GhostReservoir nb = gInput.r[ns[j].y * pc.size.x + ns[j].x];
-        // The one call of the path code (each call site inlines a whole path): even phases shift the canonical
-        // sample to neighbour j, odd ones neighbour j's sample here.
-        ShiftResult sh;
-        sh.F = vec3(0.0), sh.J = 0.0;
-        if (M_j > 0.0 && reservoirValid(toNeighbour ? c : nb))
-            sh = ghostShift(toNeighbour ? c : nb, toNeighbour ? ns[j] : p, pc.size, false, pc.retraceSuffix != 0u,
-                            counters);
-        if (M_j > 0.0 && toNeighbour) {
-            // p_j(T^-1(y_c)) |J|, kept in state.w for the next phase.
-            state.w = ghostTargetPdf(sh.F) * sh.J;
-            if (reservoirValid(c)) {
-                GHOST_COUNT_SHIFT(gStats.counters, kReuseInverseShifts, sh.outcome, reservoirHasJacobian(c), c.pHat, state.w);
-            }
-        } else if (M_j > 0.0) {
-            // Neighbour j's sample here: p_c(T(x_j)) |J|; its resampling weight and the canonical's term.
-            ShiftResult s_j = sh;
-            float pc_xj = ghostTargetPdf(s_j.F) * s_j.J;
-            float m_j = !reservoirValid(nb) ? 0.0
-                : pc.defensive != 0u ? defensiveNeighbourWeight(c.M, M_j, M_sum, nb.pHat, pc_xj)
-                                     : pairwiseNeighbourWeight(c.M, pc.neighbours, M_j, M_sum, nb.pHat, pc_xj);
-            if (streamCandidate(s, m_j * pc_xj * nb.W, rngNext(choice))) gOutput.r[index] = shiftedReservoir(nb, s_j);
-            if (m_j * pc_xj * nb.W > 0.0) contribution = m_j * s_j.J * nb.W * s_j.F;
-            state.y += pc.defensive != 0u ? defensiveCanonicalTerm(c.M, M_j, M_sum, c.pHat, state.w)
-                                          : pairwiseCanonicalTerm(c.M, pc.neighbours, M_j, M_sum, c.pHat, state.w);
-            state.z += M_j;
-            if (reservoirValid(nb)) {
-                GHOST_COUNT_SHIFT(gStats.counters, kReuseForwardShifts, s_j.outcome, reservoirHasJacobian(nb), nb.pHat, pc_xj);
-                atomicAdd(gStats.counters[0], 1u);
-                if (!(pc_xj > 0.0)) atomicAdd(gStats.counters[1], 1u);
-                if (reservoirK(nb) != 0u) {
-                    atomicAdd(gStats.counters[4u + kCutCount], 1u);
-                    if (!(pc_xj > 0.0)) atomicAdd(gStats.counters[5u + kCutCount], 1u);
-                }
-            }
-        } else if (pc.phase % 2u == 1u) {
-            // Not a technique: its pair's share goes to the canonical.
-            if (pc.defensive == 0u) state.y += pairwiseCanonicalTerm(c.M, pc.neighbours, 0.0, M_sum, c.pHat, 0.0);
-            atomicAdd(gStats.counters[kReuseForwardShifts + kShiftNoNeighbour], 1u);
+    vec3 contribution = vec3(0.0);  // m_j J_j W_j F_j of neighbour j's sample here (odd phases)
+    uint j = pc.phase / 2u;
+    float M_j = Ms[j];
+    bool toNeighbour = pc.phase % 2u == 0u;
+    GhostReservoir nb = gInput.r[ns[j].y * pc.size.x + ns[j].x];
+    // The one call of the path code (each call site inlines a whole path): even phases shift the canonical
+    // sample to neighbour j, odd ones neighbour j's sample here.
+    ShiftResult sh;
+    sh.F = vec3(0.0), sh.J = 0.0;
+    if (M_j > 0.0 && reservoirValid(toNeighbour ? c : nb))
+        sh = ghostShift(toNeighbour ? c : nb, toNeighbour ? ns[j] : p, pc.size, false, pc.retraceSuffix != 0u,
+                        counters);
+    if (M_j > 0.0 && toNeighbour) {
+        // p_j(T^-1(y_c)) |J|, kept in state.w for the next phase.
+        state.w = ghostTargetPdf(sh.F) * sh.J;
+        if (reservoirValid(c)) {
+            GHOST_COUNT_SHIFT(gStats.counters, kReuseInverseShifts, sh.outcome, reservoirHasJacobian(c), c.pHat, state.w);
         }
-        state.x = s.wSum;
-        gState.s[index] = state;
-        if (expected && pc.phase % 2u == 1u) {
-            vec4 sum = pc.phase == 1u ? vec4(0.0) : gEstimateSum.s[index];
-            if (isFiniteVec(contribution)) sum.xyz += contribution;
-            gEstimateSum.s[index] = sum;
+    } else if (M_j > 0.0) {
+        // Neighbour j's sample here: p_c(T(x_j)) |J|; its resampling weight and the canonical's term.
+        ShiftResult s_j = sh;
+        float pc_xj = ghostTargetPdf(s_j.F) * s_j.J;
+        float m_j = !reservoirValid(nb) ? 0.0
+            : pc.defensive != 0u ? defensiveNeighbourWeight(c.M, M_j, M_sum, nb.pHat, pc_xj)
+                                 : pairwiseNeighbourWeight(c.M, pc.neighbours, M_j, M_sum, nb.pHat, pc_xj);
+        if (streamCandidate(s, m_j * pc_xj * nb.W, rngNext(choice))) gOutput.r[index] = shiftedReservoir(nb, s_j);
+        if (m_j * pc_xj * nb.W > 0.0) contribution = m_j * s_j.J * nb.W * s_j.F;
+        state.y += pc.defensive != 0u ? defensiveCanonicalTerm(c.M, M_j, M_sum, c.pHat, state.w)
+                                      : pairwiseCanonicalTerm(c.M, pc.neighbours, M_j, M_sum, c.pHat, state.w);
+        state.z += M_j;
+        if (reservoirValid(nb)) {
+            GHOST_COUNT_SHIFT(gStats.counters, kReuseForwardShifts, s_j.outcome, reservoirHasJacobian(nb), nb.pHat, pc_xj);
+            atomicAdd(gStats.counters[0], 1u);
+            if (!(pc_xj > 0.0)) atomicAdd(gStats.counters[1], 1u);
+            if (reservoirK(nb) != 0u) {
+                atomicAdd(gStats.counters[4u + kCutCount], 1u);
+                if (!(pc_xj > 0.0)) atomicAdd(gStats.counters[5u + kCutCount], 1u);
+            }
         }
+    } else if (pc.phase % 2u == 1u) {
+        // Not a technique: its pair's share goes to the canonical.
+        if (pc.defensive == 0u) state.y += pairwiseCanonicalTerm(c.M, pc.neighbours, 0.0, M_sum, c.pHat, 0.0);
+        atomicAdd(gStats.counters[kReuseForwardShifts + kShiftNoNeighbour], 1u);
+    }
+    state.x = s.wSum;
+    gState.s[index] = state;
+    if (expected && pc.phase % 2u == 1u) {
+        vec4 sum = pc.phase == 1u ? vec4(0.0) : gEstimateSum.s[index];
+        if (isFiniteVec(contribution)) sum.xyz += contribution;
+        gEstimateSum.s[index] = sum;
     }
     GHOST_ADD_COUNT64(gStats.counters, 2u, counters.collisions);
     GHOST_COUNT_CUTS(gStats.counters, 4u);

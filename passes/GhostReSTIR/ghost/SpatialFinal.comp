@@ -25,13 +25,7 @@ void main() {
     GhostReservoir out_ = c;
     if (state.x != 0.0) out_ = gOutput.r[index];  // else no neighbour was chosen (or there was none)
     if (streamCandidate(s, state.y * c.pHat * c.W, rngNext(choice))) out_ = c;
-    out_.M = state.z;
-    out_.pHat = ghostTargetPdf(out_.F);
-    out_.W = out_.pHat > 0.0 ? s.wSum / out_.pHat : 0.0;
-    if (!(out_.W > 0.0) || !isFiniteVec(out_.F)) {
-        out_.W = 0.0, out_.F = vec3(0.0), out_.pHat = 0.0;
-        setReservoirFlag(out_, kReservoirValid, false);
-    }
+    finishReservoir(out_, state.z, s.wSum);
     setReservoirFlag(out_, kReservoirBackground, false);  // this pixel is not background
     gOutput.r[index] = out_;
     if (pc.expected != 0u && pc.lastRound != 0u) {

@@ -72,7 +72,6 @@ void main() {
         if (pc.phase == 2u) setReservoirFlag(c, kReservoirBackground, background), gCurrent.r[index] = c;
         return;
     }
-    float M_c = c.M, M_p = min(prev.M, pc.maxHistory * c.M);
     PathCounters counters = pathCountersInit();
 
     // One shift per dispatch (a loop around several would itself be a top-level loop the driver's limit cuts,
@@ -109,7 +108,7 @@ void main() {
     float pc_xp_mis = ghostTargetPdf(s_p.F) * J_mis;
 
     // Resampling weights and the choice (TemporalCombine.glsl).
-    gCurrent.r[index] = temporalCombine(c, prev, shiftedReservoir(prev, s_p), M_c, M_p, pp_yc, pp_yp, pc_xp,
+    gCurrent.r[index] = temporalCombine(c, prev, shiftedReservoir(prev, s_p), pc.maxHistory, pp_yc, pp_yp, pc_xp,
                                         pc_xp_mis, p, pc.frame, pc.seed, background);
 
     bool failed = prevValid && !(pc_xp > 0.0);

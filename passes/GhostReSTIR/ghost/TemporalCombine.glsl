@@ -8,14 +8,16 @@
 #include "restir/ResamplingMis.glsl"
 #include "pathStreams.glsl"
 
-// This frame's reservoir c (confidence M_c) combined with the previous one, prev (M_p), whose sample as it is in
-// this pixel's domain is `shifted`: the generalized balance heuristic over {current, previous} with pp_yc =
-// p_p(y_c') J' (the current sample in the previous domain), pp_yp = p_p(y_p), pc_xp = p_c(x_p) |J| for the
-// resampling weight and pc_xp_mis for the MIS weight (Temporal.comp), the choice drawn from the reuse stream of
-// pixel p; the result flagged as shifted-and-failed and as background where they apply.
-GhostReservoir temporalCombine(GhostReservoir c, GhostReservoir prev, GhostReservoir shifted, float M_c, float M_p,
+// This frame's reservoir c (confidence M_c = c.M) combined with the previous one, prev (confidence M_p =
+// min(prev.M, maxHistory M_c)), whose sample as it is in this pixel's domain is `shifted`: the generalized balance
+// heuristic over {current, previous} with pp_yc = p_p(y_c') J' (the current sample in the previous domain), pp_yp =
+// p_p(y_p), pc_xp = p_c(x_p) |J| for the resampling weight and pc_xp_mis for the MIS weight (Temporal.comp), the
+// choice drawn from the reuse stream of pixel p; the result flagged as shifted-and-failed and as background where
+// they apply.
+GhostReservoir temporalCombine(GhostReservoir c, GhostReservoir prev, GhostReservoir shifted, float maxHistory,
                                float pp_yc, float pp_yp, float pc_xp, float pc_xp_mis, uvec2 p, uint frame,
                                uint seed, bool background) {
+    float M_c = c.M, M_p = min(prev.M, maxHistory * c.M);
     bool prevValid = reservoirValid(prev);
     Rng choice = rngSegment(pathStreamSalted(p, frame, 1u, seed, kSaltReSTIRReuse), 0u);
     float m_c = balanceWeight2(M_c, c.pHat, M_p, pp_yc);
@@ -24,13 +26,7 @@ GhostReservoir temporalCombine(GhostReservoir c, GhostReservoir prev, GhostReser
     GhostReservoir out_ = c;
     streamCandidate(s, m_c * c.pHat * c.W, rngNext(choice));
     if (streamCandidate(s, m_p * pc_xp * prev.W, rngNext(choice))) out_ = shifted;
-    out_.M = M_c + M_p;
-    out_.pHat = ghostTargetPdf(out_.F);
-    out_.W = out_.pHat > 0.0 ? s.wSum / out_.pHat : 0.0;
-    if (!(out_.W > 0.0) || !isFiniteVec(out_.F)) {
-        out_.W = 0.0, out_.F = vec3(0.0), out_.pHat = 0.0;
-        setReservoirFlag(out_, kReservoirValid, false);
-    }
+    finishReservoir(out_, M_c + M_p, s.wSum);
     setReservoirFlag(out_, kReservoirShiftFailed, prevValid && !(pc_xp > 0.0));
     setReservoirFlag(out_, kReservoirBackground, background);
     return out_;

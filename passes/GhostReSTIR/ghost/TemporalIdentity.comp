@@ -45,7 +45,7 @@ void main() {
     bool prevValid = reservoirValid(prev);
     float pp_yc = reservoirValid(c) ? c.pHat : 0.0;
     float pHatPrev = prevValid ? prev.pHat : 0.0;
-    gCurrent.r[index] = temporalCombine(c, prev, shifted, c.M, min(prev.M, pc.maxHistory * c.M), pp_yc, pHatPrev,
-                                        pHatPrev, pHatPrev, p, pc.frame, pc.seed, background);
+    gCurrent.r[index] = temporalCombine(c, prev, shifted, pc.maxHistory, pp_yc, pHatPrev, pHatPrev, pHatPrev, p,
+                                        pc.frame, pc.seed, background);
     if (prevValid) atomicAdd(gStats.counters[0], 1u);
 }
