@@ -20,6 +20,7 @@
 #include "GpuTestEnv.h"
 #include "PassLibrary.h"
 #include "PathTracerScenes.h"
+#include "scene/Math.h"
 #include "scene/SceneGpu.h"
 
 using namespace ghost;
@@ -688,8 +689,8 @@ TEST_F(GhostReSTIRTest, TheExpectedEstimateKeepsTheLuminanceAndLowersTheColourNo
                 for (uint32_t x = 0; x < kSize; ++x) {
                     const float* a = e.pixel(x, y);
                     const float* b = c.pixel(x, y);
-                    const double la = 0.2126 * a[0] + 0.7152 * a[1] + 0.0722 * a[2];
-                    const double lb = 0.2126 * b[0] + 0.7152 * b[1] + 0.0722 * b[2];
+                    const double la = luminance(float3{a[0], a[1], a[2]});
+                    const double lb = luminance(float3{b[0], b[1], b[2]});
                     if (lb > 1e-6) ++lit, worstLum = std::max(worstLum, std::abs(la - lb) / lb);
                 }
             const double me = mape(e, reference), ms = mape(c, reference);
