@@ -37,6 +37,7 @@ inline constexpr const char* kReused = "reused";                  // Spatial
 inline constexpr const char* kFirstRound = "firstRound";          // Spatial: the first of two rounds
 inline constexpr const char* kEstimate = "estimate";              // Spatial (out), Shade (optional in)
 inline constexpr const char* kEstimateSum = "estimateSum";        // Spatial: per pixel between dispatches
+inline constexpr const char* kShiftRecords = "shiftRecords";      // Spatial (method ghost): shifts between dispatches
 inline constexpr const char* kVerifyState = "verifyState";        // Shade (verifyTarget)
 }  // namespace field
 

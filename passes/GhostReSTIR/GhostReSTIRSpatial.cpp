@@ -39,6 +39,7 @@ graph::RenderPassReflection GhostReSTIRSpatial::reflect(const graph::CompileData
         .texture2D()
         .format(gpu::Format::RGBA32Float);
     r.addInternal(kEstimateSum, "per pixel between dispatches: the candidates' weighted contributions").buffer(16);
+    active().reflect(r);
     return r;
 }
 
@@ -56,7 +57,8 @@ void GhostReSTIRSpatial::execute(graph::RenderContext& ctx, const graph::RenderD
     for (uint32_t round = 0; round < mSettings.rounds; ++round) {
         const gpu::BufferPtr& in = round == 0 ? input : data.buffer(kFirstRound);
         const gpu::BufferPtr& out = round + 1 == mSettings.rounds ? output : data.buffer(kFirstRound);
-        // One shift per dispatch: 2k + 1 of ghost/Spatial.comp, k + 1 of baseline/BaselineSpatial.comp.
+        // One shift per dispatch: k + 1 (pairing shared) or 2k + 1 of ghost/Spatial.comp and its final kernel,
+        // k + 1 of baseline/BaselineSpatial.comp.
         dispatchAll(ctx, data, scene, [&](gpu::ShaderVars& vars, uint32_t phase) {
             vars["Input"] = in;
             vars["Output"] = out;

@@ -1,5 +1,8 @@
 #include "GhostSpatial.h"
 
+#include <algorithm>
+#include <cmath>
+
 #include "GhostReSTIR/GhostReSTIRSpatial.h"
 #include "scene/SceneGpu.h"
 
@@ -7,6 +10,11 @@ namespace ghost::passes::restir {
 
 GhostSpatial::GhostSpatial(GhostPass& node, PropertyList& list, const SpatialSettings& settings)
     : GhostStage(node, "Spatial.comp"), mSettings(settings) {
+    list.add("pairing", mPairing, {"shared", "independent"},
+             "method ghost: shared (neighbours are partners in random matchings of the pixels of tiles of side the "
+             "power of two nearest the radius, so each pair's two shifts are traced once for both: k shifts per "
+             "pixel), or independent (each pixel draws its neighbours on the disk of the radius and traces both "
+             "shifts of each pair: 2k; ghost/SpatialReuse.glsl)");
     list.add("mis", mMis, {"pairwise", "defensive"},
              "method ghost: MIS weights, pairwise (each pair splits its share by the balance heuristic), or defensive (the "
              "pixel's own sample keeps its confidence share whatever the neighbours' targets; "
@@ -26,19 +34,38 @@ GhostSpatial::GhostSpatial(GhostPass& node, PropertyList& list, const SpatialSet
              "chosen sample's F * W)");
 }
 
-uint32_t GhostSpatial::begin(SceneGpu&) { return 2 * mSettings.neighbours + 1; }
+uint32_t GhostSpatial::shiftDispatches() const {
+    return mPairing == "shared" ? mSettings.neighbours : 2 * mSettings.neighbours;
+}
+
+uint32_t GhostSpatial::tileBits() const {
+    return uint32_t(std::clamp(std::lround(std::log2(std::max(mSettings.radius, 1.f))), 1L, 6L));
+}
+
+void GhostSpatial::reflect(graph::RenderPassReflection& r) const {
+    // pairing shared: two slots of three vec4 per pixel (ghost/SpatialReuse.glsl); else one unused element.
+    const bool shared = mPairing == "shared";
+    r.addInternal(field::kShiftRecords, "pairing shared: per pixel, its sample shifted to its partner (two slots)")
+        .buffer(shared ? 96 : 16, shared ? 0 : 1);
+}
+
+uint32_t GhostSpatial::begin(SceneGpu&) { return shiftDispatches() + 1; }
 
 void GhostSpatial::load() {
     GhostStage::load();
     mFinalKernel = createGhostKernel(mNode.device(), "ghost/SpatialFinal.comp");
 }
 
-gpu::ShaderVars GhostSpatial::vars(graph::RenderContext&, const graph::RenderData&, SceneGpu& scene, uint32_t index) {
-    // Dispatches 0 .. 2k - 1 trace the neighbours' shifts; the last one (the canonical, the final weight) traces
-    // nothing and runs a kernel without the path code.
-    const bool final = index == 2 * mSettings.neighbours;
+gpu::ShaderVars GhostSpatial::vars(graph::RenderContext&, const graph::RenderData& data, SceneGpu& scene,
+                                   uint32_t index) {
+    // Dispatches 0 .. k - 1 (pairing shared) or 2k - 1 (independent) trace the neighbours' shifts; the last one
+    // (the canonical, the final weight) traces nothing and runs a kernel without the path code.
+    const bool final = index == shiftDispatches();
     gpu::ShaderVars vars(final ? mFinalKernel : mKernel);
     scene.bind(vars);
+    vars["Shifts"] = data.buffer(field::kShiftRecords);
+    vars["pc"]["pairing"] = mPairing == "shared" ? 1u : 0u;
+    vars["pc"]["tileBits"] = tileBits();
     vars["pc"]["defensive"] = mMis == "defensive" ? 1u : 0u;
     vars["pc"]["retraceSuffix"] = mSuffix == "retrace" ? 1u : 0u;
     vars["pc"]["neighbourConfidence"] = mNeighbourConfidence;

@@ -1,6 +1,7 @@
 // GhostSpatial: GhostReSTIR-Spatial's method ghost (kernel ghost/Spatial.comp; see GhostReSTIRSpatial.h): one
-// dispatch per shift, 2k + 1 a round (each neighbour's sample shifted here, the canonical sample shifted there);
-// its properties choose the MIS weights (mis), how much a neighbour's history counts here (neighbourConfidence) and
+// dispatch per shift and a last one, k + 1 a round with pairing shared (each pixel's sample shifted to its partner,
+// which serves both) or 2k + 1 with independent (each neighbour's sample shifted here, the canonical sample shifted
+// there); its properties choose who traces the shifts (pairing), the MIS weights (mis), how much a neighbour's history counts here (neighbourConfidence) and
 // whether the path past x_k is traced again (suffix).
 #pragma once
 
@@ -18,8 +19,13 @@ public:
                          uint32_t index) override;
     std::map<std::string, double> metrics() override;
     void load() override;
+    void reflect(graph::RenderPassReflection& r) const override;
 
 private:
+    uint32_t shiftDispatches() const;  // the dispatches that trace shifts, per round
+    uint32_t tileBits() const;         // pairing shared: log2 of the matchings' tile side
+
+    std::string mPairing = "shared";
     const SpatialSettings& mSettings;
     std::string mMis = "defensive";
     std::string mSuffix = "cached";

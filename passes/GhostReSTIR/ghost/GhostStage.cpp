@@ -33,6 +33,7 @@ std::map<std::string, double> reuseShiftMetrics(const char* shifted, const std::
     addCutMetrics(m, "Replays", &v[4]);
     m["reconnectionShifts"] = double(v[4 + kCutReasons]);
     m["failedReconnectionShifts"] = double(v[5 + kCutReasons]);
+    if (std::string(shifted) == "neighbourShifts") m["pairingMismatches"] = double(v[6 + kCutReasons]);
     addShiftMetrics(m, "shift", &v[kReuseForwardShifts]);
     addShiftMetrics(m, "inverseShift", &v[kReuseForwardShifts + kShiftStatsWords]);
     addShiftCostMetrics(m, &v[kReuseCost]);

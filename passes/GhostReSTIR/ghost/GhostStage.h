@@ -17,9 +17,9 @@ constexpr uint32_t kShiftStatsWords = kShiftOutcomes + 2 * kShiftRatioBins;
 // The cost of a pass's shifts (GhostShift.glsl GHOST_COUNT_SHIFT_COST: kShiftCostWords words).
 constexpr uint32_t kShiftCostWords = 7;
 // The counters of the two reuse passes (ghost/Temporal.comp, ghost/Spatial.comp; GhostShift.glsl kReuse*):
-// 6 + kCutReasons words of the pass's own, the forward shifts' outcomes, the inverse shifts' outcomes, the shifts'
+// 7 + kCutReasons words of the pass's own (word 6 + kCutReasons: Spatial's pairing mismatches), the forward shifts' outcomes, the inverse shifts' outcomes, the shifts'
 // cost.
-constexpr uint32_t kReuseForwardShifts = 6 + kCutReasons;
+constexpr uint32_t kReuseForwardShifts = 7 + kCutReasons;
 constexpr uint32_t kReuseCost = kReuseForwardShifts + 2 * kShiftStatsWords;
 constexpr uint32_t kReuseStatsCount = kReuseCost + kShiftCostWords;
 

@@ -1,6 +1,6 @@
 // SpatialBindings: what the two kernels of Ghost ReSTIR's spatial reuse share: ghost/Spatial.comp (the neighbour
-// phases, which trace the shifts; it states the weights) and ghost/SpatialFinal.comp (the last dispatch: the
-// canonical candidate and the final weight, no path code). One set of bindings and one push-constant block, which
+// phases, which trace the shifts; it states the weights), ghost/SpatialFinal.comp (the last dispatch: the
+// canonical candidate and the final weight, no path code) and ghost/SpatialReuse.glsl (their common code). One set of bindings and one push-constant block, which
 // the host (ghost/GhostSpatial.cpp, GhostReSTIRSpatial.cpp) sets the same way for both.
 #ifndef GHOST_SPATIAL_BINDINGS_GLSL
 #define GHOST_SPATIAL_BINDINGS_GLSL
@@ -24,6 +24,9 @@ layout(set = 0, binding = 4, std430) buffer Stats { uint counters[]; } gStats;
 // Per pixel between dispatches (pc.expected): xyz = the neighbours' weighted contributions so far.
 layout(set = 0, binding = 5, std430) buffer EstimateSum { vec4 s[]; } gEstimateSum;
 layout(set = 0, binding = 6, rgba32f) uniform writeonly image2D gEstimate;
+// pairing: shared. Per pixel and slot (two, alternating by neighbour): the pixel's own sample shifted to its partner
+// (ghost/SpatialReuse.glsl storeShiftRecord: three vec4).
+layout(set = 0, binding = 7, std430) buffer Shifts { vec4 s[]; } gShifts;
 layout(push_constant) uniform Push {
     uvec2 size;
     uint frame;
@@ -31,12 +34,15 @@ layout(push_constant) uniform Push {
     uint neighbours;  // k
     float radius;     // pixels
     uint round;
-    uint phase;       // 0 .. 2k - 1: neighbour phase / 2 (even: canonical there, odd: its sample here); 2k: final
+    uint phase;       // independent: 0 .. 2k - 1 neighbour phase / 2 (even: canonical there, odd: its sample here),
+                      // 2k final; shared: 0 .. k - 1 (neighbour phase - 1 combined, the own sample to partner phase), k final
     uint defensive;   // 1: defensive pairwise MIS (restir/ResamplingMis.glsl), 0: pairwise
     uint retraceSuffix;  // 1: trace every path past x_k again (suffix: retrace)
     float neighbourConfidence;  // K > 0: a neighbour's confidence M_j counts as M_j K / (M_j + K); 0: as M_j
     uint expected;    // 1: write gEstimate (the host's estimate: expected) in the last round
     uint lastRound;   // 1: this round's output is the pass's
+    uint pairing;     // 1: shared (neighbours are partners; each pair's shifts traced once), 0: independent
+    uint tileBits;    // shared: the matchings pair the cells of tiles of side 2^tileBits
 } pc;
 
 // No surface under the pixel and no medium on its camera ray (the G-buffer's test, gbuffer.glsl): its own sample is

@@ -1,13 +1,13 @@
 #version 460
-// GhostReSTIR-Spatial's last dispatch of a round (pc.phase = 2k; ghost/Spatial.comp runs the neighbour phases and
-// states the weights): the pixel's own (canonical) sample as the last candidate, with the MIS weight the neighbour
+// GhostReSTIR-Spatial's last dispatch of a round (ghost/Spatial.comp runs the neighbour phases and states the
+// weights): under pairing shared the last neighbour's combination (its shifts traced by the dispatch before), then the
+// pixel's own (canonical) sample as the last candidate, with the MIS weight the neighbour
 // phases summed in gState.y, then the final weight W_out = sum w / p_c(Y) and M_out = M_c + sum M_j, and with
 // pc.expected (last round) the expected estimate (the neighbours' weighted contributions, summed in gEstimateSum,
 // plus the canonical's). A background pixel keeps its sample, flagged. No path is traced here, so this is a kernel of
 // its own: the neighbour kernel inlines whole paths, and on lavapipe each dispatch of it costs milliseconds even
 // where it traces nothing.
-#include "pathStreams.glsl"
-#include "SpatialBindings.glsl"
+#include "SpatialReuse.glsl"
 
 void main() {
     uvec2 p = gl_GlobalInvocationID.xy;
@@ -20,15 +20,25 @@ void main() {
         return;
     }
     vec4 state = gState.s[index];
-    Rng choice = rngSegment(pathStreamSalted(p, pc.frame, 2u + pc.round, pc.seed, kSaltReSTIRReuse), 100u + pc.phase);
     ReservoirStream s = ReservoirStream(state.x, 0.0);
+    bool expected = pc.expected != 0u && pc.lastRound != 0u;
+    if (pc.pairing != 0u) {
+        // The last neighbour, whose shifts the last dispatch traced.
+        ivec2 ns[8];
+        float Ms[8];
+        float M_sum = neighboursOf(p, c.M, ns, Ms);
+        uint j = pc.neighbours - 1u;
+        Rng choice = spatialChoiceStream(p, 2u * j + 1u);
+        combineSharedNeighbour(p, index, c, ns[j], j, Ms[j], M_sum, state, s, choice, expected);
+    }
+    Rng choice = spatialChoiceStream(p, 2u * pc.neighbours);
     GhostReservoir out_ = c;
     if (state.x != 0.0) out_ = gOutput.r[index];  // else no neighbour was chosen (or there was none)
     if (streamCandidate(s, state.y * c.pHat * c.W, rngNext(choice))) out_ = c;
     finishReservoir(out_, state.z, s.wSum);
     setReservoirFlag(out_, kReservoirBackground, false);  // this pixel is not background
     gOutput.r[index] = out_;
-    if (pc.expected != 0u && pc.lastRound != 0u) {
+    if (expected) {
         vec3 sum = gEstimateSum.s[index].xyz;
         vec3 own = state.y * c.pHat * c.W > 0.0 ? state.y * c.W * c.F : vec3(0.0);  // w_c F_c / p_c(y_c)
         if (isFiniteVec(own)) sum += own;
