@@ -300,10 +300,20 @@ TEST_F(GhostReSTIRTest, SpatialReuseIsUnbiased) {
         const PathTracerRun reference = pathTracerRun(*scene, 24);
         // The hybrid shift (the default; in this all-rough medium it reconnects at x_2 wherever the segment is
         // longer than the near-field bound, as the `reconnection` shift would), with the camera segment replayed
-        // and copied (cameraShift), and the copy with random replay past x_1.
-        const std::pair<const char*, const char*> kShifts[] = {{"hybrid", "replay"}, {"hybrid", "copy"}, {"replay", "copy"}};
-        for (const auto& [shift, camera] : kShifts) {
+        // and copied (cameraShift), and the copy with random replay past x_1; neighbours as partners whose shifts
+        // serve both (pairing shared, the default) and, for the first, drawn on the disk by each pixel
+        // (independent).
+        struct Case {
+            const char *shift, *camera, *pairing;
+        };
+        const Case kShifts[] = {{"hybrid", "replay", "shared"},
+                                {"hybrid", "replay", "independent"},
+                                {"hybrid", "copy", "shared"},
+                                {"replay", "copy", "shared"}};
+        for (const auto& [shift, camera, pairing] : kShifts) {
+            SCOPED_TRACE(std::string("pairing ") + pairing);
             graph::RenderGraph g = ghostGraph(false, true, false, shift, "exact", camera);
+            g.overrideProperty({"Spatial", "pairing", pairing, "test"});
             GraphRender r = renderGraph(*scene, g, "Shade.color", 48, 5);
             expectNoTrouble(r.metrics);
             EXPECT_GT(r.metrics["Spatial.neighbourShifts"], 0.0);
@@ -313,12 +323,13 @@ TEST_F(GhostReSTIRTest, SpatialReuseIsUnbiased) {
             if (std::string(camera) == "copy") {
                 EXPECT_GT(r.metrics["Spatial.shiftRatio.mapped.lt0.0625"], 0.0);
             }
-            std::printf("[ stats    ] %s, %s, camera %s: %.0f neighbour shifts, %.0f of them reconnect, %.0f failed\n",
-                        c.name, shift, camera, r.metrics["Spatial.neighbourShifts"],
+            std::printf("[ stats    ] %s, %s, camera %s, pairing %s: %.0f neighbour shifts, %.0f of them reconnect, "
+                        "%.0f failed\n",
+                        c.name, shift, camera, pairing, r.metrics["Spatial.neighbourShifts"],
                         r.metrics["Spatial.reconnectionShifts"], r.metrics["Spatial.failedShifts"]);
             expectShiftOutcomesAddUp(r.metrics, "Spatial");
-            expectUnbiasedFrames(r.frames, reference,
-                                 std::string("spatial reuse, ") + c.name + ", " + shift + " shift, camera " + camera);
+            expectUnbiasedFrames(r.frames, reference, std::string("spatial reuse, ") + c.name + ", " + shift +
+                                                          " shift, camera " + camera + ", pairing " + pairing);
         }
     }
 }
@@ -560,6 +571,41 @@ TEST_F(GhostReSTIRTest, ReuseBeatsOnePathPerPixelAtEqualFrames) {
     std::printf("[ stats    ] per-frame MAPE at 32x32, frames 5-8: Ghost ReSTIR %.3f, Null-Scattering 1 spp %.3f (ratio %.2f)\n",
                 mapeGhost, mapeNs, mapeGhost / mapeNs);
     EXPECT_LT(mapeGhost, 0.7 * mapeNs);
+}
+
+// Spatial.pairing shared (the default): the neighbours are partners, so each pair's two shifts are traced once and
+// serve both pixels. On the small-light scene (32x32, 8 frames, the whole graph, 2 seeds) it must trace between 0.4
+// and 0.6 of the shifts of pairing independent (which traces both shifts of each pair at each pixel; exactly one
+// half when every neighbour is a technique and every reservoir holds a sample), never read a record of a pixel whose
+// partner it is not (pairingMismatches 0, in expectNoTrouble), and not lose per-frame quality for it: its per-frame
+// MAPE over frames 5-8 against a 512-path reference at most 1.1 times independent's (the two draw different
+// neighbours, so their errors differ by noise). Unbiasedness: SpatialReuseIsUnbiased runs both pairings.
+TEST_F(GhostReSTIRTest, SharedPairsTraceEachPairsShiftsOnce) {
+    const char* smallLight =
+        R"("lights": [{"type": "quad", "position": [0.3, 0.9, 0.2], "u": [0.08, 0.0, 0.0], "v": [0.0, 0.0, 0.08], "radiance": [400, 400, 400]}])";
+    auto scene = loadGpuScene(writeScene("restir_pairing.json", restirScene(smallLight)), 32, 32);
+    Properties refProps;
+    refProps.set("spp", 32u);
+    RenderResult ref = renderPathTracer(*scene, refProps, 16, 501);
+    const Image reference = averageImage(ref.frames, 0, ref.frames.size());
+    double shifts[2] = {0, 0}, error[2] = {0, 0};
+    const char* kPairings[2] = {"shared", "independent"};
+    for (int i = 0; i < 2; ++i)
+        for (uint32_t seed = 0; seed < 2; ++seed) {
+            graph::RenderGraph g = ghostGraph(true, true, false);
+            g.overrideProperty({"Spatial", "pairing", kPairings[i], "test"});
+            GraphRender r = renderGraph(*scene, g, "Shade.color", 8, 610 + seed);
+            expectNoTrouble(r.metrics);
+            EXPECT_GT(r.metrics["Spatial.neighbourShifts"], 0.0);
+            shifts[i] += r.metrics["Spatial.shifts"];
+            for (size_t f = 4; f < 8; ++f) error[i] += mape(r.frames[f], reference) / 8.0;
+        }
+    std::printf("[ stats    ] Spatial shifts traced: shared %.0f, independent %.0f (ratio %.3f); per-frame MAPE, frames "
+                "5-8: shared %.4f, independent %.4f\n",
+                shifts[0], shifts[1], shifts[0] / shifts[1], error[0], error[1]);
+    EXPECT_GT(shifts[0], 0.4 * shifts[1]);
+    EXPECT_LT(shifts[0], 0.6 * shifts[1]);
+    EXPECT_LT(error[0], 1.1 * error[1]);
 }
 
 // Under camera motion the temporal shift is not the identity: each frame some of the history's shifts fail (the
