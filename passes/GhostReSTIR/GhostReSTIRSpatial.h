@@ -1,10 +1,11 @@
 // GhostReSTIR-Spatial: spatial reuse of Ghost ReSTIR (docs/algorithms.md section 4). Each pixel resamples from k
-// random neighbours within a radius, shifted here by each sample's shift (restir/GhostShift.glsl; by default the
+// random neighbours within a radius (by default partners in random matchings, so that each pair's two shifts are
+// traced once for both pixels: `pairing`, ghost/SpatialReuse.glsl), shifted here by each sample's shift (restir/GhostShift.glsl; by default the
 // hybrid shift: random replay of the prefix, the camera segment replayed or copied, then reconnection at x_k, the
 // first rough pair; targets times the Jacobian), with pairwise MIS against its own (canonical) sample, by default
 // defensive (`mis`); background pixels (no surface, no volume on the camera ray) keep their sample. The kernel
-// (ghost/Spatial.comp) states the weights; one dispatch per neighbour and one for the canonical sample, so each
-// dispatch traces at most two paths (host side ghost/GhostSpatial.*).
+// (ghost/Spatial.comp) states the weights; one dispatch per shift a pixel traces (k with pairing shared, 2k with
+// independent) and one for the canonical sample (host side ghost/GhostSpatial.*).
 //
 // Inputs:     reservoirs  buffer, the reservoirs to reuse (GhostReSTIR-Temporal or -Initial)
 //             posW        rgba32f, the G-buffer's world positions (GBuffer.posW; w = -1 marks a background pixel,
@@ -19,7 +20,8 @@
 //             baseline/BaselineStage.cpp; README "Pass reference" (ghost-render --list-passes --properties).
 // Method baseline (Lin et al. 2021): baseline/BaselineSpatial.comp, neighbours + 1 taps including the pixel on an
 // R2 sequence, depth-and-light copy, Talbot MIS (the release uses 3 neighbours, radius 10).
-// Metrics: neighbourShifts, failedShifts, replayCollisions, truncatedReplays and per reason cut*
+// Metrics: neighbourShifts, failedShifts, pairingMismatches (pairing shared: records read from a pixel whose partner
+//          the reader is not; 0 unless the matching is broken), replayCollisions, truncatedReplays and per reason cut*
 //          (shaders/limits.glsl); the neighbours' samples shifted here by outcome (shift.success, .endedEarly,
 //          .otherEvent, .ruleChanged, .blocked, .notScatter, .badJacobian, .noNeighbour) and the successful ones by
 //          how far the target moved (shiftRatio.<replay|mapped>.<bin>: |log2 p_here |J| / p_there| below 1/16,

@@ -43,45 +43,42 @@ void main() {
     PathCounters counters = pathCountersInit();
     bool expected = pc.expected != 0u && pc.lastRound != 0u;
 
-    if (pc.pairing != 0u) {
-        uint j = pc.phase;
-        if (j > 0u) {
-            Rng choice = spatialChoiceStream(p, 2u * (j - 1u) + 1u);
-            combineSharedNeighbour(p, index, c, ns[j - 1u], j - 1u, Ms[j - 1u], M_sum, state, s, choice, expected);
-        }
-        // This pixel's sample to partner j, for both: the canonical's target there (this pixel's MIS weight) and a
-        // candidate there (the partner's). Traced whenever the partner is a technique's domain, whatever its own
-        // reservoir holds, since this pixel is then a technique of the partner's.
-        ShiftResult sh = noShift();
-        if (reusableNeighbour(ns[j], p) && reservoirValid(c))
-            sh = ghostShift(c, uvec2(ns[j]), pc.size, false, pc.retraceSuffix != 0u, counters);
+    // Which shift this dispatch traces. Shared: this pixel's sample to partner j (for both: the canonical's target
+    // there, this pixel's MIS weight, and a candidate there, the partner's), whenever the partner is a technique's
+    // domain, whatever its own reservoir holds, since this pixel is then a technique of the partner's; first the
+    // combination of neighbour j - 1, whose shifts the last dispatch traced. Independent: even phases shift the
+    // canonical sample to neighbour j, odd ones neighbour j's sample here.
+    bool paired = pc.pairing != 0u, toNeighbour = paired || pc.phase % 2u == 0u;
+    uint j = paired ? pc.phase : pc.phase / 2u;
+    if (paired && j > 0u) {
+        Rng choice = spatialChoiceStream(p, 2u * (j - 1u) + 1u);
+        combineSharedNeighbour(p, index, c, ns[j - 1u], j - 1u, Ms[j - 1u], M_sum, state, s, choice, expected);
+    }
+    float M_j = Ms[j];
+    GhostReservoir nb = emptyReservoir();
+    if (!paired && M_j > 0.0) nb = gInput.r[uint(ns[j].y) * pc.size.x + uint(ns[j].x)];
+    bool traced = paired ? reusableNeighbour(ns[j], p) && reservoirValid(c)
+                         : M_j > 0.0 && reservoirValid(toNeighbour ? c : nb);
+    // The one call of the path code (each call site inlines a whole path).
+    ShiftResult sh = noShift();
+    if (traced)
+        sh = ghostShift(toNeighbour ? c : nb, toNeighbour ? uvec2(ns[j]) : p, pc.size, false, pc.retraceSuffix != 0u,
+                        counters);
+    if (paired) {
         storeShiftRecord(j, index, sh);
-    } else {
-        uint j = pc.phase / 2u;
-        float M_j = Ms[j];
-        bool toNeighbour = pc.phase % 2u == 0u;
-        GhostReservoir nb = emptyReservoir();
-        if (M_j > 0.0) nb = gInput.r[uint(ns[j].y) * pc.size.x + uint(ns[j].x)];
-        // The one call of the path code (each call site inlines a whole path): even phases shift the canonical
-        // sample to neighbour j, odd ones neighbour j's sample here.
-        ShiftResult sh = noShift();
-        if (M_j > 0.0 && reservoirValid(toNeighbour ? c : nb))
-            sh = ghostShift(toNeighbour ? c : nb, toNeighbour ? uvec2(ns[j]) : p, pc.size, false,
-                            pc.retraceSuffix != 0u, counters);
-        if (toNeighbour) {
-            // p_j(T^-1(y_c)) |J|, kept in state.w for the next phase.
-            if (M_j > 0.0) {
-                state.w = ghostTargetPdf(sh.F) * sh.J;
-                if (reservoirValid(c)) {
-                    GHOST_COUNT_SHIFT(gStats.counters, kReuseInverseShifts, sh.outcome, reservoirHasJacobian(c), c.pHat,
-                                      state.w);
-                }
+    } else if (toNeighbour) {
+        // p_j(T^-1(y_c)) |J|, kept in state.w for the next phase.
+        if (M_j > 0.0) {
+            state.w = ghostTargetPdf(sh.F) * sh.J;
+            if (reservoirValid(c)) {
+                GHOST_COUNT_SHIFT(gStats.counters, kReuseInverseShifts, sh.outcome, reservoirHasJacobian(c), c.pHat,
+                                  state.w);
             }
-        } else {
-            Rng choice = spatialChoiceStream(p, pc.phase);
-            combineNeighbour(index, c, nb, j, M_j, M_sum, sh, shiftedReservoir(nb, sh), state.w, state, s, choice,
-                             expected);
         }
+    } else {
+        Rng choice = spatialChoiceStream(p, pc.phase);
+        combineNeighbour(index, c, nb, j, M_j, M_sum, sh, shiftedReservoir(nb, sh), state.w, state, s, choice,
+                         expected);
     }
     gState.s[index] = state;
     GHOST_ADD_COUNT64(gStats.counters, 2u, counters.collisions);
