@@ -551,14 +551,21 @@ TEST_F(GhostReSTIRTest, ReuseAddsNoNoiseWherePathsSeeOnlyTheEnvironment) {
 // path tracer's next-event estimate is noisy. At an equal number of frames (8, one path per pixel each for
 // Null-Scattering; the full Ghost graph without accumulation), the mean per-frame MAPE of the last 4 frames
 // against a 512-path reference must be below 0.7 of Null-Scattering's. Both are printed.
-TEST_F(GhostReSTIRTest, ReuseBeatsOnePathPerPixelAtEqualFrames) {
+// The volume under a small, bright quad light at 32x32 (written as `file`), and its 512-path reference image.
+std::unique_ptr<Scene> smallLightScene(const std::string& file, Image& reference) {
     const char* smallLight =
         R"("lights": [{"type": "quad", "position": [0.3, 0.9, 0.2], "u": [0.08, 0.0, 0.0], "v": [0.0, 0.0, 0.08], "radiance": [400, 400, 400]}])";
-    auto scene = loadGpuScene(writeScene("restir_small_light.json", restirScene(smallLight)), 32, 32);
+    auto scene = loadGpuScene(writeScene(file, restirScene(smallLight)), 32, 32);
     Properties refProps;
     refProps.set("spp", 32u);
     RenderResult ref = renderPathTracer(*scene, refProps, 16, 501);
-    const Image reference = averageImage(ref.frames, 0, ref.frames.size());
+    reference = averageImage(ref.frames, 0, ref.frames.size());
+    return scene;
+}
+
+TEST_F(GhostReSTIRTest, ReuseBeatsOnePathPerPixelAtEqualFrames) {
+    Image reference;
+    auto scene = smallLightScene("restir_small_light.json", reference);
 
     Properties one;
     one.set("spp", 1u);
@@ -581,13 +588,8 @@ TEST_F(GhostReSTIRTest, ReuseBeatsOnePathPerPixelAtEqualFrames) {
 // MAPE over frames 5-8 against a 512-path reference at most 1.1 times independent's (the two draw different
 // neighbours, so their errors differ by noise). Unbiasedness: SpatialReuseIsUnbiased runs both pairings.
 TEST_F(GhostReSTIRTest, SharedPairsTraceEachPairsShiftsOnce) {
-    const char* smallLight =
-        R"("lights": [{"type": "quad", "position": [0.3, 0.9, 0.2], "u": [0.08, 0.0, 0.0], "v": [0.0, 0.0, 0.08], "radiance": [400, 400, 400]}])";
-    auto scene = loadGpuScene(writeScene("restir_pairing.json", restirScene(smallLight)), 32, 32);
-    Properties refProps;
-    refProps.set("spp", 32u);
-    RenderResult ref = renderPathTracer(*scene, refProps, 16, 501);
-    const Image reference = averageImage(ref.frames, 0, ref.frames.size());
+    Image reference;
+    auto scene = smallLightScene("restir_pairing.json", reference);
     double shifts[2] = {0, 0}, error[2] = {0, 0};
     const char* kPairings[2] = {"shared", "independent"};
     for (int i = 0; i < 2; ++i)
