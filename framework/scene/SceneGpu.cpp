@@ -2,6 +2,7 @@
 #include "scene/SceneGpu.h"
 
 #include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <cstdio>
 #include <cstring>
@@ -44,6 +45,8 @@ constexpr const char* kEnvMap = "gSceneEnvMap";
 }  // namespace
 
 SceneGpu::SceneGpu(gpu::DevicePtr device, const Scene& scene) : mDevice(std::move(device)), mScene(&scene) {
+    static std::atomic<uint64_t> sNextId{1};
+    mId = sNextId++;
     mUploadList = mDevice->createCommandList("scene.upload");
 }
 
@@ -192,6 +195,7 @@ void SceneGpu::uploadStatic() {
 }
 
 void SceneGpu::uploadVolumes(bool initial, const std::vector<uint32_t>& changed) {
+    ++mVolumeGeneration;
     const auto& volumes = mScene->volumes();
     if (initial) {
         // Fixed grid slots per volume.

@@ -91,6 +91,11 @@ public:
     bool cameraMoved() const;
     // Bytes kept alive only for bindPrevious (0 when the last update changed no volume).
     uint64_t previousVolumeBytes() const;
+    // A number no other SceneGpu of this process has, and one that grows whenever the volumes' data is uploaded
+    // (at creation and at every update that changes a volume): together they say whether two frames rendered the
+    // same volumes, for caches a pass keeps across frames (GBuffer's background test).
+    uint64_t id() const { return mId; }
+    uint64_t volumeGeneration() const { return mVolumeGeneration; }
 
     const Scene& scene() const { return *mScene; }
     const SceneGpuParams& params() const { return mParams; }
@@ -124,6 +129,7 @@ private:
     // The volume buffers of the frame before the last update (bindPrevious).
     gpu::BufferPtr mPrevVolumes, mPrevMajorants, mPrevGrids[kSceneMaxGrids];
     bool mVolumesChanged = false;
+    uint64_t mId = 0, mVolumeGeneration = 0;
     gpu::TexturePtr mEnvTexture;
     gpu::SamplerPtr mEnvSampler;
     // Grid slots of each volume (density, emission, temperature), fixed at load.

@@ -7,7 +7,8 @@
 // camera ray crosses a medium (gbuffer.glsl): with pc.densityBackground, whether the rays through the pixel's centre
 // and corners meet a surface or a non-zero density of any volume (the pixel's footprint, as far as five rays see it;
 // each corner traced once per workgroup and shared by its four pixels); else whether the centre's ray meets any
-// volume's bounds.
+// volume's bounds. With the pass's background cache (GBuffer.h) a frame in which nothing the test sees changed
+// reads the last traced answers instead.
 #include "camera.glsl"
 #include "gbuffer.glsl"
 #include "scene/Surface.glsl"
@@ -80,7 +81,10 @@ layout(binding = 2, rgba32f) uniform writeonly image2D gFaceNormalW;
 layout(binding = 3, rgba32f) uniform writeonly image2D gViewW;
 layout(binding = 4, r32ui) uniform writeonly uimage2D gMaterialId;
 layout(binding = 5, rg32f) uniform writeonly image2D gMotion;
-layout(push_constant) uniform Push { uvec2 size; uint jitter; uint densityBackground; } pc;
+// The pass's background cache (GBuffer.h): per pixel, 1 where a miss is not background. pc.backgroundCache 1:
+// trace the test and write the answers; 2: read them (nothing the test sees changed since they were written).
+layout(binding = 6, std430) buffer BackgroundFlags { uint flags[]; } gBackgroundFlags;
+layout(push_constant) uniform Push { uvec2 size; uint jitter; uint densityBackground; uint backgroundCache; } pc;
 
 void main() {
     uvec2 p = gl_GlobalInvocationID.xy;
@@ -97,7 +101,7 @@ void main() {
     if (inside && !onSurface) atomicOr(sAnyMiss, 1u);
     barrier();
     // Background test (pc.densityBackground): the group's corners, where one of its pixels needs them.
-    if (pc.densityBackground != 0u && sAnyMiss != 0u)
+    if (pc.densityBackground != 0u && pc.backgroundCache != 2u && sAnyMiss != 0u)
         for (uint i = gl_LocalInvocationIndex; i < kCorners; i += kGroup * kGroup)
             sCornerClear[i] = cornerIsClear(cam, gl_WorkGroupID.xy * kGroup + uvec2(i % (kGroup + 1u), i / (kGroup + 1u)),
                                             scale) ? 1u : 0u;
@@ -126,7 +130,14 @@ void main() {
         uint corner = l.y * (kGroup + 1u) + l.x;
         bool cornersClear = sCornerClear[corner] != 0u && sCornerClear[corner + 1u] != 0u &&
                             sCornerClear[corner + kGroup + 1u] != 0u && sCornerClear[corner + kGroup + 2u] != 0u;
-        bool throughMedium = pc.densityBackground != 0u ? !(cornersClear && noDensityAlong(ray)) : rayMeetsVolumeBounds(ray);
+        uint flag = uint(p.y) * pc.size.x + uint(p.x);
+        bool throughMedium;
+        if (pc.backgroundCache == 2u) {
+            throughMedium = gBackgroundFlags.flags[flag] != 0u;
+        } else {
+            throughMedium = pc.densityBackground != 0u ? !(cornersClear && noDensityAlong(ray)) : rayMeetsVolumeBounds(ray);
+            if (pc.backgroundCache == 1u) gBackgroundFlags.flags[flag] = throughMedium ? 1u : 0u;
+        }
         imageStore(gPosW, ip, vec4(0.0, 0.0, 0.0, throughMedium ? kGBufferMissNotBackground : kGBufferBackground));
         imageStore(gNormalW, ip, vec4(0.0));
         imageStore(gFaceNormalW, ip, vec4(0.0));

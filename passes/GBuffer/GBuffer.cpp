@@ -1,5 +1,7 @@
 #include "GBuffer.h"
 
+#include <algorithm>
+
 #include "scene/SceneGpu.h"
 
 namespace ghost::passes {
@@ -13,6 +15,7 @@ const char* kMaterialId = "materialId";
 const char* kMotion = "motion";
 const char* kJitter = "jitter";
 const char* kBackground = "background";
+const char* kBackgroundCache = "backgroundCache";
 }  // namespace
 
 GBuffer::GBuffer(gpu::DevicePtr device, const Properties& props) : RenderPass(std::move(device)) {
@@ -23,6 +26,10 @@ GBuffer::GBuffer(gpu::DevicePtr device, const Properties& props) : RenderPass(st
                     "the environment alone and Ghost ReSTIR's reuse leaves the pixel as it is; bounds: the centre's "
                     "ray misses every volume's bounds (empty space inside a volume's box is then reused like the "
                     "medium)");
+    mProperties.add(kBackgroundCache, mBackgroundCache,
+                    "background density: keep the test's answers and reuse them in frames where the camera, the output "
+                    "size and the volumes are as in the frame they were traced in (the outputs are the same; off: "
+                    "trace the test every frame)");
     mProperties.read(props);
     mKernel = createKernel("GBuffer.comp");
 }
@@ -49,8 +56,36 @@ void GBuffer::execute(graph::RenderContext& ctx, const graph::RenderData& data) 
     vars["gMaterialId"] = data.texture(kMaterialId);
     vars["gMotion"] = data.texture(kMotion);
     vars["pc"]["jitter"] = mJitter ? 1u : 0u;
-    vars["pc"]["densityBackground"] = mBackground == "density" ? 1u : 0u;
+    const bool density = mBackground == "density";
+    vars["pc"]["densityBackground"] = density ? 1u : 0u;
+
+    // The background cache (GBuffer.h): reused only where this frame's rays and volumes are the record's.
+    const gpu::TexturePtr& posW = data.texture(kPosW);
+    const uint32_t width = posW->width(), height = posW->height();
+    const CameraGpuData& cam = sceneGpu.params().camera;
+    BackgroundRecord now;
+    now.camera = {cam.position.x, cam.position.y, cam.position.z, cam.right.x, cam.right.y, cam.right.z,
+                  cam.up.x, cam.up.y, cam.up.z, cam.forward.x, cam.forward.y, cam.forward.z,
+                  cam.tanHalfFovY, cam.aspect, cam.resolution.x, cam.resolution.y, 0.f, 0.f};
+    now.width = width, now.height = height, now.scene = sceneGpu.id(), now.volumes = sceneGpu.volumeGeneration();
+    const uint64_t bytes = std::max<uint64_t>(16, uint64_t(width) * height * 4);
+    if (!mBackgroundFlags || mBackgroundFlags->size() != bytes) {
+        mBackgroundFlags = mDevice->createBuffer({bytes, gpu::MemoryType::DeviceLocal, "GBuffer.backgroundFlags"});
+        mRecordValid = false;
+    }
+    const bool cache = density && mBackgroundCache && !mJitter;
+    const bool reuse = cache && mRecordValid && mRecord == now;
+    vars["gBackgroundFlags"] = mBackgroundFlags;
+    vars["pc"]["backgroundCache"] = reuse ? 2u : cache ? 1u : 0u;
     dispatchOverOutput(ctx, data, vars);
+    mRecord = now;
+    mRecordValid = cache;
+    ++mFrames;
+    if (reuse) ++mReusedFrames;
+}
+
+std::map<std::string, double> GBuffer::metrics() {
+    return {{"frames", double(mFrames.load())}, {"backgroundReusedFrames", double(mReusedFrames.load())}};
 }
 
 }  // namespace ghost::passes

@@ -17,7 +17,18 @@
 //             motion       rg32f     previous pixel position minus this one, in pixels (misses: the direction
 //                                    reprojected at infinity)
 // Properties: declared in GBuffer.cpp; README "Pass reference" (ghost-render --list-passes --properties).
+//
+// The density background test is most of the pass's time on a volume scene (five rays per missing pixel walked
+// through the density). Its answer depends only on the camera's rays, the output size, the scene's triangles and
+// its volumes, so with `backgroundCache` on the pass keeps it per pixel in a buffer of its own and, in a frame
+// where none of those changed since the frame it was computed in (its own record: the camera's ray parameters,
+// the size, SceneGpu::id and volumeGeneration), reads it instead of tracing (metric `backgroundReusedFrames`).
+// The outputs are then bit-identical to tracing it again.
 #pragma once
+
+#include <array>
+#include <atomic>
+#include <map>
 
 #include "graph/RenderPass.h"
 
@@ -30,12 +41,28 @@ public:
     graph::RenderPassReflection reflect(const graph::CompileData& data) const override;
     void execute(graph::RenderContext& ctx, const graph::RenderData& data) override;
     void setScene(Scene* scene) override { mScene = scene; }
+    std::map<std::string, double> metrics() override;
 
 private:
+    // What the cached background answers were computed for: the camera's ray parameters (position, axes, field of
+    // view, aspect, resolution: shaders/camera.glsl cameraRay), the output size, the GPU scene and its volume
+    // generation.
+    struct BackgroundRecord {
+        std::array<float, 18> camera{};
+        uint32_t width = 0, height = 0;
+        uint64_t scene = 0, volumes = 0;
+        bool operator==(const BackgroundRecord&) const = default;
+    };
+
     bool mJitter = false;
     std::string mBackground = "density";
+    bool mBackgroundCache = true;
     Scene* mScene = nullptr;
     gpu::ComputePipelinePtr mKernel;
+    gpu::BufferPtr mBackgroundFlags;  // one uint per output pixel: 1 where a miss is not background
+    BackgroundRecord mRecord;
+    bool mRecordValid = false;
+    std::atomic<uint64_t> mFrames{0}, mReusedFrames{0};  // metrics() may be read from another thread (the editor)
 };
 
 }  // namespace ghost::passes

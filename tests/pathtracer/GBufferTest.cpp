@@ -155,3 +155,74 @@ TEST_F(GBufferTest, MotionOfAMediumPixelFollowsTheMedianDepth) {
         EXPECT_NEAR(motion.pixel(0, 0)[1], 0.f, 0.01f);
     }
 }
+
+// The background cache (GBuffer `backgroundCache`) changes no output: a smoke ball in a box under a still camera,
+// then moved, then still again, gives the same posW (its w holds the background answer) and motion bit for bit as
+// tracing the test every frame, and it reads the kept answers in exactly the still frames after a traced one (a
+// re-uploaded volume counts as a change). The camera's move changes the answer of some pixels, so a cache that
+// ignored the camera would fail here.
+TEST_F(GBufferTest, BackgroundCacheGivesTheTracedAnswers) {
+    const fs::path vdb = writeVdb("gbuffer_ball.vdb", {"density"}, 16, [](const std::string&, int x, int y, int z) {
+        const float dx = x - 7.5f, dy = y - 7.5f, dz = z - 7.5f;
+        return dx * dx + dy * dy + dz * dz < 16.f ? 1.0f : 0.0f;
+    });
+    auto scene = loadGpuScene(
+        writeScene("gbuffer_ball.json",
+                   "{\"camera\": {\"position\": [0, 0, 2], \"target\": [0, 0, 0], \"fovY\": 40,\n"
+                   "  \"keyframes\": [{\"time\": 0, \"position\": [0, 0, 2], \"target\": [0, 0, 0]},\n"
+                   "                 {\"time\": 1, \"position\": [0.6, 0, 2], \"target\": [0.6, 0, 0]}]},\n"
+                   "\"volumes\": [{\"file\": \"" +
+                       vdb.string() +
+                       "\", \"densityScale\": 20, \"transform\": {\"scale\": 0.0625,"
+                       " \"translate\": [-0.5, -0.5, -0.5]}}],\n"
+                       "\"environment\": {\"color\": [1, 1, 1]}, \"render\": {\"resolution\": [24, 24]}}\n"),
+        24, 24);
+    passes::registerBuiltinPasses();
+    graph::RenderGraph cached("gbuffer_cached"), traced("gbuffer_traced");
+    cached.addPass("G", "GBuffer", {});
+    traced.addPass("G", "GBuffer", Properties(nlohmann::json{{"backgroundCache", false}}));
+    for (graph::RenderGraph* g : {&cached, &traced}) {
+        g->markOutput("G.posW");
+        g->markOutput("G.motion");
+    }
+    graph::GraphRunner a(device, cached), b(device, traced);
+    for (graph::GraphRunner* r : {&a, &b}) {
+        r->setResolution(24, 24);
+        r->setScene(scene.get());
+    }
+    // Frames 0-2 still, 3 moved, 4 still, 5 with a volume re-uploaded (an edited medium), 6 still.
+    const double times[] = {0.0, 0.0, 0.0, 0.5, 0.5, 0.5, 0.5};
+    std::vector<float> firstW;
+    int changedByMove = 0, background = 0, notBackground = 0;
+    for (uint32_t f = 0; f < 7; ++f) {
+        SCOPED_TRACE("frame " + std::to_string(f));
+        SceneChanges changes = scene->update(times[f], f);
+        if (f == 5) changes.volumeParams = true;
+        scene->gpu()->update(changes);
+        a.renderFrame();
+        b.renderFrame();
+        for (const char* output : {"G.posW", "G.motion"}) {
+            const Image x = a.readOutput(output), y = b.readOutput(output);
+            ASSERT_EQ(x.rgba.size(), y.rgba.size());
+            EXPECT_EQ(std::memcmp(x.rgba.data(), y.rgba.data(), x.rgba.size() * sizeof(float)), 0) << output;
+        }
+        const Image posW = a.readOutput("G.posW");
+        for (uint32_t i = 0; i < 24 * 24; ++i) {
+            const float w = posW.rgba[i * 4 + 3];
+            if (f == 0) {
+                firstW.push_back(w);
+                background += w == -1.f, notBackground += w == -2.f;
+            }
+            if (f == 3) changedByMove += w != firstW[i];
+        }
+    }
+    std::printf("[ cache    ] frame 0: %d background, %d other misses; the move changed %d pixels\n", background,
+                notBackground, changedByMove);
+    EXPECT_GT(background, 0);
+    EXPECT_GT(notBackground, 0);
+    EXPECT_GT(changedByMove, 0);
+    const auto metrics = cached.passInstance("G")->metrics();
+    EXPECT_EQ(metrics.at("frames"), 7.0);
+    EXPECT_EQ(metrics.at("backgroundReusedFrames"), 4.0);  // frames 1, 2, 4 and 6
+    EXPECT_EQ(traced.passInstance("G")->metrics().at("backgroundReusedFrames"), 0.0);
+}
