@@ -1,4 +1,6 @@
-// GhostReSTIR-Shade: the pixel estimate F(Y) * W of each reservoir (docs/algorithms.md section 4: Ghost ReSTIR needs
+// GhostReSTIR-Shade: the pixel estimate F(Y) * W of each reservoir, or the expected estimate a reservoir keeps
+// (restir/GhostReservoir.glsl reservoirEstimate: the same luminance, the colour averaged over the choices that led
+// to it) (docs/algorithms.md section 4: Ghost ReSTIR needs
 // no re-tracing with another transmittance), and debug images of the reservoirs. With verifyTarget on, each
 // pixel's sample is also replayed in the pixel's own domain and its target compared with the stored one (the
 // consistency check of docs/algorithms.md section 6; it costs one path per pixel; host side ghost/GhostShade.*).

@@ -14,7 +14,9 @@
 // `previousVolume: current` evaluates it with this frame's volume instead, the paper's open option (docs/algorithms.md
 // section 4): still a partition of unity, but a weight can credit the previous frame with paths it could not
 // produce where the medium changed (kernel ghost/Temporal.comp, host side ghost/GhostTemporal.*), and it costs one
-// more shift per pixel.
+// more shift per pixel. Method ghost keeps the expected estimate of each combination in the output reservoirs
+// (`estimate: expected`; under the identity shift a running mean of the colour over the whole history:
+// ghost/TemporalCombine.glsl, docs/algorithms.md section 4), which Shade shows.
 //
 // InOut:      reservoirs      buffer, this frame's reservoirs (GhostReSTIR-Initial), combined in place
 // Inputs:     prevReservoirs  buffer, last frame's reservoirs (a history edge)

@@ -64,7 +64,12 @@
 //                                suffix (beta_k: the throughput leaving x_k along wk, the roulette excluded), which does not
 //                                depend on the path before x_k while the scene past x_k stays the same; a shift that
 //                                keeps it replays up to x_k, turns along wk and stops (restir/GhostShift.glsl)
-//   offset 124 float lastJ       debug: the Jacobian of the shift that brought the sample here (1: none)
+//   offset 124 uint  colour      with flag kReservoirColour: the colour of the reservoir's expected estimate (the
+//                                mean of F * W over the choices that led to its sample, which has the luminance
+//                                pHat * W): its chroma (colour / luminance) minus F's, red and blue as two halves
+//                                (packHalf2x16; green follows from the luminance), so a colour equal to F's is
+//                                exact and a different one is kept to half precision of the difference;
+//                                reservoirEstimate
 #ifndef GHOST_RESTIR_RESERVOIR_GLSL
 #define GHOST_RESTIR_RESERVOIR_GLSL
 
@@ -78,6 +83,7 @@ const uint kReservoirSurfaceXk = 4u;    // the reconnection vertex is on a surfa
 const uint kReservoirShifted = 8u;      // the sample was shifted here from another domain (else drawn here)
 const uint kReservoirCachedSuffix = 16u;  // `suffix` holds the factor of F past x_k (the event is past x_k and not an
                                           // emitter reached from x_k, whose MIS weight depends on the way into x_k)
+const uint kReservoirColour = 64u;      // `colour` holds the expected estimate's chroma (reservoirEstimate)
 const uint kReservoirBackground = 32u;   // stored at a background pixel (GBuffer.posW, gbuffer.glsl: no surface and no
                                           // medium on its camera ray) of that frame; set by the reuse passes
 
@@ -105,7 +111,7 @@ struct GhostReservoir {
     float t1;
     uint camera;
     vec3 suffix;
-    float lastJ;
+    uint colour;
 };
 
 GhostReservoir emptyReservoir() {
@@ -114,7 +120,7 @@ GhostReservoir emptyReservoir() {
     r.x = vec3(0.0), r.settings = 0u;
     r.xk = vec3(0.0), r.jacobian = 0.0, r.wk = vec3(0.0), r.recon = 0u;
     r.nearField = 0.0, r.rough = packUnorm2x16(vec2(0.0, 1.0)), r.t1 = 0.0, r.camera = 0u, r.suffix = vec3(0.0);
-    r.lastJ = 1.0;
+    r.colour = 0u;
     return r;
 }
 
@@ -181,6 +187,30 @@ bool reconnectionPair(ReconnectionRule rule, bool roughA, vec3 a, bool roughB, v
 
 // The target function of Ghost ReSTIR: no transmittance, the same at every stage.
 float ghostTargetPdf(vec3 F) { return luminance(F); }
+
+// The pixel estimate of reservoir r: F * W, or, with kReservoirColour, its expectation over the resampling
+// choices that led to r's sample (the same luminance pHat * W, the colour averaged over the candidates: each stage
+// that can sets it, docs/algorithms.md section 4). Unbiased either way, since each is an (iterated) conditional
+// expectation of F * W.
+vec3 reservoirEstimate(GhostReservoir r) {
+    if (!reservoirValid(r)) return vec3(0.0);
+    if ((reservoirFlags(r) & kReservoirColour) == 0u) return r.F * r.W;
+    vec3 chromaF = r.F / r.pHat;
+    vec2 rb = max(vec2(chromaF.r, chromaF.b) + unpackHalf2x16(r.colour), vec2(0.0));
+    float g = max((1.0 - 0.2126 * rb.x - 0.0722 * rb.y) / 0.7152, 0.0);
+    return r.pHat * r.W * vec3(rb.x, g, rb.y);
+}
+
+// Keeps H as r's expected estimate (its luminance must be r's pHat * W: only its chroma is stored, relative to r.F's),
+// or (`on` false, or H or F without luminance) clears it, so that F * W is the estimate again. Call it once r.F and
+// r.pHat are final.
+void setReservoirColour(inout GhostReservoir r, vec3 H, bool on) {
+    float l = luminance(H);
+    bool ok = on && l > 0.0 && r.pHat > 0.0 && isFiniteVec(H) && all(greaterThanEqual(H, vec3(0.0)));
+    vec3 d = H / l - r.F / r.pHat;
+    r.colour = ok ? packHalf2x16(vec2(d.r, d.b)) : 0u;
+    setReservoirFlag(r, kReservoirColour, ok);
+}
 
 // Weighted reservoir sampling: the running sum and the choice so far (one uniform per candidate).
 struct ReservoirStream {

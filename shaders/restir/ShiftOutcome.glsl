@@ -72,8 +72,9 @@ ShiftResult noShift() {
 
 // The sample as it is in the domain it was shifted to.
 GhostReservoir shiftedReservoir(GhostReservoir r, ShiftResult s) {
-    r.F = s.F, r.x = s.x, r.jacobian = s.jacobian, r.lastJ = s.J, r.suffix = s.suffix;
+    r.F = s.F, r.x = s.x, r.jacobian = s.jacobian, r.suffix = s.suffix;
     setReservoirFlag(r, kReservoirShifted, true);
+    setReservoirColour(r, vec3(0.0), false);  // the expected estimate was the other domain's
     return r;
 }
 

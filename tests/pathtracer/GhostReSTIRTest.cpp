@@ -657,7 +657,8 @@ TEST_F(GhostReSTIRTest, UnderCameraMotionAShortHistoryFedBySpatialReuseLowersThe
 // target up to float rounding: a resampling choice can flip only where a random number falls within that rounding
 // of a threshold): at least 99.5% of the pixel values of frames 1-7 within 1e-4 relative of replay's, and the
 // frames' mean relative difference below 1e-3. Wrong weights, a lost history or a sample kept from the wrong pixel
-// change most pixels.
+// change most pixels. (With Temporal.estimate: sample in both: the expected estimate the identity keeps is a mean over
+// the whole history, which a replayed shift cannot know; TheTemporalExpectedEstimateAveragesTheColourOverTheHistory.)
 TEST_F(GhostReSTIRTest, UnderAStillCameraTheTemporalShiftIsTheIdentityAndTracesNothing) {
     constexpr uint32_t kSize = 32, kFrames = 8;
     auto scene = loadGpuScene(writeScene("restir_identity.json", restirScene(kQuadLight)), kSize, kSize);
@@ -665,6 +666,9 @@ TEST_F(GhostReSTIRTest, UnderAStillCameraTheTemporalShiftIsTheIdentityAndTracesN
     for (int replay = 0; replay < 2; ++replay) {
         graph::RenderGraph g = ghostGraph(true, true, false);
         if (replay) g.overrideProperty({"Temporal", "staticShift", "replay", "test"});
+        // The images of the reservoirs' samples: the expected estimate differs by design (under the identity it
+        // averages the colour over the whole history, a replayed shift does not know it is the identity).
+        g.overrideProperty({"Temporal", "estimate", "sample", "test"});
         runs[replay] = renderGraph(*scene, g, "Shade.color", kFrames, 4242);
         expectNoTrouble(runs[replay].metrics);
     }
@@ -703,7 +707,8 @@ TEST_F(GhostReSTIRTest, UnderAStillCameraTheTemporalShiftIsTheIdentityAndTracesN
 // colour), and the per-frame MAPE against a 512-path reference must be lower than with estimate: sample, paired
 // over the 24 frames, by more than 3 standard errors of the paired difference (one-sided z test). A wrong weight
 // changes the luminance; an estimate that were not the expectation would not lower the error in every pairing.
-// Without the edge Spatial.estimate -> Shade.estimate, Shade must show exactly estimate: sample's images.
+// Without the edge Spatial.estimate -> Shade.estimate, Shade must show the same estimate from the output reservoirs
+// (to the half precision of the colour they keep).
 TEST_F(GhostReSTIRTest, TheExpectedEstimateKeepsTheLuminanceAndLowersTheColourNoise) {
     constexpr uint32_t kSize = 32, kFrames = 8, kFirst = 2, kSeeds = 4;
     auto scene = loadGpuScene(writeScene("restir_expected.json", restirScene(kLightings[1].json)), kSize, kSize);
@@ -723,12 +728,23 @@ TEST_F(GhostReSTIRTest, TheExpectedEstimateKeepsTheLuminanceAndLowersTheColourNo
             expectNoTrouble(runs[sample].metrics);
         }
         if (seed == 0) {
+            // Without the edge Shade shows what the output reservoirs keep: the same expected estimate, its
+            // colour stored as two halves of its chroma (GhostReservoir.glsl colour), its luminance pHat W.
             graph::RenderGraph g = ghostGraph(true, true, false, "hybrid", "exact", "", "temporal", false);
             GraphRender unconnected = renderGraph(*scene, g, "Shade.color", kFrames, 610 + seed);
+            double worst = 0;
             for (uint32_t f = 0; f < kFrames; ++f)
-                EXPECT_EQ(0, std::memcmp(unconnected.frames[f].rgba.data(), runs[1].frames[f].rgba.data(),
-                                         runs[1].frames[f].rgba.size() * sizeof(float)))
-                    << "frame " << f << ": Shade without the estimate edge is not F * W";
+                for (uint32_t y = 0; y < kSize; ++y)
+                    for (uint32_t x = 0; x < kSize; ++x) {
+                        const float* a = unconnected.frames[f].pixel(x, y);
+                        const float* b = runs[0].frames[f].pixel(x, y);
+                        const double l = luminance(float3{b[0], b[1], b[2]});
+                        for (int c = 0; c < 3; ++c)
+                            worst = std::max(worst, std::abs(double(a[c]) - b[c]) / (l + b[c] + 1e-12));
+                    }
+            std::printf("[ stats    ] without the estimate edge: largest difference %.2e of luminance + value\n",
+                        worst);
+            EXPECT_LT(worst, 2e-3) << "Shade without the estimate edge does not show the reservoirs' estimate";
         }
         for (uint32_t f = kFirst; f < kFrames; ++f) {
             const Image& e = runs[0].frames[f];
@@ -755,6 +771,68 @@ TEST_F(GhostReSTIRTest, TheExpectedEstimateKeepsTheLuminanceAndLowersTheColourNo
     EXPECT_GT(lit, size_t(kSize * kSize));
     EXPECT_LT(worstLum, 1e-4);
     EXPECT_LT(d.mean, -3.0 * d.stdError);
+}
+
+// The Temporal pass's expected estimate (Temporal.estimate: expected, the default): under a still camera the
+// identity shift's weights are the confidences' ratio whatever the samples, so each candidate's F * W may be replaced
+// by its own expected estimate, and the colour becomes a running mean over the whole history (Initial's is the path's
+// whole contribution). On the sky-lit blob (+ Temporal alone, Spatial off, 32x32, frames 2-7 of 8, 4 fixed seeds; the
+// reservoirs are the same with estimate: sample): every pixel's luminance equals F * W's within 1e-4 relative; the
+// per-frame MAPE against a 512-path reference is lower, paired over the 24 frames, by more than 3 standard errors
+// (one-sided z test); and the image's mean per channel agrees with estimate: sample's (paired over the frames,
+// |z| < 4 per channel: a colour that were not the expectation would move a channel's mean).
+TEST_F(GhostReSTIRTest, TheTemporalExpectedEstimateAveragesTheColourOverTheHistory) {
+    constexpr uint32_t kSize = 32, kFrames = 8, kFirst = 2, kSeeds = 4;
+    auto scene = loadGpuScene(writeScene("restir_expected_t.json", restirScene(kLightings[1].json)), kSize, kSize);
+    Properties refProps;
+    refProps.set("spp", 32u);
+    RenderResult ref = renderPathTracer(*scene, refProps, 16, 733);
+    const Image reference = averageImage(ref.frames, 0, ref.frames.size());
+    std::vector<double> diffs, channel[3];
+    double mapeExpected = 0, mapeSample = 0, worstLum = 0;
+    size_t lit = 0;
+    for (uint32_t seed = 0; seed < kSeeds; ++seed) {
+        GraphRender runs[2];
+        for (int sample = 0; sample < 2; ++sample) {
+            graph::RenderGraph g = ghostGraph(true, false, false);
+            if (sample) g.overrideProperty({"Temporal", "estimate", "sample", "test"});
+            runs[sample] = renderGraph(*scene, g, "Shade.color", kFrames, 640 + seed);
+            expectNoTrouble(runs[sample].metrics);
+        }
+        for (uint32_t f = kFirst; f < kFrames; ++f) {
+            const Image& e = runs[0].frames[f];
+            const Image& c = runs[1].frames[f];
+            double mean[2][3] = {};
+            for (uint32_t y = 0; y < kSize; ++y)
+                for (uint32_t x = 0; x < kSize; ++x) {
+                    const float* a = e.pixel(x, y);
+                    const float* b = c.pixel(x, y);
+                    const double la = luminance(float3{a[0], a[1], a[2]});
+                    const double lb = luminance(float3{b[0], b[1], b[2]});
+                    if (lb > 1e-6) ++lit, worstLum = std::max(worstLum, std::abs(la - lb) / lb);
+                    for (int k = 0; k < 3; ++k) mean[0][k] += a[k], mean[1][k] += b[k];
+                }
+            for (int k = 0; k < 3; ++k) channel[k].push_back((mean[0][k] - mean[1][k]) / std::max(mean[1][k], 1e-12));
+            const double me = mape(e, reference), ms = mape(c, reference);
+            diffs.push_back(me - ms);
+            mapeExpected += me / double(kSeeds * (kFrames - kFirst));
+            mapeSample += ms / double(kSeeds * (kFrames - kFirst));
+        }
+    }
+    const SampleStats d = sampleStats(diffs);
+    std::printf("[ stats    ] + Temporal alone, sky-lit blob 32x32, frames %u-%u, %u seeds: per-frame MAPE expected %.4f, "
+                "sample %.4f; paired difference %+.4f +- %.4f (z = %.2f); largest luminance difference %.2e over %zu "
+                "lit pixels\n",
+                kFirst, kFrames - 1, kSeeds, mapeExpected, mapeSample, d.mean, d.stdError,
+                d.stdError > 0 ? d.mean / d.stdError : 0.0, worstLum, lit);
+    EXPECT_GT(lit, size_t(kSize * kSize));
+    EXPECT_LT(worstLum, 1e-4);
+    EXPECT_LT(d.mean, -3.0 * d.stdError);
+    for (int k = 0; k < 3; ++k) {
+        const SampleStats m = sampleStats(channel[k]);
+        std::printf("[ stats    ] channel %d: mean relative difference %+.5f +- %.5f\n", k, m.mean, m.stdError);
+        EXPECT_LT(std::abs(m.mean), 4.0 * m.stdError + 1e-6) << "channel " << k;
+    }
 }
 
 // The hybrid shift is invertible and its Jacobian reciprocal (docs/algorithms.md section 6), on the GPU over many

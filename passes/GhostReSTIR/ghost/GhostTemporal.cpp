@@ -17,6 +17,11 @@ GhostTemporal::GhostTemporal(GhostPass& node, PropertyList& list) : GhostStage(n
              "pixel's, so the shift is the identity (J = 1, the stored targets are the offset's): identity takes it "
              "as that and traces no shift; replay traces both shifts as under motion (the same result up to float "
              "rounding, at the cost of two path replays per pixel)");
+    list.add("estimate", mEstimate, {"expected", "sample"},
+             "method ghost: what the output reservoirs hold as their pixel estimate: the expected value of the "
+             "combination's choice (expected: the same luminance as F * W, its colour averaged; where nothing moved "
+             "over the whole history, since the identity's weights do not depend on the samples), or F * W of the "
+             "chosen sample (sample; TemporalCombine.glsl)");
 }
 
 void GhostTemporal::load() {
@@ -55,6 +60,7 @@ gpu::ShaderVars GhostTemporal::vars(graph::RenderContext&, const graph::RenderDa
     if (mIdentity) {  // the previous reservoirs, the current ones, the confidences: nothing of the scene
         gpu::ShaderVars vars(mIdentityKernel);
         mNode.bindTexture(vars, "gPosW", data.texture(field::kPosW));
+        vars["pc"]["expected"] = mEstimate == "expected" ? 1u : 0u;
         return vars;
     }
     const uint32_t phase = mReevaluate || index == 0 ? index : 2;
@@ -66,6 +72,7 @@ gpu::ShaderVars GhostTemporal::vars(graph::RenderContext&, const graph::RenderDa
     vars["pc"]["reevaluatePrevious"] = mReevaluate ? 1u : 0u;
     vars["pc"]["phase"] = phase;
     vars["pc"]["retraceSuffix"] = mRetrace ? 1u : 0u;
+    vars["pc"]["expected"] = mEstimate == "expected" ? 1u : 0u;
     return vars;
 }
 

@@ -25,6 +25,7 @@ private:
     std::string mPreviousVolume = "exact";
     std::string mSuffix = "auto";
     std::string mStaticShift = "identity";
+    std::string mEstimate = "expected";
     gpu::ComputePipelinePtr mIdentityKernel;  // ghost/TemporalIdentity.comp: the identity frames' combination
     bool mReevaluate = false, mRetrace = false, mIdentity = false;  // this frame's
     uint64_t mChangedVolumeFrames = 0, mPreviousVolumeBytes = 0, mRetracedSuffixFrames = 0, mIdentityFrames = 0;

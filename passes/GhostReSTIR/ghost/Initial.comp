@@ -39,6 +39,7 @@ ReservoirStream gStream = ReservoirStream(0.0, 0.0);
 Rng gChoice;
 GhostReservoir gR;
 uint gDiscarded = 0u;
+vec3 gSumF = vec3(0.0);  // the sum of the candidates' F (the path's contribution: the reservoir's expected estimate)
 
 // The path's reconnection vertex so far (k = 0: none yet) and the vertex before the current one.
 ReconnectionRule gRule;
@@ -98,6 +99,7 @@ bool onPathEvent(PathEvent e) {
         return true;
     }
     float w = ghostTargetPdf(e.F);
+    if (w > 0.0) gSumF += e.F;  // the expected estimate of the choice: sum_e w_e (e.F / p(e.F)) = sum_e e.F
     if (streamCandidate(gStream, w, rngNext(gChoice))) {
         gR.F = e.F / e.rrWeight;
         gR.event = packReservoirEvent(e.type, e.segment, e.depth, kReservoirValid);
@@ -140,6 +142,7 @@ void main() {
     gR.pHat = ghostTargetPdf(gR.F);
     if (gStream.wSum > 0.0 && gR.pHat > 0.0 && isFiniteVec(gR.F)) {
         gR.W = gStream.wSum / gR.pHat;
+        setReservoirColour(gR, gSumF, true);  // the path's whole contribution (GhostReservoir.glsl colour)
     } else {
         // No contribution: an empty sample that still counts as one candidate.
         gR.F = vec3(0.0), gR.W = 0.0, gR.pHat = 0.0;

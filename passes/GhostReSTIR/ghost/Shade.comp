@@ -22,7 +22,7 @@ void main() {
     uvec2 p = gl_GlobalInvocationID.xy;
     if (any(greaterThanEqual(p, pc.size))) return;
     GhostReservoir r = gReservoirs.r[p.y * pc.size.x + p.x];
-    vec3 L = reservoirValid(r) ? r.F * r.W : vec3(0.0);
+    vec3 L = reservoirEstimate(r);  // F * W, or its expectation where the reuse passes kept one
     if (pc.hasEstimate != 0u) {
         vec4 e = texelFetch(gEstimate, ivec2(p), 0);
         if (e.w > 0.0) L = e.xyz;

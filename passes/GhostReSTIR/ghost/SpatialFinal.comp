@@ -22,11 +22,11 @@ void main() {
     vec4 state = gState.s[index];
     ReservoirStream s = ReservoirStream(state.x, 0.0);
     bool expected = pc.expected != 0u && pc.lastRound != 0u;
+    ivec2 ns[8];
+    float Ms[8];
+    float M_sum = neighboursOf(p, c.M, ns, Ms);
     if (pc.pairing != 0u) {
         // The last neighbour, whose shifts the last dispatch traced.
-        ivec2 ns[8];
-        float Ms[8];
-        float M_sum = neighboursOf(p, c.M, ns, Ms);
         uint j = pc.neighbours - 1u;
         Rng choice = spatialChoiceStream(p, 2u * j + 1u);
         combineSharedNeighbour(p, index, c, ns[j], j, Ms[j], M_sum, state, s, choice, expected);
@@ -37,11 +37,19 @@ void main() {
     if (streamCandidate(s, state.y * c.pHat * c.W, rngNext(choice))) out_ = c;
     finishReservoir(out_, state.z, s.wSum);
     setReservoirFlag(out_, kReservoirBackground, false);  // this pixel is not background
-    gOutput.r[index] = out_;
+    vec3 sum = vec3(0.0);
     if (expected) {
-        vec3 sum = gEstimateSum.s[index].xyz;
-        vec3 own = state.y * c.pHat * c.W > 0.0 ? state.y * c.W * c.F : vec3(0.0);  // w_c F_c / p_c(y_c)
+        sum = gEstimateSum.s[index].xyz;
+        // The canonical's w_c F_c / p_c(y_c) = m_c W_c F_c. Under defensive MIS the part M_c / M_sum of m_c does not
+        // depend on the canonical's sample, so there W_c F_c may be its conditional expectation, the canonical's own
+        // expected estimate (reservoirEstimate: the colour averaged over its history; same luminance).
+        float base = pc.defensive != 0u ? min(defensiveCanonicalBase(c.M, M_sum), state.y) : 0.0;
+        vec3 own = state.y * c.pHat * c.W > 0.0 ? (state.y - base) * c.W * c.F + base * reservoirEstimate(c)
+                                                : vec3(0.0);
         if (isFiniteVec(own)) sum += own;
-        imageStore(gEstimate, ivec2(p), vec4(s.wSum > 0.0 ? sum : vec3(0.0), 1.0));
+        sum = s.wSum > 0.0 ? sum : vec3(0.0);
+        imageStore(gEstimate, ivec2(p), vec4(sum, 1.0));
     }
+    setReservoirColour(out_, sum, expected);  // the output's expected estimate (the next round's or frame's)
+    gOutput.r[index] = out_;
 }

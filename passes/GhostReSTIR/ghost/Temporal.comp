@@ -51,6 +51,7 @@ layout(push_constant) uniform Push {
     float maxHistory;         // previous M capped at maxHistory * M_c
     uint phase;               // 0, 1 (only when reevaluatePrevious), 2
     uint retraceSuffix;       // 1: trace the path past x_k again (the medium changed, or suffix: retrace)
+    uint expected;            // keep the expected estimate's colour (Temporal `estimate: expected`)
 } pc;
 
 void main() {
@@ -109,7 +110,7 @@ void main() {
 
     // Resampling weights and the choice (TemporalCombine.glsl).
     gCurrent.r[index] = temporalCombine(c, prev, shiftedReservoir(prev, s_p), pc.maxHistory, pp_yc, pp_yp, pc_xp,
-                                        pc_xp_mis, p, pc.frame, pc.seed, background);
+                                        pc_xp_mis, p, pc.frame, pc.seed, background, false, pc.expected != 0u);
 
     bool failed = prevValid && !(pc_xp > 0.0);
     if (prevValid) {

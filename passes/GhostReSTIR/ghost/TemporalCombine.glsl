@@ -13,10 +13,14 @@
 // heuristic over {current, previous} with pp_yc = p_p(y_c') J' (the current sample in the previous domain), pp_yp =
 // p_p(y_p), pc_xp = p_c(x_p) |J| for the resampling weight and pc_xp_mis for the MIS weight (Temporal.comp), the
 // choice drawn from the reuse stream of pixel p; the result flagged as shifted-and-failed and as background where
-// they apply.
+// they apply. With `expected`, the result keeps the expected estimate of this choice (reservoirEstimate):
+// sum_i w_i F_i / p_c(x_i) = m_c W_c F_c + m_p |J| W_p F_p. Under the identity shift (`identity`) both weights are
+// the constants M_c / (M_c + M_p) and M_p / (M_c + M_p) whatever the samples, so each candidate's F W there may be
+// replaced by its own expected estimate (its conditional expectation): the colour is then a running mean over the
+// whole history, as the luminance already is.
 GhostReservoir temporalCombine(GhostReservoir c, GhostReservoir prev, GhostReservoir shifted, float maxHistory,
                                float pp_yc, float pp_yp, float pc_xp, float pc_xp_mis, uvec2 p, uint frame,
-                               uint seed, bool background) {
+                               uint seed, bool background, bool identity, bool expected) {
     float M_c = c.M, M_p = min(prev.M, maxHistory * c.M);
     bool prevValid = reservoirValid(prev);
     Rng choice = rngSegment(pathStreamSalted(p, frame, 1u, seed, kSaltReSTIRReuse), 0u);
@@ -24,9 +28,14 @@ GhostReservoir temporalCombine(GhostReservoir c, GhostReservoir prev, GhostReser
     float m_p = prevValid && pp_yp > 0.0 ? balanceWeight2(M_p, pp_yp, M_c, pc_xp_mis) : 0.0;
     ReservoirStream s = ReservoirStream(0.0, 0.0);
     GhostReservoir out_ = c;
-    streamCandidate(s, m_c * c.pHat * c.W, rngNext(choice));
-    if (streamCandidate(s, m_p * pc_xp * prev.W, rngNext(choice))) out_ = shifted;
+    float w_c = m_c * c.pHat * c.W, w_p = m_p * pc_xp * prev.W;
+    streamCandidate(s, w_c, rngNext(choice));
+    if (streamCandidate(s, w_p, rngNext(choice))) out_ = shifted;
+    vec3 H = vec3(0.0);
+    if (w_c > 0.0) H += identity ? m_c * reservoirEstimate(c) : m_c * c.W * c.F;
+    if (w_p > 0.0) H += identity ? m_p * reservoirEstimate(prev) : w_p * shifted.F / ghostTargetPdf(shifted.F);
     finishReservoir(out_, M_c + M_p, s.wSum);
+    setReservoirColour(out_, H, expected);
     setReservoirFlag(out_, kReservoirShiftFailed, prevValid && !(pc_xp > 0.0));
     setReservoirFlag(out_, kReservoirBackground, background);
     return out_;

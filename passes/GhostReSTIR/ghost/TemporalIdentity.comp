@@ -22,6 +22,7 @@ layout(push_constant) uniform Push {
     uint seed;
     uint historyValid;
     float maxHistory;  // previous M capped at maxHistory * M_c
+    uint expected;     // keep the expected estimate's colour (Temporal `estimate: expected`)
 } pc;
 
 void main() {
@@ -38,14 +39,13 @@ void main() {
         return;
     }
     // The previous sample as the identity leaves it (shiftedReservoir with J = 1 keeps F, x, its Jacobian side and
-    // suffix; flagged as shifted, as a traced shift would flag it).
+    // suffix; flagged as shifted, as a traced shift would flag it). Its expected estimate is this domain's too.
     GhostReservoir shifted = prev;
-    shifted.lastJ = 1.0;
     setReservoirFlag(shifted, kReservoirShifted, true);
     bool prevValid = reservoirValid(prev);
     float pp_yc = reservoirValid(c) ? c.pHat : 0.0;
     float pHatPrev = prevValid ? prev.pHat : 0.0;
     gCurrent.r[index] = temporalCombine(c, prev, shifted, pc.maxHistory, pp_yc, pHatPrev, pHatPrev, pHatPrev, p,
-                                        pc.frame, pc.seed, background);
+                                        pc.frame, pc.seed, background, true, pc.expected != 0u);
     if (prevValid) atomicAdd(gStats.counters[0], 1u);
 }
