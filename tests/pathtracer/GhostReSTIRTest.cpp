@@ -699,6 +699,43 @@ TEST_F(GhostReSTIRTest, UnderAStillCameraTheTemporalShiftIsTheIdentityAndTracesN
     EXPECT_LT(relSum / double(values), 1e-3);
 }
 
+// Two renders of the same seed, one showing an expected estimate and one `estimate: sample`, compared over frames
+// [first, end): the largest per-pixel relative difference of luminance (over lit pixels), each frame's MAPE
+// against `reference` and their paired difference, and each channel's paired relative difference of the image mean.
+struct EstimateComparison {
+    std::vector<double> diffs, channel[3];
+    double mapeExpected = 0, mapeSample = 0, worstLum = 0;
+    size_t lit = 0, frames = 0;
+    void add(const GraphRender& expected, const GraphRender& sample, const Image& reference, uint32_t first,
+             uint32_t end) {
+        for (uint32_t f = first; f < end; ++f) {
+            const Image& e = expected.frames[f];
+            const Image& c = sample.frames[f];
+            double mean[2][3] = {};
+            for (uint32_t y = 0; y < e.height; ++y)
+                for (uint32_t x = 0; x < e.width; ++x) {
+                    const float* a = e.pixel(x, y);
+                    const float* b = c.pixel(x, y);
+                    const double la = luminance(float3{a[0], a[1], a[2]});
+                    const double lb = luminance(float3{b[0], b[1], b[2]});
+                    if (lb > 1e-6) ++lit, worstLum = std::max(worstLum, std::abs(la - lb) / lb);
+                    for (int k = 0; k < 3; ++k) mean[0][k] += a[k], mean[1][k] += b[k];
+                }
+            for (int k = 0; k < 3; ++k) channel[k].push_back((mean[0][k] - mean[1][k]) / std::max(mean[1][k], 1e-12));
+            const double me = mape(e, reference), ms = mape(c, reference);
+            diffs.push_back(me - ms);
+            mapeExpected += me, mapeSample += ms, ++frames;
+        }
+    }
+    void print(const char* what) const {
+        const SampleStats d = sampleStats(diffs);
+        std::printf("[ stats    ] %s: per-frame MAPE expected %.4f, sample %.4f; paired difference %+.4f +- %.4f "
+                    "(z = %.2f); largest luminance difference %.2e over %zu lit pixels\n",
+                    what, mapeExpected / double(frames), mapeSample / double(frames), d.mean, d.stdError,
+                    d.stdError > 0 ? d.mean / d.stdError : 0.0, worstLum, lit);
+    }
+};
+
 // The Spatial pass's expected estimate (Spatial.estimate: expected, the default; Shade shows it): the sum of the
 // last resampling's candidates' MIS-weighted contributions, the conditional expectation of the chosen sample's
 // F * W over the choice. On the sky-lit blob (coloured albedo under a blue sky, 32x32, the whole graph, frames
@@ -716,9 +753,7 @@ TEST_F(GhostReSTIRTest, TheExpectedEstimateKeepsTheLuminanceAndLowersTheColourNo
     refProps.set("spp", 32u);
     RenderResult ref = renderPathTracer(*scene, refProps, 16, 733);
     const Image reference = averageImage(ref.frames, 0, ref.frames.size());
-    std::vector<double> diffs;
-    double mapeExpected = 0, mapeSample = 0, worstLum = 0;
-    size_t lit = 0;
+    EstimateComparison cmp;
     for (uint32_t seed = 0; seed < kSeeds; ++seed) {
         GraphRender runs[2];
         for (int sample = 0; sample < 2; ++sample) {
@@ -746,30 +781,13 @@ TEST_F(GhostReSTIRTest, TheExpectedEstimateKeepsTheLuminanceAndLowersTheColourNo
                         worst);
             EXPECT_LT(worst, 2e-3) << "Shade without the estimate edge does not show the reservoirs' estimate";
         }
-        for (uint32_t f = kFirst; f < kFrames; ++f) {
-            const Image& e = runs[0].frames[f];
-            const Image& c = runs[1].frames[f];
-            for (uint32_t y = 0; y < kSize; ++y)
-                for (uint32_t x = 0; x < kSize; ++x) {
-                    const float* a = e.pixel(x, y);
-                    const float* b = c.pixel(x, y);
-                    const double la = luminance(float3{a[0], a[1], a[2]});
-                    const double lb = luminance(float3{b[0], b[1], b[2]});
-                    if (lb > 1e-6) ++lit, worstLum = std::max(worstLum, std::abs(la - lb) / lb);
-                }
-            const double me = mape(e, reference), ms = mape(c, reference);
-            diffs.push_back(me - ms);
-            mapeExpected += me / double(kSeeds * (kFrames - kFirst));
-            mapeSample += ms / double(kSeeds * (kFrames - kFirst));
-        }
+        cmp.add(runs[0], runs[1], reference, kFirst, kFrames);
     }
-    const SampleStats d = sampleStats(diffs);
-    std::printf("[ stats    ] sky-lit blob 32x32, frames %u-%u, %u seeds: per-frame MAPE expected %.4f, sample %.4f; "
-                "paired difference %+.4f +- %.4f (z = %.2f); largest luminance difference %.2e over %zu lit pixels\n",
-                kFirst, kFrames - 1, kSeeds, mapeExpected, mapeSample, d.mean, d.stdError,
-                d.stdError > 0 ? d.mean / d.stdError : 0.0, worstLum, lit);
-    EXPECT_GT(lit, size_t(kSize * kSize));
-    EXPECT_LT(worstLum, 1e-4);
+    cmp.print(("sky-lit blob 32x32, frames " + std::to_string(kFirst) + "-" + std::to_string(kFrames - 1) + ", " +
+               std::to_string(kSeeds) + " seeds").c_str());
+    const SampleStats d = sampleStats(cmp.diffs);
+    EXPECT_GT(cmp.lit, size_t(kSize * kSize));
+    EXPECT_LT(cmp.worstLum, 1e-4);
     EXPECT_LT(d.mean, -3.0 * d.stdError);
 }
 
@@ -788,9 +806,7 @@ TEST_F(GhostReSTIRTest, TheTemporalExpectedEstimateAveragesTheColourOverTheHisto
     refProps.set("spp", 32u);
     RenderResult ref = renderPathTracer(*scene, refProps, 16, 733);
     const Image reference = averageImage(ref.frames, 0, ref.frames.size());
-    std::vector<double> diffs, channel[3];
-    double mapeExpected = 0, mapeSample = 0, worstLum = 0;
-    size_t lit = 0;
+    EstimateComparison cmp;
     for (uint32_t seed = 0; seed < kSeeds; ++seed) {
         GraphRender runs[2];
         for (int sample = 0; sample < 2; ++sample) {
@@ -799,37 +815,15 @@ TEST_F(GhostReSTIRTest, TheTemporalExpectedEstimateAveragesTheColourOverTheHisto
             runs[sample] = renderGraph(*scene, g, "Shade.color", kFrames, 640 + seed);
             expectNoTrouble(runs[sample].metrics);
         }
-        for (uint32_t f = kFirst; f < kFrames; ++f) {
-            const Image& e = runs[0].frames[f];
-            const Image& c = runs[1].frames[f];
-            double mean[2][3] = {};
-            for (uint32_t y = 0; y < kSize; ++y)
-                for (uint32_t x = 0; x < kSize; ++x) {
-                    const float* a = e.pixel(x, y);
-                    const float* b = c.pixel(x, y);
-                    const double la = luminance(float3{a[0], a[1], a[2]});
-                    const double lb = luminance(float3{b[0], b[1], b[2]});
-                    if (lb > 1e-6) ++lit, worstLum = std::max(worstLum, std::abs(la - lb) / lb);
-                    for (int k = 0; k < 3; ++k) mean[0][k] += a[k], mean[1][k] += b[k];
-                }
-            for (int k = 0; k < 3; ++k) channel[k].push_back((mean[0][k] - mean[1][k]) / std::max(mean[1][k], 1e-12));
-            const double me = mape(e, reference), ms = mape(c, reference);
-            diffs.push_back(me - ms);
-            mapeExpected += me / double(kSeeds * (kFrames - kFirst));
-            mapeSample += ms / double(kSeeds * (kFrames - kFirst));
-        }
+        cmp.add(runs[0], runs[1], reference, kFirst, kFrames);
     }
-    const SampleStats d = sampleStats(diffs);
-    std::printf("[ stats    ] + Temporal alone, sky-lit blob 32x32, frames %u-%u, %u seeds: per-frame MAPE expected %.4f, "
-                "sample %.4f; paired difference %+.4f +- %.4f (z = %.2f); largest luminance difference %.2e over %zu "
-                "lit pixels\n",
-                kFirst, kFrames - 1, kSeeds, mapeExpected, mapeSample, d.mean, d.stdError,
-                d.stdError > 0 ? d.mean / d.stdError : 0.0, worstLum, lit);
-    EXPECT_GT(lit, size_t(kSize * kSize));
-    EXPECT_LT(worstLum, 1e-4);
+    cmp.print("+ Temporal alone, sky-lit blob 32x32, frames 2-7, 4 seeds");
+    const SampleStats d = sampleStats(cmp.diffs);
+    EXPECT_GT(cmp.lit, size_t(kSize * kSize));
+    EXPECT_LT(cmp.worstLum, 1e-4);
     EXPECT_LT(d.mean, -3.0 * d.stdError);
     for (int k = 0; k < 3; ++k) {
-        const SampleStats m = sampleStats(channel[k]);
+        const SampleStats m = sampleStats(cmp.channel[k]);
         std::printf("[ stats    ] channel %d: mean relative difference %+.5f +- %.5f\n", k, m.mean, m.stdError);
         EXPECT_LT(std::abs(m.mean), 4.0 * m.stdError + 1e-6) << "channel " << k;
     }
