@@ -16,6 +16,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstring>
+#include <functional>
 
 #include "GpuTestEnv.h"
 #include "PassLibrary.h"
@@ -736,6 +737,38 @@ struct EstimateComparison {
     }
 };
 
+// The sky-lit blob (coloured albedo under a blue sky, 32x32) of the expected-estimate tests and its 512-path
+// reference.
+std::unique_ptr<Scene> skyLitBlob(const std::string& file, Image& reference) {
+    auto scene = loadGpuScene(writeScene(file, restirScene(kLightings[1].json)), 32, 32);
+    Properties refProps;
+    refProps.set("spp", 32u);
+    RenderResult ref = renderPathTracer(*scene, refProps, 16, 733);
+    reference = averageImage(ref.frames, 0, ref.frames.size());
+    return scene;
+}
+
+// For each of `seeds` seeds from `firstSeed`: the graph (Temporal on; Spatial as `spatial`) with its default
+// expected estimate and with `pass`.estimate = sample, the same seed for both, compared over frames [first, frames);
+// `each` sees every seed's render with the expected estimate.
+EstimateComparison compareEstimateSettings(Scene& scene, const Image& reference, bool spatial, const std::string& pass,
+                                           uint32_t firstSeed, uint32_t seeds, uint32_t frames, uint32_t first,
+                                           const std::function<void(uint32_t, const GraphRender&)>& each = {}) {
+    EstimateComparison cmp;
+    for (uint32_t seed = 0; seed < seeds; ++seed) {
+        GraphRender runs[2];
+        for (int sample = 0; sample < 2; ++sample) {
+            graph::RenderGraph g = ghostGraph(true, spatial, false);
+            if (sample) g.overrideProperty({pass, "estimate", "sample", "test"});
+            runs[sample] = renderGraph(scene, g, "Shade.color", frames, firstSeed + seed);
+            expectNoTrouble(runs[sample].metrics);
+        }
+        if (each) each(seed, runs[0]);
+        cmp.add(runs[0], runs[1], reference, first, frames);
+    }
+    return cmp;
+}
+
 // The Spatial pass's expected estimate (Spatial.estimate: expected, the default; Shade shows it): the sum of the
 // last resampling's candidates' MIS-weighted contributions, the conditional expectation of the chosen sample's
 // F * W over the choice. On the sky-lit blob (coloured albedo under a blue sky, 32x32, the whole graph, frames
@@ -748,21 +781,11 @@ struct EstimateComparison {
 // (to the half precision of the colour they keep).
 TEST_F(GhostReSTIRTest, TheExpectedEstimateKeepsTheLuminanceAndLowersTheColourNoise) {
     constexpr uint32_t kSize = 32, kFrames = 8, kFirst = 2, kSeeds = 4;
-    auto scene = loadGpuScene(writeScene("restir_expected.json", restirScene(kLightings[1].json)), kSize, kSize);
-    Properties refProps;
-    refProps.set("spp", 32u);
-    RenderResult ref = renderPathTracer(*scene, refProps, 16, 733);
-    const Image reference = averageImage(ref.frames, 0, ref.frames.size());
-    EstimateComparison cmp;
-    for (uint32_t seed = 0; seed < kSeeds; ++seed) {
-        GraphRender runs[2];
-        for (int sample = 0; sample < 2; ++sample) {
-            graph::RenderGraph g = ghostGraph(true, true, false);
-            if (sample) g.overrideProperty({"Spatial", "estimate", "sample", "test"});
-            runs[sample] = renderGraph(*scene, g, "Shade.color", kFrames, 610 + seed);
-            expectNoTrouble(runs[sample].metrics);
-        }
-        if (seed == 0) {
+    Image reference;
+    auto scene = skyLitBlob("restir_expected.json", reference);
+    const EstimateComparison cmp = compareEstimateSettings(
+        *scene, reference, true, "Spatial", 610, kSeeds, kFrames, kFirst, [&](uint32_t seed, const GraphRender& expected) {
+            if (seed != 0) return;
             // Without the edge Shade shows what the output reservoirs keep: the same expected estimate, its
             // colour stored as two halves of its chroma (GhostReservoir.glsl colour), its luminance pHat W.
             graph::RenderGraph g = ghostGraph(true, true, false, "hybrid", "exact", "", "temporal", false);
@@ -772,7 +795,7 @@ TEST_F(GhostReSTIRTest, TheExpectedEstimateKeepsTheLuminanceAndLowersTheColourNo
                 for (uint32_t y = 0; y < kSize; ++y)
                     for (uint32_t x = 0; x < kSize; ++x) {
                         const float* a = unconnected.frames[f].pixel(x, y);
-                        const float* b = runs[0].frames[f].pixel(x, y);
+                        const float* b = expected.frames[f].pixel(x, y);
                         const double l = luminance(float3{b[0], b[1], b[2]});
                         for (int c = 0; c < 3; ++c)
                             worst = std::max(worst, std::abs(double(a[c]) - b[c]) / (l + b[c] + 1e-12));
@@ -780,9 +803,7 @@ TEST_F(GhostReSTIRTest, TheExpectedEstimateKeepsTheLuminanceAndLowersTheColourNo
             std::printf("[ stats    ] without the estimate edge: largest difference %.2e of luminance + value\n",
                         worst);
             EXPECT_LT(worst, 2e-3) << "Shade without the estimate edge does not show the reservoirs' estimate";
-        }
-        cmp.add(runs[0], runs[1], reference, kFirst, kFrames);
-    }
+        });
     cmp.print(("sky-lit blob 32x32, frames " + std::to_string(kFirst) + "-" + std::to_string(kFrames - 1) + ", " +
                std::to_string(kSeeds) + " seeds").c_str());
     const SampleStats d = sampleStats(cmp.diffs);
@@ -801,22 +822,10 @@ TEST_F(GhostReSTIRTest, TheExpectedEstimateKeepsTheLuminanceAndLowersTheColourNo
 // |z| < 4 per channel: a colour that were not the expectation would move a channel's mean).
 TEST_F(GhostReSTIRTest, TheTemporalExpectedEstimateAveragesTheColourOverTheHistory) {
     constexpr uint32_t kSize = 32, kFrames = 8, kFirst = 2, kSeeds = 4;
-    auto scene = loadGpuScene(writeScene("restir_expected_t.json", restirScene(kLightings[1].json)), kSize, kSize);
-    Properties refProps;
-    refProps.set("spp", 32u);
-    RenderResult ref = renderPathTracer(*scene, refProps, 16, 733);
-    const Image reference = averageImage(ref.frames, 0, ref.frames.size());
-    EstimateComparison cmp;
-    for (uint32_t seed = 0; seed < kSeeds; ++seed) {
-        GraphRender runs[2];
-        for (int sample = 0; sample < 2; ++sample) {
-            graph::RenderGraph g = ghostGraph(true, false, false);
-            if (sample) g.overrideProperty({"Temporal", "estimate", "sample", "test"});
-            runs[sample] = renderGraph(*scene, g, "Shade.color", kFrames, 640 + seed);
-            expectNoTrouble(runs[sample].metrics);
-        }
-        cmp.add(runs[0], runs[1], reference, kFirst, kFrames);
-    }
+    Image reference;
+    auto scene = skyLitBlob("restir_expected_t.json", reference);
+    const EstimateComparison cmp =
+        compareEstimateSettings(*scene, reference, false, "Temporal", 640, kSeeds, kFrames, kFirst);
     cmp.print("+ Temporal alone, sky-lit blob 32x32, frames 2-7, 4 seeds");
     const SampleStats d = sampleStats(cmp.diffs);
     EXPECT_GT(cmp.lit, size_t(kSize * kSize));
