@@ -66,14 +66,15 @@ void GBuffer::execute(graph::RenderContext& ctx, const graph::RenderData& data) 
     BackgroundRecord now;
     now.camera = {cam.position.x, cam.position.y, cam.position.z, cam.right.x, cam.right.y, cam.right.z,
                   cam.up.x, cam.up.y, cam.up.z, cam.forward.x, cam.forward.y, cam.forward.z,
-                  cam.tanHalfFovY, cam.aspect, cam.resolution.x, cam.resolution.y, 0.f, 0.f};
+                  cam.tanHalfFovY, cam.aspect, cam.resolution.x, cam.resolution.y};
     now.width = width, now.height = height, now.scene = sceneGpu.id(), now.volumes = sceneGpu.volumeGeneration();
-    const uint64_t bytes = std::max<uint64_t>(16, uint64_t(width) * height * 4);
+    const bool cache = density && mBackgroundCache && !mJitter;
+    // The kernel binds the buffer either way; it holds answers only while caching.
+    const uint64_t bytes = cache ? std::max<uint64_t>(16, uint64_t(width) * height * 4) : 16;
     if (!mBackgroundFlags || mBackgroundFlags->size() != bytes) {
         mBackgroundFlags = mDevice->createBuffer({bytes, gpu::MemoryType::DeviceLocal, "GBuffer.backgroundFlags"});
         mRecordValid = false;
     }
-    const bool cache = density && mBackgroundCache && !mJitter;
     const bool reuse = cache && mRecordValid && mRecord == now;
     vars["gBackgroundFlags"] = mBackgroundFlags;
     vars["pc"]["backgroundCache"] = reuse ? 2u : cache ? 1u : 0u;

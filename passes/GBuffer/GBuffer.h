@@ -48,7 +48,7 @@ private:
     // view, aspect, resolution: shaders/camera.glsl cameraRay), the output size, the GPU scene and its volume
     // generation.
     struct BackgroundRecord {
-        std::array<float, 18> camera{};
+        std::array<float, 16> camera{};
         uint32_t width = 0, height = 0;
         uint64_t scene = 0, volumes = 0;
         bool operator==(const BackgroundRecord&) const = default;
@@ -59,7 +59,7 @@ private:
     bool mBackgroundCache = true;
     Scene* mScene = nullptr;
     gpu::ComputePipelinePtr mKernel;
-    gpu::BufferPtr mBackgroundFlags;  // one uint per output pixel: 1 where a miss is not background
+    gpu::BufferPtr mBackgroundFlags;  // one uint per output pixel (16 bytes while not caching): 1 where a miss is not background
     BackgroundRecord mRecord;
     bool mRecordValid = false;
     std::atomic<uint64_t> mFrames{0}, mReusedFrames{0};  // metrics() may be read from another thread (the editor)
