@@ -34,8 +34,9 @@ graph::RenderPassReflection GhostReSTIRSpatial::reflect(const graph::CompileData
     r.addInternal(kState, "per pixel: resampling weight sum, canonical MIS weight, M").buffer(16);
     r.addInternal(kFirstRound, "the first round's output when there are two").buffer(bytes);
     r.addOutput(kEstimate,
-                "the expected value of the last resampling's choice over its candidates (alpha 1; method ghost with "
-                "estimate: expected), or alpha 0 where the reservoir's own F * W stands (Shade.estimate)")
+                "the pixel's estimate from the last resampling's candidates, its choice's expected value with the "
+                "canonical's share as colourVariance sets it (alpha 1; method ghost with estimate: expected), "
+                "or alpha 0 where the reservoir's own F * W stands (Shade.estimate)")
         .texture2D()
         .format(gpu::Format::RGBA32Float);
     r.addInternal(kEstimateSum, "per pixel between dispatches: the candidates' weighted contributions").buffer(16);

@@ -44,8 +44,9 @@
 //   offset 48  vec3  x           where the event is (a light point, collision, hit point; the environment: the
 //                                direction): for debug views and reprojection
 //   offset 60  uint  settings    the sampler settings the path was drawn with: maxBounces (bits 0-15), MIS mode
-//                                (bits 16-17), shift (bits 18-19: kShiftHybrid, kShiftReplay, kShiftReconnection);
-//                                every replay of the sample uses them
+//                                (bits 16-17), shift (bits 18-19: kShiftHybrid, kShiftReplay, kShiftReconnection),
+//                                camera copy (bit 20); every replay of the sample uses them. Bits 21-31: the colour's
+//                                confidence (reservoirColourPaths), which belongs to the reservoir, not the path
 //   offset 64  vec3  xk          the reconnection vertex x_k (a volume collision or a surface point)
 //   offset 76  float jacobian    log of this domain's side of eq. 3: p(w|x_{k-1}) mu_bar(x_k) prod P_null |cos_k| /
 //                                d^2, times p(w_k|in_k) when the event is past x_k (mu_bar only at a volume x_k,
@@ -140,8 +141,10 @@ void setReservoirFlag(inout GhostReservoir r, uint flag, bool on) {
     r.event = (r.event & 0x00ffffffu) | (flags << 24u);
 }
 
-// settings bit 20: the camera segment shifts by keeping its end (cameraShift: copy), else by replay.
+// settings bit 20: the camera segment shifts by keeping its end (cameraShift: copy), else by replay. Bits 21-31:
+// how many paths the colour of the expected estimate averages, in sixteenths (reservoirColourPaths).
 const uint kSettingsCameraCopy = 1u << 20u;
+const uint kSettingsColourPathsShift = 21u;
 uint packReservoirSettings(uint maxBounces, uint misMode, uint shift, bool cameraCopy) {
     return min(maxBounces, 0xffffu) | (misMode << 16u) | (shift << 18u) | (cameraCopy ? kSettingsCameraCopy : 0u);
 }
@@ -188,6 +191,29 @@ bool reconnectionPair(ReconnectionRule rule, bool roughA, vec3 a, bool roughB, v
 // The target function of Ghost ReSTIR: no transmittance, the same at every stage.
 float ghostTargetPdf(vec3 F) { return luminance(F); }
 
+// The colour's confidence: how many paths' colours the pixel's expected estimate averages, as a count from the
+// confidences M of the stages that combined it and from the settings only, never from whether a sample was found:
+// a share of the pixel's estimate built from it (Spatial.colourVariance) must not depend on this frame's samples, or
+// it would be biased (a first version that counted only the candidates with a contribution, and read 1 wherever the
+// reservoir held no sample, raised the sky-lit blob's mean by 0.3%, 16 of 16 seeds). 1 for one sample's colour and
+// for Initial's estimate (its path's whole contribution); the temporal identity's running mean adds its
+// candidates' (TemporalCombine.glsl). Kept in settings bits 21-31 as sixteenths (1 to 127.9), whatever the
+// reservoir holds; setReservoirColour resets it to 1.
+float reservoirColourPaths(GhostReservoir r) {
+    uint q = r.settings >> kSettingsColourPathsShift;
+    return q != 0u ? float(q) / 16.0 : 1.0;
+}
+void setReservoirColourPaths(inout GhostReservoir r, float n) {
+    uint q = uint(clamp(round(n * 16.0), 16.0, 2047.0));
+    r.settings = (r.settings & ((1u << kSettingsColourPathsShift) - 1u)) | (q << kSettingsColourPathsShift);
+}
+// The paths a weighted mean (a X + b Y) / (a + b) of two independent estimates averages (X of n_x paths, Y of
+// n_y): the count whose variance 1 / n is the mean's, (a^2 / n_x + b^2 / n_y) / (a + b)^2.
+float meanColourPaths(float a, float n_x, float b, float n_y) {
+    float v = a * a / max(n_x, 1.0) + b * b / max(n_y, 1.0);
+    return v > 0.0 ? (a + b) * (a + b) / v : 1.0;
+}
+
 // The pixel estimate of reservoir r: F * W, or, with kReservoirColour, its expectation over the resampling
 // choices that led to r's sample (the same luminance pHat * W, the colour averaged over the candidates: each stage
 // that can sets it, docs/algorithms.md section 4). Unbiased either way, since each is an (iterated) conditional
@@ -210,6 +236,7 @@ void setReservoirColour(inout GhostReservoir r, vec3 H, bool on) {
     vec3 d = H / l - r.F / r.pHat;
     r.colour = ok ? packHalf2x16(vec2(d.r, d.b)) : 0u;
     setReservoirFlag(r, kReservoirColour, ok);
+    setReservoirColourPaths(r, 1.0);
 }
 
 // Weighted reservoir sampling: the running sum and the choice so far (one uniform per candidate).

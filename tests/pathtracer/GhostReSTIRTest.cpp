@@ -728,6 +728,25 @@ struct EstimateComparison {
             mapeExpected += me, mapeSample += ms, ++frames;
         }
     }
+    // More than `minLit` lit pixels; the first render's per-frame MAPE lower than the second's by more than 3
+    // standard errors of the paired difference (one-sided z test); with `sameLuminance`, every lit pixel's
+    // luminance the same within 1e-4 relative.
+    void expectLowerError(size_t minLit, bool sameLuminance) const {
+        const SampleStats d = sampleStats(diffs);
+        EXPECT_GT(lit, minLit);
+        if (sameLuminance) {
+            EXPECT_LT(worstLum, 1e-4);
+        }
+        EXPECT_LT(d.mean, -3.0 * d.stdError);
+    }
+    // Each channel's image mean the same in both, paired over the frames: |z| < 4 per channel.
+    void expectSameChannelMeans() const {
+        for (int k = 0; k < 3; ++k) {
+            const SampleStats m = sampleStats(channel[k]);
+            std::printf("[ stats    ] channel %d: mean relative difference %+.5f +- %.5f\n", k, m.mean, m.stdError);
+            EXPECT_LT(std::abs(m.mean), 4.0 * m.stdError + 1e-6) << "channel " << k;
+        }
+    }
     void print(const char* what) const {
         const SampleStats d = sampleStats(diffs);
         std::printf("[ stats    ] %s: per-frame MAPE expected %.4f, sample %.4f; paired difference %+.4f +- %.4f "
@@ -748,18 +767,25 @@ std::unique_ptr<Scene> skyLitBlob(const std::string& file, Image& reference) {
     return scene;
 }
 
-// For each of `seeds` seeds from `firstSeed`: the graph (Temporal on; Spatial as `spatial`) with its default
-// expected estimate and with `pass`.estimate = sample, the same seed for both, compared over frames [first, frames);
-// `each` sees every seed's render with the expected estimate.
-EstimateComparison compareEstimateSettings(Scene& scene, const Image& reference, bool spatial, const std::string& pass,
-                                           uint32_t firstSeed, uint32_t seeds, uint32_t frames, uint32_t first,
+// Spatial.colourVariance 0: the pixel's estimate gives the canonical the share the resampling gives it, so it is
+// the estimate the output reservoirs keep, with the luminance of their F * W.
+const PropertyOverride kResamplingShare{"Spatial", "colourVariance", 0.0, "test"};
+
+// For each of `seeds` seeds from `firstSeed`: the graph (Temporal on; Spatial as `spatial`; the overrides `base`)
+// as it is and with `other` too (e.g. Spatial.estimate = sample), the same seed for both, compared over frames
+// [first, frames); `each` sees every seed's render without `other`.
+EstimateComparison compareEstimateSettings(Scene& scene, const Image& reference, bool spatial,
+                                           const std::vector<PropertyOverride>& base,
+                                           const PropertyOverride& other, uint32_t firstSeed, uint32_t seeds,
+                                           uint32_t frames, uint32_t first,
                                            const std::function<void(uint32_t, const GraphRender&)>& each = {}) {
     EstimateComparison cmp;
     for (uint32_t seed = 0; seed < seeds; ++seed) {
         GraphRender runs[2];
         for (int sample = 0; sample < 2; ++sample) {
             graph::RenderGraph g = ghostGraph(true, spatial, false);
-            if (sample) g.overrideProperty({pass, "estimate", "sample", "test"});
+            for (const PropertyOverride& o : base) g.overrideProperty(o);
+            if (sample) g.overrideProperty(other);
             runs[sample] = renderGraph(scene, g, "Shade.color", frames, firstSeed + seed);
             expectNoTrouble(runs[sample].metrics);
         }
@@ -771,8 +797,9 @@ EstimateComparison compareEstimateSettings(Scene& scene, const Image& reference,
 
 // The Spatial pass's expected estimate (Spatial.estimate: expected, the default; Shade shows it): the sum of the
 // last resampling's candidates' MIS-weighted contributions, the conditional expectation of the chosen sample's
-// F * W over the choice. On the sky-lit blob (coloured albedo under a blue sky, 32x32, the whole graph, frames
-// 2-7 of 8, 4 fixed seeds) the reservoirs are the same with either setting (same seed), so: every pixel's
+// F * W over the choice, with the canonical's share the resampling's (colourVariance 0; the default's share is
+// TheSpatialEstimateTakesItsColourFromTheCanonicalsHistory's). On the sky-lit blob (coloured albedo under a blue
+// sky, 32x32, the whole graph, frames 2-7 of 8, 4 fixed seeds) the reservoirs are the same with either setting (same seed), so: every pixel's
 // luminance must equal F * W's within 1e-4 relative (the target is luminance, so the choice only ever changed the
 // colour), and the per-frame MAPE against a 512-path reference must be lower than with estimate: sample, paired
 // over the 24 frames, by more than 3 standard errors of the paired difference (one-sided z test). A wrong weight
@@ -784,11 +811,12 @@ TEST_F(GhostReSTIRTest, TheExpectedEstimateKeepsTheLuminanceAndLowersTheColourNo
     Image reference;
     auto scene = skyLitBlob("restir_expected.json", reference);
     const EstimateComparison cmp = compareEstimateSettings(
-        *scene, reference, true, "Spatial", 610, kSeeds, kFrames, kFirst, [&](uint32_t seed, const GraphRender& expected) {
+        *scene, reference, true, {kResamplingShare}, {"Spatial", "estimate", "sample", "test"}, 610, kSeeds, kFrames, kFirst, [&](uint32_t seed, const GraphRender& expected) {
             if (seed != 0) return;
             // Without the edge Shade shows what the output reservoirs keep: the same expected estimate, its
             // colour stored as two halves of its chroma (GhostReservoir.glsl colour), its luminance pHat W.
             graph::RenderGraph g = ghostGraph(true, true, false, "hybrid", "exact", "", "temporal", false);
+            g.overrideProperty(kResamplingShare);
             GraphRender unconnected = renderGraph(*scene, g, "Shade.color", kFrames, 610 + seed);
             double worst = 0;
             for (uint32_t f = 0; f < kFrames; ++f)
@@ -806,10 +834,7 @@ TEST_F(GhostReSTIRTest, TheExpectedEstimateKeepsTheLuminanceAndLowersTheColourNo
         });
     cmp.print(("sky-lit blob 32x32, frames " + std::to_string(kFirst) + "-" + std::to_string(kFrames - 1) + ", " +
                std::to_string(kSeeds) + " seeds").c_str());
-    const SampleStats d = sampleStats(cmp.diffs);
-    EXPECT_GT(cmp.lit, size_t(kSize * kSize));
-    EXPECT_LT(cmp.worstLum, 1e-4);
-    EXPECT_LT(d.mean, -3.0 * d.stdError);
+    cmp.expectLowerError(kSize * kSize, true);
 }
 
 // The Temporal pass's expected estimate (Temporal.estimate: expected, the default): under a still camera the
@@ -825,17 +850,31 @@ TEST_F(GhostReSTIRTest, TheTemporalExpectedEstimateAveragesTheColourOverTheHisto
     Image reference;
     auto scene = skyLitBlob("restir_expected_t.json", reference);
     const EstimateComparison cmp =
-        compareEstimateSettings(*scene, reference, false, "Temporal", 640, kSeeds, kFrames, kFirst);
+        compareEstimateSettings(*scene, reference, false, {}, {"Temporal", "estimate", "sample", "test"}, 640, kSeeds,
+                                kFrames, kFirst);
     cmp.print("+ Temporal alone, sky-lit blob 32x32, frames 2-7, 4 seeds");
-    const SampleStats d = sampleStats(cmp.diffs);
-    EXPECT_GT(cmp.lit, size_t(kSize * kSize));
-    EXPECT_LT(cmp.worstLum, 1e-4);
-    EXPECT_LT(d.mean, -3.0 * d.stdError);
-    for (int k = 0; k < 3; ++k) {
-        const SampleStats m = sampleStats(cmp.channel[k]);
-        std::printf("[ stats    ] channel %d: mean relative difference %+.5f +- %.5f\n", k, m.mean, m.stdError);
-        EXPECT_LT(std::abs(m.mean), 4.0 * m.stdError + 1e-6) << "channel " << k;
-    }
+    cmp.expectLowerError(kSize * kSize, true);
+    cmp.expectSameChannelMeans();
+}
+
+// Spatial.colourVariance (rho = 1, the default): the pixel's estimate shares itself between the canonical's expected
+// estimate (under a still camera the colour averaged over its history, reservoirColourPaths) and the rest of the
+// defensive estimator (one path's colour per neighbour) at the share of least variance (ghost/SpatialFinal.comp).
+// On the sky-lit blob (the whole graph, 32x32, frames 2-7 of 8, 4 fixed seeds) against colourVariance 0 (the
+// resampling's share M_c / M_sum) with the same seed, the reservoirs being the same: the per-frame MAPE against a
+// 512-path reference lower, paired over the 24 frames, by more than 3 standard errors (one-sided z test); and each
+// channel's image mean the same within 4 standard errors of the paired difference. A share that depends on the
+// samples is biased: one that read the colour's confidence only where the reservoir held a sample was 0.3% above in
+// every channel (z = 9 to 19) and fails here.
+TEST_F(GhostReSTIRTest, TheSpatialEstimateTakesItsColourFromTheCanonicalsHistory) {
+    constexpr uint32_t kSize = 32, kFrames = 8, kFirst = 2, kSeeds = 4;
+    Image reference;
+    auto scene = skyLitBlob("restir_expected_c.json", reference);
+    const EstimateComparison cmp = compareEstimateSettings(
+        *scene, reference, true, {}, kResamplingShare, 670, kSeeds, kFrames, kFirst);
+    cmp.print("whole graph, colourVariance 1 (expected) vs 0 (sample), sky-lit blob 32x32, frames 2-7, 4 seeds");
+    cmp.expectLowerError(kSize * kSize, false);
+    cmp.expectSameChannelMeans();
 }
 
 // The hybrid shift is invertible and its Jacobian reciprocal (docs/algorithms.md section 6), on the GPU over many

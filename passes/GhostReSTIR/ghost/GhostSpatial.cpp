@@ -27,11 +27,20 @@ GhostSpatial::GhostSpatial(GhostPass& node, PropertyList& list, const SpatialSet
              "shift adds noise that a longer history does not average away; 0: M as it is; README, Reuse ablation)")
         .min(0.0)
         .slider(0.f, 32.f);
+    list.add("colourVariance", mColourVariance,
+             "method ghost, mis defensive, estimate expected: rho > 0, the variance of one path's colour relative to "
+             "its luminance's, by which the pixel's estimate shares itself between the canonical's expected "
+             "estimate (luminance of M_c paths, colour of the n its history averages, reservoirColourPaths) and the "
+             "rest of the defensive estimator (the neighbours' luminance, one path's colour each), at the share of "
+             "least variance; unbiased; the reservoirs keep the defensive estimate. 0: the share M_c / M_sum the "
+             "resampling gives it (ghost/SpatialFinal.comp; README, Reuse ablation)")
+        .min(0.0)
+        .slider(0.f, 32.f);
     list.add("estimate", mEstimate, {"expected", "sample"},
              "method ghost: the pixel's estimate written to the estimate output: the expected value of the last "
-             "resampling's choice over its candidates (expected: the sum of their MIS-weighted contributions, the "
-             "same luminance as the chosen sample's F * W, less colour noise), or none (sample: Shade shades the "
-             "chosen sample's F * W)");
+             "resampling's choice over its candidates (expected: the sum of their MIS-weighted contributions, "
+             "with the canonical's share that colourVariance gives it; less colour noise than one sample's), or "
+             "none (sample: Shade shades the chosen sample's F * W)");
 }
 
 uint32_t GhostSpatial::shiftDispatches() const {
@@ -70,6 +79,7 @@ gpu::ShaderVars GhostSpatial::vars(graph::RenderContext&, const graph::RenderDat
     vars["pc"]["retraceSuffix"] = mSuffix == "retrace" ? 1u : 0u;
     vars["pc"]["neighbourConfidence"] = mNeighbourConfidence;
     vars["pc"]["expected"] = mEstimate == "expected" ? 1u : 0u;
+    vars["pc"]["colourVariance"] = mColourVariance;
     return vars;
 }
 

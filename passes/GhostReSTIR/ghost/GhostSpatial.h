@@ -30,6 +30,7 @@ private:
     std::string mMis = "defensive";
     std::string mSuffix = "cached";
     float mNeighbourConfidence = 0.f;  // 0: a neighbour's M as it is
+    float mColourVariance = 1.f;  // 0: the pixel's estimate weighs the canonical as the resampling does
     std::string mEstimate = "expected";
     gpu::ComputePipelinePtr mFinalKernel;  // ghost/SpatialFinal.comp: the last dispatch
 };

@@ -38,18 +38,43 @@ void main() {
     finishReservoir(out_, state.z, s.wSum);
     setReservoirFlag(out_, kReservoirBackground, false);  // this pixel is not background
     vec3 sum = vec3(0.0);
+    float paths = 1.0;  // the colour's confidence of the output's expected estimate (reservoirColourPaths)
     if (expected) {
         sum = gEstimateSum.s[index].xyz;
         // The canonical's w_c F_c / p_c(y_c) = m_c W_c F_c. Under defensive MIS the part M_c / M_sum of m_c does not
         // depend on the canonical's sample, so there W_c F_c may be its conditional expectation, the canonical's own
         // expected estimate (reservoirEstimate: the colour averaged over its history; same luminance).
         float base = pc.defensive != 0u ? min(defensiveCanonicalBase(c.M, M_sum), state.y) : 0.0;
-        vec3 own = state.y * c.pHat * c.W > 0.0 ? (state.y - base) * c.W * c.F + base * reservoirEstimate(c)
-                                                : vec3(0.0);
-        if (isFiniteVec(own)) sum += own;
+        bool valid = state.y * c.pHat * c.W > 0.0;
+        vec3 own = valid ? (state.y - base) * c.W * c.F + base * reservoirEstimate(c) : vec3(0.0);
+        bool finite = isFiniteVec(own);
+        vec3 neighbours = sum;
+        if (finite) sum += own;
         sum = s.wSum > 0.0 ? sum : vec3(0.0);
-        imageStore(gEstimate, ivec2(p), vec4(sum, 1.0));
+        // The neighbours that are techniques each bring one sample's colour (a shift drops their estimates).
+        float techniques = 0.0;
+        for (uint j = 0u; j < pc.neighbours; ++j) techniques += Ms[j] > 0.0 ? 1.0 : 0.0;
+        float n_c = reservoirColourPaths(c);
+        paths = techniques > 0.0 ? meanColourPaths(base, n_c, 1.0 - base, techniques) : n_c;
+        vec3 shown = sum;
+        if (pc.defensive != 0u && pc.colourVariance > 0.0 && base < 1.0 && s.wSum > 0.0) {
+            // colourVariance rho: the pixel's estimate (shown; the reservoir keeps the defensive one, whose luminance
+            // is its pHat W) X = s H_c + (1 - s) / (1 - base) R, R the rest of the defensive estimator (the
+            // neighbours' parts and the canonical sample's beyond base, of expectation (1 - base) I), with the
+            // share s of least variance when a path's luminance has variance 1 and its colour rho: the canonical's
+            // H_c averages M_c paths' luminance and n_c paths' colour, R the neighbours' M_sum - M_c and their
+            // samples' colours, one each. rho = 0 gives base. Unbiased for any share that does not depend on this
+            // frame's samples (the confidences and n_c do not).
+            float vc = 1.0 / c.M + pc.colourVariance / n_c;
+            float vr = 1.0 / (M_sum - c.M) + pc.colourVariance / techniques;
+            float share = clamp(vr / (vc + vr), 0.0, 1.0);
+            vec3 rest = neighbours + (finite ? (state.y - base) * c.W * c.F : vec3(0.0));
+            vec3 mean = finite ? reservoirEstimate(c) : vec3(0.0);
+            shown = share * mean + ((1.0 - share) / (1.0 - base)) * rest;
+        }
+        imageStore(gEstimate, ivec2(p), vec4(shown, 1.0));
     }
     setReservoirColour(out_, sum, expected);  // the output's expected estimate (the next round's or frame's)
+    setReservoirColourPaths(out_, paths);
     gOutput.r[index] = out_;
 }

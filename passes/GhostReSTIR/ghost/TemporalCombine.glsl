@@ -36,6 +36,14 @@ GhostReservoir temporalCombine(GhostReservoir c, GhostReservoir prev, GhostReser
     if (w_p > 0.0) H += identity ? m_p * reservoirEstimate(prev) : w_p * shifted.F / ghostTargetPdf(shifted.F);
     finishReservoir(out_, M_c + M_p, s.wSum);
     setReservoirColour(out_, H, expected);
+    // The colour's confidence from the confidences' shares whatever the samples (the identity's weights; a shift's
+    // weights depend on the samples, and there each candidate brings its own sample's colour, one path; without
+    // `expected` the colour is the chosen sample's).
+    float a = M_c / max(M_c + M_p, 1e-30), b = M_p / max(M_c + M_p, 1e-30);
+    float paths = !expected ? 1.0
+                : identity  ? meanColourPaths(a, reservoirColourPaths(c), b, reservoirColourPaths(prev))
+                            : meanColourPaths(a, 1.0, b, 1.0);
+    setReservoirColourPaths(out_, paths);
     setReservoirFlag(out_, kReservoirShiftFailed, prevValid && !(pc_xp > 0.0));
     setReservoirFlag(out_, kReservoirBackground, background);
     return out_;
