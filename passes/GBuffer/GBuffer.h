@@ -59,7 +59,8 @@ private:
     bool mBackgroundCache = true;
     Scene* mScene = nullptr;
     gpu::ComputePipelinePtr mKernel;
-    gpu::BufferPtr mBackgroundFlags;  // one uint per output pixel (16 bytes while not caching): 1 where a miss is not background
+    // One uint per output pixel (16 bytes while not caching): 1 where a miss is not background.
+    gpu::BufferPtr mBackgroundFlags;
     BackgroundRecord mRecord;
     bool mRecordValid = false;
     std::atomic<uint64_t> mFrames{0}, mReusedFrames{0};  // metrics() may be read from another thread (the editor)

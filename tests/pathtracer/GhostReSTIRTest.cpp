@@ -700,9 +700,10 @@ TEST_F(GhostReSTIRTest, UnderAStillCameraTheTemporalShiftIsTheIdentityAndTracesN
     EXPECT_LT(relSum / double(values), 1e-3);
 }
 
-// Two renders of the same seed, one showing an expected estimate and one `estimate: sample`, compared over frames
-// [first, end): the largest per-pixel relative difference of luminance (over lit pixels), each frame's MAPE
-// against `reference` and their paired difference, and each channel's paired relative difference of the image mean.
+// Two renders of the same seed, the first with an estimate setting under test ("expected") and the second with the one
+// it is compared with ("sample": e.g. `estimate: sample`), compared over frames [first, end): the largest per-pixel
+// relative difference of luminance (over lit pixels), each frame's MAPE against `reference` and their paired
+// difference, and each channel's paired relative difference of the image mean.
 struct EstimateComparison {
     std::vector<double> diffs, channel[3];
     double mapeExpected = 0, mapeSample = 0, worstLum = 0;
@@ -799,11 +800,12 @@ EstimateComparison compareEstimateSettings(Scene& scene, const Image& reference,
 // last resampling's candidates' MIS-weighted contributions, the conditional expectation of the chosen sample's
 // F * W over the choice, with the canonical's share the resampling's (colourVariance 0; the default's share is
 // TheSpatialEstimateTakesItsColourFromTheCanonicalsHistory's). On the sky-lit blob (coloured albedo under a blue
-// sky, 32x32, the whole graph, frames 2-7 of 8, 4 fixed seeds) the reservoirs are the same with either setting (same seed), so: every pixel's
-// luminance must equal F * W's within 1e-4 relative (the target is luminance, so the choice only ever changed the
-// colour), and the per-frame MAPE against a 512-path reference must be lower than with estimate: sample, paired
-// over the 24 frames, by more than 3 standard errors of the paired difference (one-sided z test). A wrong weight
-// changes the luminance; an estimate that were not the expectation would not lower the error in every pairing.
+// sky, 32x32, the whole graph, frames 2-7 of 8, 4 fixed seeds) the reservoirs are the same with either setting (same
+// seed), so: every pixel's luminance must equal F * W's within 1e-4 relative (the target is luminance, so the choice
+// only ever changed the colour), and the per-frame MAPE against a 512-path reference must be lower than with
+// estimate: sample, paired over the 24 frames, by more than 3 standard errors of the paired difference (one-sided z
+// test). A wrong weight changes the luminance; an estimate that were not the expectation would not lower the error
+// in every pairing.
 // Without the edge Spatial.estimate -> Shade.estimate, Shade must show the same estimate from the output reservoirs
 // (to the half precision of the colour they keep).
 TEST_F(GhostReSTIRTest, TheExpectedEstimateKeepsTheLuminanceAndLowersTheColourNoise) {
@@ -811,7 +813,8 @@ TEST_F(GhostReSTIRTest, TheExpectedEstimateKeepsTheLuminanceAndLowersTheColourNo
     Image reference;
     auto scene = skyLitBlob("restir_expected.json", reference);
     const EstimateComparison cmp = compareEstimateSettings(
-        *scene, reference, true, {kResamplingShare}, {"Spatial", "estimate", "sample", "test"}, 610, kSeeds, kFrames, kFirst, [&](uint32_t seed, const GraphRender& expected) {
+        *scene, reference, true, {kResamplingShare}, {"Spatial", "estimate", "sample", "test"}, 610, kSeeds, kFrames,
+        kFirst, [&](uint32_t seed, const GraphRender& expected) {
             if (seed != 0) return;
             // Without the edge Shade shows what the output reservoirs keep: the same expected estimate, its
             // colour stored as two halves of its chroma (GhostReservoir.glsl colour), its luminance pHat W.

@@ -43,7 +43,9 @@ layout(push_constant) uniform Push {
     uint lastRound;   // 1: this round's output is the pass's
     uint pairing;     // 1: shared (neighbours are partners; each pair's shifts traced once), 0: independent
     uint tileBits;    // shared: the matchings pair the cells of tiles of side 2^tileBits
-    float colourVariance;  // rho > 0 (defensive, expected): the pixel's estimate weighs the canonical by the variance of a path's colour relative to its luminance's (ghost/SpatialFinal.comp); 0: as the resampling does
+    float colourVariance;  // rho > 0 (defensive, expected): the pixel's estimate weighs the canonical by the
+                           // variance of a path's colour relative to its luminance's (ghost/SpatialFinal.comp);
+                           // 0: as the resampling does
 } pc;
 
 // No surface under the pixel and no medium on its camera ray (the G-buffer's test, gbuffer.glsl): its own sample is

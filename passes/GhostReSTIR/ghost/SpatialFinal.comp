@@ -46,11 +46,14 @@ void main() {
         // expected estimate (reservoirEstimate: the colour averaged over its history; same luminance).
         float base = pc.defensive != 0u ? min(defensiveCanonicalBase(c.M, M_sum), state.y) : 0.0;
         bool valid = state.y * c.pHat * c.W > 0.0;
-        vec3 own = valid ? (state.y - base) * c.W * c.F + base * reservoirEstimate(c) : vec3(0.0);
-        bool finite = isFiniteVec(own);
-        vec3 neighbours = sum;
-        if (finite) sum += own;
-        sum = s.wSum > 0.0 ? sum : vec3(0.0);
+        vec3 sampled = valid ? (state.y - base) * c.W * c.F : vec3(0.0);  // its sample's part beyond base
+        vec3 mean = valid ? reservoirEstimate(c) : vec3(0.0);
+        vec3 own = sampled + base * mean;
+        if (!isFiniteVec(own)) sampled = mean = own = vec3(0.0);
+        // The defensive estimator without its base part (the neighbours' parts and the canonical sample's beyond
+        // base), of expectation (1 - base) I.
+        vec3 rest = sum + sampled;
+        sum = s.wSum > 0.0 ? sum + own : vec3(0.0);
         // The neighbours that are techniques each bring one sample's colour (a shift drops their estimates).
         float techniques = 0.0;
         for (uint j = 0u; j < pc.neighbours; ++j) techniques += Ms[j] > 0.0 ? 1.0 : 0.0;
@@ -59,17 +62,14 @@ void main() {
         vec3 shown = sum;
         if (pc.defensive != 0u && pc.colourVariance > 0.0 && base < 1.0 && s.wSum > 0.0) {
             // colourVariance rho: the pixel's estimate (shown; the reservoir keeps the defensive one, whose luminance
-            // is its pHat W) X = s H_c + (1 - s) / (1 - base) R, R the rest of the defensive estimator (the
-            // neighbours' parts and the canonical sample's beyond base, of expectation (1 - base) I), with the
-            // share s of least variance when a path's luminance has variance 1 and its colour rho: the canonical's
-            // H_c averages M_c paths' luminance and n_c paths' colour, R the neighbours' M_sum - M_c and their
-            // samples' colours, one each. rho = 0 gives base. Unbiased for any share that does not depend on this
-            // frame's samples (the confidences and n_c do not).
+            // is its pHat W) X = s H_c + (1 - s) / (1 - base) R, R = rest, with the share s of least variance when a
+            // path's luminance has variance 1 and its colour rho: the canonical's H_c averages M_c paths' luminance
+            // and n_c paths' colour, R the neighbours' M_sum - M_c and their samples' colours, one each. rho = 0
+            // gives base. Unbiased for any share that does not depend on this frame's samples (the confidences and
+            // n_c do not).
             float vc = 1.0 / c.M + pc.colourVariance / n_c;
             float vr = 1.0 / (M_sum - c.M) + pc.colourVariance / techniques;
             float share = clamp(vr / (vc + vr), 0.0, 1.0);
-            vec3 rest = neighbours + (finite ? (state.y - base) * c.W * c.F : vec3(0.0));
-            vec3 mean = finite ? reservoirEstimate(c) : vec3(0.0);
             shown = share * mean + ((1.0 - share) / (1.0 - base)) * rest;
         }
         imageStore(gEstimate, ivec2(p), vec4(shown, 1.0));
