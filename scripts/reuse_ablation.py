@@ -238,6 +238,21 @@ def summarize(results, a):
             i, t, f = (rows[n]["mape"] for n in ("ghost_initial", "ghost_temporal", "ghost_restir"))
             checks.append({"rule": "+ Temporal below Initial alone", "holds": t < i, "values": [t, i]})
             checks.append({"rule": "whole graph below + Temporal", "holds": f < t, "values": [f, t]})
+        if "ghost_restir" in rows:
+            # Target (b), in both of the forms: 8 effective paths against this run's Null-Scattering
+            # ladder, and about 0.35x (1 / sqrt(8)) the per-frame MAPE of one path per pixel. They differ where
+            # the path tracer does not converge as 1 / sqrt(paths) (its sobol sampler converges faster on some
+            # scenes, dark pixels slower: MAPE's denominator is the reference + 0.01).
+            r = rows["ghost_restir"]
+            if ns:
+                checks.append({"rule": "whole graph at 8 effective paths or more", "holds":
+                               r["effective_spp"] is not None and r["effective_spp"] >= 8.0
+                               or r["effective_spp_text"].startswith(">"),
+                               "values": [r["effective_spp"], 8.0], "text": r["effective_spp_text"]})
+            if "ns_1" in rows:
+                checks.append({"rule": "whole graph at or below 0.35x Null-Scattering at 1 path", "holds":
+                               r["mape"] <= 0.35 * rows["ns_1"]["mape"],
+                               "values": [r["mape"], 0.35 * rows["ns_1"]["mape"]]})
         if "baseline" in rows and "ghost_restir" in rows:
             checks.append({"rule": "Ghost ReSTIR below the Baseline", "holds":
                            rows["ghost_restir"]["mape"] < rows["baseline"]["mape"],
@@ -264,8 +279,9 @@ def markdown(summary):
                          f"{fmt(r.get('effective_spp_relmse'), '.1f') if not name.startswith('ns_') else ''} | "
                          f"{fmt(r['gpu_ms'], '.1f')} |")
         for c in s["checks"]:
-            lines.append(f"- {c['rule']}: {'holds' if c['holds'] else 'FAILS'} "
-                         f"({fmt(c['values'][0])} vs {fmt(c['values'][1])})")
+            first = c["text"] if "text" in c else fmt(c["values"][0])
+            second = fmt(c["values"][1], ".1f" if "text" in c else ".4f")
+            lines.append(f"- {c['rule']}: {'holds' if c['holds'] else 'FAILS'} ({first} vs {second})")
         if s["shifts"]:
             lines += ["", "| method | pass.shifts | " + " | ".join(OUTCOMES) + " | target within 2x: replay | mapped |",
                       "|---|---|" + "---|" * (len(OUTCOMES) + 2)]

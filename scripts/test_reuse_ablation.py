@@ -60,6 +60,17 @@ class AblationTest(unittest.TestCase):
         rules = {c["rule"]: c["holds"] for c in s["checks"]}
         self.assertTrue(rules["+ Temporal below Initial alone"])
         self.assertFalse(rules["whole graph below + Temporal"])  # 0.35 > 0.30
+        # Target (b): 0.35 lies between ns_1 and ns_4 (2.0 effective paths), and above 0.35 x 0.5 = 0.175.
+        self.assertFalse(rules["whole graph at 8 effective paths or more"])
+        self.assertFalse(rules["whole graph at or below 0.35x Null-Scattering at 1 path"])
+        good = results()
+        good["scenes"][0]["methods"][2]["frames"] = frames([0.1, 0.1, 0.17, 0.17])  # 0.17: 8.65 paths, 0.34x
+        rules = {c["rule"]: c["holds"] for c in ra.summarize(good, Args())["scenes"][0]["checks"]}
+        self.assertTrue(rules["whole graph at 8 effective paths or more"])
+        self.assertTrue(rules["whole graph at or below 0.35x Null-Scattering at 1 path"])
+        md = ra.markdown(ra.summarize(good, Args()))
+        self.assertIn("- whole graph at 8 effective paths or more: holds (8.7 vs 8.0)", md)
+        self.assertIn("- whole graph at or below 0.35x Null-Scattering at 1 path: holds (0.1700 vs 0.1750)", md)
 
     def test_shift_outcomes_and_ratios(self):
         s = ra.summarize(results(), Args())["scenes"][0]

@@ -241,6 +241,15 @@ void expectShiftOutcomesAddUp(std::map<std::string, double>& m, const std::strin
     EXPECT_GT(bins, 0.9 * m[pass + ".shift.success"]) << pass;
 }
 
+// The average image of frames [first, end) of a render.
+Image averageImage(const std::vector<Image>& frames, size_t first, size_t end) {
+    Image avg = frames[first];
+    for (size_t f = first + 1; f < end; ++f)
+        for (size_t i = 0; i < avg.rgba.size(); ++i) avg.rgba[i] += frames[f].rgba[i];
+    for (float& v : avg.rgba) v /= float(end - first);
+    return avg;
+}
+
 class GhostReSTIRTest : public GpuTest {};
 
 }  // namespace
@@ -279,17 +288,37 @@ TEST_F(GhostReSTIRTest, ResamplingWeightsAreAPartitionOfUnity) {
 }
 
 // Initial alone (no reuse: RIS over one path's events, W = wSum / p_hat): every frame is an independent estimate;
-// its mean and every 4x4 block match the PathTracer's, under a quad light and under a sky.
+// its mean and every 4x4 block match the PathTracer's, under a quad light and under a sky; and the same with
+// Initial.paths 3 (RIS over three paths' events, w = p_hat / 3, one dispatch each), which must count three paths
+// per pixel and whose per-frame MAPE against the PathTracer's average image must be below 0.85x one path's (three
+// independent paths: 1 / sqrt(3) = 0.58x where every path sees the light, measured 0.57x under the sky; nearer 1
+// where most paths of a pixel bring nothing, 0.79x under the quad light, since MAPE counts |x - r| / (r + 0.01)).
+// Three paths drawn from one stream would give one path's error; a weight without the 1 / N, or a reservoir that
+// forgot an earlier dispatch's choice, is biased.
 TEST_F(GhostReSTIRTest, InitialAloneIsUnbiased) {
     for (const Lighting& c : kLightings) {
         SCOPED_TRACE(c.name);
         auto scene = lightingScene("restir_initial_", c);
-        const PathTracerRun reference = pathTracerRun(*scene, 96);
-        graph::RenderGraph g = ghostGraph(false, false, false);
-        GraphRender r = renderGraph(*scene, g, "Shade.color", 192, 11);
-        expectNoTrouble(r.metrics);
-        EXPECT_EQ(r.metrics["Spatial.neighbourShifts"], 0.0) << "spatial reuse was meant to be off";
-        expectUnbiasedFrames(r.frames, reference, std::string("Initial alone, ") + c.name);
+        std::vector<Image> ptImages;
+        const PathTracerRun reference = pathTracerRun(*scene, 96, 0.0, &ptImages);
+        const Image ptAverage = averageImage(ptImages, 0, ptImages.size());
+        double error[2] = {0, 0};
+        for (uint32_t paths : {1u, 3u}) {
+            SCOPED_TRACE("paths " + std::to_string(paths));
+            graph::RenderGraph g = ghostGraph(false, false, false);
+            g.overrideProperty({"Initial", "paths", paths, "test"});
+            const uint32_t frames = paths == 1 ? 192 : 96;
+            GraphRender r = renderGraph(*scene, g, "Shade.color", frames, 11);
+            expectNoTrouble(r.metrics);
+            EXPECT_EQ(r.metrics["Spatial.neighbourShifts"], 0.0) << "spatial reuse was meant to be off";
+            EXPECT_EQ(r.metrics["Initial.paths"], double(paths) * kRes * kRes * frames);
+            for (const Image& f : r.frames) error[paths == 1 ? 0 : 1] += mape(f, ptAverage) / double(frames);
+            expectUnbiasedFrames(r.frames, reference,
+                                 std::string("Initial alone, ") + c.name + ", paths " + std::to_string(paths));
+        }
+        std::printf("[ stats    ] Initial alone, %s: per-frame MAPE 1 path %.4f, 3 paths %.4f (ratio %.3f)\n", c.name,
+                    error[0], error[1], error[1] / error[0]);
+        EXPECT_LT(error[1], 0.85 * error[0]);
     }
 }
 
@@ -335,31 +364,28 @@ TEST_F(GhostReSTIRTest, SpatialReuseIsUnbiased) {
     }
 }
 
-// The average image of frames [first, end) of a render.
-Image averageImage(const std::vector<Image>& frames, size_t first, size_t end) {
-    Image avg = frames[first];
-    for (size_t f = first + 1; f < end; ++f)
-        for (size_t i = 0; i < avg.rgba.size(); ++i) avg.rgba[i] += frames[f].rgba[i];
-    for (float& v : avg.rgba) v /= float(end - first);
-    return avg;
-}
-
 // Temporal + spatial reuse on a static scene: 24 independent runs (seeds) of 6 frames; the statistic of a run is
 // its average image over the last 4 frames (the first two build up history), compared in its mean and per 4x4
 // block (block standard errors from 24 runs: Student t with 23 degrees of freedom, about 2.5e-3 family-wise false
-// alarm rate at 4.5 se over 16 blocks), for each of the two history sources (about 5e-3 for both together).
+// alarm rate at 4.5 se over 16 blocks), for each of the two history sources and for two candidate paths per pixel
+// (Initial.paths 2: confidences M of 2 per frame) with the default history (about 7.5e-3 for the three together).
 TEST_F(GhostReSTIRTest, TemporalAndSpatialReuseIsUnbiasedOnAStaticScene) {
     auto scene = loadGpuScene(writeScene("restir_temporal.json", restirScene(kQuadLight)), kRes, kRes);
     const PathTracerRun reference = pathTracerRun(*scene, 24);
     // The history of the next frame's temporal reuse taken before spatial reuse (Temporal.history, as
     // graphs/ghost_restir.json does) and after it (Spatial.reused).
-    for (const char* history : {"temporal", "spatial"}) {
-    SCOPED_TRACE(history);
+    struct Case {
+        const char* history;
+        uint32_t paths;
+    };
+    for (const auto& [history, paths] : {Case{"temporal", 1}, Case{"spatial", 1}, Case{"temporal", 2}}) {
+    SCOPED_TRACE(std::string(history) + ", paths " + std::to_string(paths));
     std::vector<double> runs;
     std::vector<Image> runImages;
     double temporalSamples = 0;
     for (uint32_t seed = 0; seed < 24; ++seed) {
         graph::RenderGraph g = ghostGraph(true, true, false, "hybrid", "exact", "", history);
+        g.overrideProperty({"Initial", "paths", paths, "test"});
         GraphRender r = renderGraph(*scene, g, "Shade.color", 6, 100 + seed);
         expectNoTrouble(r.metrics);
         temporalSamples += r.metrics["Temporal.temporalSamples"];
@@ -367,9 +393,9 @@ TEST_F(GhostReSTIRTest, TemporalAndSpatialReuseIsUnbiasedOnAStaticScene) {
         runs.push_back(imageMean(runImages.back()));
     }
     EXPECT_GT(temporalSamples, 0.0) << "temporal reuse never found a previous sample";
-    expectSameMean(sampleStats(runs), reference.mean, std::string("temporal + spatial reuse, history ") + history);
-    expectSameBlocks(blockStats(runImages), reference.blocks,
-                     std::string("temporal + spatial reuse per block, history ") + history);
+    const std::string what = std::string("history ") + history + ", paths " + std::to_string(paths);
+    expectSameMean(sampleStats(runs), reference.mean, "temporal + spatial reuse, " + what);
+    expectSameBlocks(blockStats(runImages), reference.blocks, "temporal + spatial reuse per block, " + what);
     }
 }
 

@@ -5,6 +5,10 @@
 
 namespace ghost::passes::restir {
 
+namespace {
+const char* kInitialState = "initialState";
+}
+
 GhostInitial::GhostInitial(GhostPass& node, PropertyList& list, const PathSettings& path)
     : GhostStage(node, "Initial.comp"), mPath(path) {
     list.add("shift", mShift, {"hybrid", "replay", "reconnection"},
@@ -21,7 +25,20 @@ GhostInitial::GhostInitial(GhostPass& node, PropertyList& list, const PathSettin
     list.add("maxAnisotropy", mMaxAbsG, "a medium vertex is rough when |g| is at most this").range(0.0f, 1.0f);
     list.add("minRoughness", mMinRough, "a glossy surface vertex is rough from this roughness on (diffuse: always)")
         .range(0.0f, 1.0f);
+    list.add("paths", mPaths,
+             "method ghost: candidate paths per pixel, one dispatch each; every event of every path is a candidate "
+             "(w = luminance(F) / paths), the reservoir's confidence M is the path count and its expected estimate "
+             "their mean (1: one path, as the paper)")
+        .range(1, 16);
 }
+
+void GhostInitial::reflect(graph::RenderPassReflection& r) const {
+    // paths > 1: per pixel between the dispatches, the sum of the candidates' F / paths and their weights' sum.
+    r.addInternal(kInitialState, "method ghost, paths > 1: per pixel between dispatches, the candidates' sums")
+        .buffer(16, mPaths > 1 ? 0 : 1);
+}
+
+uint32_t GhostInitial::begin(SceneGpu&) { return mPaths; }
 
 uint32_t GhostInitial::shiftMode() const {
     // shaders/restir/GhostReservoir.glsl kShiftHybrid, kShiftReplay, kShiftReconnection
@@ -36,9 +53,13 @@ float GhostInitial::nearField() const {
     return b.empty() ? 0.0f : 0.01f * length(b.diagonal());
 }
 
-gpu::ShaderVars GhostInitial::vars(graph::RenderContext& ctx, const graph::RenderData&, SceneGpu& scene, uint32_t) {
+gpu::ShaderVars GhostInitial::vars(graph::RenderContext& ctx, const graph::RenderData& data, SceneGpu& scene,
+                                   uint32_t index) {
     gpu::ShaderVars vars(mKernel);
     scene.bind(vars);
+    vars["State"] = data.buffer(kInitialState);
+    vars["pc"]["pathIndex"] = index;
+    vars["pc"]["paths"] = mPaths;
     mPath.setPushConstants(vars, ctx, mNode.scene());
     vars["pc"]["shift"] = shiftMode();
     vars["pc"]["nearField"] = nearField();

@@ -1,6 +1,7 @@
 // GhostInitial: GhostReSTIR-Initial's method ghost (kernel ghost/Initial.comp; see GhostReSTIRInitial.h): one path
-// per pixel from the shared sampler with the node's PathSettings, every event a candidate; its properties set the
-// sample's shift (shift, cameraShift, nearField, maxAnisotropy, minRoughness), stored with it.
+// per pixel from the shared sampler with the node's PathSettings (or `paths` of them, one dispatch each), every event
+// a candidate; its properties set the sample's shift (shift, cameraShift, nearField, maxAnisotropy, minRoughness),
+// stored with it.
 #pragma once
 
 #include "GhostStage.h"
@@ -16,6 +17,8 @@ constexpr uint32_t kInitialStatsCount = kInitialSampleStats + 9;
 class GhostInitial : public GhostStage {
 public:
     GhostInitial(GhostPass& node, PropertyList& list, const PathSettings& path);
+    void reflect(graph::RenderPassReflection& r) const override;
+    uint32_t begin(SceneGpu&) override;  // one dispatch per candidate path
     gpu::ShaderVars vars(graph::RenderContext& ctx, const graph::RenderData& data, SceneGpu& scene,
                          uint32_t index) override;
     std::map<std::string, double> metrics() override;
@@ -31,6 +34,7 @@ private:
     std::optional<float> mNearField;
     float mMaxAbsG = 0.9f;
     float mMinRough = 0.3f;
+    uint32_t mPaths = 1;
 };
 
 }  // namespace ghost::passes::restir

@@ -3,6 +3,10 @@
 // is a candidate in primary sample space with RIS weight w = luminance(F) (F with the roulette factor: the PSS
 // source pdf of the event is the roulette's survival probability, so w = p_hat / p_source), kept by weighted
 // reservoir sampling. The reservoir stores F without the roulette factor and W = w_sum / p_hat(Y) (M = 1).
+// With pc.paths = N > 1 the pass dispatches N times, dispatch j tracing path j of the pixel (its own stream, whose
+// key the reservoir keeps when it chooses one of its events): N identical techniques, each candidate's MIS weight
+// 1 / N, so w = luminance(F) / N; the weighted reservoir sampling goes on across the dispatches (its weight sum and
+// the candidates' summed F / N, the expected estimate, kept in gState between them), and M = N.
 // It also finds the path's reconnection vertex x_k for the hybrid shift (GhostReservoir.glsl): the first k >= 2
 // whose pair (x_{k-1}, x_k) is a reconnection pair, with this domain's side of the Jacobian; a chosen event
 // reconnects there when x_k is before it (k <= the event's depth). With pc.cameraCopy it records how the camera
@@ -15,13 +19,15 @@
 #include "restir/GhostReservoir.glsl"
 
 layout(local_size_x = 8, local_size_y = 8) in;
-layout(set = 0, binding = 0, std430) writeonly buffer Reservoirs { GhostReservoir r[]; } gReservoirs;
+layout(set = 0, binding = 0, std430) buffer Reservoirs { GhostReservoir r[]; } gReservoirs;
 // [0] paths, [1] discarded (non-finite) candidates, [2] majorant violations, [3] [4] tentative collisions (64-bit),
 // [5 + b] paths cut by limits.glsl reason bit b, then the kept samples by reconnection index k (0, 2, 3, >= 4) and
 // by camera word (kCameraReplay, kCameraToVolume, kCameraThrough), then of the k = 0 ones those whose event comes
 // before a second vertex (no pair to reconnect: the rule cannot apply), and the samples with a cached suffix.
 const uint kSampleStats = 5u + kCutCount;
 layout(set = 0, binding = 1, std430) buffer Stats { uint counters[kSampleStats + 9u]; } gStats;
+// pc.paths > 1: per pixel between the dispatches, the candidates' summed F / N (xyz) and their weights' sum (w).
+layout(set = 0, binding = 2, std430) buffer State { vec4 s[]; } gState;
 layout(push_constant) uniform Push {
     uvec2 size;
     uint frame;
@@ -33,13 +39,17 @@ layout(push_constant) uniform Push {
     float maxAbsG;
     float minRough;
     uint cameraCopy;  // 1: the camera segment shifts by keeping its end (cameraShift: copy)
+    uint pathIndex;   // this dispatch's path, 0 .. paths - 1
+    uint paths;
 } pc;
 
 ReservoirStream gStream = ReservoirStream(0.0, 0.0);
 Rng gChoice;
 GhostReservoir gR;
 uint gDiscarded = 0u;
-vec3 gSumF = vec3(0.0);  // the sum of the candidates' F (the path's contribution: the reservoir's expected estimate)
+vec3 gSumF = vec3(0.0);  // the sum of the candidates' F / N (the paths' mean contribution: the expected estimate)
+float gInvPaths = 1.0;
+uvec4 gPathKey = uvec4(0u);  // the key of this dispatch's path
 
 // The path's reconnection vertex so far (k = 0: none yet) and the vertex before the current one.
 ReconnectionRule gRule;
@@ -98,9 +108,11 @@ bool onPathEvent(PathEvent e) {
         gDiscarded++;
         return true;
     }
-    float w = ghostTargetPdf(e.F);
-    if (w > 0.0) gSumF += e.F;  // the expected estimate of the choice: sum_e w_e (e.F / p(e.F)) = sum_e e.F
+    float w = ghostTargetPdf(e.F) * gInvPaths;
+    // The expected estimate of the choice: sum_e w_e (e.F / p(e.F)) = sum_e e.F / N.
+    if (w > 0.0) gSumF += e.F * gInvPaths;
     if (streamCandidate(gStream, w, rngNext(gChoice))) {
+        gR.pathKey = gPathKey;
         gR.F = e.F / e.rrWeight;
         gR.event = packReservoirEvent(e.type, e.segment, e.depth, kReservoirValid);
         gR.collision = e.type == kPathCollisionEmission ? e.collision : 0u;
@@ -127,35 +139,51 @@ bool onPathEvent(PathEvent e) {
 void main() {
     uvec2 p = gl_GlobalInvocationID.xy;
     if (any(greaterThanEqual(p, pc.size))) return;
-    Rng path = pathStreamSalted(p, pc.frame, 0u, pc.seed, kSaltReSTIRInitial);
-    gChoice = rngSegment(pathStreamSalted(p, pc.frame, 0u, pc.seed, kSaltReSTIRReuse), 0u);
-    gR = emptyReservoir();
-    gR.pathKey = path.key;
-    gR.settings = packReservoirSettings(pc.maxBounces, pc.misMode, pc.shift, pc.cameraCopy != 0u);
-    gR.nearField = pc.nearField, gR.rough = packUnorm2x16(vec2(pc.maxAbsG, pc.minRough));
+    uint index = p.y * pc.size.x + p.x;
+    Rng path = pathStreamSalted(p, pc.frame, pc.pathIndex, pc.seed, kSaltReSTIRInitial);
+    gChoice = rngSegment(pathStreamSalted(p, pc.frame, 0u, pc.seed, kSaltReSTIRReuse), pc.pathIndex);
+    gPathKey = path.key;
+    gInvPaths = 1.0 / float(max(pc.paths, 1u));
+    if (pc.pathIndex == 0u) {
+        gR = emptyReservoir();
+        gR.pathKey = path.key;
+        gR.settings = packReservoirSettings(pc.maxBounces, pc.misMode, pc.shift, pc.cameraCopy != 0u);
+        gR.nearField = pc.nearField, gR.rough = packUnorm2x16(vec2(pc.maxAbsG, pc.minRough));
+    } else {
+        // The reservoir so far (the candidate chosen among the earlier paths' events) and its sums.
+        gR = gReservoirs.r[index];
+        vec4 state = gState.s[index];
+        gSumF = state.xyz, gStream.wSum = state.w;
+    }
     gRule = reservoirRule(gR);
     PathParams params = pathParams(pc.maxBounces, pc.misMode, false, true);
     PathCounters counters = pathCountersInit();
     traceNullScatteringPath(path, pathCameraRay(path, p, pc.size), params, counters);
+    atomicAdd(gStats.counters[0], 1u);
+    if (gDiscarded > 0u) atomicAdd(gStats.counters[1], gDiscarded);
+    if (counters.violations > 0u) atomicAdd(gStats.counters[2], counters.violations);
+    GHOST_ADD_COUNT64(gStats.counters, 3u, counters.collisions);
+    GHOST_COUNT_CUTS(gStats.counters, 5u);
+    if (pc.pathIndex + 1u < pc.paths) {
+        gReservoirs.r[index] = gR;
+        gState.s[index] = vec4(gSumF, gStream.wSum);
+        return;
+    }
 
-    gR.M = 1.0;
+    gR.M = float(max(pc.paths, 1u));
     gR.pHat = ghostTargetPdf(gR.F);
     if (gStream.wSum > 0.0 && gR.pHat > 0.0 && isFiniteVec(gR.F)) {
         gR.W = gStream.wSum / gR.pHat;
-        setReservoirColour(gR, gSumF, true);  // the path's whole contribution (GhostReservoir.glsl colour)
+        setReservoirColour(gR, gSumF, true);  // the paths' whole contribution (GhostReservoir.glsl colour)
+        setReservoirColourPaths(gR, gR.M);    // a mean over N paths
     } else {
         // No contribution: an empty sample that still counts as one candidate.
         gR.F = vec3(0.0), gR.W = 0.0, gR.pHat = 0.0;
         gR.event = packReservoirEvent(0u, 0u, 0u, 0u);
         gR.recon = 0u, gR.jacobian = 0.0, gR.camera = 0u, gR.t1 = 0.0, gR.suffix = vec3(0.0);
     }
-    gReservoirs.r[p.y * pc.size.x + p.x] = gR;
+    gReservoirs.r[index] = gR;
 
-    atomicAdd(gStats.counters[0], 1u);
-    if (gDiscarded > 0u) atomicAdd(gStats.counters[1], gDiscarded);
-    if (counters.violations > 0u) atomicAdd(gStats.counters[2], counters.violations);
-    GHOST_ADD_COUNT64(gStats.counters, 3u, counters.collisions);
-    GHOST_COUNT_CUTS(gStats.counters, 5u);
     if (reservoirValid(gR)) {
         uint k = reservoirK(gR);
         atomicAdd(gStats.counters[kSampleStats + (k == 0u ? 0u : min(k, 4u) - 1u)], 1u);
