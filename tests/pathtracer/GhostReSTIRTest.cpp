@@ -955,11 +955,13 @@ TEST_F(GhostReSTIRTest, HybridShiftIsInvertibleWithReciprocalJacobians) {
 }
 
 // The target each stage stored is the one a replay at shading finds, on every shipped scene (32x32, 3 frames, the
-// full graph with verifyTarget); no estimate is non-finite and nothing is cut short.
+// full graph with verifyTarget, two candidate paths per pixel as graphs/ghost_restir.json draws them, so a sample
+// from the second path must carry that path's key); no estimate is non-finite and nothing is cut short.
 TEST_F(GhostReSTIRTest, StoredTargetsMatchReplayOnShippedScenes) {
     double suffixChecks = 0;
     forEachShippedScene(32, 32, [&](Scene& scene) {
         graph::RenderGraph g = ghostGraph(true, true, true);
+        g.overrideProperty({"Initial", "paths", 2u, "test"});
         GraphRender r = renderGraph(scene, g, "Shade.color", 3, 7);
         expectNoTrouble(r.metrics);  // suffixMismatches among them: a cached suffix against a retrace
         EXPECT_GT(r.metrics["Shade.verifiedSamples"], 0.0);
