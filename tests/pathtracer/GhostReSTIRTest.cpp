@@ -250,6 +250,10 @@ Image averageImage(const std::vector<Image>& frames, size_t first, size_t end) {
     return avg;
 }
 
+// Spatial.colourVariance 0: the pixel's estimate gives the canonical the share the resampling gives it, so it is
+// the estimate the output reservoirs keep, with the luminance of their F * W.
+const PropertyOverride kResamplingShare{"Spatial", "colourVariance", 0.0, "test"};
+
 class GhostReSTIRTest : public GpuTest {};
 
 }  // namespace
@@ -644,7 +648,12 @@ TEST_F(GhostReSTIRTest, SharedPairsTraceEachPairsShiftsOnce) {
 // (scenes/smoke_pan.json at 32x32, frames 8-15 of 16) the whole graph's per-frame MAPE must be lower than with the
 // static rule in every frame (cap 20, history from the Temporal pass: the code before), paired over 6 fixed seeds, by
 // more than 3 standard errors of the paired difference (a one-sided z test; the reuse ablation at 64x64 measured
-// 0.140 -> 0.105). The moving rule must have been used in every frame with a history.
+// 0.140 -> 0.105). The moving rule must have been used in every frame with a history. And the canonical's colour
+// share (Spatial.colourVariance 1, the default) must cost at most 2% against colourVariance 0 here, where a shifted
+// sample's colour is one path's (reservoirColourPaths about 1): the paired difference of the defaults' error and
+// 1.02x colourVariance 0's below 0 by more than 3 standard errors (measured 1.005x). A colour confidence that grew
+// under motion as it does under the identity gives the canonical's one-path colour the weight of a history: 1.033x,
+// and the test fails.
 TEST_F(GhostReSTIRTest, UnderCameraMotionAShortHistoryFedBySpatialReuseLowersTheError) {
     constexpr uint32_t kSize = 32, kFrames = 16, kFirst = 8, kSeeds = 6;
     auto scene = loadGpuScene(fs::path(GHOST_SOURCE_DIR) / "scenes" / "smoke_pan.json", kSize, kSize);
@@ -655,26 +664,32 @@ TEST_F(GhostReSTIRTest, UnderCameraMotionAShortHistoryFedBySpatialReuseLowersThe
         pathTracerRun(*scene, 32, timeOf(f), &images);  // 32 frames of 8 paths
         references.push_back(averageImage(images, 0, images.size()));
     }
-    std::vector<double> diffs;
-    double meanNew = 0, meanOld = 0;
+    std::vector<double> diffs, colourDiffs;
+    double meanNew = 0, meanOld = 0, meanRho0 = 0;
     for (uint32_t seed = 0; seed < kSeeds; ++seed) {
-        double err[2] = {0, 0};
-        for (int old = 0; old < 2; ++old) {
+        double err[3] = {0, 0, 0};
+        for (int run = 0; run < 3; ++run) {
+            const bool old = run == 1;
             graph::RenderGraph g = ghostGraph(true, true, false, "hybrid", "exact", "", old ? "temporal-only" : "temporal");
             if (old) g.overrideProperty({"Temporal", "maxHistoryMoving", 20.0, "test"});
+            if (run == 2) g.overrideProperty(kResamplingShare);
             GraphRender r = renderGraph(*scene, g, "Shade.color", kFrames, 900 + seed, timeOf);
             expectNoTrouble(r.metrics);
             EXPECT_EQ(r.metrics["Temporal.movingFrames"], double(kFrames - 1));
-            for (uint32_t f = kFirst; f < kFrames; ++f) err[old] += mape(r.frames[f], references[f - kFirst]) / double(kFrames - kFirst);
+            for (uint32_t f = kFirst; f < kFrames; ++f) err[run] += mape(r.frames[f], references[f - kFirst]) / double(kFrames - kFirst);
         }
         diffs.push_back(err[0] - err[1]);
-        meanNew += err[0] / kSeeds, meanOld += err[1] / kSeeds;
+        colourDiffs.push_back(err[0] - 1.02 * err[2]);
+        meanNew += err[0] / kSeeds, meanOld += err[1] / kSeeds, meanRho0 += err[2] / kSeeds;
     }
-    const SampleStats d = sampleStats(diffs);
+    const SampleStats d = sampleStats(diffs), c = sampleStats(colourDiffs);
     std::printf("[ stats    ] smoke_pan 32x32, frames %u-%u, per-frame MAPE: defaults %.4f, static rule %.4f; paired "
-                "difference %+.4f +- %.4f (z = %.2f)\n",
-                kFirst, kFrames - 1, meanNew, meanOld, d.mean, d.stdError, d.stdError > 0 ? d.mean / d.stdError : 0.0);
+                "difference %+.4f +- %.4f (z = %.2f); colourVariance 0 %.4f (defaults / it: %.4f; defaults - 1.02x it "
+                "%+.4f +- %.4f)\n",
+                kFirst, kFrames - 1, meanNew, meanOld, d.mean, d.stdError, d.stdError > 0 ? d.mean / d.stdError : 0.0,
+                meanRho0, meanNew / meanRho0, c.mean, c.stdError);
     EXPECT_LT(d.mean, -3.0 * d.stdError);
+    EXPECT_LT(c.mean, -3.0 * c.stdError) << "the colour share costs more than 2% under motion";
 }
 
 // Under a still camera and medium the temporal shift is the identity (Temporal.staticShift: identity, the default):
@@ -793,10 +808,6 @@ std::unique_ptr<Scene> skyLitBlob(const std::string& file, Image& reference) {
     reference = averageImage(ref.frames, 0, ref.frames.size());
     return scene;
 }
-
-// Spatial.colourVariance 0: the pixel's estimate gives the canonical the share the resampling gives it, so it is
-// the estimate the output reservoirs keep, with the luminance of their F * W.
-const PropertyOverride kResamplingShare{"Spatial", "colourVariance", 0.0, "test"};
 
 // For each of `seeds` seeds from `firstSeed`: the graph (Temporal on; Spatial as `spatial`; the overrides `base`)
 // as it is and with `other` too (e.g. Spatial.estimate = sample), the same seed for both, compared over frames
