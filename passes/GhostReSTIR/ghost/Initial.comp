@@ -177,7 +177,7 @@ void main() {
         setReservoirColour(gR, gSumF, true);  // the paths' whole contribution (GhostReservoir.glsl colour)
         setReservoirColourPaths(gR, gR.M);    // a mean over N paths
     } else {
-        // No contribution: an empty sample that still counts as one candidate.
+        // No contribution: an empty sample that still counts as its paths (M = N).
         gR.F = vec3(0.0), gR.W = 0.0, gR.pHat = 0.0;
         gR.event = packReservoirEvent(0u, 0u, 0u, 0u);
         gR.recon = 0u, gR.jacobian = 0.0, gR.camera = 0u, gR.t1 = 0.0, gR.suffix = vec3(0.0);
