@@ -413,7 +413,9 @@ TEST_F(GhostReSTIRTest, TemporalAndSpatialReuseIsUnbiasedOnAStaticScene) {
 // current (this frame's volume stands in for last frame's, the paper's open option) is measured over the first 12
 // seeds and printed, not asserted: its MIS weights are a partition of unity but can give the previous frame weight for paths it could
 // not produce (ghost/Temporal.comp). So is Temporal.suffix: cached (the shifts keep the suffix past x_k of the frame
-// the sample was drawn in, where the default, auto, traces it again whenever the medium changed).
+// the sample was drawn in, where the default, auto, traces it again whenever the medium changed). Temporal.mis:
+// defensive (the canonical keeps its confidence share, which takes its expected estimate) is asserted as exact is,
+// over 24 runs of its own.
 TEST_F(GhostReSTIRTest, TemporalReuseIsUnbiasedUnderCameraMotionAndAChangingMedium) {
     auto scene = loadGpuScene(writeScene("restir_motion.json", animatedScene()), kRes, kRes);
     constexpr uint32_t kFirst = 2, kRuns = 24;
@@ -440,20 +442,22 @@ TEST_F(GhostReSTIRTest, TemporalReuseIsUnbiasedUnderCameraMotionAndAChangingMedi
     combinedReference.n = reference[0].n;
 
     std::vector<double> exactRuns;  // per seed, for the paired difference of the modes (same seeds)
-    for (const char* option : {"previousVolume exact", "previousVolume current", "suffix cached"}) {
+    for (const char* option : {"previousVolume exact", "previousVolume current", "suffix cached", "mis defensive"}) {
         SCOPED_TRACE(option);
         const std::string name(option);
         const bool exact = name == "previousVolume exact", cachedSuffix = name == "suffix cached";
+        const bool defensive = name == "mis defensive", asserted = exact || defensive;
         const char* mode = name == "previousVolume current" ? "current" : "exact";
         std::vector<std::vector<double>> perFrame(kAnimatedFrames);
         std::vector<double> runs;
         std::vector<Image> runImages;
         double temporalSamples = 0, changedFrames = 0, previousBytes = 0, retracedFrames = 0;
         // The others are measurements: half the runs, the first seeds of exact's, for the paired difference.
-        const uint32_t runCount = exact ? kRuns : kRuns / 2;
+        const uint32_t runCount = asserted ? kRuns : kRuns / 2;
         for (uint32_t seed = 0; seed < runCount; ++seed) {
             graph::RenderGraph g = ghostGraph(true, true, false, "hybrid", mode);
             if (cachedSuffix) g.overrideProperty({"Temporal", "suffix", "cached", "test"});
+            if (defensive) g.overrideProperty({"Temporal", "mis", "defensive", "test"});
             GraphRender r = renderGraph(*scene, g, "Shade.color", kAnimatedFrames, 300 + seed, animatedTime);
             expectNoTrouble(r.metrics);
             temporalSamples += r.metrics["Temporal.temporalSamples"];
@@ -478,7 +482,7 @@ TEST_F(GhostReSTIRTest, TemporalReuseIsUnbiasedUnderCameraMotionAndAChangingMedi
                     (all.mean - combinedReference.mean) / se, temporalSamples, previousBytes);
         for (uint32_t f = kFirst; f < kAnimatedFrames; ++f) {
             const std::string what = name + ", frame " + std::to_string(f);
-            if (exact) expectSameMean(sampleStats(perFrame[f]), reference[f - kFirst], what);
+            if (asserted) expectSameMean(sampleStats(perFrame[f]), reference[f - kFirst], what);
             else {
                 const SampleStats a = sampleStats(perFrame[f]);
                 const SampleStats& b = reference[f - kFirst];
@@ -487,10 +491,10 @@ TEST_F(GhostReSTIRTest, TemporalReuseIsUnbiasedUnderCameraMotionAndAChangingMedi
                             (a.mean - b.mean) / std::sqrt(a.stdError * a.stdError + b.stdError * b.stdError));
             }
         }
-        if (exact) {
-            expectSameMean(all, combinedReference, "previousVolume exact, frames 2-5");
-            expectSameBlocks(blockStats(runImages), blockStats(referenceAverage), "previousVolume exact per block");
-            exactRuns = runs;
+        if (asserted) {
+            expectSameMean(all, combinedReference, name + ", frames 2-5");
+            expectSameBlocks(blockStats(runImages), blockStats(referenceAverage), name + " per block");
+            if (exact) exactRuns = runs;
         } else {
             // Both modes draw the same canonical samples (same seeds): their paired difference shows what evaluating
             // the previous domain with this frame's volume (or keeping the other frame's suffix) changes, with less

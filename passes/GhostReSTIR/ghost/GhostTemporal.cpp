@@ -17,6 +17,11 @@ GhostTemporal::GhostTemporal(GhostPass& node, PropertyList& list) : GhostStage(n
              "pixel's, so the shift is the identity (J = 1, the stored targets are the offset's): identity takes it "
              "as that and traces no shift; replay traces both shifts as under motion (the same result up to float "
              "rounding, at the cost of two path replays per pixel)");
+    list.add("mis", mMis, {"balance", "defensive"},
+             "method ghost: in frames that shift (the camera moved or the medium changed), the two candidates' MIS "
+             "weights: the balance heuristic, or defensive (the pixel's own sample keeps its confidence share M_c / "
+             "(M_c + M_p) whatever the targets, which lets that share of the estimate take the canonical's expected "
+             "estimate, the colour of all its paths; a shorter history where the targets agree; TemporalCombine.glsl)");
     list.add("estimate", mEstimate, {"expected", "sample"},
              "method ghost: what the output reservoirs hold as their pixel estimate: the expected value of the "
              "combination's choice (expected: the same luminance as F * W, its colour averaged; where nothing moved "
@@ -38,7 +43,8 @@ uint32_t GhostTemporal::begin(SceneGpu& scene) {
     // frame's volume buffers (exact), or re-evaluated with this frame's (previousVolume: current).
     const bool changed = scene.volumesChanged();
     // Nothing moved: the previous sample is already in this pixel's domain, and this one in the previous pixel's.
-    mIdentity = mStaticShift == "identity" && !changed && !scene.cameraMoved();
+    mMoving = changed || scene.cameraMoved();
+    mIdentity = mStaticShift == "identity" && !mMoving;
     mIdentityFrames += mIdentity ? 1 : 0;
     if (mIdentity) {
         mReevaluate = mRetrace = false;
@@ -73,6 +79,7 @@ gpu::ShaderVars GhostTemporal::vars(graph::RenderContext&, const graph::RenderDa
     vars["pc"]["phase"] = phase;
     vars["pc"]["retraceSuffix"] = mRetrace ? 1u : 0u;
     vars["pc"]["expected"] = mEstimate == "expected" ? 1u : 0u;
+    vars["pc"]["defensive"] = mMis == "defensive" && mMoving ? 1u : 0u;  // a still frame replayed keeps balance
     return vars;
 }
 

@@ -26,6 +26,8 @@ private:
     std::string mSuffix = "auto";
     std::string mStaticShift = "identity";
     std::string mEstimate = "expected";
+    std::string mMis = "balance";
+    bool mMoving = false;  // this frame's camera moved or medium changed
     gpu::ComputePipelinePtr mIdentityKernel;  // ghost/TemporalIdentity.comp: the identity frames' combination
     bool mReevaluate = false, mRetrace = false, mIdentity = false;  // this frame's
     uint64_t mChangedVolumeFrames = 0, mPreviousVolumeBytes = 0, mRetracedSuffixFrames = 0, mIdentityFrames = 0;

@@ -52,6 +52,7 @@ layout(push_constant) uniform Push {
     uint phase;               // 0, 1 (only when reevaluatePrevious), 2
     uint retraceSuffix;       // 1: trace the path past x_k again (the medium changed, or suffix: retrace)
     uint expected;            // keep the expected estimate's colour (Temporal `estimate: expected`)
+    uint defensive;           // Temporal `mis: defensive` (TemporalCombine.glsl)
 } pc;
 
 void main() {
@@ -110,7 +111,8 @@ void main() {
 
     // Resampling weights and the choice (TemporalCombine.glsl).
     gCurrent.r[index] = temporalCombine(c, prev, shiftedReservoir(prev, s_p), pc.maxHistory, pp_yc, pp_yp, pc_xp,
-                                        pc_xp_mis, p, pc.frame, pc.seed, background, false, pc.expected != 0u);
+                                        pc_xp_mis, p, pc.frame, pc.seed, background, false, pc.expected != 0u,
+                                        pc.defensive != 0u);
 
     bool failed = prevValid && !(pc_xp > 0.0);
     if (prevValid) {

@@ -18,21 +18,26 @@
 // the constants M_c / (M_c + M_p) and M_p / (M_c + M_p) whatever the samples, so each candidate's F W there may be
 // replaced by its own expected estimate (its conditional expectation): the colour is then a running mean over the
 // whole history, as the luminance already is.
+// With `defensive` (Temporal.mis: defensive, in frames that shift) the weights are m_c = a + (1 - a) b_c and m_p =
+// (1 - a) b_p, b the balance heuristic above and a = M_c / (M_c + M_p) (still a partition of unity): the canonical's
+// share a does not depend on the samples, so its a W_c F_c is replaced by a H_c, the canonical's expected estimate
+// (Initial's: all its paths' events), and the rest (m_c - a) W_c F_c stays non-negative.
 GhostReservoir temporalCombine(GhostReservoir c, GhostReservoir prev, GhostReservoir shifted, float maxHistory,
                                float pp_yc, float pp_yp, float pc_xp, float pc_xp_mis, uvec2 p, uint frame,
-                               uint seed, bool background, bool identity, bool expected) {
+                               uint seed, bool background, bool identity, bool expected, bool defensive) {
     float M_c = c.M, M_p = min(prev.M, maxHistory * c.M);
     bool prevValid = reservoirValid(prev);
     Rng choice = rngSegment(pathStreamSalted(p, frame, 1u, seed, kSaltReSTIRReuse), 0u);
-    float m_c = balanceWeight2(M_c, c.pHat, M_p, pp_yc);
-    float m_p = prevValid && pp_yp > 0.0 ? balanceWeight2(M_p, pp_yp, M_c, pc_xp_mis) : 0.0;
+    float base = defensive && !identity ? M_c / max(M_c + M_p, 1e-30) : 0.0;
+    float m_c = base + (1.0 - base) * balanceWeight2(M_c, c.pHat, M_p, pp_yc);
+    float m_p = prevValid && pp_yp > 0.0 ? (1.0 - base) * balanceWeight2(M_p, pp_yp, M_c, pc_xp_mis) : 0.0;
     ReservoirStream s = ReservoirStream(0.0, 0.0);
     GhostReservoir out_ = c;
     float w_c = m_c * c.pHat * c.W, w_p = m_p * pc_xp * prev.W;
     streamCandidate(s, w_c, rngNext(choice));
     if (streamCandidate(s, w_p, rngNext(choice))) out_ = shifted;
-    vec3 H = vec3(0.0);
-    if (w_c > 0.0) H += identity ? m_c * reservoirEstimate(c) : m_c * c.W * c.F;
+    vec3 H = base > 0.0 ? base * reservoirEstimate(c) : vec3(0.0);  // the defensive share
+    if (w_c > 0.0) H += identity ? m_c * reservoirEstimate(c) : (m_c - base) * c.W * c.F;
     if (w_p > 0.0) H += identity ? m_p * reservoirEstimate(prev) : w_p * shifted.F / ghostTargetPdf(shifted.F);
     finishReservoir(out_, M_c + M_p, s.wSum);
     setReservoirColour(out_, H, expected);
@@ -42,6 +47,7 @@ GhostReservoir temporalCombine(GhostReservoir c, GhostReservoir prev, GhostReser
     float a = M_c / max(M_c + M_p, 1e-30), b = M_p / max(M_c + M_p, 1e-30);
     float paths = !expected ? 1.0
                 : identity  ? meanColourPaths(a, reservoirColourPaths(c), b, reservoirColourPaths(prev))
+                : base > 0.0 ? meanColourPaths(base, reservoirColourPaths(c), 1.0 - base, 1.0)
                             : meanColourPaths(a, 1.0, b, 1.0);
     setReservoirColourPaths(out_, paths);
     setReservoirFlag(out_, kReservoirShiftFailed, prevValid && !(pc_xp > 0.0));

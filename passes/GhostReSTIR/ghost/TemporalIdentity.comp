@@ -46,6 +46,6 @@ void main() {
     float pp_yc = reservoirValid(c) ? c.pHat : 0.0;
     float pHatPrev = prevValid ? prev.pHat : 0.0;
     gCurrent.r[index] = temporalCombine(c, prev, shifted, pc.maxHistory, pp_yc, pHatPrev, pHatPrev, pHatPrev, p,
-                                        pc.frame, pc.seed, background, true, pc.expected != 0u);
+                                        pc.frame, pc.seed, background, true, pc.expected != 0u, false);
     if (prevValid) atomicAdd(gStats.counters[0], 1u);
 }
