@@ -28,7 +28,9 @@ GhostReservoir temporalCombine(GhostReservoir c, GhostReservoir prev, GhostReser
     float M_c = c.M, M_p = min(prev.M, maxHistory * c.M);
     bool prevValid = reservoirValid(prev);
     Rng choice = rngSegment(pathStreamSalted(p, frame, 1u, seed, kSaltReSTIRReuse), 0u);
-    float base = defensive && !identity ? M_c / max(M_c + M_p, 1e-30) : 0.0;
+    // The confidences' shares: the identity's weights, and with `defensive` the canonical's share.
+    float a = M_c / max(M_c + M_p, 1e-30), b = M_p / max(M_c + M_p, 1e-30);
+    float base = defensive && !identity ? a : 0.0;
     float m_c = base + (1.0 - base) * balanceWeight2(M_c, c.pHat, M_p, pp_yc);
     float m_p = prevValid && pp_yp > 0.0 ? (1.0 - base) * balanceWeight2(M_p, pp_yp, M_c, pc_xp_mis) : 0.0;
     ReservoirStream s = ReservoirStream(0.0, 0.0);
@@ -44,7 +46,6 @@ GhostReservoir temporalCombine(GhostReservoir c, GhostReservoir prev, GhostReser
     // The colour's confidence from the confidences' shares whatever the samples (the identity's weights; a shift's
     // weights depend on the samples, and there each candidate brings its own sample's colour, one path; without
     // `expected` the colour is the chosen sample's).
-    float a = M_c / max(M_c + M_p, 1e-30), b = M_p / max(M_c + M_p, 1e-30);
     float paths = !expected ? 1.0
                 : identity  ? meanColourPaths(a, reservoirColourPaths(c), b, reservoirColourPaths(prev))
                 : base > 0.0 ? meanColourPaths(base, reservoirColourPaths(c), 1.0 - base, 1.0)
