@@ -63,6 +63,9 @@ struct PathParams {
     uint cameraMode;
     float cameraT;
     uint cameraNulls;
+    // Density lookups drawn from the walks' own streams (volume/Volume.glsl; kernels with GHOST_REPLAYABLE_LOOKUP
+    // only: elsewhere the kernel's own lookup applies).
+    bool stochasticLookup;
 };
 
 // What the reconnection of a path found (set by traceNullScatteringPath when PathParams.reconnectDepth != 0).
@@ -88,7 +91,17 @@ PathParams pathParams(uint maxBounces, uint misMode, bool regular, bool roulette
     p.reconnectDepth = 0u, p.reconnectX = vec3(0.0), p.reconnectDir = vec3(0.0), p.reconnectHasDir = false;
     p.reconnectSurface = false, p.reconnectNulls = 0u, p.reconnectStop = false;
     p.cameraMode = kCameraReplay, p.cameraT = 0.0, p.cameraNulls = 0u;
+    p.stochasticLookup = false;
     return p;
+}
+
+// The density lookups of walk `walk` of a path (GHOST_REPLAYABLE_LOOKUP, volume/Volume.glsl): walk 2s is the flight
+// of segment s, 2s + 1 the shadow ray of the vertex that ends it. Draw i of the walk's stream is its tentative
+// collision i (forced-null walks: volume/Tracking.glsl depthSequenceLookup).
+void pathLookupWalk(Rng path, uint walk) {
+#ifdef GHOST_REPLAYABLE_LOOKUP
+    gLookupRng = rngSegment(lookupStream(path), walk);
+#endif
 }
 
 // Event types.
@@ -206,6 +219,7 @@ bool pathScatterAt(inout PathState s, ScatterVertex v, DeltaTrackResult d, Rng p
     // Sample direct lighting at the vertex (not at an x_k the path stops after: its event is past x_k).
     Rng vrng = vertexStream(path, segment);
     if (!(outOfVertex && params.reconnectStop)) {
+        pathLookupWalk(path, 2u * segment + 1u);
         NeeSample nee = sampleDirectLight(v, params.misMode, params.regular, vrng, shadowStream(path, segment));
         counters.collisions += nee.collisions;
         checkDriverLoopLimit();  // after the shadow ray's nested loops (limits.glsl)
@@ -266,6 +280,7 @@ bool pathTrackSegment(inout PathState s, Ray toHit, Rng path, uint segment, Path
         return true;
     }
     d = deltaTrackResultInit(toHit.tMax);
+    pathLookupWalk(path, 2u * segment);  // tentative collision i: draw i (deltaTrackNext makes one lookup each)
     DeltaTracker dt = deltaTrackBegin(0u, toHit);
     uint i = 0u;
     bool done = false;
@@ -339,6 +354,7 @@ bool pathReconnectSegment(inout PathState s, inout Ray ray, Rng path, uint segme
 
     // Forced nulls on the reparameterized sequence up to x_k.
     Rng srng = segmentStream(path, segment);
+    pathLookupWalk(path, 2u * segment);
     uint n = params.reconnectNulls;
     DepthSequence stored = depthSequence(srng, kNoMerge, 0.0);
     DepthSequence seq = params.reconnectSurface
@@ -372,6 +388,7 @@ bool pathReconnectSegment(inout PathState s, inout Ray ray, Rng path, uint segme
         rngSkipTo(er, 2u * n + 1u);
         float e = rngNext(er);
         DensityLookup density = densityLookup(vol);
+        densityLookupAt(n);  // the base's real collision n, merged away from the forced nulls' draws
         float sigma_t = trackSigmaT(density, X);
         vec3 albedo = vol.params.albedo, sigma_a = (1.0 - albedo) * sigma_t, sigma_s = albedo * sigma_t;
         float pAbsorb = (sigma_a.x + sigma_a.y + sigma_a.z) / (3.0 * mu_bar);
@@ -411,6 +428,7 @@ bool pathCameraSegment(Ray toHit, Rng path, PathParams params, inout PathCounter
         seg.tMax = min(toHit.tMax, t1);
     }
     Rng srng = segmentStream(path, 0u);
+    pathLookupWalk(path, 0u);
     uint n = params.cameraNulls;
     DepthSequence stored = depthSequence(srng, kNoMerge, 0.0);
     DepthSequence seq = toVolume ? depthSequence(srng, n, depthSequenceAt(stored, n) + depthSequenceAt(stored, n + 1u))
@@ -427,6 +445,7 @@ bool pathCameraSegment(Ray toHit, Rng path, PathParams params, inout PathCounter
     // The real collision at x'_1: a scatter whenever the medium is not empty there.
     SceneVolume vol = sceneVolume(0u);
     DensityLookup density = densityLookup(vol);
+    densityLookupAt(n);  // as the base's real collision n
     float sigma_t = trackSigmaT(density, seg.o + params.cameraT * seg.d);
     vec3 albedo = vol.params.albedo;
     float meanAlbedo = (albedo.x + albedo.y + albedo.z) / 3.0;
@@ -525,6 +544,9 @@ bool pathSegment(inout PathState s, inout Ray ray, Rng path, uint segment, PathP
 // Traces one path from `ray` (usually pathCameraRay(path, pixel, size)) with the streams of `path`, reporting
 // its events to onPathEvent. (The PathTracer runs pathSegment in a loop of its own, over several paths.)
 void traceNullScatteringPath(Rng path, Ray ray, PathParams params, inout PathCounters counters) {
+#ifdef GHOST_REPLAYABLE_LOOKUP
+    gLookupStochastic = params.stochasticLookup;
+#endif
     PathState s = pathStateBegin(ray);
     bool ended = false;  // the path ended by its own rules or the caller's (not by a limit)
     uint segment = 0u;

@@ -43,8 +43,9 @@
 //   offset 44  float pHat        luminance(F) as written (the Shade pass checks it against F)
 //   offset 48  vec3  x           where the event is (a light point, collision, hit point; the environment: the
 //                                direction): for debug views and reprojection
-//   offset 60  uint  settings    the sampler settings the path was drawn with: maxBounces (bits 0-15), MIS mode
-//                                (bits 16-17), shift (bits 18-19: kShiftHybrid, kShiftReplay, kShiftReconnection),
+//   offset 60  uint  settings    the sampler settings the path was drawn with: maxBounces (bits 0-14), stochastic
+//                                lookups (bit 15), MIS mode (bits 16-17), shift (bits 18-19: kShiftHybrid,
+//                                kShiftReplay, kShiftReconnection),
 //                                camera copy (bit 20); every replay of the sample uses them. Bits 21-31: the colour's
 //                                confidence (reservoirColourPaths), which belongs to the reservoir, not the path
 //   offset 64  vec3  xk          the reconnection vertex x_k (a volume collision or a surface point)
@@ -143,12 +144,17 @@ void setReservoirFlag(inout GhostReservoir r, uint flag, bool on) {
 
 // settings bit 20: the camera segment shifts by keeping its end (cameraShift: copy), else by replay. Bits 21-31:
 // how many paths the colour of the expected estimate averages, in sixteenths (reservoirColourPaths).
+// Bit 15: the path's density lookups are stochastic, drawn from its walks' own streams (volume/Volume.glsl), so
+// every replay draws them again the same way.
 const uint kSettingsCameraCopy = 1u << 20u;
+const uint kSettingsStochasticLookup = 1u << 15u;
 const uint kSettingsColourPathsShift = 21u;
-uint packReservoirSettings(uint maxBounces, uint misMode, uint shift, bool cameraCopy) {
-    return min(maxBounces, 0xffffu) | (misMode << 16u) | (shift << 18u) | (cameraCopy ? kSettingsCameraCopy : 0u);
+uint packReservoirSettings(uint maxBounces, uint misMode, uint shift, bool cameraCopy, bool stochasticLookup) {
+    return min(maxBounces, 0x7fffu) | (misMode << 16u) | (shift << 18u) | (cameraCopy ? kSettingsCameraCopy : 0u) |
+           (stochasticLookup ? kSettingsStochasticLookup : 0u);
 }
-uint reservoirMaxBounces(GhostReservoir r) { return r.settings & 0xffffu; }
+uint reservoirMaxBounces(GhostReservoir r) { return r.settings & 0x7fffu; }
+bool reservoirStochasticLookup(GhostReservoir r) { return (r.settings & kSettingsStochasticLookup) != 0u; }
 uint reservoirMisMode(GhostReservoir r) { return (r.settings >> 16u) & 3u; }
 uint reservoirShift(GhostReservoir r) { return (r.settings >> 18u) & 3u; }
 

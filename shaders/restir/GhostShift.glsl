@@ -30,6 +30,8 @@
 #extension GL_KHR_shader_subgroup_arithmetic : require
 #endif
 
+// Density lookups as the sample drew them (its settings: trilinear, or stochastic from its walks' own streams).
+#define GHOST_REPLAYABLE_LOOKUP
 #include "path/NullScatteringPath.glsl"
 #include "restir/GhostReservoir.glsl"
 
@@ -93,6 +95,7 @@ bool onPathEvent(PathEvent e) {
 ShiftResult ghostShift(GhostReservoir r, uvec2 pixel, uvec2 size, bool previous, bool retrace,
                        inout PathCounters counters) {
     PathParams params = pathParams(reservoirMaxBounces(r), reservoirMisMode(r), false, false);
+    params.stochasticLookup = reservoirStochasticLookup(r);
     gShiftK = reservoirK(r);
     if (gShiftK != 0u) {
         params.reconnectDepth = gShiftK, params.reconnectX = r.xk, params.reconnectDir = r.wk;

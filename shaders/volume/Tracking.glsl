@@ -234,6 +234,13 @@ float depthSequenceAt(DepthSequence s, uint i) {
 
 float depthSequenceNext(inout DepthSequence s) { return depthSequenceAt(s, s.next++); }
 
+// The draw of the walk's lookup stream that element i of the sequence reads (replayable stochastic lookups,
+// volume/Volume.glsl): the stored segment's tentative collision i, and from a merge on the next one (the merged
+// element holds that one's depth too), so the stored real collision's draw stays with x_k and no two lookups of a
+// shift share a draw. Every domain reads the sequence with the same merge (the stored n), so an element's lookup
+// is the same draw wherever the walk goes.
+uint depthSequenceLookup(DepthSequence s, uint i) { return s.mergedAt != kNoMerge && i >= s.mergedAt ? i + 1u : i; }
+
 // What tracking toward a known end point with forced nulls found.
 struct ForcedNullResult {
     uint nulls;          // elements consumed before the end: each is a null collision, forced null (never real)
@@ -264,6 +271,7 @@ ForcedNullResult forcedNullTrack(uint v, Ray ray, inout DepthSequence seq) {
             return r;
         }
         r.nulls++;
+        densityLookupAt(depthSequenceLookup(seq, r.crossing));
         float P_n = nullProbability(trackSigmaT(density, ray.o + t * ray.d), mu_bar);
         r.P_null *= P_n;
         r.logP_null += log(P_n);

@@ -52,10 +52,25 @@ DensityLookup densityLookup(SceneVolume vol) {
 // trilinear weight from gLookupRng, which the kernel sets (pathStreams.glsl lookupStream): an unbiased estimate of
 // the trilinear sigma_t, bounded by the voxels' maximum. Delta and ratio tracking stay unbiased with it (their
 // estimators are linear in sigma_t at each tentative collision, and the draw is independent of everything else).
-// Kernels that replay paths (ReSTIR) must not define it: their shifts re-evaluate densities deterministically.
-#ifdef GHOST_STOCHASTIC_LOOKUP
+// Kernels that replay paths (ReSTIR) must not define it: a path-wide stream would give a shift's lookups other
+// draws as soon as one segment takes another number of tentative collisions. They define GHOST_REPLAYABLE_LOOKUP
+// instead: with gLookupStochastic set (the sample's settings, GhostReSTIR-Initial `lookup: stochastic`) every walk
+// of a path (a segment's flight, its shadow ray) draws its lookups from a stream of its own, set by the path sampler
+// (path/NullScatteringPath.glsl pathLookupWalk), tentative collision i at draw i of it, so a replay sees the same
+// draws wherever it walks; forced-null walks place each lookup with densityLookupAt (volume/Tracking.glsl).
+#if defined(GHOST_STOCHASTIC_LOOKUP) || defined(GHOST_REPLAYABLE_LOOKUP)
 Rng gLookupRng;
 #endif
+#ifdef GHOST_REPLAYABLE_LOOKUP
+bool gLookupStochastic = false;
+#endif
+
+// The next lookup reads draw i of the walk's stream (GHOST_REPLAYABLE_LOOKUP; elsewhere nothing to place).
+void densityLookupAt(uint i) {
+#ifdef GHOST_REPLAYABLE_LOOKUP
+    rngSkipTo(gLookupRng, i);
+#endif
+}
 
 float densityLookupSigmaT(inout DensityLookup l, vec3 worldPos) {
     if (l.vol.densityGrid == kNoGrid) return 0.0;
@@ -63,6 +78,9 @@ float densityLookupSigmaT(inout DensityLookup l, vec3 worldPos) {
 #ifdef GHOST_STOCHASTIC_LOOKUP
     return l.vol.params.densityScale * nanoSampleStochastic(l.acc, p, rngNextUint3(gLookupRng));
 #else
+#ifdef GHOST_REPLAYABLE_LOOKUP
+    if (gLookupStochastic) return l.vol.params.densityScale * nanoSampleStochastic(l.acc, p, rngNextUint3(gLookupRng));
+#endif
     return l.vol.params.densityScale * nanoSampleTrilinear(l.acc, p);
 #endif
 }

@@ -336,18 +336,22 @@ TEST_F(GhostReSTIRTest, SpatialReuseIsUnbiased) {
         // longer than the near-field bound, as the `reconnection` shift would), with the camera segment replayed
         // and copied (cameraShift), and the copy with random replay past x_1; neighbours as partners whose shifts
         // serve both (pairing shared, the default) and, for the first, drawn on the disk by each pixel
-        // (independent).
+        // (independent); and with stochastic density lookups (Initial.lookup), whose draws every forced null and
+        // x_k of a shift must read as the stored segment's tentative collisions did.
         struct Case {
-            const char *shift, *camera, *pairing;
+            const char *shift, *camera, *pairing, *lookup;
         };
-        const Case kShifts[] = {{"hybrid", "replay", "shared"},
-                                {"hybrid", "replay", "independent"},
-                                {"hybrid", "copy", "shared"},
-                                {"replay", "copy", "shared"}};
-        for (const auto& [shift, camera, pairing] : kShifts) {
-            SCOPED_TRACE(std::string("pairing ") + pairing);
+        const Case kShifts[] = {{"hybrid", "replay", "shared", "trilinear"},
+                                {"hybrid", "replay", "independent", "trilinear"},
+                                {"hybrid", "copy", "shared", "trilinear"},
+                                {"replay", "copy", "shared", "trilinear"},
+                                {"hybrid", "replay", "shared", "stochastic"},
+                                {"hybrid", "copy", "shared", "stochastic"}};
+        for (const auto& [shift, camera, pairing, lookup] : kShifts) {
+            SCOPED_TRACE(std::string("pairing ") + pairing + ", lookup " + lookup);
             graph::RenderGraph g = ghostGraph(false, true, false, shift, "exact", camera);
             g.overrideProperty({"Spatial", "pairing", pairing, "test"});
+            g.overrideProperty({"Initial", "lookup", std::string(lookup), "test"});
             GraphRender r = renderGraph(*scene, g, "Shade.color", 48, 5);
             expectNoTrouble(r.metrics);
             EXPECT_GT(r.metrics["Spatial.neighbourShifts"], 0.0);
@@ -357,13 +361,14 @@ TEST_F(GhostReSTIRTest, SpatialReuseIsUnbiased) {
             if (std::string(camera) == "copy") {
                 EXPECT_GT(r.metrics["Spatial.shiftRatio.mapped.lt0.0625"], 0.0);
             }
-            std::printf("[ stats    ] %s, %s, camera %s, pairing %s: %.0f neighbour shifts, %.0f of them reconnect, "
-                        "%.0f failed\n",
-                        c.name, shift, camera, pairing, r.metrics["Spatial.neighbourShifts"],
+            std::printf("[ stats    ] %s, %s, camera %s, pairing %s, lookup %s: %.0f neighbour shifts, %.0f of them "
+                        "reconnect, %.0f failed\n",
+                        c.name, shift, camera, pairing, lookup, r.metrics["Spatial.neighbourShifts"],
                         r.metrics["Spatial.reconnectionShifts"], r.metrics["Spatial.failedShifts"]);
             expectShiftOutcomesAddUp(r.metrics, "Spatial");
             expectUnbiasedFrames(r.frames, reference, std::string("spatial reuse, ") + c.name + ", " + shift +
-                                                          " shift, camera " + camera + ", pairing " + pairing);
+                                                          " shift, camera " + camera + ", pairing " + pairing +
+                                                          ", lookup " + lookup);
         }
     }
 }
@@ -372,7 +377,8 @@ TEST_F(GhostReSTIRTest, SpatialReuseIsUnbiased) {
 // its average image over the last 4 frames (the first two build up history), compared in its mean and per 4x4
 // block (block standard errors from 24 runs: Student t with 23 degrees of freedom, about 2.5e-3 family-wise false
 // alarm rate at 4.5 se over 16 blocks), for each of the two history sources and for two candidate paths per pixel
-// (Initial.paths 2: confidences M of 2 per frame) with the default history (about 7.5e-3 for the three together).
+// (Initial.paths 2: confidences M of 2 per frame) with the default history, and that with stochastic density lookups
+// (Initial.lookup, as graphs/ghost_restir.json; about 1e-2 for the four together).
 TEST_F(GhostReSTIRTest, TemporalAndSpatialReuseIsUnbiasedOnAStaticScene) {
     auto scene = loadGpuScene(writeScene("restir_temporal.json", restirScene(kQuadLight)), kRes, kRes);
     const PathTracerRun reference = pathTracerRun(*scene, 24);
@@ -381,15 +387,18 @@ TEST_F(GhostReSTIRTest, TemporalAndSpatialReuseIsUnbiasedOnAStaticScene) {
     struct Case {
         const char* history;
         uint32_t paths;
+        const char* lookup;
     };
-    for (const auto& [history, paths] : {Case{"temporal", 1}, Case{"spatial", 1}, Case{"temporal", 2}}) {
-    SCOPED_TRACE(std::string(history) + ", paths " + std::to_string(paths));
+    for (const auto& [history, paths, lookup] : {Case{"temporal", 1, "trilinear"}, Case{"spatial", 1, "trilinear"},
+                                                 Case{"temporal", 2, "trilinear"}, Case{"temporal", 2, "stochastic"}}) {
+    SCOPED_TRACE(std::string(history) + ", paths " + std::to_string(paths) + ", lookup " + lookup);
     std::vector<double> runs;
     std::vector<Image> runImages;
     double temporalSamples = 0;
     for (uint32_t seed = 0; seed < 24; ++seed) {
         graph::RenderGraph g = ghostGraph(true, true, false, "hybrid", "exact", "", history);
         g.overrideProperty({"Initial", "paths", paths, "test"});
+        g.overrideProperty({"Initial", "lookup", std::string(lookup), "test"});
         GraphRender r = renderGraph(*scene, g, "Shade.color", 6, 100 + seed);
         expectNoTrouble(r.metrics);
         temporalSamples += r.metrics["Temporal.temporalSamples"];
@@ -397,7 +406,7 @@ TEST_F(GhostReSTIRTest, TemporalAndSpatialReuseIsUnbiasedOnAStaticScene) {
         runs.push_back(imageMean(runImages.back()));
     }
     EXPECT_GT(temporalSamples, 0.0) << "temporal reuse never found a previous sample";
-    const std::string what = std::string("history ") + history + ", paths " + std::to_string(paths);
+    const std::string what = std::string("history ") + history + ", paths " + std::to_string(paths) + ", lookup " + lookup;
     expectSameMean(sampleStats(runs), reference.mean, "temporal + spatial reuse, " + what);
     expectSameBlocks(blockStats(runImages), reference.blocks, "temporal + spatial reuse per block, " + what);
     }
@@ -415,7 +424,8 @@ TEST_F(GhostReSTIRTest, TemporalAndSpatialReuseIsUnbiasedOnAStaticScene) {
 // not produce (ghost/Temporal.comp). So is Temporal.suffix: cached (the shifts keep the suffix past x_k of the frame
 // the sample was drawn in, where the default, auto, traces it again whenever the medium changed). Temporal.mis:
 // defensive (the canonical keeps its confidence share, which takes its expected estimate) is asserted as exact is,
-// over 24 runs of its own.
+// over 24 runs of its own, and so is Initial.lookup: stochastic (each walk's density lookups from a stream of its
+// own, which the shifts into the previous domain, evaluated with last frame's volume, draw again).
 TEST_F(GhostReSTIRTest, TemporalReuseIsUnbiasedUnderCameraMotionAndAChangingMedium) {
     auto scene = loadGpuScene(writeScene("restir_motion.json", animatedScene()), kRes, kRes);
     constexpr uint32_t kFirst = 2, kRuns = 24;
@@ -442,11 +452,13 @@ TEST_F(GhostReSTIRTest, TemporalReuseIsUnbiasedUnderCameraMotionAndAChangingMedi
     combinedReference.n = reference[0].n;
 
     std::vector<double> exactRuns;  // per seed, for the paired difference of the modes (same seeds)
-    for (const char* option : {"previousVolume exact", "previousVolume current", "suffix cached", "mis defensive"}) {
+    for (const char* option :
+         {"previousVolume exact", "previousVolume current", "suffix cached", "mis defensive", "lookup stochastic"}) {
         SCOPED_TRACE(option);
         const std::string name(option);
         const bool exact = name == "previousVolume exact", cachedSuffix = name == "suffix cached";
-        const bool defensive = name == "mis defensive", asserted = exact || defensive;
+        const bool defensive = name == "mis defensive", stochastic = name == "lookup stochastic";
+        const bool asserted = exact || defensive || stochastic;
         const char* mode = name == "previousVolume current" ? "current" : "exact";
         std::vector<std::vector<double>> perFrame(kAnimatedFrames);
         std::vector<double> runs;
@@ -458,6 +470,7 @@ TEST_F(GhostReSTIRTest, TemporalReuseIsUnbiasedUnderCameraMotionAndAChangingMedi
             graph::RenderGraph g = ghostGraph(true, true, false, "hybrid", mode);
             if (cachedSuffix) g.overrideProperty({"Temporal", "suffix", "cached", "test"});
             if (defensive) g.overrideProperty({"Temporal", "mis", "defensive", "test"});
+            if (stochastic) g.overrideProperty({"Initial", "lookup", "stochastic", "test"});
             GraphRender r = renderGraph(*scene, g, "Shade.color", kAnimatedFrames, 300 + seed, animatedTime);
             expectNoTrouble(r.metrics);
             temporalSamples += r.metrics["Temporal.temporalSamples"];
@@ -933,10 +946,15 @@ TEST_F(GhostReSTIRTest, TheSpatialEstimateTakesItsColourFromTheCanonicalsHistory
 TEST_F(GhostReSTIRTest, HybridShiftIsInvertibleWithReciprocalJacobians) {
     // A denser medium and more bounces than the unbiasedness scenes: most samples are past x_2.
     auto scene = loadGpuScene(writeScene("restir_invert.json", restirScene(kQuadLight, 12.0f, 6)), 64, 64);
+    // Both lookups: with stochastic ones every forced null and x_k reads the draw its tentative collision had in the
+    // stored segment (the draws permuted as the depths are, volume/Tracking.glsl depthSequenceLookup), which the
+    // round trips check.
+    for (const char* lookup : {"trilinear", "stochastic"})
     for (const char* camera : {"replay", "copy"}) {
         const char* shift = "hybrid";
-        SCOPED_TRACE(camera);
+        SCOPED_TRACE(std::string(camera) + ", lookup " + lookup);
         graph::RenderGraph g = ghostGraph(false, false, true, shift, "exact", camera);
+        g.overrideProperty({"Initial", "lookup", std::string(lookup), "test"});
         GraphRender r = renderGraph(*scene, g, "Shade.color", 30, 17);
         auto& m = r.metrics;
         expectNoTrouble(m);
@@ -970,19 +988,30 @@ TEST_F(GhostReSTIRTest, HybridShiftIsInvertibleWithReciprocalJacobians) {
 }
 
 // The target each stage stored is the one a replay at shading finds, on every shipped scene (32x32, 3 frames, the
-// full graph with verifyTarget, two candidate paths per pixel as graphs/ghost_restir.json draws them, so a sample
-// from the second path must carry that path's key); no estimate is non-finite and nothing is cut short.
+// full graph with verifyTarget, two candidate paths per pixel and the lookups graphs/ghost_restir.json sets:
+// a sample from the second path must carry that path's key, and with `lookup: auto` every scene whose medium does
+// not emit draws stochastic lookups, which the replay must draw again); no estimate is non-finite and nothing is
+// cut short.
 TEST_F(GhostReSTIRTest, StoredTargetsMatchReplayOnShippedScenes) {
-    double suffixChecks = 0;
+    double suffixChecks = 0, stochasticScenes = 0, scenes = 0;
     forEachShippedScene(32, 32, [&](Scene& scene) {
         graph::RenderGraph g = ghostGraph(true, true, true);
         g.overrideProperty({"Initial", "paths", 2u, "test"});
+        g.overrideProperty({"Initial", "lookup", std::string("auto"), "test"});
         GraphRender r = renderGraph(scene, g, "Shade.color", 3, 7);
         expectNoTrouble(r.metrics);  // suffixMismatches among them: a cached suffix against a retrace
         EXPECT_GT(r.metrics["Shade.verifiedSamples"], 0.0);
         expectFiniteAndLit(r.frames);
         suffixChecks += r.metrics["Shade.suffixChecks"];
+        bool emits = false;
+        for (const Volume& v : scene.volumes())
+            emits = emits || (v.gpuParams().flags & (kVolumeHasEmission | kVolumeHasTemperature)) != 0;
+        EXPECT_EQ(r.metrics["Initial.stochasticLookup"], emits || scene.volumes().empty() ? 0.0 : 1.0);
+        stochasticScenes += r.metrics["Initial.stochasticLookup"];
+        scenes += 1;
     });
     EXPECT_GT(suffixChecks, 0.0) << "no shipped scene has a sample with a cached suffix";
+    EXPECT_GT(stochasticScenes, 0.0) << "no shipped scene drew stochastic lookups";
+    EXPECT_LT(stochasticScenes, scenes) << "every shipped scene drew stochastic lookups (the explosion emits)";
 }
 

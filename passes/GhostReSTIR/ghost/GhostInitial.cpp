@@ -30,6 +30,13 @@ GhostInitial::GhostInitial(GhostPass& node, PropertyList& list, const PathSettin
              "(w = luminance(F) / paths), the reservoir's confidence M is the path count and its expected estimate "
              "their mean (1: one path, as the paper)")
         .range(1, 16);
+    list.add("lookup", mLookup, {"trilinear", "stochastic", "auto"},
+             "method ghost: density at tentative collisions: trilinear, or stochastic (one of the 8 voxels drawn "
+             "with its trilinear weight, as the PathTracer's lookup: an unbiased estimate at an eighth of the "
+             "reads), each walk of the path (a flight, a shadow ray) drawing from a stream of its own so that "
+             "every shift of the sample replays the same draws; auto: stochastic unless the scene's medium emits "
+             "(there every tentative collision's emission event has the drawn density in its target); stored with "
+             "the sample (shaders/volume/Volume.glsl; README, What a shift costs)");
 }
 
 void GhostInitial::reflect(graph::RenderPassReflection& r) const {
@@ -39,6 +46,15 @@ void GhostInitial::reflect(graph::RenderPassReflection& r) const {
 }
 
 uint32_t GhostInitial::begin(SceneGpu&) { return mPaths; }
+
+bool GhostInitial::stochasticLookup() const {
+    if (mLookup != "auto") return mLookup == "stochastic";
+    const Scene* scene = mNode.scene();
+    if (!scene || scene->volumes().empty()) return false;  // nothing to look up
+    for (const Volume& v : scene->volumes())
+        if ((v.gpuParams().flags & (kVolumeHasEmission | kVolumeHasTemperature)) != 0) return false;
+    return true;
+}
 
 uint32_t GhostInitial::shiftMode() const {
     // shaders/restir/GhostReservoir.glsl kShiftHybrid, kShiftReplay, kShiftReconnection
@@ -66,6 +82,7 @@ gpu::ShaderVars GhostInitial::vars(graph::RenderContext& ctx, const graph::Rende
     vars["pc"]["maxAbsG"] = mMaxAbsG;
     vars["pc"]["minRough"] = mMinRough;
     vars["pc"]["cameraCopy"] = mCameraShift == "copy" ? 1u : 0u;
+    vars["pc"]["lookup"] = stochasticLookup() ? 1u : 0u;
     return vars;
 }
 
@@ -81,6 +98,7 @@ std::map<std::string, double> GhostInitial::metrics() {
                                   "samplesCameraReplay", "samplesCameraToVolume", "samplesCameraThrough",
                                   "samplesK0BeforeX2",   "samplesCachedSuffix"};
     for (uint32_t i = 0; i < 9; ++i) m[kBins[i]] = double(v[kInitialSampleStats + i]);
+    m["stochasticLookup"] = stochasticLookup() ? 1.0 : 0.0;  // what `lookup` (auto included) gave this scene
     return m;
 }
 

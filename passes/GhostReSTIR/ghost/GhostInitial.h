@@ -1,7 +1,7 @@
 // GhostInitial: GhostReSTIR-Initial's method ghost (kernel ghost/Initial.comp; see GhostReSTIRInitial.h): one path
 // per pixel from the shared sampler with the node's PathSettings (or `paths` of them, one dispatch each), every event
-// a candidate; its properties set the sample's shift (shift, cameraShift, nearField, maxAnisotropy, minRoughness),
-// stored with it.
+// a candidate; its properties set the sample's shift (shift, cameraShift, nearField, maxAnisotropy, minRoughness)
+// and its density lookups (lookup), stored with it.
 #pragma once
 
 #include "GhostStage.h"
@@ -27,6 +27,7 @@ public:
 private:
     uint32_t shiftMode() const;
     float nearField() const;  // world units
+    bool stochasticLookup() const;  // `lookup`, auto resolved against the scene's medium
 
     const PathSettings& mPath;  // maxBounces, mis: stored in every reservoir for its replays
     std::string mShift = "hybrid";
@@ -35,6 +36,7 @@ private:
     float mMaxAbsG = 0.9f;
     float mMinRough = 0.3f;
     uint32_t mPaths = 1;
+    std::string mLookup = "trilinear";
 };
 
 }  // namespace ghost::passes::restir

@@ -14,7 +14,9 @@
 // and this domain's side of that shift's Jacobian; a sample whose event is emission at a tentative collision of the
 // camera segment keeps random replay there. A chosen event past x_k caches its suffix, the factor of F past x_k
 // (PathEvent.Fsuffix from x_k on: NullScatteringPath.glsl gPathSuffixDepth), except an emitter reached straight
-// from x_k.
+// from x_k. With pc.lookup (`lookup: stochastic`) the path's density lookups are stochastic, drawn from its walks'
+// own streams so that every shift replays them (volume/Volume.glsl); the settings word tells the shifts.
+#define GHOST_REPLAYABLE_LOOKUP
 #include "path/NullScatteringPath.glsl"
 #include "restir/GhostReservoir.glsl"
 
@@ -41,6 +43,7 @@ layout(push_constant) uniform Push {
     uint cameraCopy;  // 1: the camera segment shifts by keeping its end (cameraShift: copy)
     uint pathIndex;   // this dispatch's path, 0 .. paths - 1
     uint paths;
+    uint lookup;      // 1: stochastic density lookups (GhostReservoir.glsl kSettingsStochasticLookup)
 } pc;
 
 ReservoirStream gStream = ReservoirStream(0.0, 0.0);
@@ -81,6 +84,9 @@ void noteCameraSegment(PathEvent e) {
         return;
     }
     DensityLookup density = densityLookup(sceneVolume(0u));
+    Rng path;
+    path.key = gPathKey, path.counter = 0u;
+    pathLookupWalk(path, 0u), densityLookupAt(e.nulls);  // the lookup the real collision x_1 drew
     gCamera = packCamera(kCameraToVolume, e.nulls), gT1 = distance(e.prevX, e.x);
     gJacCamera = e.logP_null + log(trackSigmaT(density, e.x));
 }
@@ -147,7 +153,7 @@ void main() {
     if (pc.pathIndex == 0u) {
         gR = emptyReservoir();
         gR.pathKey = path.key;
-        gR.settings = packReservoirSettings(pc.maxBounces, pc.misMode, pc.shift, pc.cameraCopy != 0u);
+        gR.settings = packReservoirSettings(pc.maxBounces, pc.misMode, pc.shift, pc.cameraCopy != 0u, pc.lookup != 0u);
         gR.nearField = pc.nearField, gR.rough = packUnorm2x16(vec2(pc.maxAbsG, pc.minRough));
     } else {
         // The reservoir so far (the candidate chosen among the earlier paths' events) and its sums.
@@ -157,6 +163,7 @@ void main() {
     }
     gRule = reservoirRule(gR);
     PathParams params = pathParams(pc.maxBounces, pc.misMode, false, true);
+    params.stochasticLookup = pc.lookup != 0u;
     PathCounters counters = pathCountersInit();
     traceNullScatteringPath(path, pathCameraRay(path, p, pc.size), params, counters);
     atomicAdd(gStats.counters[0], 1u);
