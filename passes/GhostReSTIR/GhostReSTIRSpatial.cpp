@@ -4,6 +4,7 @@
 
 #include "baseline/BaselineSpatial.h"
 #include "ghost/GhostSpatial.h"
+#include "scene/SceneGpu.h"
 
 namespace ghost::passes {
 
@@ -46,6 +47,9 @@ graph::RenderPassReflection GhostReSTIRSpatial::reflect(const graph::CompileData
 
 void GhostReSTIRSpatial::execute(graph::RenderContext& ctx, const graph::RenderData& data) {
     SceneGpu& scene = beginFrame(ctx);
+    // As GhostReSTIR-Temporal decides whether its shift is the identity (a frame without a history starts the run).
+    const bool still = !scene.volumesChanged() && !scene.cameraMoved();
+    mSettings.stillRun = still ? (data.historyValid() ? mSettings.stillRun + 1 : 1) : 0;
     const gpu::BufferPtr& input = data.buffer(kReservoirs);
     const gpu::BufferPtr& output = data.buffer(kReused);
     // Alpha 0: the Shade pass shades the reservoir's own F * W (method ghost's kernel writes alpha 1 over it where
@@ -56,6 +60,7 @@ void GhostReSTIRSpatial::execute(graph::RenderContext& ctx, const graph::RenderD
         return;
     }
     for (uint32_t round = 0; round < mSettings.rounds; ++round) {
+        mSettings.frameNeighbours = mSettings.neighbours;  // the method's begin() may change it for this frame
         const gpu::BufferPtr& in = round == 0 ? input : data.buffer(kFirstRound);
         const gpu::BufferPtr& out = round + 1 == mSettings.rounds ? output : data.buffer(kFirstRound);
         // One shift per dispatch: k + 1 (pairing shared) or 2k + 1 of ghost/Spatial.comp and its final kernel,
@@ -72,7 +77,7 @@ void GhostReSTIRSpatial::execute(graph::RenderContext& ctx, const graph::RenderD
             bindSampled(vars, "gPosW", data.texture(kPosW));
             vars["pc"]["frame"] = uint32_t(ctx.frame);
             vars["pc"]["seed"] = ctx.seed;
-            vars["pc"]["neighbours"] = mSettings.neighbours;
+            vars["pc"]["neighbours"] = mSettings.frameNeighbours;
             vars["pc"]["radius"] = mSettings.radius;
             vars["pc"]["round"] = round;
             vars["pc"]["phase"] = phase;

@@ -42,6 +42,12 @@ struct SpatialSettings {
     uint32_t neighbours = 3;
     float radius = 4.f;
     uint32_t rounds = 1;
+    // This frame's neighbours: `neighbours`, unless the method chose otherwise in its begin() (method ghost's
+    // stillNeighbours where nothing moved).
+    uint32_t frameNeighbours = 3;
+    // Consecutive frames, this one included, whose camera and medium did not change and which had a history (0:
+    // this frame moved or starts the history; GhostReSTIRSpatial::execute).
+    uint64_t stillRun = 0;
 };
 }  // namespace restir
 

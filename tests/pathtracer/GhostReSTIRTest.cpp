@@ -377,8 +377,10 @@ TEST_F(GhostReSTIRTest, SpatialReuseIsUnbiased) {
 // its average image over the last 4 frames (the first two build up history), compared in its mean and per 4x4
 // block (block standard errors from 24 runs: Student t with 23 degrees of freedom, about 2.5e-3 family-wise false
 // alarm rate at 4.5 se over 16 blocks), for each of the two history sources and for two candidate paths per pixel
-// (Initial.paths 2: confidences M of 2 per frame) with the default history, and that with stochastic density lookups
-// (Initial.lookup, as graphs/ghost_restir.json; about 1e-2 for the four together).
+// (Initial.paths 2: confidences M of 2 per frame) with the default history, and that as graphs/ghost_restir.json has
+// it besides: stochastic density lookups (Initial.lookup) and one neighbour where nothing moved
+// (Spatial.stillNeighbours 1 after stillAfter 2 frames: frames 2-5, the measured ones; about 1e-2 for the four
+// together).
 TEST_F(GhostReSTIRTest, TemporalAndSpatialReuseIsUnbiasedOnAStaticScene) {
     auto scene = loadGpuScene(writeScene("restir_temporal.json", restirScene(kQuadLight)), kRes, kRes);
     const PathTracerRun reference = pathTracerRun(*scene, 24);
@@ -399,6 +401,10 @@ TEST_F(GhostReSTIRTest, TemporalAndSpatialReuseIsUnbiasedOnAStaticScene) {
         graph::RenderGraph g = ghostGraph(true, true, false, "hybrid", "exact", "", history);
         g.overrideProperty({"Initial", "paths", paths, "test"});
         g.overrideProperty({"Initial", "lookup", std::string(lookup), "test"});
+        if (std::string(lookup) == "stochastic") {
+            g.overrideProperty({"Spatial", "stillNeighbours", 1u, "test"});
+            g.overrideProperty({"Spatial", "stillAfter", 2u, "test"});  // frames 2-5 with one neighbour
+        }
         GraphRender r = renderGraph(*scene, g, "Shade.color", 6, 100 + seed);
         expectNoTrouble(r.metrics);
         temporalSamples += r.metrics["Temporal.temporalSamples"];
@@ -406,7 +412,8 @@ TEST_F(GhostReSTIRTest, TemporalAndSpatialReuseIsUnbiasedOnAStaticScene) {
         runs.push_back(imageMean(runImages.back()));
     }
     EXPECT_GT(temporalSamples, 0.0) << "temporal reuse never found a previous sample";
-    const std::string what = std::string("history ") + history + ", paths " + std::to_string(paths) + ", lookup " + lookup;
+    const std::string what = std::string("history ") + history + ", paths " + std::to_string(paths) + ", lookup " + lookup +
+                             (std::string(lookup) == "stochastic" ? ", stillNeighbours 1" : "");
     expectSameMean(sampleStats(runs), reference.mean, "temporal + spatial reuse, " + what);
     expectSameBlocks(blockStats(runImages), reference.blocks, "temporal + spatial reuse per block, " + what);
     }
@@ -756,6 +763,54 @@ TEST_F(GhostReSTIRTest, UnderAStillCameraTheTemporalShiftIsTheIdentityAndTracesN
                 kFrames - 1, close, values, relSum / double(values), id["Spatial.shifts"], re["Spatial.shifts"]);
     EXPECT_GE(double(close), 0.995 * double(values));
     EXPECT_LT(relSum / double(values), 1e-3);
+}
+
+// Spatial.stillNeighbours (graphs/ghost_restir.json: 1, after stillAfter 4): in a frame whose camera and medium did
+// not change, past the first stillAfter of a run of them, the Spatial pass takes that many neighbours instead of
+// `neighbours` (3), as Temporal takes the identity there. On the static quad-light scene (32x32, 6 frames, the whole
+// graph) with stillAfter 0 every frame counts in stillNeighbourFrames and the neighbours' shifts fall to between
+// 0.2x and 0.45x of the 3-neighbour run's (pairing shared: one shift per pixel and neighbour, 1/3 but for pixels
+// whose partner has no sample), and with stillAfter 2 the last 4 frames count; on the scene whose camera moves and
+// medium changes every frame (animatedScene) no frame after the first is still, so at most one counts and the
+// shifts stay within 10% of the other run's (a rule that read the previous frame's state, or never switched back,
+// fails one of the two).
+TEST_F(GhostReSTIRTest, WhereNothingMovedSpatialReuseTakesStillNeighbours) {
+    constexpr uint32_t kSize = 32, kFrames = 6;
+    for (int moving = 0; moving < 2; ++moving) {
+        SCOPED_TRACE(moving ? "moving" : "still");
+        auto scene = loadGpuScene(writeScene(moving ? "restir_still_n_m.json" : "restir_still_n.json",
+                                             moving ? animatedScene() : restirScene(kQuadLight)),
+                                  kSize, kSize);
+        double shifts[2] = {0, 0}, stillFrames = 0;
+        for (int still = 0; still < 2; ++still) {
+            graph::RenderGraph g = ghostGraph(true, true, false);
+            if (still) g.overrideProperty({"Spatial", "stillNeighbours", 1u, "test"});
+            if (still) g.overrideProperty({"Spatial", "stillAfter", 0u, "test"});
+            GraphRender r = moving ? renderGraph(*scene, g, "Shade.color", kFrames, 77, animatedTime)
+                                   : renderGraph(*scene, g, "Shade.color", kFrames, 77);
+            expectNoTrouble(r.metrics);
+            shifts[still] = r.metrics["Spatial.neighbourShifts"];
+            if (still) stillFrames = r.metrics["Spatial.stillNeighbourFrames"];
+            else EXPECT_EQ(r.metrics["Spatial.stillNeighbourFrames"], 0.0) << "stillNeighbours unset";
+        }
+        std::printf("[ stats    ] %s: neighbour shifts %.0f with stillNeighbours 1, %.0f with 3 (%.3fx); %.0f still "
+                    "frames of %u\n", moving ? "moving camera and medium" : "still scene", shifts[1], shifts[0],
+                    shifts[1] / shifts[0], stillFrames, kFrames);
+        EXPECT_GT(shifts[0], 0.0);
+        if (moving) {
+            EXPECT_LE(stillFrames, 1.0);
+            EXPECT_GT(shifts[1], 0.9 * shifts[0]);
+        } else {
+            EXPECT_EQ(stillFrames, double(kFrames));
+            EXPECT_GT(shifts[1], 0.2 * shifts[0]);
+            EXPECT_LT(shifts[1], 0.45 * shifts[0]);
+            graph::RenderGraph g = ghostGraph(true, true, false);
+            g.overrideProperty({"Spatial", "stillNeighbours", 1u, "test"});
+            g.overrideProperty({"Spatial", "stillAfter", 2u, "test"});
+            GraphRender r = renderGraph(*scene, g, "Shade.color", kFrames, 77);
+            EXPECT_EQ(r.metrics["Spatial.stillNeighbourFrames"], double(kFrames - 2)) << "stillAfter 2";
+        }
+    }
 }
 
 // Two renders of the same seed, the first with an estimate setting under test ("expected") and the second with the one

@@ -8,7 +8,7 @@
 
 namespace ghost::passes::restir {
 
-GhostSpatial::GhostSpatial(GhostPass& node, PropertyList& list, const SpatialSettings& settings)
+GhostSpatial::GhostSpatial(GhostPass& node, PropertyList& list, SpatialSettings& settings)
     : GhostStage(node, "Spatial.comp"), mSettings(settings) {
     list.add("pairing", mPairing, {"shared", "independent"},
              "method ghost: shared (neighbours are partners in random matchings of the pixels of tiles of side the "
@@ -36,6 +36,16 @@ GhostSpatial::GhostSpatial(GhostPass& node, PropertyList& list, const SpatialSet
              "resampling gives it (ghost/SpatialFinal.comp; README, Reuse ablation)")
         .min(0.0)
         .slider(0.f, 32.f);
+    list.add("stillNeighbours", mStillNeighbours,
+             "method ghost: neighbours per pixel and round in frames whose camera and medium did not change, "
+             "past the first stillAfter of them (the temporal shift the identity, the history long and the Spatial "
+             "output not fed back into it), where each neighbour's shift costs about a path and buys little; unset: "
+             "`neighbours` in every frame (README, What a shift costs)")
+        .range(1, 8);
+    list.add("stillAfter", mStillAfter,
+             "method ghost, with stillNeighbours: the first this many frames of a run of still frames keep "
+             "`neighbours` (their temporal history is still short, and spatial reuse fills it in)")
+        .range(0, 1000);
     list.add("estimate", mEstimate, {"expected", "sample"},
              "method ghost: the pixel's estimate written to the estimate output: the expected value of the last "
              "resampling's choice over its candidates (expected: the sum of their MIS-weighted contributions, "
@@ -44,7 +54,7 @@ GhostSpatial::GhostSpatial(GhostPass& node, PropertyList& list, const SpatialSet
 }
 
 uint32_t GhostSpatial::shiftDispatches() const {
-    return mPairing == "shared" ? mSettings.neighbours : 2 * mSettings.neighbours;
+    return mPairing == "shared" ? mSettings.frameNeighbours : 2 * mSettings.frameNeighbours;
 }
 
 uint32_t GhostSpatial::tileBits() const {
@@ -58,7 +68,14 @@ void GhostSpatial::reflect(graph::RenderPassReflection& r) const {
         .buffer(shared ? 96 : 16, shared ? 0 : 1);
 }
 
-uint32_t GhostSpatial::begin(SceneGpu&) { return shiftDispatches() + 1; }
+uint32_t GhostSpatial::begin(SceneGpu&) {
+    // stillRun: GhostReSTIRSpatial::execute (the frames of this still run so far, this one included).
+    if (mStillNeighbours && mSettings.stillRun > mStillAfter) {
+        mSettings.frameNeighbours = *mStillNeighbours;
+        ++mStillNeighbourFrames;
+    }
+    return shiftDispatches() + 1;
+}
 
 void GhostSpatial::load() {
     GhostStage::load();
@@ -84,7 +101,9 @@ gpu::ShaderVars GhostSpatial::vars(graph::RenderContext&, const graph::RenderDat
 }
 
 std::map<std::string, double> GhostSpatial::metrics() {
-    return reuseShiftMetrics("neighbourShifts", mNode.counters(true));
+    std::map<std::string, double> m = reuseShiftMetrics("neighbourShifts", mNode.counters(true));
+    m["stillNeighbourFrames"] = double(mStillNeighbourFrames);  // frames (rounds) that took stillNeighbours
+    return m;
 }
 
 }  // namespace ghost::passes::restir

@@ -2,8 +2,11 @@
 // dispatch per shift and a last one, k + 1 a round with pairing shared (each pixel's sample shifted to its partner,
 // which serves both) or 2k + 1 with independent (each neighbour's sample shifted here, the canonical sample shifted
 // there); its properties choose who traces the shifts (pairing), the MIS weights (mis), how much a neighbour's history counts here (neighbourConfidence) and
-// whether the path past x_k is traced again (suffix).
+// whether the path past x_k is traced again (suffix), and how many neighbours a frame where nothing moved takes
+// (stillNeighbours).
 #pragma once
+
+#include <optional>
 
 #include "GhostStage.h"
 
@@ -13,8 +16,8 @@ struct SpatialSettings;
 
 class GhostSpatial : public GhostStage {
 public:
-    GhostSpatial(GhostPass& node, PropertyList& list, const SpatialSettings& settings);
-    uint32_t begin(SceneGpu& scene) override;
+    GhostSpatial(GhostPass& node, PropertyList& list, SpatialSettings& settings);
+    uint32_t begin(SceneGpu&) override;
     gpu::ShaderVars vars(graph::RenderContext& ctx, const graph::RenderData& data, SceneGpu& scene,
                          uint32_t index) override;
     std::map<std::string, double> metrics() override;
@@ -26,7 +29,10 @@ private:
     uint32_t tileBits() const;         // pairing shared: log2 of the matchings' tile side
 
     std::string mPairing = "shared";
-    const SpatialSettings& mSettings;
+    SpatialSettings& mSettings;  // frameNeighbours set in begin()
+    std::optional<uint32_t> mStillNeighbours;  // unset: `neighbours` in every frame
+    uint32_t mStillAfter = 4;                  // still frames that keep `neighbours` before stillNeighbours applies
+    uint64_t mStillNeighbourFrames = 0;
     std::string mMis = "defensive";
     std::string mSuffix = "cached";
     float mNeighbourConfidence = 0.f;  // 0: a neighbour's M as it is
