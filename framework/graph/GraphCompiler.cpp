@@ -245,6 +245,7 @@ private:
         };
         std::vector<Deferred> deferred;
         std::map<std::string, size_t> resourceOf;  // "Pass.field" -> resource index
+        std::map<std::string, std::string> published;  // CompileData::published, for this plan's passes
         auto sourceOf = [&](const std::string& pass, const std::string& field) -> const Edge* {
             for (const auto& e : mGraph.edges())
                 if (e.toPass == pass && e.toField == field) return &e;
@@ -261,6 +262,7 @@ private:
             CompileData cd;
             cd.outputWidth = mOptions.width;
             cd.outputHeight = mOptions.height;
+            cd.published = &published;
             for (const auto& f : pp.reflection.fields()) {
                 const std::string key = node.name + "." + f.name();
                 size_t res = SIZE_MAX;

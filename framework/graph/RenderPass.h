@@ -26,6 +26,11 @@ struct CompileData {
     uint32_t outputWidth = 0, outputHeight = 0;
     // The fields feeding each connected input, by input name (lets a pass adapt to its producer's format).
     std::map<std::string, const Field*> connectedInputs;
+    // What the passes compiled before this one in the plan (in execution order) published for the later ones, by
+    // key: a choice of a producer that its fields do not show and a consumer's kernels depend on (GhostReSTIR-Initial
+    // publishes the density lookup its samples replay, and the reuse passes build their kernels for it). One map per
+    // plan compile; null outside one.
+    std::map<std::string, std::string>* published = nullptr;
 };
 
 struct RenderContext {

@@ -1,6 +1,7 @@
 #include "GBuffer.h"
 
 #include <algorithm>
+#include <cstring>
 
 #include "scene/SceneGpu.h"
 
@@ -16,6 +17,7 @@ const char* kMotion = "motion";
 const char* kJitter = "jitter";
 const char* kBackground = "background";
 const char* kBackgroundCache = "backgroundCache";
+const char* kKeepStill = "keepStill";
 }  // namespace
 
 GBuffer::GBuffer(gpu::DevicePtr device, const Properties& props) : RenderPass(std::move(device)) {
@@ -30,18 +32,24 @@ GBuffer::GBuffer(gpu::DevicePtr device, const Properties& props) : RenderPass(st
                     "background density: keep the test's answers and reuse them in frames where the camera, the output "
                     "size and the volumes are as in the frame they were traced in (the outputs are the same; off: "
                     "trace the test every frame)");
+    mProperties.add(kKeepStill, mKeepStill,
+                    "without jitter: in a frame where the camera, last frame's camera, the output size, the triangles "
+                    "and the volumes are as when the pass last ran, dispatch nothing and keep its outputs (the same "
+                    "images; the outputs are then persistent, never sharing memory with other passes' resources)");
     mProperties.read(props);
     mKernel = createKernel("GBuffer.comp");
 }
 
 graph::RenderPassReflection GBuffer::reflect(const graph::CompileData&) const {
     graph::RenderPassReflection r;
-    r.addOutput(kPosW, "world position, w = hit distance (-1: background miss, -2: another miss)").texture2D().format(gpu::Format::RGBA32Float);
-    r.addOutput(kNormalW, "shading normal").texture2D().format(gpu::Format::RGBA32Float);
-    r.addOutput(kFaceNormalW, "geometric normal").texture2D().format(gpu::Format::RGBA32Float);
-    r.addOutput(kViewW, "direction toward the camera").texture2D().format(gpu::Format::RGBA32Float);
-    r.addOutput(kMaterialId, "material index, 0xffffffff on a miss").texture2D().format(gpu::Format::R32Uint);
-    r.addOutput(kMotion, "previous minus current pixel position").texture2D().format(gpu::Format::RG32Float);
+    // keepStill: a frame that dispatches nothing shows what the last one wrote, so nothing else may write there.
+    const uint32_t flags = mKeepStill && !mJitter ? graph::Field::Persistent : graph::Field::None;
+    r.addOutput(kPosW, "world position, w = hit distance (-1: background miss, -2: another miss)").texture2D().format(gpu::Format::RGBA32Float).flags(flags);
+    r.addOutput(kNormalW, "shading normal").texture2D().format(gpu::Format::RGBA32Float).flags(flags);
+    r.addOutput(kFaceNormalW, "geometric normal").texture2D().format(gpu::Format::RGBA32Float).flags(flags);
+    r.addOutput(kViewW, "direction toward the camera").texture2D().format(gpu::Format::RGBA32Float).flags(flags);
+    r.addOutput(kMaterialId, "material index, 0xffffffff on a miss").texture2D().format(gpu::Format::R32Uint).flags(flags);
+    r.addOutput(kMotion, "previous minus current pixel position").texture2D().format(gpu::Format::RG32Float).flags(flags);
     return r;
 }
 
@@ -68,6 +76,16 @@ void GBuffer::execute(graph::RenderContext& ctx, const graph::RenderData& data) 
                   cam.up.x, cam.up.y, cam.up.z, cam.forward.x, cam.forward.y, cam.forward.z,
                   cam.tanHalfFovY, cam.aspect, cam.resolution.x, cam.resolution.y};
     now.width = width, now.height = height, now.scene = sceneGpu.id(), now.volumes = sceneGpu.volumeGeneration();
+    // keepStill: the outputs of the last run stand when the motion vectors would be the same too.
+    std::array<float, 16> prevViewProj;
+    static_assert(sizeof(prevViewProj) == sizeof(cam.prevViewProj));
+    std::memcpy(prevViewProj.data(), &cam.prevViewProj, sizeof(prevViewProj));
+    const bool keep = mKeepStill && !mJitter;
+    if (keep && mKeptValid && mKeptRecord == now && mKeptPrevViewProj == prevViewProj) {
+        ++mFrames, ++mReusedFrames, ++mKeptFrames;
+        return;
+    }
+    mKeptRecord = now, mKeptPrevViewProj = prevViewProj, mKeptValid = keep;
     const bool cache = density && mBackgroundCache && !mJitter;
     // The kernel binds the buffer either way; it holds answers only while caching.
     const uint64_t bytes = cache ? std::max<uint64_t>(16, uint64_t(width) * height * 4) : 16;
@@ -86,7 +104,9 @@ void GBuffer::execute(graph::RenderContext& ctx, const graph::RenderData& data) 
 }
 
 std::map<std::string, double> GBuffer::metrics() {
-    return {{"frames", double(mFrames.load())}, {"backgroundReusedFrames", double(mReusedFrames.load())}};
+    return {{"frames", double(mFrames.load())},
+            {"backgroundReusedFrames", double(mReusedFrames.load())},
+            {"keptFrames", double(mKeptFrames.load())}};
 }
 
 }  // namespace ghost::passes

@@ -24,6 +24,13 @@
 // where none of those changed since the frame it was computed in (its own record: the camera's ray parameters,
 // the size, SceneGpu::id and volumeGeneration), reads it instead of tracing (metric `backgroundReusedFrames`).
 // The outputs are then bit-identical to tracing it again.
+//
+// Where not even the motion vectors changed (the record, and last frame's camera as the motion vectors reproject
+// with it: a still camera from the second frame of a run on), every output is what the pass wrote the last time it
+// ran, so with `keepStill` on (the outputs are then persistent: no other pass's resources share their memory) it
+// dispatches nothing (metric `keptFrames`, counted in backgroundReusedFrames too). On lavapipe a kernel costs about
+// its whole code per pixel whatever branch a pixel takes (README, What a shift costs), so the cached test alone
+// still cost 1.7-3.7 ms a frame at 96x54.
 #pragma once
 
 #include <array>
@@ -39,6 +46,7 @@ public:
     GBuffer(gpu::DevicePtr device, const Properties& props);
     std::string type() const override { return "GBuffer"; }
     graph::RenderPassReflection reflect(const graph::CompileData& data) const override;
+    void compile(const graph::CompileData&) override { mKeptValid = false; }  // a new plan's outputs hold nothing
     void execute(graph::RenderContext& ctx, const graph::RenderData& data) override;
     void setScene(Scene* scene) override { mScene = scene; }
     std::map<std::string, double> metrics() override;
@@ -57,13 +65,18 @@ private:
     bool mJitter = false;
     std::string mBackground = "density";
     bool mBackgroundCache = true;
+    bool mKeepStill = true;
     Scene* mScene = nullptr;
     gpu::ComputePipelinePtr mKernel;
     // One uint per output pixel (16 bytes while not caching): 1 where a miss is not background.
     gpu::BufferPtr mBackgroundFlags;
     BackgroundRecord mRecord;
     bool mRecordValid = false;
-    std::atomic<uint64_t> mFrames{0}, mReusedFrames{0};  // metrics() may be read from another thread (the editor)
+    // What the outputs were last written for (keepStill): the background record and last frame's view-projection.
+    BackgroundRecord mKeptRecord;
+    std::array<float, 16> mKeptPrevViewProj{};
+    bool mKeptValid = false;
+    std::atomic<uint64_t> mFrames{0}, mReusedFrames{0}, mKeptFrames{0};  // metrics() may be read from another thread
 };
 
 }  // namespace ghost::passes

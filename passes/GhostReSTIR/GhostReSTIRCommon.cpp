@@ -8,10 +8,25 @@
 
 namespace ghost::passes::restir {
 
-gpu::ComputePipelinePtr createGhostKernel(const gpu::DevicePtr& device, const std::string& file) {
+gpu::ComputePipelinePtr createGhostKernel(const gpu::DevicePtr& device, const std::string& file,
+                                          std::vector<gpu::ShaderDefine> defines) {
     namespace fs = std::filesystem;
+    std::string label = "GhostReSTIR/" + file;
+    for (const auto& d : defines) label += " " + d.name;
     return gpu::ComputePipeline::create(
-        device, {fs::path(GHOST_SOURCE_DIR) / "passes/GhostReSTIR" / file, {}, {}, true}, "GhostReSTIR/" + file);
+        device, {fs::path(GHOST_SOURCE_DIR) / "passes/GhostReSTIR" / file, std::move(defines), {}, true}, label);
+}
+
+ReplaySettings publishedReplaySettings(const graph::CompileData& cd) {
+    ReplaySettings r;
+    if (!cd.published) return r;
+    const auto is = [&](const char* key, const char* value) {
+        const auto it = cd.published->find(key);
+        return it != cd.published->end() && it->second == value;
+    };
+    r.stochasticLookup = is(kPublishedLookup, "stochastic");
+    r.cameraCopy = is(kPublishedCameraShift, "copy");
+    return r;
 }
 
 SceneGpu& requireGhostScene(Scene* scene, const std::string& pass, const std::string& type) {

@@ -42,7 +42,20 @@ inline constexpr const char* kVerifyState = "verifyState";        // Shade (veri
 }  // namespace field
 
 // A kernel of passes/GhostReSTIR/: `file` relative to it (ghost/Initial.comp, baseline/BaselineShade.comp).
-gpu::ComputePipelinePtr createGhostKernel(const gpu::DevicePtr& device, const std::string& file);
+gpu::ComputePipelinePtr createGhostKernel(const gpu::DevicePtr& device, const std::string& file,
+                                          std::vector<gpu::ShaderDefine> defines = {});
+
+// How a plan's Ghost ReSTIR samples are drawn where the kernels that replay them must be built for it: their density
+// lookup ("stochastic" or "trilinear") and camera shift ("copy" or "replay"), which GhostReSTIR-Initial publishes
+// when the plan compiles (CompileData::published).
+inline constexpr const char* kPublishedLookup = "GhostReSTIR.lookup";
+inline constexpr const char* kPublishedCameraShift = "GhostReSTIR.cameraShift";
+struct ReplaySettings {
+    bool stochasticLookup = false;  // GHOST_REPLAY_STOCHASTIC (shaders/volume/Volume.glsl)
+    bool cameraCopy = false;        // GHOST_SHIFT_CAMERA_COPY (shaders/path/NullScatteringPath.glsl)
+};
+// What the plan's Initial pass published (trilinear lookups and replayed cameras when none of method ghost did).
+ReplaySettings publishedReplaySettings(const graph::CompileData& cd);
 
 // The scene on the GPU, or an error naming the pass; scenes with more than one volume are refused (the path
 // sampler tracks volume 0).
@@ -58,6 +71,9 @@ public:
     virtual ~StageMethod() = default;
     // After the node's properties are read: builds the kernels the method makes up front.
     virtual void load() {}
+    // When a plan compiles (inside its kernel batch; only the delegate the node runs): builds the kernels that
+    // depend on the plan.
+    virtual void compile(const graph::CompileData&) {}
     // Bytes per pixel of the reservoirs the method's kernels read and write.
     virtual uint32_t reservoirBytes() const = 0;
     // The method's own fields, added at the place the node's reflect() calls it.
@@ -81,7 +97,10 @@ class GhostPass : public graph::RenderPass {
 public:
     GhostPass(gpu::DevicePtr device, const std::string& type, uint32_t counters)
         : RenderPass(std::move(device)), mStats(mDevice, counters, type + ".stats") {}
-    void compile(const graph::CompileData&) override { mResetStats = true; }
+    void compile(const graph::CompileData& cd) override {
+        mResetStats = true;
+        mActive->compile(cd);
+    }
     void setScene(Scene* scene) override { mScene = scene; }
     std::map<std::string, double> metrics() override { return mActive->metrics(); }
     // The properties; a change may be to `method`, so the delegate is chosen again.

@@ -63,9 +63,6 @@ struct PathParams {
     uint cameraMode;
     float cameraT;
     uint cameraNulls;
-    // Density lookups drawn from the walks' own streams (volume/Volume.glsl; kernels with GHOST_REPLAYABLE_LOOKUP
-    // only: elsewhere the kernel's own lookup applies).
-    bool stochasticLookup;
 };
 
 // What the reconnection of a path found (set by traceNullScatteringPath when PathParams.reconnectDepth != 0).
@@ -91,15 +88,15 @@ PathParams pathParams(uint maxBounces, uint misMode, bool regular, bool roulette
     p.reconnectDepth = 0u, p.reconnectX = vec3(0.0), p.reconnectDir = vec3(0.0), p.reconnectHasDir = false;
     p.reconnectSurface = false, p.reconnectNulls = 0u, p.reconnectStop = false;
     p.cameraMode = kCameraReplay, p.cameraT = 0.0, p.cameraNulls = 0u;
-    p.stochasticLookup = false;
     return p;
 }
 
 // The density lookups of walk `walk` of a path (GHOST_REPLAYABLE_LOOKUP, volume/Volume.glsl): walk 2s is the flight
 // of segment s, 2s + 1 the shadow ray of the vertex that ends it. Draw i of the walk's stream is its tentative
-// collision i (forced-null walks: volume/Tracking.glsl depthSequenceLookup).
+// collision i (forced-null walks: volume/Tracking.glsl depthSequenceLookup). Nothing to draw in a kernel of
+// trilinear lookups.
 void pathLookupWalk(Rng path, uint walk) {
-#ifdef GHOST_REPLAYABLE_LOOKUP
+#if defined(GHOST_REPLAYABLE_LOOKUP) && defined(GHOST_REPLAY_STOCHASTIC)
     gLookupRng = rngSegment(lookupStream(path), walk);
 #endif
 }
@@ -213,8 +210,12 @@ bool pathScatterAt(inout PathState s, ScatterVertex v, DeltaTrackResult d, Rng p
     ev.collision = d.nulls, ev.nulls = d.nulls, ev.P_null = d.P_null, ev.logP_null = d.logP_null, ev.mu_bar = d.mu_bar;
     ev.vertex = v;
     if (!onPathEvent(ev)) return false;
+#ifdef GHOST_SHIFT_PATHS
     bool toVertex = params.reconnectDepth != 0u && s.depth + 1u == params.reconnectDepth;
     bool outOfVertex = params.reconnectDepth != 0u && s.depth == params.reconnectDepth && params.reconnectHasDir;
+#else
+    const bool toVertex = false, outOfVertex = false;  // a kernel that draws paths never reconnects one
+#endif
 
     // Sample direct lighting at the vertex (not at an x_k the path stops after: its event is past x_k).
     Rng vrng = vertexStream(path, segment);
@@ -475,8 +476,10 @@ PathState pathStateBegin(Ray ray) {
 bool pathSegment(inout PathState s, inout Ray ray, Rng path, uint segment, PathParams params, inout PathCounters counters) {
     counters.segments++;
     // A hybrid shift's reconnection segment.
+#ifdef GHOST_SHIFT_PATHS
     if (params.reconnectDepth != 0u && segment + 1u == params.reconnectDepth)
         return pathReconnectSegment(s, ray, path, segment, params, counters);
+#endif
 
     // Closest surface or quad light: the segment ends there.
     TriangleHit hit;
@@ -491,9 +494,13 @@ bool pathSegment(inout PathState s, inout Ray ray, Rng path, uint segment, PathP
     // pass.
     DeltaTrackResult d = deltaTrackResultInit(toHit.tMax);
     if (gScene.volumeCount > 0u) {
+#if defined(GHOST_SHIFT_PATHS) && defined(GHOST_SHIFT_CAMERA_COPY)
         bool more = segment == 0u && params.cameraMode != kCameraReplay
             ? pathCameraSegment(toHit, path, params, counters, d)
             : pathTrackSegment(s, toHit, path, segment, params, counters, d);
+#else
+        bool more = pathTrackSegment(s, toHit, path, segment, params, counters, d);
+#endif
         checkDriverLoopLimit();  // after this segment's nested loops (limits.glsl)
         if (!more || d.event == kTrackAbsorbed) return false;
         if (d.event == kTrackScattered) {
@@ -544,9 +551,6 @@ bool pathSegment(inout PathState s, inout Ray ray, Rng path, uint segment, PathP
 // Traces one path from `ray` (usually pathCameraRay(path, pixel, size)) with the streams of `path`, reporting
 // its events to onPathEvent. (The PathTracer runs pathSegment in a loop of its own, over several paths.)
 void traceNullScatteringPath(Rng path, Ray ray, PathParams params, inout PathCounters counters) {
-#ifdef GHOST_REPLAYABLE_LOOKUP
-    gLookupStochastic = params.stochasticLookup;
-#endif
     PathState s = pathStateBegin(ray);
     bool ended = false;  // the path ended by its own rules or the caller's (not by a limit)
     uint segment = 0u;

@@ -30,8 +30,11 @@
 #extension GL_KHR_shader_subgroup_arithmetic : require
 #endif
 
-// Density lookups as the sample drew them (its settings: trilinear, or stochastic from its walks' own streams).
+// Density lookups as the sample drew them (its settings: trilinear, or stochastic from its walks' own streams),
+// and the path code's reconnection (and, built with GHOST_SHIFT_CAMERA_COPY, camera-copy) segments, which kernels
+// that only draw paths leave out (NullScatteringPath.glsl).
 #define GHOST_REPLAYABLE_LOOKUP
+#define GHOST_SHIFT_PATHS
 #include "path/NullScatteringPath.glsl"
 #include "restir/GhostReservoir.glsl"
 
@@ -92,10 +95,16 @@ bool onPathEvent(PathEvent e) {
 // Shifts the sample `r` to `pixel` of an output of `size` pixels, with this frame's camera or (`previous`) the
 // last frame's, with the sampler settings and reconnection rule the sample was drawn with; `retrace`: trace the
 // path past x_k again even when the sample caches its suffix (the scene past x_k may differ between the domains).
+// The kernel replays density lookups as it was built (GHOST_REPLAY_STOCHASTIC, volume/Volume.glsl): for the lookup
+// the plan's Initial pass draws with, so that every sample of a plan has it (a new plan starts with no history); a
+// sample drawn with the other one cannot be replayed here and its shift fails.
 ShiftResult ghostShift(GhostReservoir r, uvec2 pixel, uvec2 size, bool previous, bool retrace,
                        inout PathCounters counters) {
+    if (reservoirStochasticLookup(r) != gLookupStochastic) return noShift();
+#ifndef GHOST_SHIFT_CAMERA_COPY
+    if (reservoirCameraMode(r) != kCameraReplay) return noShift();  // a kernel built for a plan of replayed cameras
+#endif
     PathParams params = pathParams(reservoirMaxBounces(r), reservoirMisMode(r), false, false);
-    params.stochasticLookup = reservoirStochasticLookup(r);
     gShiftK = reservoirK(r);
     if (gShiftK != 0u) {
         params.reconnectDepth = gShiftK, params.reconnectX = r.xk, params.reconnectDir = r.wk;

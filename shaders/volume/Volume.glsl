@@ -54,20 +54,26 @@ DensityLookup densityLookup(SceneVolume vol) {
 // estimators are linear in sigma_t at each tentative collision, and the draw is independent of everything else).
 // Kernels that replay paths (ReSTIR) must not define it: a path-wide stream would give a shift's lookups other
 // draws as soon as one segment takes another number of tentative collisions. They define GHOST_REPLAYABLE_LOOKUP
-// instead: with gLookupStochastic set (the sample's settings, GhostReSTIR-Initial `lookup: stochastic`) every walk
-// of a path (a segment's flight, its shadow ray) draws its lookups from a stream of its own, set by the path sampler
-// (path/NullScatteringPath.glsl pathLookupWalk), tentative collision i at draw i of it, so a replay sees the same
-// draws wherever it walks; forced-null walks place each lookup with densityLookupAt (volume/Tracking.glsl).
+// instead, and with GHOST_REPLAY_STOCHASTIC too (GhostReSTIR-Initial `lookup: stochastic`, and the reuse passes'
+// kernels built for the samples it draws) every walk of a path (a segment's flight, its shadow ray) draws its
+// lookups from a stream of its own, set by the path sampler (path/NullScatteringPath.glsl pathLookupWalk), tentative
+// collision i at draw i of it, so a replay sees the same draws wherever it walks; forced-null walks place each lookup
+// with densityLookupAt (volume/Tracking.glsl). The choice is the kernel's, not a flag read at run time: a device
+// that runs every branch of a kernel under a mask (lavapipe) would pay for both lookups at each tentative collision.
 #if defined(GHOST_STOCHASTIC_LOOKUP) || defined(GHOST_REPLAYABLE_LOOKUP)
 Rng gLookupRng;
 #endif
 #ifdef GHOST_REPLAYABLE_LOOKUP
-bool gLookupStochastic = false;
+#ifdef GHOST_REPLAY_STOCHASTIC
+const bool gLookupStochastic = true;
+#else
+const bool gLookupStochastic = false;
+#endif
 #endif
 
-// The next lookup reads draw i of the walk's stream (GHOST_REPLAYABLE_LOOKUP; elsewhere nothing to place).
+// The next lookup reads draw i of the walk's stream (GHOST_REPLAY_STOCHASTIC; elsewhere nothing to place).
 void densityLookupAt(uint i) {
-#ifdef GHOST_REPLAYABLE_LOOKUP
+#if defined(GHOST_REPLAYABLE_LOOKUP) && defined(GHOST_REPLAY_STOCHASTIC)
     rngSkipTo(gLookupRng, i);
 #endif
 }

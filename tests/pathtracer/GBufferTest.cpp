@@ -156,11 +156,14 @@ TEST_F(GBufferTest, MotionOfAMediumPixelFollowsTheMedianDepth) {
     }
 }
 
-// The background cache (GBuffer `backgroundCache`) changes no output: a smoke ball in a box under a still camera,
-// then moved, then still again, gives the same posW (its w holds the background answer) and motion bit for bit as
-// tracing the test every frame, and it reads the kept answers in exactly the still frames after a traced one (a
-// re-uploaded volume counts as a change). The camera's move changes the answer of some pixels, so a cache that
-// ignored the camera would fail here.
+// The background cache (GBuffer `backgroundCache`) and the kept outputs (`keepStill`) change no output: a smoke ball
+// in a box under a still camera, then moved, then still again, gives every output (posW, whose w holds the
+// background answer, the normals, view directions, material ids and motion) bit for bit as running the whole pass
+// every frame; it reads the kept answers in exactly the still frames after a traced one (a re-uploaded volume counts
+// as a change) and dispatches nothing in exactly those where last frame's camera did not change either (not the
+// first still frame after the move, whose motion vectors still see it). The camera's move changes the answer of
+// some pixels, so a cache that ignored the camera would fail here, and one that ignored last frame's camera would
+// keep the move's motion vectors in frame 4.
 TEST_F(GBufferTest, BackgroundCacheGivesTheTracedAnswers) {
     const fs::path vdb = writeVdb("gbuffer_ball.vdb", {"density"}, 16, [](const std::string&, int x, int y, int z) {
         const float dx = x - 7.5f, dy = y - 7.5f, dz = z - 7.5f;
@@ -180,11 +183,10 @@ TEST_F(GBufferTest, BackgroundCacheGivesTheTracedAnswers) {
     passes::registerBuiltinPasses();
     graph::RenderGraph cached("gbuffer_cached"), traced("gbuffer_traced");
     cached.addPass("G", "GBuffer", {});
-    traced.addPass("G", "GBuffer", Properties(nlohmann::json{{"backgroundCache", false}}));
-    for (graph::RenderGraph* g : {&cached, &traced}) {
-        g->markOutput("G.posW");
-        g->markOutput("G.motion");
-    }
+    traced.addPass("G", "GBuffer", Properties(nlohmann::json{{"backgroundCache", false}, {"keepStill", false}}));
+    const char* outputs[] = {"G.posW", "G.normW", "G.faceNormalW", "G.viewW", "G.materialId", "G.motion"};
+    for (graph::RenderGraph* g : {&cached, &traced})
+        for (const char* output : outputs) g->markOutput(output);
     graph::GraphRunner a(device, cached), b(device, traced);
     for (graph::GraphRunner* r : {&a, &b}) {
         r->setResolution(24, 24);
@@ -201,7 +203,7 @@ TEST_F(GBufferTest, BackgroundCacheGivesTheTracedAnswers) {
         scene->gpu()->update(changes);
         a.renderFrame();
         b.renderFrame();
-        for (const char* output : {"G.posW", "G.motion"}) {
+        for (const char* output : outputs) {
             const Image x = a.readOutput(output), y = b.readOutput(output);
             ASSERT_EQ(x.rgba.size(), y.rgba.size());
             EXPECT_EQ(std::memcmp(x.rgba.data(), y.rgba.data(), x.rgba.size() * sizeof(float)), 0) << output;
@@ -224,5 +226,7 @@ TEST_F(GBufferTest, BackgroundCacheGivesTheTracedAnswers) {
     const auto metrics = cached.passInstance("G")->metrics();
     EXPECT_EQ(metrics.at("frames"), 7.0);
     EXPECT_EQ(metrics.at("backgroundReusedFrames"), 4.0);  // frames 1, 2, 4 and 6
+    EXPECT_EQ(metrics.at("keptFrames"), 3.0);              // frames 1, 2 and 6
     EXPECT_EQ(traced.passInstance("G")->metrics().at("backgroundReusedFrames"), 0.0);
+    EXPECT_EQ(traced.passInstance("G")->metrics().at("keptFrames"), 0.0);
 }

@@ -355,6 +355,9 @@ TEST_F(GhostReSTIRTest, SpatialReuseIsUnbiased) {
             GraphRender r = renderGraph(*scene, g, "Shade.color", 48, 5);
             expectNoTrouble(r.metrics);
             EXPECT_GT(r.metrics["Spatial.neighbourShifts"], 0.0);
+            // The Spatial kernel is built for the lookup and camera shift Initial published when the graph
+            // compiled: built for others, it would fail every shift.
+            EXPECT_GT(r.metrics["Spatial.shift.success"], 0.0);
             if (std::string(shift) == "hybrid") {
                 EXPECT_GT(r.metrics["Spatial.reconnectionShifts"], 0.0) << shift;
             }

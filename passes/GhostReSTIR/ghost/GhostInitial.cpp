@@ -10,7 +10,7 @@ const char* kInitialState = "initialState";
 }
 
 GhostInitial::GhostInitial(GhostPass& node, PropertyList& list, const PathSettings& path)
-    : GhostStage(node, "Initial.comp"), mPath(path) {
+    : GhostStage(node, "Initial.comp", true), mPath(path) {
     list.add("shift", mShift, {"hybrid", "replay", "reconnection"},
              "shift mapping of the samples: replay the prefix and reconnect at the first rough pair past x_1"
              " (hybrid), replay whole paths (replay), or reconnect at x_2 whatever the roughness"
@@ -36,7 +36,8 @@ GhostInitial::GhostInitial(GhostPass& node, PropertyList& list, const PathSettin
              "reads), each walk of the path (a flight, a shadow ray) drawing from a stream of its own so that "
              "every shift of the sample replays the same draws; auto: stochastic unless the scene's medium emits "
              "(there every tentative collision's emission event has the drawn density in its target); stored with "
-             "the sample (shaders/volume/Volume.glsl; README, What a shift costs)");
+             "the sample, and every kernel that replays the samples is built for it when the graph compiles "
+             "(shaders/volume/Volume.glsl; README, What a shift costs)");
 }
 
 void GhostInitial::reflect(graph::RenderPassReflection& r) const {
@@ -47,7 +48,19 @@ void GhostInitial::reflect(graph::RenderPassReflection& r) const {
 
 uint32_t GhostInitial::begin(SceneGpu&) { return mPaths; }
 
-bool GhostInitial::stochasticLookup() const {
+void GhostInitial::compile(const graph::CompileData& cd) {
+    ReplaySettings settings;
+    settings.stochasticLookup = resolveLookup();
+    settings.cameraCopy = mCameraShift == "copy";
+    if (cd.published) {
+        (*cd.published)[kPublishedLookup] = settings.stochasticLookup ? "stochastic" : "trilinear";
+        (*cd.published)[kPublishedCameraShift] = mCameraShift;
+    }
+    settings.cameraCopy = false;  // Initial records the camera segment (pc.cameraCopy) but never shifts one
+    useReplay(settings);
+}
+
+bool GhostInitial::resolveLookup() const {
     if (mLookup != "auto") return mLookup == "stochastic";
     const Scene* scene = mNode.scene();
     if (!scene || scene->volumes().empty()) return false;  // nothing to look up
@@ -82,7 +95,6 @@ gpu::ShaderVars GhostInitial::vars(graph::RenderContext& ctx, const graph::Rende
     vars["pc"]["maxAbsG"] = mMaxAbsG;
     vars["pc"]["minRough"] = mMinRough;
     vars["pc"]["cameraCopy"] = mCameraShift == "copy" ? 1u : 0u;
-    vars["pc"]["lookup"] = stochasticLookup() ? 1u : 0u;
     return vars;
 }
 
@@ -98,7 +110,7 @@ std::map<std::string, double> GhostInitial::metrics() {
                                   "samplesCameraReplay", "samplesCameraToVolume", "samplesCameraThrough",
                                   "samplesK0BeforeX2",   "samplesCachedSuffix"};
     for (uint32_t i = 0; i < 9; ++i) m[kBins[i]] = double(v[kInitialSampleStats + i]);
-    m["stochasticLookup"] = stochasticLookup() ? 1.0 : 0.0;  // what `lookup` (auto included) gave this scene
+    m["stochasticLookup"] = mReplay.stochasticLookup ? 1.0 : 0.0;  // what `lookup` (auto included) gave this plan
     return m;
 }
 

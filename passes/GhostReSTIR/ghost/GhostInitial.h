@@ -18,6 +18,8 @@ class GhostInitial : public GhostStage {
 public:
     GhostInitial(GhostPass& node, PropertyList& list, const PathSettings& path);
     void reflect(graph::RenderPassReflection& r) const override;
+    // Resolves `lookup` against the scene, publishes it for the reuse passes and builds the kernel for it.
+    void compile(const graph::CompileData& cd) override;
     uint32_t begin(SceneGpu&) override;  // one dispatch per candidate path
     gpu::ShaderVars vars(graph::RenderContext& ctx, const graph::RenderData& data, SceneGpu& scene,
                          uint32_t index) override;
@@ -27,7 +29,7 @@ public:
 private:
     uint32_t shiftMode() const;
     float nearField() const;  // world units
-    bool stochasticLookup() const;  // `lookup`, auto resolved against the scene's medium
+    bool resolveLookup() const;  // `lookup`, auto resolved against the scene's medium
 
     const PathSettings& mPath;  // maxBounces, mis: stored in every reservoir for its replays
     std::string mShift = "hybrid";

@@ -28,9 +28,9 @@ gpu::ShaderVars GhostShade::vars(graph::RenderContext&, const graph::RenderData&
 void GhostShade::finish(graph::RenderContext& ctx, const graph::RenderData& data, SceneGpu& scene, bool restarted) {
     if (restarted) ctx.cmd->fillBuffer(*mChecks.buffer(), 0);
     if (!mVerify) return;
-    if (!mVerifyKernel) mVerifyKernel = createGhostKernel(mNode.device(), "ghost/Verify.comp");
+    const gpu::ComputePipelinePtr verify = replayKernel("Verify.comp", mReplay, mVerifyKernels);
     for (uint32_t phase = 0; phase < 4; ++phase) {  // Verify.comp: one shift per dispatch
-        gpu::ShaderVars v(mVerifyKernel);
+        gpu::ShaderVars v(verify);
         scene.bind(v);
         v["Reservoirs"] = data.buffer(field::kReservoirs);
         v["Checks"] = mChecks.buffer();

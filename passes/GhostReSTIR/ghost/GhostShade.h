@@ -12,6 +12,8 @@ public:
     GhostShade(GhostPass& node, PropertyList& list);
     gpu::ShaderVars vars(graph::RenderContext& ctx, const graph::RenderData& data, SceneGpu& scene,
                          uint32_t index) override;
+    // What verifyTarget's replays are built for (the plan's samples; the kernel itself is built at the first check).
+    void compile(const graph::CompileData& cd) override { mReplay = publishedReplaySettings(cd); }
     // verifyTarget's dispatches.
     void finish(graph::RenderContext& ctx, const graph::RenderData& data, SceneGpu& scene, bool restarted) override;
     std::map<std::string, double> metrics() override;
@@ -19,7 +21,7 @@ public:
 private:
     bool mVerify = false;
     int32_t mVerifyOffsetX = 3, mVerifyOffsetY = 2;
-    gpu::ComputePipelinePtr mVerifyKernel;
+    gpu::ComputePipelinePtr mVerifyKernels[4];  // per ReplaySettings (replayKernel)
     gpu::GpuReadback<uint32_t> mChecks;
 };
 

@@ -9,7 +9,7 @@
 namespace ghost::passes::restir {
 
 GhostSpatial::GhostSpatial(GhostPass& node, PropertyList& list, SpatialSettings& settings)
-    : GhostStage(node, "Spatial.comp"), mSettings(settings) {
+    : GhostStage(node, "Spatial.comp", true), mSettings(settings) {
     list.add("pairing", mPairing, {"shared", "independent"},
              "method ghost: shared (neighbours are partners in random matchings of the pixels of tiles of side the "
              "power of two nearest the radius, so each pair's two shifts are traced once for both: k shifts per "

@@ -1,6 +1,8 @@
 // GhostStage: what the four delegates of method ghost (this paper, docs/algorithms.md section 4) share: the
 // reservoir's size (its layout is documented in shaders/restir/GhostReservoir.glsl), the node they work for and
-// their main kernel (passes/GhostReSTIR/ghost/<Stage>.comp), and the counters of the two reuse passes' shifts.
+// their main kernel (passes/GhostReSTIR/ghost/<Stage>.comp; those that trace paths built for how the plan's samples
+// are drawn, their density lookup and camera shift: GhostReSTIR-Initial decides and publishes it, the reuse passes
+// read it), and the counters of the two reuse passes' shifts.
 #pragma once
 
 #include "GhostReSTIR/GhostReSTIRCommon.h"
@@ -33,16 +35,45 @@ std::map<std::string, double> reuseShiftMetrics(const char* shifted, const std::
 class GhostStage : public StageMethod {
 public:
     uint32_t reservoirBytes() const override { return kReservoirBytes; }
-    void load() override { mKernel = createGhostKernel(mNode.device(), "ghost/" + mFile); }
+    void load() override {
+        if (!mReplays) mKernel = createGhostKernel(mNode.device(), "ghost/" + mFile);
+    }
+    // A main kernel that replays paths is built for the way the plan's samples are drawn (publishedReplaySettings).
+    void compile(const graph::CompileData& cd) override {
+        if (mReplays) useReplay(publishedReplaySettings(cd));
+    }
 
 protected:
-    GhostStage(GhostPass& node, std::string kernel) : mNode(node), mFile(std::move(kernel)) {}
+    // `replays`: the main kernel traces paths with replayable lookups (GHOST_REPLAYABLE_LOOKUP), so it is built
+    // per ReplaySettings (useReplay) when the plan compiles.
+    GhostStage(GhostPass& node, std::string kernel, bool replays = false)
+        : mNode(node), mFile(std::move(kernel)), mReplays(replays) {}
+    // mKernel becomes the main kernel built for `settings`, the one built before when there is one.
+    void useReplay(ReplaySettings settings) {
+        mReplay = settings;
+        mKernel = replayKernel(mFile, settings, mKernels);
+    }
+    // The kernel `file` of ghost/ for `settings`, kept in `built` (one per combination).
+    gpu::ComputePipelinePtr replayKernel(const std::string& file, ReplaySettings settings,
+                                         gpu::ComputePipelinePtr (&built)[4]) {
+        gpu::ComputePipelinePtr& k = built[(settings.stochasticLookup ? 1 : 0) + (settings.cameraCopy ? 2 : 0)];
+        if (!k) {
+            std::vector<gpu::ShaderDefine> defines;
+            if (settings.stochasticLookup) defines.push_back({"GHOST_REPLAY_STOCHASTIC", ""});
+            if (settings.cameraCopy) defines.push_back({"GHOST_SHIFT_CAMERA_COPY", ""});
+            k = createGhostKernel(mNode.device(), "ghost/" + file, std::move(defines));
+        }
+        return k;
+    }
 
     GhostPass& mNode;
     gpu::ComputePipelinePtr mKernel;
+    ReplaySettings mReplay;  // what the replaying kernels are built for (this plan's samples)
 
 private:
     std::string mFile;
+    bool mReplays;
+    gpu::ComputePipelinePtr mKernels[4];
 };
 
 }  // namespace ghost::passes::restir

@@ -4,7 +4,7 @@
 
 namespace ghost::passes::restir {
 
-GhostTemporal::GhostTemporal(GhostPass& node, PropertyList& list) : GhostStage(node, "Temporal.comp") {
+GhostTemporal::GhostTemporal(GhostPass& node, PropertyList& list) : GhostStage(node, "Temporal.comp", true) {
     list.add("previousVolume", mPreviousVolume, {"exact", "current"},
              "the volume the previous frame's domain is evaluated with when the medium changed: last frame's "
              "(exact) or this frame's (the paper's open option); static media: no difference");

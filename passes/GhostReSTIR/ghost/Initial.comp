@@ -14,8 +14,9 @@
 // and this domain's side of that shift's Jacobian; a sample whose event is emission at a tentative collision of the
 // camera segment keeps random replay there. A chosen event past x_k caches its suffix, the factor of F past x_k
 // (PathEvent.Fsuffix from x_k on: NullScatteringPath.glsl gPathSuffixDepth), except an emitter reached straight
-// from x_k. With pc.lookup (`lookup: stochastic`) the path's density lookups are stochastic, drawn from its walks'
-// own streams so that every shift replays them (volume/Volume.glsl); the settings word tells the shifts.
+// from x_k. Built with GHOST_REPLAY_STOCHASTIC (`lookup: stochastic`) the path's density lookups are stochastic,
+// drawn from its walks' own streams so that every shift replays them (volume/Volume.glsl); the settings word tells
+// the shifts.
 #define GHOST_REPLAYABLE_LOOKUP
 #include "path/NullScatteringPath.glsl"
 #include "restir/GhostReservoir.glsl"
@@ -43,7 +44,6 @@ layout(push_constant) uniform Push {
     uint cameraCopy;  // 1: the camera segment shifts by keeping its end (cameraShift: copy)
     uint pathIndex;   // this dispatch's path, 0 .. paths - 1
     uint paths;
-    uint lookup;      // 1: stochastic density lookups (GhostReservoir.glsl kSettingsStochasticLookup)
 } pc;
 
 ReservoirStream gStream = ReservoirStream(0.0, 0.0);
@@ -153,7 +153,8 @@ void main() {
     if (pc.pathIndex == 0u) {
         gR = emptyReservoir();
         gR.pathKey = path.key;
-        gR.settings = packReservoirSettings(pc.maxBounces, pc.misMode, pc.shift, pc.cameraCopy != 0u, pc.lookup != 0u);
+        gR.settings = packReservoirSettings(pc.maxBounces, pc.misMode, pc.shift, pc.cameraCopy != 0u,
+                                           gLookupStochastic);
         gR.nearField = pc.nearField, gR.rough = packUnorm2x16(vec2(pc.maxAbsG, pc.minRough));
     } else {
         // The reservoir so far (the candidate chosen among the earlier paths' events) and its sums.
@@ -163,7 +164,6 @@ void main() {
     }
     gRule = reservoirRule(gR);
     PathParams params = pathParams(pc.maxBounces, pc.misMode, false, true);
-    params.stochasticLookup = pc.lookup != 0u;
     PathCounters counters = pathCountersInit();
     traceNullScatteringPath(path, pathCameraRay(path, p, pc.size), params, counters);
     atomicAdd(gStats.counters[0], 1u);
