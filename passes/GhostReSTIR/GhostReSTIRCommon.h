@@ -80,6 +80,8 @@ public:
     virtual void reflect(graph::RenderPassReflection&) const {}
     // Starts this frame's work (per round for Spatial): how many dispatches it takes.
     virtual uint32_t begin(SceneGpu&) { return 1; }
+    // The kernel's phase (push constant `phase`) of dispatch `index`: the index unless the method says otherwise.
+    virtual uint32_t phase(uint32_t index) const { return index; }
     // The variables of dispatch `index` (0 .. begin() - 1).
     virtual gpu::ShaderVars vars(graph::RenderContext& ctx, const graph::RenderData& data, SceneGpu& scene,
                                  uint32_t index) = 0;

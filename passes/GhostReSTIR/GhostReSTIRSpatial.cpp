@@ -63,8 +63,8 @@ void GhostReSTIRSpatial::execute(graph::RenderContext& ctx, const graph::RenderD
         mSettings.frameNeighbours = mSettings.neighbours;  // the method's begin() may change it for this frame
         const gpu::BufferPtr& in = round == 0 ? input : data.buffer(kFirstRound);
         const gpu::BufferPtr& out = round + 1 == mSettings.rounds ? output : data.buffer(kFirstRound);
-        // One shift per dispatch: k + 1 (pairing shared) or 2k + 1 of ghost/Spatial.comp and its final kernel,
-        // k + 1 of baseline/BaselineSpatial.comp.
+        // One shift per dispatch: 2k (pairing shared: each shift, then its combination) or 2k + 1 of
+        // ghost/Spatial.comp and its combining kernel, k + 1 of baseline/BaselineSpatial.comp.
         dispatchAll(ctx, data, scene, [&](gpu::ShaderVars& vars, uint32_t phase) {
             vars["Input"] = in;
             vars["Output"] = out;
@@ -80,7 +80,7 @@ void GhostReSTIRSpatial::execute(graph::RenderContext& ctx, const graph::RenderD
             vars["pc"]["neighbours"] = mSettings.frameNeighbours;
             vars["pc"]["radius"] = mSettings.radius;
             vars["pc"]["round"] = round;
-            vars["pc"]["phase"] = phase;
+            vars["pc"]["phase"] = active().phase(phase);
         });
     }
     recordStats(ctx);

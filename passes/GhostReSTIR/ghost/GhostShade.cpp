@@ -28,7 +28,7 @@ gpu::ShaderVars GhostShade::vars(graph::RenderContext&, const graph::RenderData&
 void GhostShade::finish(graph::RenderContext& ctx, const graph::RenderData& data, SceneGpu& scene, bool restarted) {
     if (restarted) ctx.cmd->fillBuffer(*mChecks.buffer(), 0);
     if (!mVerify) return;
-    const gpu::ComputePipelinePtr verify = replayKernel("Verify.comp", mReplay, mVerifyKernels);
+    const gpu::ComputePipelinePtr verify = replayKernel("Verify.comp", mReplay);
     for (uint32_t phase = 0; phase < 4; ++phase) {  // Verify.comp: one shift per dispatch
         gpu::ShaderVars v(verify);
         scene.bind(v);

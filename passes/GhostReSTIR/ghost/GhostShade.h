@@ -21,7 +21,6 @@ public:
 private:
     bool mVerify = false;
     int32_t mVerifyOffsetX = 3, mVerifyOffsetY = 2;
-    gpu::ComputePipelinePtr mVerifyKernels[4];  // per ReplaySettings (replayKernel)
     gpu::GpuReadback<uint32_t> mChecks;
 };
 

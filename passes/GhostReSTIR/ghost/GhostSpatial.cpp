@@ -53,8 +53,20 @@ GhostSpatial::GhostSpatial(GhostPass& node, PropertyList& list, SpatialSettings&
              "none (sample: Shade shades the chosen sample's F * W)");
 }
 
-uint32_t GhostSpatial::shiftDispatches() const {
-    return mPairing == "shared" ? mSettings.frameNeighbours : 2 * mSettings.frameNeighbours;
+uint32_t GhostSpatial::shiftDispatches() const { return 2 * mSettings.frameNeighbours; }
+
+void GhostSpatial::compile(const graph::CompileData& cd) {
+    // The shifting kernel holds only the pairing's code: on lavapipe a kernel costs all of its code per pixel
+    // (README, What a kernel costs on lavapipe).
+    std::vector<gpu::ShaderDefine> defines;
+    if (mPairing == "independent") defines.push_back({"GHOST_SPATIAL_INDEPENDENT", ""});
+    useReplay(publishedReplaySettings(cd), std::move(defines));
+}
+
+uint32_t GhostSpatial::phase(uint32_t index) const {
+    // Shared: dispatches 2j (neighbour j's shift) and 2j + 1 (its combination) are phase j; independent: the index
+    // (0 .. 2k - 1 the shifts, 2k the final dispatch).
+    return mPairing == "shared" ? index / 2 : index;
 }
 
 uint32_t GhostSpatial::tileBits() const {
@@ -74,7 +86,7 @@ uint32_t GhostSpatial::begin(SceneGpu&) {
         mSettings.frameNeighbours = *mStillNeighbours;
         ++mStillNeighbourFrames;
     }
-    return shiftDispatches() + 1;
+    return mPairing == "shared" ? shiftDispatches() : shiftDispatches() + 1;
 }
 
 void GhostSpatial::load() {
@@ -84,10 +96,11 @@ void GhostSpatial::load() {
 
 gpu::ShaderVars GhostSpatial::vars(graph::RenderContext&, const graph::RenderData& data, SceneGpu& scene,
                                    uint32_t index) {
-    // Dispatches 0 .. k - 1 (pairing shared) or 2k - 1 (independent) trace the neighbours' shifts; the last one
-    // (the canonical, the final weight) traces nothing and runs a kernel without the path code.
-    const bool final = index == shiftDispatches();
-    gpu::ShaderVars vars(final ? mFinalKernel : mKernel);
+    // Pairing shared: even dispatches trace neighbour j's shifts, odd ones combine it (the last with the canonical
+    // and the final weight) in a kernel without the path code; independent: dispatches 0 .. 2k - 1 trace and
+    // combine, the last one (the canonical, the final weight) runs the kernel without the path code.
+    const bool combining = mPairing == "shared" ? index % 2 == 1 : index == shiftDispatches();
+    gpu::ShaderVars vars(combining ? mFinalKernel : mKernel);
     scene.bind(vars);
     vars["Shifts"] = data.buffer(field::kShiftRecords);
     vars["pc"]["pairing"] = mPairing == "shared" ? 1u : 0u;

@@ -1,7 +1,8 @@
-// GhostSpatial: GhostReSTIR-Spatial's method ghost (kernel ghost/Spatial.comp; see GhostReSTIRSpatial.h): one
-// dispatch per shift and a last one, k + 1 a round with pairing shared (each pixel's sample shifted to its partner,
-// which serves both) or 2k + 1 with independent (each neighbour's sample shifted here, the canonical sample shifted
-// there); its properties choose who traces the shifts (pairing), the MIS weights (mis), how much a neighbour's history counts here (neighbourConfidence) and
+// GhostSpatial: GhostReSTIR-Spatial's method ghost (kernels ghost/Spatial.comp, which traces the shifts, and
+// ghost/SpatialFinal.comp, which combines them; see GhostReSTIRSpatial.h): with pairing shared (each pixel's sample
+// shifted to its partner, which serves both) each neighbour's shift and then its combination, 2k dispatches a
+// round, the last combination with the canonical and the final weight; with independent (each neighbour's sample
+// shifted here, the canonical sample shifted there, combined in the shifting kernel) 2k shifts and the final one; its properties choose who traces the shifts (pairing), the MIS weights (mis), how much a neighbour's history counts here (neighbourConfidence) and
 // whether the path past x_k is traced again (suffix), and how many neighbours a frame where nothing moved takes
 // (stillNeighbours).
 #pragma once
@@ -17,7 +18,9 @@ struct SpatialSettings;
 class GhostSpatial : public GhostStage {
 public:
     GhostSpatial(GhostPass& node, PropertyList& list, SpatialSettings& settings);
+    void compile(const graph::CompileData& cd) override;  // the shifting kernel for the plan and the pairing
     uint32_t begin(SceneGpu&) override;
+    uint32_t phase(uint32_t index) const override;
     gpu::ShaderVars vars(graph::RenderContext& ctx, const graph::RenderData& data, SceneGpu& scene,
                          uint32_t index) override;
     std::map<std::string, double> metrics() override;
@@ -25,7 +28,7 @@ public:
     void reflect(graph::RenderPassReflection& r) const override;
 
 private:
-    uint32_t shiftDispatches() const;  // the dispatches that trace shifts, per round
+    uint32_t shiftDispatches() const;  // 2k a round: shared, the shifts and their combinations; independent, the shifts
     uint32_t tileBits() const;         // pairing shared: log2 of the matchings' tile side
 
     std::string mPairing = "shared";
@@ -38,7 +41,7 @@ private:
     float mNeighbourConfidence = 0.f;  // 0: a neighbour's M as it is
     float mColourVariance = 1.f;  // 0: the pixel's estimate weighs the canonical as the resampling does
     std::string mEstimate = "expected";
-    gpu::ComputePipelinePtr mFinalKernel;  // ghost/SpatialFinal.comp: the last dispatch
+    gpu::ComputePipelinePtr mFinalKernel;  // ghost/SpatialFinal.comp: the combinations (shared), the last dispatch
 };
 
 }  // namespace ghost::passes::restir

@@ -5,6 +5,8 @@
 // read it), and the counters of the two reuse passes' shifts.
 #pragma once
 
+#include <map>
+
 #include "GhostReSTIR/GhostReSTIRCommon.h"
 
 namespace ghost::passes::restir {
@@ -48,21 +50,22 @@ protected:
     // per ReplaySettings (useReplay) when the plan compiles.
     GhostStage(GhostPass& node, std::string kernel, bool replays = false)
         : mNode(node), mFile(std::move(kernel)), mReplays(replays) {}
-    // mKernel becomes the main kernel built for `settings`, the one built before when there is one.
-    void useReplay(ReplaySettings settings) {
+    // mKernel becomes the main kernel built for `settings` (and `extra` defines), the one built before when there is
+    // one.
+    void useReplay(ReplaySettings settings, std::vector<gpu::ShaderDefine> extra = {}) {
         mReplay = settings;
-        mKernel = replayKernel(mFile, settings, mKernels);
+        mKernel = replayKernel(mFile, settings, std::move(extra));
     }
-    // The kernel `file` of ghost/ for `settings`, kept in `built` (one per combination).
+    // The kernel `file` of ghost/ for `settings` and `extra` defines, kept once built.
     gpu::ComputePipelinePtr replayKernel(const std::string& file, ReplaySettings settings,
-                                         gpu::ComputePipelinePtr (&built)[4]) {
-        gpu::ComputePipelinePtr& k = built[(settings.stochasticLookup ? 1 : 0) + (settings.cameraCopy ? 2 : 0)];
-        if (!k) {
-            std::vector<gpu::ShaderDefine> defines;
-            if (settings.stochasticLookup) defines.push_back({"GHOST_REPLAY_STOCHASTIC", ""});
-            if (settings.cameraCopy) defines.push_back({"GHOST_SHIFT_CAMERA_COPY", ""});
-            k = createGhostKernel(mNode.device(), "ghost/" + file, std::move(defines));
-        }
+                                         std::vector<gpu::ShaderDefine> extra = {}) {
+        std::vector<gpu::ShaderDefine> defines = std::move(extra);
+        if (settings.stochasticLookup) defines.push_back({"GHOST_REPLAY_STOCHASTIC", ""});
+        if (settings.cameraCopy) defines.push_back({"GHOST_SHIFT_CAMERA_COPY", ""});
+        std::string key = file;
+        for (const auto& d : defines) key += " " + d.name;
+        gpu::ComputePipelinePtr& k = mBuilt[key];
+        if (!k) k = createGhostKernel(mNode.device(), "ghost/" + file, std::move(defines));
         return k;
     }
 
@@ -73,7 +76,7 @@ protected:
 private:
     std::string mFile;
     bool mReplays;
-    gpu::ComputePipelinePtr mKernels[4];
+    std::map<std::string, gpu::ComputePipelinePtr> mBuilt;  // replayKernel's, by file and defines
 };
 
 }  // namespace ghost::passes::restir

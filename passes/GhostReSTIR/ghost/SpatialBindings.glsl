@@ -1,6 +1,6 @@
 // SpatialBindings: what the two kernels of Ghost ReSTIR's spatial reuse share: ghost/Spatial.comp (the neighbour
-// phases, which trace the shifts; it states the weights), ghost/SpatialFinal.comp (the last dispatch: the
-// canonical candidate and the final weight, no path code) and ghost/SpatialReuse.glsl (their common code). One set of bindings and one push-constant block, which
+// phases, which trace the shifts; it states the weights), ghost/SpatialFinal.comp (the combinations of shared pairs,
+// the canonical candidate and the final weight, no path code) and ghost/SpatialReuse.glsl (their common code). One set of bindings and one push-constant block, which
 // the host (ghost/GhostSpatial.cpp, GhostReSTIRSpatial.cpp) sets the same way for both.
 #ifndef GHOST_SPATIAL_BINDINGS_GLSL
 #define GHOST_SPATIAL_BINDINGS_GLSL
@@ -35,7 +35,8 @@ layout(push_constant) uniform Push {
     float radius;     // pixels
     uint round;
     uint phase;       // independent: 0 .. 2k - 1 neighbour phase / 2 (even: canonical there, odd: its sample here),
-                      // 2k final; shared: 0 .. k - 1 (neighbour phase - 1 combined, the own sample to partner phase), k final
+                      // 2k final; shared: neighbour j = 0 .. k - 1 (Spatial.comp: the own sample to partner j;
+                      // SpatialFinal.comp: its combination, k - 1 with the final step)
     uint defensive;   // 1: defensive pairwise MIS (restir/ResamplingMis.glsl), 0: pairwise
     uint retraceSuffix;  // 1: trace every path past x_k again (suffix: retrace)
     float neighbourConfidence;  // K > 0: a neighbour's confidence M_j counts as M_j K / (M_j + K); 0: as M_j

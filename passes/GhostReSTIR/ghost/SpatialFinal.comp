@@ -1,12 +1,13 @@
 #version 460
-// GhostReSTIR-Spatial's last dispatch of a round (ghost/Spatial.comp runs the neighbour phases and states the
-// weights): under pairing shared the last neighbour's combination (its shifts traced by the dispatch before), then the
-// pixel's own (canonical) sample as the last candidate, with the MIS weight the neighbour
-// phases summed in gState.y, then the final weight W_out = sum w / p_c(Y) and M_out = M_c + sum M_j, and with
-// pc.expected (last round) the expected estimate (the neighbours' weighted contributions, summed in gEstimateSum,
-// plus the canonical's). A background pixel keeps its sample, flagged. No path is traced here, so this is a kernel of
-// its own: the neighbour kernel inlines whole paths, and on lavapipe each dispatch of it costs milliseconds even
-// where it traces nothing.
+// GhostReSTIR-Spatial's combining kernel (ghost/Spatial.comp traces the shifts and states the weights). Pairing
+// shared: dispatch j combines neighbour j from the two records its shift dispatch left (the partner's sample shifted
+// here, this pixel's shifted there), and the last one, j = k - 1, goes on to the final step; independent: only the
+// final step, after the shifting kernel's 2k phases. The final step: the pixel's own (canonical) sample as the last
+// candidate, with the MIS weight the neighbours' combinations summed in gState.y, then the final weight W_out = sum
+// w / p_c(Y) and M_out = M_c + sum M_j, and with pc.expected (last round) the expected estimate (the neighbours'
+// weighted contributions, summed in gEstimateSum, plus the canonical's). A background pixel keeps its sample, flagged.
+// No path is traced here, so this is a kernel of its own: on lavapipe a kernel costs all of its code per pixel
+// whatever it runs (README, What a kernel costs on lavapipe).
 #include "SpatialReuse.glsl"
 
 void main() {
@@ -14,22 +15,30 @@ void main() {
     if (any(greaterThanEqual(p, pc.size))) return;
     uint index = p.y * pc.size.x + p.x;
     GhostReservoir c = gInput.r[index];
+    bool paired = pc.pairing != 0u;
+    bool last = !paired || pc.phase + 1u == pc.neighbours;  // the final step follows
     if (isBackground(p)) {
-        setReservoirFlag(c, kReservoirBackground, true);
-        gOutput.r[index] = c;
+        if (last) {
+            setReservoirFlag(c, kReservoirBackground, true);
+            gOutput.r[index] = c;
+        }
         return;
     }
-    vec4 state = gState.s[index];
-    ReservoirStream s = ReservoirStream(state.x, 0.0);
-    bool expected = pc.expected != 0u && pc.lastRound != 0u;
     ivec2 ns[8];
     float Ms[8];
     float M_sum = neighboursOf(p, c.M, ns, Ms);
-    if (pc.pairing != 0u) {
-        // The last neighbour, whose shifts the last dispatch traced.
-        uint j = pc.neighbours - 1u;
+    vec4 state = paired && pc.phase == 0u ? initialSpatialState(c, M_sum) : gState.s[index];
+    ReservoirStream s = ReservoirStream(state.x, 0.0);
+    bool expected = pc.expected != 0u && pc.lastRound != 0u;
+    if (paired) {
+        // Neighbour j, whose shifts the dispatch before traced.
+        uint j = pc.phase;
         Rng choice = spatialChoiceStream(p, 2u * j + 1u);
         combineSharedNeighbour(p, index, c, ns[j], j, Ms[j], M_sum, state, s, choice, expected);
+        if (!last) {
+            gState.s[index] = state;
+            return;
+        }
     }
     Rng choice = spatialChoiceStream(p, 2u * pc.neighbours);
     GhostReservoir out_ = c;
