@@ -43,7 +43,7 @@ GBuffer::GBuffer(gpu::DevicePtr device, const Properties& props) : RenderPass(st
 graph::RenderPassReflection GBuffer::reflect(const graph::CompileData&) const {
     graph::RenderPassReflection r;
     // keepStill: a frame that dispatches nothing shows what the last one wrote, so nothing else may write there.
-    const uint32_t flags = mKeepStill && !mJitter ? graph::Field::Persistent : graph::Field::None;
+    const uint32_t flags = keepsStill() ? graph::Field::Persistent : graph::Field::None;
     r.addOutput(kPosW, "world position, w = hit distance (-1: background miss, -2: another miss)").texture2D().format(gpu::Format::RGBA32Float).flags(flags);
     r.addOutput(kNormalW, "shading normal").texture2D().format(gpu::Format::RGBA32Float).flags(flags);
     r.addOutput(kFaceNormalW, "geometric normal").texture2D().format(gpu::Format::RGBA32Float).flags(flags);
@@ -80,7 +80,7 @@ void GBuffer::execute(graph::RenderContext& ctx, const graph::RenderData& data) 
     std::array<float, 16> prevViewProj;
     static_assert(sizeof(prevViewProj) == sizeof(cam.prevViewProj));
     std::memcpy(prevViewProj.data(), &cam.prevViewProj, sizeof(prevViewProj));
-    const bool keep = mKeepStill && !mJitter;
+    const bool keep = keepsStill();
     if (keep && mKeptValid && mKeptRecord == now && mKeptPrevViewProj == prevViewProj) {
         ++mFrames, ++mReusedFrames, ++mKeptFrames;
         return;

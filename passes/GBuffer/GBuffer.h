@@ -29,8 +29,8 @@
 // with it: a still camera from the second frame of a run on), every output is what the pass wrote the last time it
 // ran, so with `keepStill` on (the outputs are then persistent: no other pass's resources share their memory) it
 // dispatches nothing (metric `keptFrames`, counted in backgroundReusedFrames too). On lavapipe a kernel costs about
-// its whole code per pixel whatever branch a pixel takes (README, What a shift costs), so the cached test alone
-// still cost 1.7-3.7 ms a frame at 96x54.
+// its whole code per pixel whatever branch a pixel takes (README, What a kernel costs on lavapipe), so the cached
+// test alone still cost 1.7-3.7 ms a frame at 96x54.
 #pragma once
 
 #include <array>
@@ -52,6 +52,7 @@ public:
     std::map<std::string, double> metrics() override;
 
 private:
+    bool keepsStill() const { return mKeepStill && !mJitter; }  // keepStill applies (jitter moves every frame's rays)
     // What the cached background answers were computed for: the camera's ray parameters (position, axes, field of
     // view, aspect, resolution: shaders/camera.glsl cameraRay), the output size, the GPU scene and its volume
     // generation.

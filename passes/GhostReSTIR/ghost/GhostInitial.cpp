@@ -49,14 +49,12 @@ void GhostInitial::reflect(graph::RenderPassReflection& r) const {
 uint32_t GhostInitial::begin(SceneGpu&) { return mPaths; }
 
 void GhostInitial::compile(const graph::CompileData& cd) {
-    ReplaySettings settings;
+    ReplaySettings settings;  // cameraCopy stays false: Initial records the camera segment but never shifts one
     settings.stochasticLookup = resolveLookup();
-    settings.cameraCopy = mCameraShift == "copy";
     if (cd.published) {
         (*cd.published)[kPublishedLookup] = settings.stochasticLookup ? "stochastic" : "trilinear";
         (*cd.published)[kPublishedCameraShift] = mCameraShift;
     }
-    settings.cameraCopy = false;  // Initial records the camera segment (pc.cameraCopy) but never shifts one
     useReplay(settings);
 }
 
