@@ -11,11 +11,12 @@
 // PathTracer.maxBounces and Initial.maxBounces); --variant NAME:PASS.PROP=V[,PASS.PROP=V] adds a row of the
 // ghost_restir graph with those properties (e.g. retrace:Temporal.suffix=retrace,Spatial.suffix=retrace). --lanes
 // compiles the kernels with GHOST_LANE_STATS and adds the SIMD lane occupancy of the Temporal and Spatial replays
-// (GhostShift.glsl GHOST_COUNT_SHIFT_COST; the counting costs time, so compare times from runs without it). Not run
-// by CI.
+// (GhostShift.glsl GHOST_COUNT_SHIFT_COST; the counting costs time, so compare times from runs without it).
+// --whole-kernels follows each graph's row with one of it whose kernels are built whole rather than for the scene's
+// kind (sceneKernelDefines; its frame in paths is against the path tracer's whole row). Not run by CI.
 //
 //   ghost-bench-restir [--res 256x144] [--frames 8] [--scenes a,b] [--graphs a,b] [--set P.Q=V]... [--variant ...]...
-//                      [--lanes] [--json FILE] [--device NAME]
+//                      [--lanes] [--whole-kernels] [--json FILE] [--device NAME]
 #include <algorithm>
 #include <cstdio>
 #include <filesystem>
@@ -34,6 +35,7 @@
 #include "core/File.h"
 #include "core/PropertyOverride.h"
 #include "graph/GraphFile.h"
+#include "scene/SceneGpu.h"
 
 using namespace ghost;
 namespace fs = std::filesystem;
@@ -65,6 +67,7 @@ struct GraphSpec {
     std::string name;  // "ghost_restir" or "ghost_restir[variant]"
     fs::path file;
     std::vector<PropertyOverride> overrides;
+    bool whole = false;  // --whole-kernels' row: every kernel built whole, not for the scene's kind
 };
 
 Run benchGraph(const gpu::DevicePtr& device, const fs::path& sceneFile, const GraphSpec& spec, Resolution res,
@@ -77,7 +80,9 @@ Run benchGraph(const gpu::DevicePtr& device, const fs::path& sceneFile, const Gr
     for (uint32_t f = 0; f <= frames; ++f) req.times.push_back(fps > 0.f ? double(f) / double(fps) : 0.0);
     req.readEveryFrame = false;
     req.label = sceneFile.stem().string() + "/" + spec.name;
+    setSceneKernelSpecialization(!spec.whole);
     const auto r = compare::runGraph(device, *scene, g, res, req);
+    setSceneKernelSpecialization(true);
     Run run;
     run.frameMs = compare::medianGpuMs(r.timings);  // leaves the first frame out
     for (const auto& node : g.passes())
@@ -95,7 +100,7 @@ int run(int argc, char** argv) {
     std::string graphs = "ghost_restir,baseline,null_scattering";
     std::string jsonFile, deviceName;
     std::vector<std::string> sets, variants;
-    bool lanes = false;
+    bool lanes = false, wholeKernels = false;
     Cli cli("ghost-bench-restir", "Per-pass GPU time of Ghost ReSTIR, the Baseline and Null-Scattering, side by side.");
     cli.option("--res", res, "WxH", "resolution (default 256x144)")
         .option("--frames", frames, "N", "frames measured after the first (default 8)")
@@ -106,6 +111,9 @@ int run(int argc, char** argv) {
         .option("--variant", variants, "NAME:PASS.PROPERTY=VALUE[,...]",
                 "also measure the ghost_restir graph with these properties, as row ghost_restir[NAME] (repeatable)")
         .flag("--lanes", lanes, "compile with GHOST_LANE_STATS and print the replays' SIMD lane occupancy")
+        .flag("--whole-kernels", wholeKernels,
+              "after each graph, a row of it with every kernel built whole instead of for the scene's kind "
+              "(sceneKernelDefines), in the same run")
         .option("--json", jsonFile, "FILE", "also write the figures as JSON")
         .option("--device", deviceName, "NAME", "the device whose name contains NAME");
     if (!cli.parse(argc, argv)) return 0;
@@ -133,6 +141,16 @@ int run(int argc, char** argv) {
         for (const auto& item : splitList(v.substr(colon + 1)))
             spec.overrides.push_back(parsePropertyOverride(item, "--variant"));
         graphSpecs.push_back(spec);
+    }
+    if (wholeKernels) {
+        std::vector<GraphSpec> both;
+        for (const GraphSpec& spec : graphSpecs) {
+            both.push_back(spec);
+            both.push_back(spec);
+            both.back().name += "[whole]";
+            both.back().whole = true;
+        }
+        graphSpecs = std::move(both);
     }
     if (sceneFiles.empty() || graphSpecs.empty()) fail("options --scenes and --graphs: expected at least one name each");
     // An override no measured graph has a pass for would be dropped without a word: refuse it (--set: no graph has
@@ -199,13 +217,16 @@ int run(int argc, char** argv) {
             const double a = results[scene]["ghost_restir"].frameMs, b = results[scene]["baseline"].frameMs;
             std::printf("| %s | %.1f | %.1f | %.2fx |\n", scene.c_str(), a, b, a / b);
         }
-    // Ghost ReSTIR frames in Null-Scattering paths per pixel (the null_scattering graph renders one per frame).
+    // Ghost ReSTIR frames in Null-Scattering paths per pixel (the null_scattering graph renders one per frame; a
+    // [whole] row against the path tracer's [whole] row).
     bool header = false;
     for (const auto& [scene, byGraph] : results) {
-        if (!have(scene, "null_scattering")) continue;
-        const double ns = results[scene]["null_scattering"].frameMs;
         for (const auto& [graph, run] : byGraph) {
             if (graph.rfind("ghost_restir", 0) != 0) continue;
+            const bool whole = graph.size() >= 7 && graph.compare(graph.size() - 7, 7, "[whole]") == 0;
+            const std::string nsGraph = whole ? "null_scattering[whole]" : "null_scattering";
+            if (!have(scene, nsGraph)) continue;
+            const double ns = results[scene][nsGraph].frameMs;
             if (!header) std::printf("\n| scene | graph | frame / Null-Scattering 1 spp |\n|---|---|---|\n");
             header = true;
             std::printf("| %s | %s | %.1f |\n", scene.c_str(), graph.c_str(), run.frameMs / ns);

@@ -1,6 +1,8 @@
 // bvh: closest-hit and any-hit traversal of the scene's BVH (framework/scene/BVH.h), mirroring BVH::closestHit and
 // BVH::anyHit on the CPU: Moller-Trumbore triangles, NaN-safe slab tests, a 64-entry stack, nearer child first.
 // Hits count for t in (ray.tMin, ray.tMax); leave surfaces from offsetRayOrigin (ray.glsl) for robustness.
+// GHOST_SCENE_NO_TRIANGLES (a kernel built for a scene without triangles, SceneGpu.h sceneKernelDefines): both
+// traversals are `return false`, so the compiler drops them and every surface branch after them.
 #ifndef GHOST_BVH_GLSL
 #define GHOST_BVH_GLSL
 
@@ -48,6 +50,9 @@ float intersectBounds(vec3 bmin, vec3 bmax, Ray ray, vec3 invD) {
 
 bool bvhClosestHit(Ray ray, out TriangleHit hit) {
     hit.t = 1.0 / 0.0, hit.triangle = 0xffffffffu, hit.b1 = 0.0, hit.b2 = 0.0;
+#ifdef GHOST_SCENE_NO_TRIANGLES
+    return false;
+#else
     if (gScene.triangleCount == 0u) return false;
     vec3 invD = 1.0 / ray.d;
     if (isinf(intersectBounds(gSceneBvhNodes.nodes[0].boundsMin, gSceneBvhNodes.nodes[0].boundsMax, ray, invD)))
@@ -84,10 +89,14 @@ bool bvhClosestHit(Ray ray, out TriangleHit hit) {
     // Nodes left on the stack: the driver ended the traversal (limits.glsl), and a nearer hit may be missing.
     if (sp > 0) noteCut(kCutLoop);
     return hit.triangle != 0xffffffffu;
+#endif
 }
 
 // Visibility: true when anything lies on the ray in (tMin, tMax).
 bool bvhAnyHit(Ray ray) {
+#ifdef GHOST_SCENE_NO_TRIANGLES
+    return false;
+#else
     if (gScene.triangleCount == 0u) return false;
     vec3 invD = 1.0 / ray.d;
     uint stack[64];
@@ -110,6 +119,7 @@ bool bvhAnyHit(Ray ray) {
     }
     if (sp > 0) noteCut(kCutLoop);  // as in bvhClosestHit
     return false;
+#endif
 }
 
 #endif

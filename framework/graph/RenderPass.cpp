@@ -44,6 +44,14 @@ gpu::ComputePipelinePtr RenderPass::createKernel(const std::string& file, std::v
     return gpu::ComputePipeline::create(mDevice, {path, std::move(defines), {}, true}, type() + "/" + file);
 }
 
+gpu::ComputePipelinePtr RenderPass::kernelFor(const std::string& file, std::vector<gpu::ShaderDefine> defines) {
+    std::string key = file;
+    for (const auto& d : defines) key += " " + d.name + "=" + d.value;
+    gpu::ComputePipelinePtr& k = mKernels[key];
+    if (!k) k = createKernel(file, std::move(defines));
+    return k;
+}
+
 void RenderPass::bindSampled(gpu::ShaderVars& vars, const std::string& name, const gpu::TexturePtr& texture) const {
     if (!mNearest) mNearest = mDevice->createSampler({gpu::Filter::Nearest});
     vars[name] = texture;

@@ -111,6 +111,9 @@ public:
 protected:
     // A kernel beside the pass: passes/<type()>/<file>; its folder and shaders/ are on the include path.
     gpu::ComputePipelinePtr createKernel(const std::string& file, std::vector<gpu::ShaderDefine> defines = {}) const;
+    // createKernel(file, defines), kept by file and defines: a pass that builds its kernel per plan (the scene's kind,
+    // a property) in compile() builds each variant once.
+    gpu::ComputePipelinePtr kernelFor(const std::string& file, std::vector<gpu::ShaderDefine> defines = {});
     // Binds a texture to a sampler2D/sampler3D variable with the pass's nearest-filter sampler (for texelFetch).
     void bindSampled(gpu::ShaderVars& vars, const std::string& name, const gpu::TexturePtr& texture) const;
     // Sets the push constant "pc.size" (uvec2) to the output resolution when the kernel declares it, and dispatches
@@ -123,6 +126,7 @@ protected:
 
 private:
     mutable gpu::SamplerPtr mNearest;
+    std::map<std::string, gpu::ComputePipelinePtr> mKernels;  // kernelFor's
 };
 
 }  // namespace ghost::graph

@@ -5,6 +5,7 @@
 #include <atomic>
 #include <chrono>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 
 #include "core/Error.h"
@@ -340,7 +341,58 @@ gpu::BufferPtr SceneGpu::buffer(const std::string& n) const {
     return nullptr;
 }
 
+namespace {
+std::atomic<int> gSpecialize{-1};  // -1: not yet read from the environment
+
+// Some volume names an emission or a temperature grid (every frame of a sequence has the grids its volume names).
+bool mediumEmits(const Scene& scene) {
+    for (const Volume& v : scene.volumes())
+        if (!v.desc().emissionGrid.empty() || !v.desc().temperatureGrid.empty()) return true;
+    return false;
+}
+}  // namespace
+
+void setSceneKernelSpecialization(bool on) { gSpecialize = on ? 1 : 0; }
+
+bool sceneKernelSpecialization() {
+    int v = gSpecialize.load();
+    if (v < 0) {
+        const char* env = std::getenv("GHOST_FULL_KERNELS");
+        v = (env && *env && std::string(env) != "0") ? 0 : 1;
+        int expected = -1;
+        gSpecialize.compare_exchange_strong(expected, v);
+        v = gSpecialize.load();
+    }
+    return v == 1;
+}
+
+std::vector<gpu::ShaderDefine> sceneKernelDefines(const Scene* scene) {
+    std::vector<gpu::ShaderDefine> defines;
+    if (!scene || !sceneKernelSpecialization()) return defines;
+    if (scene->mesh().triangleCount() == 0) defines.push_back({kSceneNoTrianglesDefine, ""});
+    if (!mediumEmits(*scene)) defines.push_back({kSceneNoMediumEmissionDefine, ""});
+    return defines;
+}
+
 void SceneGpu::bind(gpu::ShaderVars& vars) const {
+    // A kernel built for a scene without triangles traces no surface: bound to one with triangles it would render
+    // them invisible, so refuse (the pass should have rebuilt its kernels when the graph compiled for this scene).
+    bool kind = false;
+    for (const auto& d : vars.pipeline().source().defines) {
+        const bool triangles = d.name == kSceneNoTrianglesDefine, emission = d.name == kSceneNoMediumEmissionDefine;
+        if (!triangles && !emission) continue;
+        kind = true;
+        if ((triangles && mParams.triangleCount > 0) || (emission && mediumEmits(*mScene)))
+            fail("kernel '", vars.pipeline().name(), "' was built for a scene ",
+                 triangles ? "without triangles" : "whose volumes do not emit", " (", d.name, ") and is bound to scene '",
+                 mScene->desc().sourceFile.string(), "', which ",
+                 triangles ? "has " + std::to_string(mParams.triangleCount) + " triangles" : std::string("has an emitting volume"),
+                 ": the pass must build its kernels with sceneKernelDefines() when the plan compiles");
+    }
+    if (kind) {
+        std::lock_guard lock(mKindMutex);
+        mKindKernels.insert(vars.pipeline().name());
+    }
     if (vars.has(kParamsBlock)) vars[kParamsBlock][kParamsMember].setBytes(&mParams, sizeof(mParams));
     for (const char* name : {"gSceneVolumes", "gSceneMajorants", "gSceneBvhNodes", "gSceneBvhTriangles", "gSceneVertices",
                              "gSceneIndices", "gSceneMaterialIds", "gSceneMaterials", "gSceneLights", "gSceneLightCdf",
@@ -352,6 +404,11 @@ void SceneGpu::bind(gpu::ShaderVars& vars) const {
         vars[kEnvMap] = mEnvTexture;
         vars[kEnvMap] = mEnvSampler;
     }
+}
+
+std::vector<std::string> SceneGpu::kindKernelsBound() const {
+    std::lock_guard lock(mKindMutex);
+    return {mKindKernels.begin(), mKindKernels.end()};
 }
 
 SceneGpu& requireSceneGpu(const Scene* scene, const std::string& pass, const std::string& type) {

@@ -16,6 +16,8 @@
 #pragma once
 
 #include <memory>
+#include <mutex>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -78,8 +80,12 @@ public:
     // volumes whose frame changed (recorded and submitted here, not waited for).
     void update(const SceneChanges& changes);
 
-    // Binds every scene variable the kernel declares (SceneBindings.glsl names; ShaderVars::has decides).
+    // Binds every scene variable the kernel declares (SceneBindings.glsl names; ShaderVars::has decides). Throws
+    // for a kernel built for a kind of scene this one is not (sceneKernelDefines).
     void bind(gpu::ShaderVars& vars) const;
+    // The names of the kernels built for this scene's kind (with sceneKernelDefines) that bind() has bound, sorted:
+    // which passes run without the code the scene does not need.
+    std::vector<std::string> kindKernelsBound() const;
     // As bind(), with the volume records, majorant grids and grids the previous frame rendered with (the state
     // before the last update()): temporal reuse evaluates the previous frame's domain with them. Equal to bind()
     // when the last update changed no volume. The old buffers stay alive for one more frame to serve this.
@@ -137,9 +143,26 @@ private:
         uint32_t density = kSceneNoGrid, emission = kSceneNoGrid, temperature = kSceneNoGrid;
     };
     std::vector<Slots> mSlots;
+    mutable std::mutex mKindMutex;
+    mutable std::set<std::string> mKindKernels;  // kindKernelsBound()
 };
 
 // The GPU scene a pass renders, or an error naming the pass: "pass 'PT' (PathTracer) needs a scene on the GPU".
 SceneGpu& requireSceneGpu(const Scene* scene, const std::string& pass, const std::string& type);
+
+// Scene-kind kernels. What a scene lacks, as defines for the kernels that trace it, so that they are built without
+// the code of it: on lavapipe a kernel costs all of its code for every pixel, branches no pixel takes included
+// (README, "What a kernel costs on lavapipe"). GHOST_SCENE_NO_TRIANGLES where the mesh is empty (shaders/bvh.glsl:
+// no ray meets a surface), GHOST_SCENE_NO_MEDIUM_EMISSION where no volume names an emission or a temperature grid
+// (shaders/volume/Volume.glsl volumeEmission: no emission lookup at any collision). Empty for no scene, and while specialization is off: a kernel built without them is
+// right for every scene. A pass that traces the scene builds its kernels with these in compile() (the graph
+// recompiles when the scene changes); SceneGpu::bind refuses a kernel built for a scene kind this one is not.
+constexpr const char* kSceneNoTrianglesDefine = "GHOST_SCENE_NO_TRIANGLES";
+constexpr const char* kSceneNoMediumEmissionDefine = "GHOST_SCENE_NO_MEDIUM_EMISSION";
+std::vector<gpu::ShaderDefine> sceneKernelDefines(const Scene* scene);
+// On by default; GHOST_FULL_KERNELS=1 in the environment turns it off for the process (every kernel built whole, to
+// compare images and timings), as does this call (tests).
+void setSceneKernelSpecialization(bool on);
+bool sceneKernelSpecialization();
 
 }  // namespace ghost

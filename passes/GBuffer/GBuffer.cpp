@@ -37,7 +37,11 @@ GBuffer::GBuffer(gpu::DevicePtr device, const Properties& props) : RenderPass(st
                     "and the volumes are as when the pass last ran, dispatch nothing and keep its outputs (the same "
                     "images; the outputs are then persistent, never sharing memory with other passes' resources)");
     mProperties.read(props);
-    mKernel = createKernel("GBuffer.comp");
+}
+
+void GBuffer::compile(const graph::CompileData&) {
+    mKeptValid = false;
+    mKernel = kernelFor("GBuffer.comp", sceneKernelDefines(mScene));
 }
 
 graph::RenderPassReflection GBuffer::reflect(const graph::CompileData&) const {

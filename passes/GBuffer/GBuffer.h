@@ -46,7 +46,8 @@ public:
     GBuffer(gpu::DevicePtr device, const Properties& props);
     std::string type() const override { return "GBuffer"; }
     graph::RenderPassReflection reflect(const graph::CompileData& data) const override;
-    void compile(const graph::CompileData&) override { mKeptValid = false; }  // a new plan's outputs hold nothing
+    // A new plan's outputs hold nothing; the kernel is built for the scene's kind (sceneKernelDefines).
+    void compile(const graph::CompileData&) override;
     void execute(graph::RenderContext& ctx, const graph::RenderData& data) override;
     void setScene(Scene* scene) override { mScene = scene; }
     std::map<std::string, double> metrics() override;

@@ -58,16 +58,14 @@ PathTracer::PathTracer(gpu::DevicePtr device, const Properties& props)
     mProperties.read(props);
 }
 
-// The kernel for the current lookup (GHOST_STOCHASTIC_LOOKUP: shaders/volume/Volume.glsl), built when the plan is
-// compiled (with the graph's other kernels); an edit of the property recompiles the graph (RenderGraph::touch).
+// The kernel for the scene's kind (sceneKernelDefines), the lookup (GHOST_STOCHASTIC_LOOKUP: shaders/volume/Volume.glsl)
+// and the sampler, built when the plan is compiled (with the graph's other kernels); an edit of the property or a
+// new scene recompiles the graph (RenderGraph::touch, GraphRunner::setScene).
 void PathTracer::buildKernel() {
-    if (mKernel && mKernelLookup == mLookup && mKernelSampler == mSampler) return;
-    std::vector<gpu::ShaderDefine> defines;
+    std::vector<gpu::ShaderDefine> defines = sceneKernelDefines(mScene);
     if (mLookup == "stochastic") defines.push_back({"GHOST_STOCHASTIC_LOOKUP", ""});
     if (mSampler == "sobol") defines.push_back({"GHOST_QMC_SAMPLER", ""});
-    mKernel = createKernel("PathTracer.comp", std::move(defines));
-    mKernelLookup = mLookup;
-    mKernelSampler = mSampler;
+    mKernel = kernelFor("PathTracer.comp", std::move(defines));
 }
 
 graph::RenderPassReflection PathTracer::reflect(const graph::CompileData&) const {

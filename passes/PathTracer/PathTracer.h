@@ -71,7 +71,6 @@ private:
     std::string mTracking = "delta";
     std::string mLookup = "stochastic";
     std::string mSampler = "sobol";
-    std::string mKernelLookup, mKernelSampler;  // the lookup and sampler mKernel was built for
     Scene* mScene = nullptr;
     bool mResetStats = true;
     gpu::ComputePipelinePtr mKernel;

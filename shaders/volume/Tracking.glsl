@@ -56,7 +56,11 @@ DeltaTracker deltaTrackBegin(uint v, Ray ray) {
     DeltaTracker d;
     d.density = densityLookup(sceneVolume(v));
     d.ray = ray;
+#ifdef GHOST_SCENE_NO_MEDIUM_EMISSION
+    d.emissive = false;
+#else
     d.emissive = (d.density.vol.params.flags & (kVolumeHasEmission | kVolumeHasTemperature)) != 0u;
+#endif
     d.it = majorantDDABegin(v, ray);
     d.collisions = 0u;
     return d;
@@ -78,7 +82,9 @@ bool deltaTrackNext(inout DeltaTracker d, inout Rng rng, out TentativeCollision 
     vec3 sigma_a = (1.0 - albedo) * c.sigma_t, sigma_s = albedo * c.sigma_t;
 
     // Emission at the tentative collision.
+#ifndef GHOST_SCENE_NO_MEDIUM_EMISSION
     if (d.emissive) c.emission = sigma_a / c.mu_bar * volumeEmission(d.density.vol, c.x);
+#endif
 
     // Choose absorption, real scattering or a null collision with one uniform.
     float e = rngNext(rng);

@@ -100,8 +100,12 @@ vec3 blackbodyRadiance(float kelvin) {
     return mix(gSceneBlackbody.entries[i].rgb, gSceneBlackbody.entries[i + 1u].rgb, f);
 }
 
-// Emitted radiance Le at a world position (trilinear grids).
+// Emitted radiance Le at a world position (trilinear grids). GHOST_SCENE_NO_MEDIUM_EMISSION (a kernel built for a
+// scene whose volumes do not emit, SceneGpu.h sceneKernelDefines): zero, so the lookups drop out of every caller.
 vec3 volumeEmission(SceneVolume vol, vec3 worldPos) {
+#ifdef GHOST_SCENE_NO_MEDIUM_EMISSION
+    return vec3(0.0);
+#endif
     uint flags = vol.params.flags;
     if ((flags & (kVolumeHasEmission | kVolumeHasTemperature)) == 0u) return vec3(0.0);
     vec3 p = (vol.emissionWorldToIndex * vec4(worldPos, 1.0)).xyz;

@@ -11,6 +11,7 @@ add_executable(test_pathtracer
   GhostReSTIRTest.cpp
   BaselineTest.cpp
   GraphSweepTest.cpp
+  SceneKindTest.cpp
   ${CMAKE_SOURCE_DIR}/scenes/generator/GltfWriter.cpp
 )
 target_include_directories(test_pathtracer PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_SOURCE_DIR}/scenes/generator)

@@ -20,6 +20,15 @@ uint32_t BaselineStage::reservoirBytes() const {
     return kBaselineReservoirBytes + kBaselineBounceBytes * (std::max(bounceCount(), 1u) - 1u);
 }
 
+void BaselineStage::compile(const graph::CompileData&) {
+    std::vector<gpu::ShaderDefine> defines = sceneKernelDefines(mNode.scene());
+    std::string key;
+    for (const auto& d : defines) key += " " + d.name;
+    gpu::ComputePipelinePtr& k = mBuilt[key];
+    if (!k) k = createGhostKernel(mNode.device(), "baseline/" + mFile, std::move(defines));
+    mKernel = k;
+}
+
 gpu::ShaderVars BaselineStage::kernelVars(graph::RenderContext& ctx, SceneGpu& scene, uint32_t levels) {
     const uint32_t b = bounceCount();
     if (b == 0)

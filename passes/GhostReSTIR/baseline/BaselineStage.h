@@ -12,6 +12,7 @@
 #pragma once
 
 #include <cstdint>
+#include <map>
 #include <memory>
 #include <optional>
 #include <string>
@@ -43,6 +44,8 @@ public:
     uint32_t reservoirBytes() const override;
     // B, the maxBounces the stage follows.
     virtual const MaxBounces& bounces() const = 0;
+    // Builds the kernel for the scene's kind (sceneKernelDefines), inside the plan's kernel batch.
+    void compile(const graph::CompileData&) override;
 
 protected:
     BaselineStage(GhostPass& node, std::string kernel) : mNode(node), mFile(std::move(kernel)) {}
@@ -69,6 +72,7 @@ protected:
 private:
     std::string mFile;
     gpu::ComputePipelinePtr mKernel;
+    std::map<std::string, gpu::ComputePipelinePtr> mBuilt;  // compile()'s, by defines
     std::optional<uint32_t> mTildeLevel;
     std::optional<float> mTildeStep;
 };

@@ -8,6 +8,7 @@
 #include <map>
 
 #include "GhostReSTIR/GhostReSTIRCommon.h"
+#include "scene/SceneGpu.h"
 
 namespace ghost::passes::restir {
 
@@ -56,10 +57,12 @@ protected:
         mReplay = settings;
         mKernel = replayKernel(mFile, settings, std::move(extra));
     }
-    // The kernel `file` of ghost/ for `settings` and `extra` defines, kept once built.
+    // The kernel `file` of ghost/ for `settings`, `extra` defines and the scene's kind (sceneKernelDefines: every
+    // replaying kernel traces the scene), kept once built.
     gpu::ComputePipelinePtr replayKernel(const std::string& file, ReplaySettings settings,
                                          std::vector<gpu::ShaderDefine> extra = {}) {
         std::vector<gpu::ShaderDefine> defines = std::move(extra);
+        for (auto& d : sceneKernelDefines(mNode.scene())) defines.push_back(std::move(d));
         if (settings.stochasticLookup) defines.push_back({"GHOST_REPLAY_STOCHASTIC", ""});
         if (settings.cameraCopy) defines.push_back({"GHOST_SHIFT_CAMERA_COPY", ""});
         std::string key = file;
