@@ -62,6 +62,11 @@ std::shared_ptr<SceneGpu> SceneGpu::create(gpu::DevicePtr device, const Scene& s
     s->uploadVolumes(true, {});
     s->update(SceneChanges{true, {}});
     log::info(s->context(), ": uploaded ", mib(s->totalBytes()), " to the GPU in ", msSince(t0), " ms");
+    std::string kind;
+    for (const auto& d : sceneKernelDefines(&scene)) kind += (kind.empty() ? "" : ", ") + d.name;
+    if (!kind.empty())
+        log::info(s->context(), ": kernels are built without what it lacks (", kind,
+                  "; GHOST_FULL_KERNELS=1 builds them whole)");
     return s;
 }
 

@@ -95,6 +95,9 @@ public:
     // Whether this frame's camera differs from the previous frame's (view-projection matrices not bit-equal): a
     // temporal shift is then not the identity.
     bool cameraMoved() const;
+    // Something moved since the previous frame (cameraMoved() or volumesChanged()): the one test of a still frame,
+    // for every pass that treats one apart (Ghost ReSTIR's temporal identity and history caps, Spatial's still run).
+    bool frameMoved() const { return cameraMoved() || volumesChanged(); }
     // Bytes kept alive only for bindPrevious (0 when the last update changed no volume).
     uint64_t previousVolumeBytes() const;
     // A number no other SceneGpu of this process has, and one that grows whenever the volumes' data is uploaded

@@ -48,7 +48,7 @@ graph::RenderPassReflection GhostReSTIRSpatial::reflect(const graph::CompileData
 void GhostReSTIRSpatial::execute(graph::RenderContext& ctx, const graph::RenderData& data) {
     SceneGpu& scene = beginFrame(ctx);
     // As GhostReSTIR-Temporal decides whether its shift is the identity (a frame without a history starts the run).
-    const bool still = !scene.volumesChanged() && !scene.cameraMoved();
+    const bool still = !scene.frameMoved();
     mSettings.stillRun = still ? (data.historyValid() ? mSettings.stillRun + 1 : 1) : 0;
     const gpu::BufferPtr& input = data.buffer(kReservoirs);
     const gpu::BufferPtr& output = data.buffer(kReused);

@@ -54,7 +54,7 @@ void GhostReSTIRTemporal::execute(graph::RenderContext& ctx, const graph::Render
     if (mEnabled) {  // else the reservoirs pass through untouched
         // Under a still camera and medium the shift is the identity: the history carries over exactly, and the
         // longer it is the more it averages. Otherwise every frame's shift can fail or move the target.
-        const bool moving = scene.cameraMoved() || scene.volumesChanged();
+        const bool moving = scene.frameMoved();
         const float cap = moving ? mMaxHistoryMoving : mMaxHistory;
         mMovingFrames += moving && data.historyValid() ? 1 : 0;
         dispatchAll(ctx, data, scene, [&](gpu::ShaderVars& vars, uint32_t) {

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <fstream>
 #include <sstream>
+#include <vector>
 
 #include "CompareRun.h"
 #include "GpuTestEnv.h"
@@ -167,6 +168,11 @@ TEST(GhostCompare, EqualTimeMatchesTheOtherMethodsGpuTime) {
     EXPECT_GT(et["target_gpu_ms"].get<double>(), 0.0);
     ASSERT_GE(et["calibrations"].size(), 1u);
     EXPECT_EQ(et["calibrations"][0]["spp"], 1);
+    // Calibrated over the run's own frame times (frame f at f / 24 s), not its first one held still: a playing
+    // sequence costs more per path than a still frame.
+    const std::vector<double> times = et["calibrations"][0]["times"].get<std::vector<double>>();
+    ASSERT_EQ(times.size(), 4u) << et;
+    for (size_t f = 0; f < times.size(); ++f) EXPECT_NEAR(times[f], double(f) / 24.0, 1e-9) << et;
     const uint32_t spp = et["spp"];
     EXPECT_GE(spp, 2u) << et;
     EXPECT_LE(spp, 10u) << et;

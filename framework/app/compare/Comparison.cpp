@@ -168,12 +168,19 @@ Calibration Comparison::calibrateAt(SceneResult& sr, Scene& scene, const MethodS
                                      EqualTimeChoice& choice) {
     graph::RenderGraph g = methodGraph(m, spp);
     GraphRunRequest req;
-    req.times.assign(4, sr.times.front());
+    // The run's own first frame times (up to kCalibrationFrames, at least 4 frames, the last time repeated): a
+    // playing sequence costs more per path than its first frame held still (each frame's medium is new to the
+    // caches, and its frames differ), so a calibration at one time would give the path tracer more than the other
+    // method's time (the explosion: 22 paths measured at 1.48x Ghost ReSTIR's frame, build/lk/time32k).
+    constexpr size_t kCalibrationFrames = 8;
+    req.times.assign(sr.times.begin(), sr.times.begin() + std::min(sr.times.size(), kCalibrationFrames));
+    while (req.times.size() < 4) req.times.push_back(req.times.back());
     req.seed = mOptions.seed + 7919;  // calibration images are thrown away
     req.readEveryFrame = false;
     req.label = sr.name + "/" + m.name + " calibration at " + std::to_string(spp) + " spp";
     auto run = runGraph(mDevice, scene, g, mOptions.res, req);
     choice.calibrations.push_back(calibrationOf(run.timings, samplerPasses(g), spp));
+    choice.calibrations.back().times = req.times;
     return choice.calibrations.back();
 }
 
@@ -189,6 +196,7 @@ MethodResult Comparison::checkEqualTime(SceneResult& sr, Scene& scene, const Met
     const std::vector<std::string> samplers = samplerPasses(g);
     Calibration c;
     c.spp = measured.spp;
+    c.times = sr.times;
     for (const auto& [pass, ms] : measured.passMedianMs)
         (std::find(samplers.begin(), samplers.end(), pass) != samplers.end() ? c.samplerMs : c.overheadMs) += ms;
     choice.calibrations.push_back(c);

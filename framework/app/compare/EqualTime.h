@@ -22,6 +22,7 @@ struct Calibration {
     uint32_t spp = 0;
     double samplerMs = 0;   // median GPU ms of the passes with an spp property
     double overheadMs = 0;  // median GPU ms of the other passes
+    std::vector<double> times;  // the scene time of each frame it rendered (results.json "times")
 };
 
 struct EqualTimeChoice {

@@ -63,7 +63,8 @@ nlohmann::json resultsJson(const CompareOptions& o, const RunInfo& info, const s
         auto choiceJson = [](const EqualTimeChoice& e, const MethodResult& m) {
             nlohmann::json cal = nlohmann::json::array();
             for (const auto& c : e.calibrations)
-                cal.push_back({{"spp", c.spp}, {"sampler_ms", c.samplerMs}, {"overhead_ms", c.overheadMs}});
+                cal.push_back({{"spp", c.spp}, {"sampler_ms", c.samplerMs}, {"overhead_ms", c.overheadMs},
+                               {"times", c.times}});
             return nlohmann::json{{"method", m.name},      {"matched", e.matched},         {"target_gpu_ms", e.targetMs},
                                   {"calibrations", cal},   {"spp", e.spp},                 {"measured_gpu_ms", m.medianGpuMs}};
         };

@@ -43,7 +43,7 @@ uint32_t GhostTemporal::begin(SceneGpu& scene) {
     // frame's volume buffers (exact), or re-evaluated with this frame's (previousVolume: current).
     const bool changed = scene.volumesChanged();
     // Nothing moved: the previous sample is already in this pixel's domain, and this one in the previous pixel's.
-    mMoving = changed || scene.cameraMoved();
+    mMoving = scene.frameMoved();
     mIdentity = mStaticShift == "identity" && !mMoving;
     mIdentityFrames += mIdentity ? 1 : 0;
     if (mIdentity) {
