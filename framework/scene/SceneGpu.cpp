@@ -380,8 +380,9 @@ std::vector<gpu::ShaderDefine> sceneKernelDefines(const Scene* scene) {
 }
 
 void SceneGpu::bind(gpu::ShaderVars& vars) const {
-    // A kernel built for a scene without triangles traces no surface: bound to one with triangles it would render
-    // them invisible, so refuse (the pass should have rebuilt its kernels when the graph compiled for this scene).
+    // A kernel built for a scene without triangles traces no surface, one built for a medium that does not emit sees
+    // no emission: bound to a scene that has them it would render them invisible, so refuse (the pass should have
+    // rebuilt its kernels when the graph compiled for this scene).
     bool kind = false;
     for (const auto& d : vars.pipeline().source().defines) {
         const bool triangles = d.name == kSceneNoTrianglesDefine, emission = d.name == kSceneNoMediumEmissionDefine;
