@@ -223,8 +223,7 @@ int run(int argc, char** argv) {
     for (const auto& [scene, byGraph] : results) {
         for (const auto& [graph, run] : byGraph) {
             if (graph.rfind("ghost_restir", 0) != 0) continue;
-            const bool whole = graph.size() >= 7 && graph.compare(graph.size() - 7, 7, "[whole]") == 0;
-            const std::string nsGraph = whole ? "null_scattering[whole]" : "null_scattering";
+            const std::string nsGraph = graph.ends_with("[whole]") ? "null_scattering[whole]" : "null_scattering";
             if (!have(scene, nsGraph)) continue;
             const double ns = results[scene][nsGraph].frameMs;
             if (!header) std::printf("\n| scene | graph | frame / Null-Scattering 1 spp |\n|---|---|---|\n");

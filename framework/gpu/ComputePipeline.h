@@ -10,6 +10,7 @@
 #include <vulkan/vulkan.h>
 
 #include <array>
+#include <map>
 #include <memory>
 #include <mutex>
 #include <string>
@@ -67,6 +68,23 @@ private:
 };
 
 using ComputePipelinePtr = std::shared_ptr<ComputePipeline>;
+
+// Pipelines kept by name and defines, each built once by `build(defines)`: for a pass that builds a kernel per plan
+// (for the scene's kind, a property, another pass's choice) in compile(), so that a recompile reuses a variant.
+class PipelineVariants {
+public:
+    template <typename Build>
+    ComputePipelinePtr get(const std::string& name, std::vector<ShaderDefine> defines, Build&& build) {
+        std::string key = name;
+        for (const auto& d : defines) key += " " + d.name + "=" + d.value;
+        ComputePipelinePtr& p = mPipelines[key];
+        if (!p) p = build(std::move(defines));
+        return p;
+    }
+
+private:
+    std::map<std::string, ComputePipelinePtr> mPipelines;
+};
 
 VkDescriptorType toVkDescriptorType(BindingKind kind);
 

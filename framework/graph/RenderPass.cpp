@@ -45,11 +45,7 @@ gpu::ComputePipelinePtr RenderPass::createKernel(const std::string& file, std::v
 }
 
 gpu::ComputePipelinePtr RenderPass::kernelFor(const std::string& file, std::vector<gpu::ShaderDefine> defines) {
-    std::string key = file;
-    for (const auto& d : defines) key += " " + d.name + "=" + d.value;
-    gpu::ComputePipelinePtr& k = mKernels[key];
-    if (!k) k = createKernel(file, std::move(defines));
-    return k;
+    return mKernels.get(file, std::move(defines), [&](std::vector<gpu::ShaderDefine> d) { return createKernel(file, std::move(d)); });
 }
 
 void RenderPass::bindSampled(gpu::ShaderVars& vars, const std::string& name, const gpu::TexturePtr& texture) const {

@@ -126,7 +126,7 @@ protected:
 
 private:
     mutable gpu::SamplerPtr mNearest;
-    std::map<std::string, gpu::ComputePipelinePtr> mKernels;  // kernelFor's
+    gpu::PipelineVariants mKernels;  // kernelFor's
 };
 
 }  // namespace ghost::graph

@@ -21,12 +21,10 @@ uint32_t BaselineStage::reservoirBytes() const {
 }
 
 void BaselineStage::compile(const graph::CompileData&) {
-    std::vector<gpu::ShaderDefine> defines = sceneKernelDefines(mNode.scene());
-    std::string key;
-    for (const auto& d : defines) key += " " + d.name;
-    gpu::ComputePipelinePtr& k = mBuilt[key];
-    if (!k) k = createGhostKernel(mNode.device(), "baseline/" + mFile, std::move(defines));
-    mKernel = k;
+    const std::string file = "baseline/" + mFile;
+    mKernel = mBuilt.get(file, sceneKernelDefines(mNode.scene()), [&](std::vector<gpu::ShaderDefine> d) {
+        return createGhostKernel(mNode.device(), file, std::move(d));
+    });
 }
 
 gpu::ShaderVars BaselineStage::kernelVars(graph::RenderContext& ctx, SceneGpu& scene, uint32_t levels) {
@@ -34,7 +32,7 @@ gpu::ShaderVars BaselineStage::kernelVars(graph::RenderContext& ctx, SceneGpu& s
     if (b == 0)
         fail("pass '", mNode.name(), "' (", mNode.type(), "): property 'maxBounces': method baseline needs at least 1 "
              "(its sample's first vertex)", bounces().value ? "" : "; the scene's render.maxBounces is 0", ", got 0");
-    if (!mKernel) mKernel = createGhostKernel(mNode.device(), "baseline/" + mFile);
+    GHOST_ASSERT(mKernel, "pass '", mNode.name(), "': the Baseline's kernel is built in compile()");
     mPyramid = updatedPyramid(mNode.device(), scene, *ctx.cmd, ctx.globalFrame, levels);
     gpu::ShaderVars vars(mKernel);
     scene.bind(vars);

@@ -12,7 +12,6 @@
 #pragma once
 
 #include <cstdint>
-#include <map>
 #include <memory>
 #include <optional>
 #include <string>
@@ -72,7 +71,7 @@ protected:
 private:
     std::string mFile;
     gpu::ComputePipelinePtr mKernel;
-    std::map<std::string, gpu::ComputePipelinePtr> mBuilt;  // compile()'s, by defines
+    gpu::PipelineVariants mBuilt;  // compile()'s
     std::optional<uint32_t> mTildeLevel;
     std::optional<float> mTildeStep;
 };

@@ -65,11 +65,9 @@ protected:
         for (auto& d : sceneKernelDefines(mNode.scene())) defines.push_back(std::move(d));
         if (settings.stochasticLookup) defines.push_back({"GHOST_REPLAY_STOCHASTIC", ""});
         if (settings.cameraCopy) defines.push_back({"GHOST_SHIFT_CAMERA_COPY", ""});
-        std::string key = file;
-        for (const auto& d : defines) key += " " + d.name;
-        gpu::ComputePipelinePtr& k = mBuilt[key];
-        if (!k) k = createGhostKernel(mNode.device(), "ghost/" + file, std::move(defines));
-        return k;
+        return mBuilt.get("ghost/" + file, std::move(defines), [&](std::vector<gpu::ShaderDefine> d) {
+            return createGhostKernel(mNode.device(), "ghost/" + file, std::move(d));
+        });
     }
 
     GhostPass& mNode;
@@ -79,7 +77,7 @@ protected:
 private:
     std::string mFile;
     bool mReplays;
-    std::map<std::string, gpu::ComputePipelinePtr> mBuilt;  // replayKernel's, by file and defines
+    gpu::PipelineVariants mBuilt;  // replayKernel's
 };
 
 }  // namespace ghost::passes::restir
