@@ -20,6 +20,9 @@ if(GHOST_TEST_PYTHON3)
   # The reuse ablation's arithmetic, tables and graph variants (scripts/reuse_ablation.py), without a device.
   add_test(NAME reuse_ablation_script COMMAND ${GHOST_TEST_PYTHON3} ${CMAKE_SOURCE_DIR}/scripts/test_reuse_ablation.py)
   set_tests_properties(reuse_ablation_script PROPERTIES TIMEOUT 60)
+  # The scene files with one kind of motion taken out (scripts/scene_variants.py), and its refusals.
+  add_test(NAME scene_variants_script COMMAND ${GHOST_TEST_PYTHON3} ${CMAKE_SOURCE_DIR}/scripts/test_scene_variants.py)
+  set_tests_properties(scene_variants_script PROPERTIES TIMEOUT 60)
   # docs/algorithms.md and the code citing it (scripts/check_docs.py): no citation of the old outside document, every
   # cited section exists, every file:function of its paper-term table and every test it names exists.
   add_test(NAME docs_citations

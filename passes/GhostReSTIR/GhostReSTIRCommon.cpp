@@ -26,6 +26,7 @@ ReplaySettings publishedReplaySettings(const graph::CompileData& cd) {
     };
     r.stochasticLookup = is(kPublishedLookup, "stochastic");
     r.cameraCopy = is(kPublishedCameraShift, "copy");
+    r.collisionEmission = is(kPublishedEmission, "collision");
     return r;
 }
 

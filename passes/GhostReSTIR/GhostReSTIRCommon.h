@@ -46,13 +46,16 @@ gpu::ComputePipelinePtr createGhostKernel(const gpu::DevicePtr& device, const st
                                           std::vector<gpu::ShaderDefine> defines = {});
 
 // How a plan's Ghost ReSTIR samples are drawn where the kernels that replay them must be built for it: their density
-// lookup ("stochastic" or "trilinear") and camera shift ("copy" or "replay"), which GhostReSTIR-Initial publishes
+// lookup ("stochastic" or "trilinear"), camera shift ("copy" or "replay") and emission events ("segment" or
+// "collision"), which GhostReSTIR-Initial publishes
 // when the plan compiles (CompileData::published).
 inline constexpr const char* kPublishedLookup = "GhostReSTIR.lookup";
 inline constexpr const char* kPublishedCameraShift = "GhostReSTIR.cameraShift";
+inline constexpr const char* kPublishedEmission = "GhostReSTIR.emission";
 struct ReplaySettings {
-    bool stochasticLookup = false;  // GHOST_REPLAY_STOCHASTIC (shaders/volume/Volume.glsl)
-    bool cameraCopy = false;        // GHOST_SHIFT_CAMERA_COPY (shaders/path/NullScatteringPath.glsl)
+    bool stochasticLookup = false;   // GHOST_REPLAY_STOCHASTIC (shaders/volume/Volume.glsl)
+    bool cameraCopy = false;         // GHOST_SHIFT_CAMERA_COPY (shaders/path/NullScatteringPath.glsl)
+    bool collisionEmission = false;  // GHOST_COLLISION_EMISSION (shaders/restir/GhostReservoir.glsl)
 };
 // What the plan's Initial pass published (trilinear lookups and replayed cameras when none of method ghost did).
 ReplaySettings publishedReplaySettings(const graph::CompileData& cd);

@@ -104,7 +104,8 @@ void pathLookupWalk(Rng path, uint walk) {
 // Event types.
 const uint kPathVertex = 0u;             // a real scattering vertex, about to scatter (no contribution)
 const uint kPathNee = 1u;                // next-event estimation at a scattering vertex
-const uint kPathCollisionEmission = 2u;  // volume emission at one tentative collision
+const uint kPathCollisionEmission = 2u;  // volume emission at one tentative collision (GHOST_SEGMENT_EMISSION: all
+                                         // of one segment's, below)
 const uint kPathEmitterHit = 3u;         // a sampled ray reached a quad light or an emissive triangle
 const uint kPathEnvironment = 4u;        // a sampled ray escaped to the environment
 const uint kPathSurfaceEmission = 5u;    // an emissive surface outside the light list (no strategy to weigh)
@@ -266,7 +267,12 @@ bool pathScatterAt(inout PathState s, ScatterVertex v, DeltaTrackResult d, Rng p
 }
 
 // Delta tracking of one segment with an event per emitting tentative collision. False when the caller ended
-// the path at one of them.
+// the path at one of them. Built with GHOST_SEGMENT_EMISSION (Ghost ReSTIR's kernels unless `Initial.emission:
+// collision`, restir/GhostReservoir.glsl) the segment's emission is one event instead, reported when its tracking
+// ends: the sum over its tentative collisions (the real one included), at the first emitting one's position, with
+// collision index 0. The sum is the same function of the segment's random numbers as the per-collision events'
+// sum, so the pixel's estimate is unchanged; a replay finds the event wherever the offset segment's collisions fall
+// (README, Reuse ablation: what one collision's emission as a candidate costs).
 bool pathTrackSegment(inout PathState s, Ray toHit, Rng path, uint segment, PathParams params, inout PathCounters counters,
                       out DeltaTrackResult d) {
     Rng srng = segmentStream(path, segment);
@@ -283,6 +289,9 @@ bool pathTrackSegment(inout PathState s, Ray toHit, Rng path, uint segment, Path
     d = deltaTrackResultInit(toHit.tMax);
     pathLookupWalk(path, 2u * segment);  // tentative collision i: draw i (deltaTrackNext makes one lookup each)
     DeltaTracker dt = deltaTrackBegin(0u, toHit);
+#ifdef GHOST_SEGMENT_EMISSION
+    vec3 segmentEmission = vec3(0.0), firstEmitting = vec3(0.0);
+#endif
     uint i = 0u;
     bool done = false;
     for (; i < kMaxTentativeCollisions; ++i) {
@@ -292,6 +301,12 @@ bool pathTrackSegment(inout PathState s, Ray toHit, Rng path, uint segment, Path
             break;
         }
         // Add emission at the tentative collision.
+#ifdef GHOST_SEGMENT_EMISSION
+        if (s.depth < params.maxBounces && c.emission != vec3(0.0)) {
+            if (segmentEmission == vec3(0.0)) firstEmitting = c.x;
+            segmentEmission += c.emission;
+        }
+#else
         if (s.depth < params.maxBounces && c.emission != vec3(0.0)) {
             PathEvent e = pathEventInit(kPathCollisionEmission, s, segment, c.x, toHit.d);
             e.collision = i;
@@ -302,6 +317,7 @@ bool pathTrackSegment(inout PathState s, Ray toHit, Rng path, uint segment, Path
                 return false;
             }
         }
+#endif
         if (deltaTrackAdd(d, c)) {
             done = true;
             break;
@@ -309,6 +325,14 @@ bool pathTrackSegment(inout PathState s, Ray toHit, Rng path, uint segment, Path
     }
     if (!done) noteLoopCut(i, kMaxTentativeCollisions, kCutTentative);
     counters.collisions += d.collisions, counters.violations += d.majorantViolations;
+#ifdef GHOST_SEGMENT_EMISSION
+    if (segmentEmission != vec3(0.0)) {
+        PathEvent e = pathEventInit(kPathCollisionEmission, s, segment, firstEmitting, toHit.d);
+        e.collision = 0u;
+        pathEventF(e, s, segmentEmission / s.r_u);
+        return onPathEvent(e);
+    }
+#endif
     return true;
 }
 

@@ -43,7 +43,8 @@
 //   offset 44  float pHat        luminance(F) as written (the Shade pass checks it against F)
 //   offset 48  vec3  x           where the event is (a light point, collision, hit point; the environment: the
 //                                direction): for debug views and reprojection
-//   offset 60  uint  settings    the sampler settings the path was drawn with: maxBounces (bits 0-14), stochastic
+//   offset 60  uint  settings    the sampler settings the path was drawn with: maxBounces (bits 0-13), emission
+//                                events per collision (bit 14: Initial.emission collision, else per segment), stochastic
 //                                lookups (bit 15), MIS mode (bits 16-17), shift (bits 18-19: kShiftHybrid,
 //                                kShiftReplay, kShiftReconnection),
 //                                camera copy (bit 20); every replay of the sample uses them. Bits 21-31: the colour's
@@ -145,15 +146,26 @@ void setReservoirFlag(inout GhostReservoir r, uint flag, bool on) {
 // settings bit 20: the camera segment shifts by keeping its end (cameraShift: copy), else by replay. Bits 21-31:
 // how many paths the colour of the expected estimate averages, in sixteenths (reservoirColourPaths).
 // Bit 15: the path's density lookups are stochastic, drawn from its walks' own streams (volume/Volume.glsl), so
-// every replay draws them again the same way.
+// every replay draws them again the same way. Bit 14: its medium emission events are one per tentative collision
+// (GHOST_COLLISION_EMISSION, `Initial.emission: collision`), else one per segment (GHOST_SEGMENT_EMISSION,
+// path/NullScatteringPath.glsl); a kernel built for the other kind cannot replay the event (restir/GhostShift.glsl).
+#ifdef GHOST_COLLISION_EMISSION
+const bool gCollisionEmission = true;
+#else
+const bool gCollisionEmission = false;
+#endif
+const uint kSettingsCollisionEmission = 1u << 14u;
 const uint kSettingsCameraCopy = 1u << 20u;
 const uint kSettingsStochasticLookup = 1u << 15u;
 const uint kSettingsColourPathsShift = 21u;
-uint packReservoirSettings(uint maxBounces, uint misMode, uint shift, bool cameraCopy, bool stochasticLookup) {
-    return min(maxBounces, 0x7fffu) | (misMode << 16u) | (shift << 18u) | (cameraCopy ? kSettingsCameraCopy : 0u) |
-           (stochasticLookup ? kSettingsStochasticLookup : 0u);
+uint packReservoirSettings(uint maxBounces, uint misMode, uint shift, bool cameraCopy, bool stochasticLookup,
+                           bool collisionEmission) {
+    return min(maxBounces, 0x3fffu) | (misMode << 16u) | (shift << 18u) | (cameraCopy ? kSettingsCameraCopy : 0u) |
+           (stochasticLookup ? kSettingsStochasticLookup : 0u) |
+           (collisionEmission ? kSettingsCollisionEmission : 0u);
 }
-uint reservoirMaxBounces(GhostReservoir r) { return r.settings & 0x7fffu; }
+uint reservoirMaxBounces(GhostReservoir r) { return r.settings & 0x3fffu; }
+bool reservoirCollisionEmission(GhostReservoir r) { return (r.settings & kSettingsCollisionEmission) != 0u; }
 bool reservoirStochasticLookup(GhostReservoir r) { return (r.settings & kSettingsStochasticLookup) != 0u; }
 uint reservoirMisMode(GhostReservoir r) { return (r.settings >> 16u) & 3u; }
 uint reservoirShift(GhostReservoir r) { return (r.settings >> 18u) & 3u; }

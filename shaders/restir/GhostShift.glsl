@@ -34,6 +34,9 @@
 // and the path code's reconnection (and, built with GHOST_SHIFT_CAMERA_COPY, camera-copy) segments, which kernels
 // that only draw paths leave out (NullScatteringPath.glsl).
 #define GHOST_REPLAYABLE_LOOKUP
+#ifndef GHOST_COLLISION_EMISSION
+#define GHOST_SEGMENT_EMISSION  // one medium emission event per segment (path/NullScatteringPath.glsl)
+#endif
 #define GHOST_SHIFT_PATHS
 #include "path/NullScatteringPath.glsl"
 #include "restir/GhostReservoir.glsl"
@@ -97,10 +100,12 @@ bool onPathEvent(PathEvent e) {
 // path past x_k again even when the sample caches its suffix (the scene past x_k may differ between the domains).
 // The kernel replays density lookups as it was built (GHOST_REPLAY_STOCHASTIC, volume/Volume.glsl): for the lookup
 // the plan's Initial pass draws with, so that every sample of a plan has it (a new plan starts with no history); a
-// sample drawn with the other one cannot be replayed here and its shift fails.
+// sample drawn with the other one cannot be replayed here and its shift fails. So with its emission events
+// (GHOST_COLLISION_EMISSION: one per tentative collision, `Initial.emission: collision`; else one per segment).
 ShiftResult ghostShift(GhostReservoir r, uvec2 pixel, uvec2 size, bool previous, bool retrace,
                        inout PathCounters counters) {
     if (reservoirStochasticLookup(r) != gLookupStochastic) return noShift();
+    if (reservoirCollisionEmission(r) != gCollisionEmission) return noShift();
 #ifndef GHOST_SHIFT_CAMERA_COPY
     if (reservoirCameraMode(r) != kCameraReplay) return noShift();  // a kernel built for a plan of replayed cameras
 #endif

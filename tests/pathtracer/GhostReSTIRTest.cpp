@@ -79,6 +79,34 @@ std::string animatedScene(bool cameraMoves = true, bool mediumMoves = true) {
            ",\n\"render\": {\"resolution\": [16, 16], \"maxBounces\": 3}\n}\n";
 }
 
+// An emitting medium that changes every frame, under the camera motion of animatedScene and a dim sky: the same
+// moving sphere of blob, with a temperature grid (the blackbody: the colour varies from voxel to voxel, as in the
+// EmberGen fire) and a low albedo, so most of the image is the medium's emission along the camera rays.
+std::string emittingScene() {
+    for (uint32_t f = 0; f < kAnimatedFrames; ++f) {
+        char name[64];
+        std::snprintf(name, sizeof(name), "restir_fire_%04u.vdb", f);
+        writeVdb(name, {"density", "temperature"}, 16, [f](const std::string& grid, int i, int j, int k) {
+            const float dx = float(i) - 5.0f - float(f), dy = float(j) - 7.5f, dz = float(k) - 7.5f;
+            if (dx * dx + dy * dy + dz * dz > 5.5f * 5.5f) return 0.0f;
+            if (grid == "temperature")
+                return 0.55f + 0.45f * std::sin(0.9f * float(i) + 0.7f * float(k) + 0.6f * float(f)) * std::cos(0.6f * float(j));
+            return 0.5f + 0.45f * std::sin(0.7f * float(i) + 0.4f * float(f)) * std::cos(0.5f * float(j)) *
+                              std::sin(0.9f * float(k) + 0.3f);
+        });
+    }
+    const std::string pattern = (testFolder() / "restir_fire_####.vdb").string();
+    return "{\"camera\": {\"position\": [0.0, 0.3, 2.6], \"target\": [0.0, 0.0, 0.0], \"fovY\": 28,\n"
+           "  \"keyframes\": [{\"time\": 0.0, \"position\": [0.0, 0.3, 2.6], \"target\": [0.0, 0.0, 0.0]},\n"
+           "                {\"time\": 0.25, \"position\": [0.5, 0.45, 2.5], \"target\": [0.05, 0.0, 0.0]}]},\n"
+           "\"volumes\": [{\"name\": \"fire\", \"file\": \"" + pattern +
+           "\", \"firstFrame\": 0, \"lastFrame\": " + std::to_string(kAnimatedFrames - 1) +
+           ", \"fps\": 24, \"loop\": false, \"transform\": {\"scale\": 0.0625, \"translate\": [-0.46875, -0.46875, -0.46875]},"
+           " \"densityGrid\": \"density\", \"temperatureGrid\": \"temperature\", \"temperatureScale\": 1500.0,"
+           " \"temperatureOffset\": 500.0, \"densityScale\": 4.0, \"albedo\": [0.3, 0.3, 0.3], \"anisotropy\": 0.0}],\n"
+           "\"environment\": {\"color\": [0.05, 0.05, 0.06]},\n\"render\": {\"resolution\": [16, 16], \"maxBounces\": 3}\n}\n";
+}
+
 // The Ghost ReSTIR graph of graphs/ghost_restir.json without accumulation (output: Shade.color). cameraShift ""
 // keeps the Initial pass's default; history "temporal" feeds the next frame's temporal reuse from the Temporal
 // pass's own copy (as graphs/ghost_restir.json does), "spatial" from the Spatial pass's output. estimateEdge: Shade
@@ -174,7 +202,7 @@ void expectSameBlocks(const std::vector<SampleStats>& a, const std::vector<Sampl
         const double se = std::sqrt(a[i].stdError * a[i].stdError + b[i].stdError * b[i].stdError);
         EXPECT_LT(std::abs(a[i].mean - b[i].mean), 4.5 * se + 1e-3) << what << ", block " << i << ": ReSTIR " << a[i].mean
                                                                       << ", PathTracer " << b[i].mean << " +- " << se;
-        const double z = se > 0 ? (a[i].mean - b[i].mean) / se : 0.0;
+        const double z = se > 1e-6 ? (a[i].mean - b[i].mean) / se : 0.0;  // exact blocks (sky only): no z
         if (std::abs(z) > std::abs(worstZ)) worstZ = z, worst = i;
     }
     std::printf("[ stats    ] %s: %zu blocks of %ux%u, worst block %zu at z = %.2f\n", what.c_str(), a.size(), kBlock, kBlock,
@@ -253,6 +281,36 @@ Image averageImage(const std::vector<Image>& frames, size_t first, size_t end) {
 // Spatial.colourVariance 0: the pixel's estimate gives the canonical the share the resampling gives it, so it is
 // the estimate the output reservoirs keep, with the luminance of their F * W.
 const PropertyOverride kResamplingShare{"Spatial", "colourVariance", 0.0, "test"};
+
+// The PathTracer's reference of an animated scene's frames first .. kAnimatedFrames - 1 (48 frames of 8 paths
+// each at animatedTime(f)): per frame, the average image per PathTracer frame index over those times (for the
+// blocks), and the mean over those frames.
+struct AnimatedReference {
+    std::vector<SampleStats> perFrame;
+    std::vector<Image> average;
+    SampleStats combined;
+};
+AnimatedReference animatedReference(Scene& scene, uint32_t first) {
+    AnimatedReference out;
+    for (uint32_t f = first; f < kAnimatedFrames; ++f) {
+        std::vector<Image> images;
+        out.perFrame.push_back(pathTracerRun(scene, 48, animatedTime(f), &images).mean);
+        if (out.average.empty()) out.average = images;
+        else
+            for (size_t j = 0; j < images.size(); ++j)
+                for (size_t i = 0; i < images[j].rgba.size(); ++i) out.average[j].rgba[i] += images[j].rgba[i];
+    }
+    const double measured = double(kAnimatedFrames - first);
+    for (Image& img : out.average)
+        for (float& v : img.rgba) v /= float(measured);
+    for (const SampleStats& r : out.perFrame) {
+        out.combined.mean += r.mean / measured;
+        out.combined.stdError += r.stdError * r.stdError / (measured * measured);
+    }
+    out.combined.stdError = std::sqrt(out.combined.stdError);
+    out.combined.n = out.perFrame[0].n;
+    return out;
+}
 
 class GhostReSTIRTest : public GpuTest {};
 
@@ -439,27 +497,10 @@ TEST_F(GhostReSTIRTest, TemporalAndSpatialReuseIsUnbiasedOnAStaticScene) {
 TEST_F(GhostReSTIRTest, TemporalReuseIsUnbiasedUnderCameraMotionAndAChangingMedium) {
     auto scene = loadGpuScene(writeScene("restir_motion.json", animatedScene()), kRes, kRes);
     constexpr uint32_t kFirst = 2, kRuns = 24;
-    // The reference per measured frame, and per PathTracer frame index the average over the measured times.
-    std::vector<SampleStats> reference;
-    std::vector<Image> referenceAverage;
-    for (uint32_t f = kFirst; f < kAnimatedFrames; ++f) {
-        std::vector<Image> images;
-        reference.push_back(pathTracerRun(*scene, 48, animatedTime(f), &images).mean);
-        if (referenceAverage.empty()) referenceAverage = images;
-        else
-            for (size_t j = 0; j < images.size(); ++j)
-                for (size_t i = 0; i < images[j].rgba.size(); ++i) referenceAverage[j].rgba[i] += images[j].rgba[i];
-    }
-    const double measured = double(kAnimatedFrames - kFirst);
-    for (Image& img : referenceAverage)
-        for (float& v : img.rgba) v /= float(measured);
-    SampleStats combinedReference;
-    for (const SampleStats& r : reference) {
-        combinedReference.mean += r.mean / measured;
-        combinedReference.stdError += r.stdError * r.stdError / (measured * measured);
-    }
-    combinedReference.stdError = std::sqrt(combinedReference.stdError);
-    combinedReference.n = reference[0].n;
+    const AnimatedReference ref = animatedReference(*scene, kFirst);
+    const std::vector<SampleStats>& reference = ref.perFrame;
+    const std::vector<Image>& referenceAverage = ref.average;
+    const SampleStats& combinedReference = ref.combined;
 
     std::vector<double> exactRuns;  // per seed, for the paired difference of the modes (same seeds)
     for (const char* option :
@@ -531,6 +572,56 @@ TEST_F(GhostReSTIRTest, TemporalReuseIsUnbiasedUnderCameraMotionAndAChangingMedi
                         ds.stdError > 0 ? ds.mean / ds.stdError : 0.0);
         }
     }
+}
+
+// Temporal + spatial reuse in an emitting medium that changes every frame, under camera motion (emittingScene):
+// with the emission events of `Initial.emission: segment` (the default) the whole graph is unbiased, as
+// TemporalReuseIsUnbiasedUnderCameraMotionAndAChangingMedium tests it (24 runs: frames 2-5 and each of them within
+// 4 se plus 1e-3, every 4x4 block of the runs' average within 4.5 se), and so with `collision` (one event per
+// tentative collision, as before 2026-12-25; 12 runs, the same checks). Same seeds: a shift of a segment's emission
+// finds it wherever the offset segment's collisions fall, so fewer temporal shifts of the previous sample meet
+// another event than with one collision's emission (which needs the offset segment to reach the same collision
+// index), and more of them succeed: asserted over the 12 runs both have (measured: 213 against 280 of 14244
+// shifts met another event). (With 64 other seeds the segment runs' worst block is at z = 1.96; these 24 seeds'
+// is at -4.77, inside the 1e-3 of the block check: the runs' heavy tail.)
+TEST_F(GhostReSTIRTest, ReuseIsUnbiasedInAnEmittingMediumWithEitherKindOfEmissionEvent) {
+    auto scene = loadGpuScene(writeScene("restir_fire.json", emittingScene()), kRes, kRes);
+    constexpr uint32_t kFirst = 2;
+    const AnimatedReference ref = animatedReference(*scene, kFirst);
+    EXPECT_GT(ref.combined.mean, 0.02) << "the test scene is too dark to test anything";
+    std::map<std::string, double> otherEvent, success, shifts;
+    for (const char* emission : {"segment", "collision"}) {
+        SCOPED_TRACE(emission);
+        const std::string name(emission);
+        const uint32_t runCount = name == "segment" ? 24u : 12u;
+        std::vector<std::vector<double>> perFrame(kAnimatedFrames);
+        std::vector<double> runs;
+        std::vector<Image> runImages;
+        for (uint32_t seed = 0; seed < runCount; ++seed) {
+            graph::RenderGraph g = ghostGraph(true, true, false);
+            g.overrideProperty({"Initial", "emission", name, "test"});
+            GraphRender r = renderGraph(*scene, g, "Shade.color", kAnimatedFrames, 500 + seed, animatedTime);
+            expectNoTrouble(r.metrics);
+            if (seed < 12) {  // the runs both kinds have
+                otherEvent[name] += r.metrics["Temporal.shift.otherEvent"];
+                success[name] += r.metrics["Temporal.shift.success"];
+                shifts[name] += r.metrics["Temporal.temporalSamples"];
+            }
+            for (uint32_t f = kFirst; f < kAnimatedFrames; ++f) perFrame[f].push_back(imageMean(r.frames[f]));
+            runImages.push_back(averageImage(r.frames, kFirst, kAnimatedFrames));
+            runs.push_back(imageMean(runImages.back()));
+        }
+        for (uint32_t f = kFirst; f < kAnimatedFrames; ++f)
+            expectSameMean(sampleStats(perFrame[f]), ref.perFrame[f - kFirst], name + ", frame " + std::to_string(f));
+        expectSameMean(sampleStats(runs), ref.combined, name + ", frames 2-5");
+        expectSameBlocks(blockStats(runImages), blockStats(ref.average), name + " per block");
+    }
+    std::printf("[ stats    ] temporal shifts of the previous sample, 12 runs: segment %.0f of %.0f met another event, "
+                "%.0f succeeded; collision %.0f of %.0f, %.0f\n", otherEvent["segment"], shifts["segment"],
+                success["segment"], otherEvent["collision"], shifts["collision"], success["collision"]);
+    EXPECT_EQ(shifts["segment"], shifts["collision"]);  // the same previous samples' pixels (geometry only)
+    EXPECT_LT(otherEvent["segment"], otherEvent["collision"]);
+    EXPECT_GT(success["segment"], success["collision"]);
 }
 
 // No new noise where there was none: where every path through a pixel sees a constant sky through the empty part

@@ -30,12 +30,21 @@ GhostInitial::GhostInitial(GhostPass& node, PropertyList& list, const PathSettin
              "(w = luminance(F) / paths), the reservoir's confidence M is the path count and its expected estimate "
              "their mean (1: one path, as the paper)")
         .range(1, 16);
+    list.add("emission", mEmission, {"segment", "collision"},
+             "method ghost: the candidates of a medium's emission: one event per segment of the path, the sum over "
+             "its tentative collisions (segment), or one per tentative collision (collision, as before "
+             "2026-12-25); the pixel's estimate is the same sum, but a candidate that is one collision's emission "
+             "has that point's colour and is found by a replay only where the offset segment has a tentative "
+             "collision of the same index; stored with the sample, and every kernel that replays the samples is "
+             "built for it (README, Reuse ablation)");
     list.add("lookup", mLookup, {"trilinear", "stochastic", "auto"},
              "method ghost: density at tentative collisions: trilinear, or stochastic (one of the 8 voxels drawn "
              "with its trilinear weight, as the PathTracer's lookup: an unbiased estimate at an eighth of the "
              "reads), each walk of the path (a flight, a shadow ray) drawing from a stream of its own so that "
              "every shift of the sample replays the same draws; auto: stochastic unless the scene's medium emits "
-             "(there every tentative collision's emission event has the drawn density in its target); stored with "
+             "(there each emission event's target holds the drawn densities; with one event per segment, stochastic "
+             "lookups tie on the explosion at 16% less time but raise the error of a camera orbiting the frozen "
+             "fire by 5%); stored with "
              "the sample, and every kernel that replays the samples is built for it when the graph compiles "
              "(shaders/volume/Volume.glsl; README, What a shift costs)");
 }
@@ -51,9 +60,11 @@ uint32_t GhostInitial::begin(SceneGpu&) { return mPaths; }
 void GhostInitial::compile(const graph::CompileData& cd) {
     ReplaySettings settings;  // cameraCopy stays false: Initial records the camera segment but never shifts one
     settings.stochasticLookup = resolveLookup();
+    settings.collisionEmission = mEmission == "collision";
     if (cd.published) {
         (*cd.published)[kPublishedLookup] = settings.stochasticLookup ? "stochastic" : "trilinear";
         (*cd.published)[kPublishedCameraShift] = mCameraShift;
+        (*cd.published)[kPublishedEmission] = mEmission;
     }
     useReplay(settings);
 }

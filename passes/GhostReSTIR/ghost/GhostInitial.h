@@ -39,6 +39,7 @@ private:
     float mMinRough = 0.3f;
     uint32_t mPaths = 1;
     std::string mLookup = "trilinear";
+    std::string mEmission = "segment";  // emission events: one per segment, or (collision) per tentative collision
 };
 
 }  // namespace ghost::passes::restir

@@ -18,6 +18,9 @@
 // drawn from its walks' own streams so that every shift replays them (volume/Volume.glsl); the settings word tells
 // the shifts.
 #define GHOST_REPLAYABLE_LOOKUP
+#ifndef GHOST_COLLISION_EMISSION
+#define GHOST_SEGMENT_EMISSION  // one medium emission event per segment (path/NullScatteringPath.glsl)
+#endif
 #include "path/NullScatteringPath.glsl"
 #include "restir/GhostReservoir.glsl"
 
@@ -154,7 +157,7 @@ void main() {
         gR = emptyReservoir();
         gR.pathKey = path.key;
         gR.settings = packReservoirSettings(pc.maxBounces, pc.misMode, pc.shift, pc.cameraCopy != 0u,
-                                           gLookupStochastic);
+                                           gLookupStochastic, gCollisionEmission);
         gR.nearField = pc.nearField, gR.rough = packUnorm2x16(vec2(pc.maxAbsG, pc.minRough));
     } else {
         // The reservoir so far (the candidate chosen among the earlier paths' events) and its sums.
