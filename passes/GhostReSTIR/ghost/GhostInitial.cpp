@@ -42,9 +42,9 @@ GhostInitial::GhostInitial(GhostPass& node, PropertyList& list, const PathSettin
              "with its trilinear weight, as the PathTracer's lookup: an unbiased estimate at an eighth of the "
              "reads), each walk of the path (a flight, a shadow ray) drawing from a stream of its own so that "
              "every shift of the sample replays the same draws; auto: stochastic unless the scene's medium emits "
-             "(there each emission event's target holds the drawn densities; with one event per segment, stochastic "
-             "lookups tie on the explosion at 16% less time but raise the error of a camera orbiting the frozen "
-             "fire by 5%); stored with "
+             "(there each emission event's target holds the drawn densities: with one event per segment too, "
+             "stochastic lookups take 12-17% off the explosion's frame but raise its MAPE by 8% and its relMSE 3x "
+             "at 128x72); stored with "
              "the sample, and every kernel that replays the samples is built for it when the graph compiles "
              "(shaders/volume/Volume.glsl; README, What a shift costs)");
 }
