@@ -45,7 +45,8 @@ gpu::ComputePipelinePtr RenderPass::createKernel(const std::string& file, std::v
 }
 
 gpu::ComputePipelinePtr RenderPass::kernelFor(const std::string& file, std::vector<gpu::ShaderDefine> defines) {
-    return mKernels.get(file, std::move(defines), [&](std::vector<gpu::ShaderDefine> d) { return createKernel(file, std::move(d)); });
+    return mKernels.get(file, std::move(defines),
+                        [&](std::vector<gpu::ShaderDefine> d) { return createKernel(file, std::move(d)); });
 }
 
 void RenderPass::bindSampled(gpu::ShaderVars& vars, const std::string& name, const gpu::TexturePtr& texture) const {

@@ -158,8 +158,9 @@ SceneGpu& requireSceneGpu(const Scene* scene, const std::string& pass, const std
 // (README, "What a kernel costs on lavapipe"). GHOST_SCENE_NO_TRIANGLES where the mesh is empty (shaders/bvh.glsl:
 // no ray meets a surface), GHOST_SCENE_NO_MEDIUM_EMISSION where no volume names an emission or a temperature grid
 // (shaders/volume/Volume.glsl volumeEmission: no emission lookup at any collision). Empty for no scene, and while
-// specialization is off: a kernel built without them is right for every scene. A pass that traces the scene builds its kernels with these in compile() (the graph
-// recompiles when the scene changes); SceneGpu::bind refuses a kernel built for a scene kind this one is not.
+// specialization is off: a kernel built without them is right for every scene. A pass that traces the scene builds
+// its kernels with these in compile() (the graph recompiles when the scene changes); SceneGpu::bind refuses a kernel
+// built for a scene kind this one is not.
 constexpr const char* kSceneNoTrianglesDefine = "GHOST_SCENE_NO_TRIANGLES";
 constexpr const char* kSceneNoMediumEmissionDefine = "GHOST_SCENE_NO_MEDIUM_EMISSION";
 std::vector<gpu::ShaderDefine> sceneKernelDefines(const Scene* scene);

@@ -301,13 +301,11 @@ bool pathTrackSegment(inout PathState s, Ray toHit, Rng path, uint segment, Path
             break;
         }
         // Add emission at the tentative collision.
-#ifdef GHOST_SEGMENT_EMISSION
         if (s.depth < params.maxBounces && c.emission != vec3(0.0)) {
+#ifdef GHOST_SEGMENT_EMISSION
             if (segmentEmission == vec3(0.0)) firstEmitting = c.x;
             segmentEmission += c.emission;
-        }
 #else
-        if (s.depth < params.maxBounces && c.emission != vec3(0.0)) {
             PathEvent e = pathEventInit(kPathCollisionEmission, s, segment, c.x, toHit.d);
             e.collision = i;
             pathEventF(e, s, c.emission / s.r_u);
@@ -316,8 +314,8 @@ bool pathTrackSegment(inout PathState s, Ray toHit, Rng path, uint segment, Path
                 counters.collisions += d.collisions, counters.violations += d.majorantViolations;
                 return false;
             }
-        }
 #endif
+        }
         if (deltaTrackAdd(d, c)) {
             done = true;
             break;

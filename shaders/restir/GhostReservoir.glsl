@@ -44,8 +44,8 @@
 //   offset 48  vec3  x           where the event is (a light point, collision, hit point; the environment: the
 //                                direction): for debug views and reprojection
 //   offset 60  uint  settings    the sampler settings the path was drawn with: maxBounces (bits 0-13), emission
-//                                events per collision (bit 14: Initial.emission collision, else per segment), stochastic
-//                                lookups (bit 15), MIS mode (bits 16-17), shift (bits 18-19: kShiftHybrid,
+//                                events per collision (bit 14: Initial.emission collision, else per segment),
+//                                stochastic lookups (bit 15), MIS mode (bits 16-17), shift (bits 18-19: kShiftHybrid,
 //                                kShiftReplay, kShiftReconnection),
 //                                camera copy (bit 20); every replay of the sample uses them. Bits 21-31: the colour's
 //                                confidence (reservoirColourPaths), which belongs to the reservoir, not the path

@@ -55,6 +55,20 @@ const char* kQuadLight =
 // moves too (about one pixel per frame at 16x16). Frame f is shown at time (f + 0.5) / 24.
 constexpr uint32_t kAnimatedFrames = 6;
 double animatedTime(uint32_t f) { return (double(f) + 0.5) / 24.0; }
+// The start of an animated scene file: its camera (moving: about one pixel per frame at 16x16) and the opening of
+// its volume, a kAnimatedFrames-frame 24 fps sequence of the files `pattern` in the restir_blob's box.
+std::string animatedSceneStart(bool cameraMoves, const std::string& volume, const std::string& pattern) {
+    const std::string end = cameraMoves ? "[0.5, 0.45, 2.5], \"target\": [0.05, 0.0, 0.0]"
+                                        : "[0.0, 0.3, 2.6], \"target\": [0.0, 0.0, 0.0]";
+    return "{\"camera\": {\"position\": [0.0, 0.3, 2.6], \"target\": [0.0, 0.0, 0.0], \"fovY\": 28,\n"
+           "  \"keyframes\": [{\"time\": 0.0, \"position\": [0.0, 0.3, 2.6], \"target\": [0.0, 0.0, 0.0]},\n"
+           "                {\"time\": 0.25, \"position\": " + end + "}]},\n"
+           "\"volumes\": [{\"name\": \"" + volume + "\", \"file\": \"" + pattern +
+           "\", \"firstFrame\": 0, \"lastFrame\": " + std::to_string(kAnimatedFrames - 1) +
+           ", \"fps\": 24, \"loop\": false,"
+           " \"transform\": {\"scale\": 0.0625, \"translate\": [-0.46875, -0.46875, -0.46875]},";
+}
+
 std::string animatedScene(bool cameraMoves = true, bool mediumMoves = true) {
     for (uint32_t f = 0; f < kAnimatedFrames; ++f) {
         char name[64];
@@ -68,14 +82,7 @@ std::string animatedScene(bool cameraMoves = true, bool mediumMoves = true) {
         });
     }
     const std::string pattern = (testFolder() / ("restir_anim" + std::to_string(int(mediumMoves)) + "_####.vdb")).string();
-    const std::string end = cameraMoves ? "[0.5, 0.45, 2.5], \"target\": [0.05, 0.0, 0.0]" : "[0.0, 0.3, 2.6], \"target\": [0.0, 0.0, 0.0]";
-    return "{\"camera\": {\"position\": [0.0, 0.3, 2.6], \"target\": [0.0, 0.0, 0.0], \"fovY\": 28,\n"
-           "  \"keyframes\": [{\"time\": 0.0, \"position\": [0.0, 0.3, 2.6], \"target\": [0.0, 0.0, 0.0]},\n"
-           "                {\"time\": 0.25, \"position\": " + end + "}]},\n"
-           "\"volumes\": [{\"name\": \"blob\", \"file\": \"" + pattern +
-           "\", \"firstFrame\": 0, \"lastFrame\": " + std::to_string(kAnimatedFrames - 1) +
-           ", \"fps\": 24, \"loop\": false, \"transform\": {\"scale\": 0.0625, \"translate\": [-0.46875, -0.46875, -0.46875]},"
-           " \"densityScale\": 4.0, \"albedo\": [0.9, 0.7, 0.5], \"anisotropy\": 0.6}],\n" + std::string(kQuadLight) +
+    return animatedSceneStart(cameraMoves, "blob", pattern) + " \"densityScale\": 4.0, \"albedo\": [0.9, 0.7, 0.5], \"anisotropy\": 0.6}],\n" + std::string(kQuadLight) +
            ",\n\"render\": {\"resolution\": [16, 16], \"maxBounces\": 3}\n}\n";
 }
 
@@ -90,21 +97,17 @@ std::string emittingScene() {
             const float dx = float(i) - 5.0f - float(f), dy = float(j) - 7.5f, dz = float(k) - 7.5f;
             if (dx * dx + dy * dy + dz * dz > 5.5f * 5.5f) return 0.0f;
             if (grid == "temperature")
-                return 0.55f + 0.45f * std::sin(0.9f * float(i) + 0.7f * float(k) + 0.6f * float(f)) * std::cos(0.6f * float(j));
+                return 0.55f + 0.45f * std::sin(0.9f * float(i) + 0.7f * float(k) + 0.6f * float(f)) *
+                                   std::cos(0.6f * float(j));
             return 0.5f + 0.45f * std::sin(0.7f * float(i) + 0.4f * float(f)) * std::cos(0.5f * float(j)) *
                               std::sin(0.9f * float(k) + 0.3f);
         });
     }
-    const std::string pattern = (testFolder() / "restir_fire_####.vdb").string();
-    return "{\"camera\": {\"position\": [0.0, 0.3, 2.6], \"target\": [0.0, 0.0, 0.0], \"fovY\": 28,\n"
-           "  \"keyframes\": [{\"time\": 0.0, \"position\": [0.0, 0.3, 2.6], \"target\": [0.0, 0.0, 0.0]},\n"
-           "                {\"time\": 0.25, \"position\": [0.5, 0.45, 2.5], \"target\": [0.05, 0.0, 0.0]}]},\n"
-           "\"volumes\": [{\"name\": \"fire\", \"file\": \"" + pattern +
-           "\", \"firstFrame\": 0, \"lastFrame\": " + std::to_string(kAnimatedFrames - 1) +
-           ", \"fps\": 24, \"loop\": false, \"transform\": {\"scale\": 0.0625, \"translate\": [-0.46875, -0.46875, -0.46875]},"
+    return animatedSceneStart(true, "fire", (testFolder() / "restir_fire_####.vdb").string()) +
            " \"densityGrid\": \"density\", \"temperatureGrid\": \"temperature\", \"temperatureScale\": 1500.0,"
            " \"temperatureOffset\": 500.0, \"densityScale\": 4.0, \"albedo\": [0.3, 0.3, 0.3], \"anisotropy\": 0.0}],\n"
-           "\"environment\": {\"color\": [0.05, 0.05, 0.06]},\n\"render\": {\"resolution\": [16, 16], \"maxBounces\": 3}\n}\n";
+           "\"environment\": {\"color\": [0.05, 0.05, 0.06]},\n"
+           "\"render\": {\"resolution\": [16, 16], \"maxBounces\": 3}\n}\n";
 }
 
 // The Ghost ReSTIR graph of graphs/ghost_restir.json without accumulation (output: Shade.color). cameraShift ""

@@ -66,8 +66,9 @@ protected:
         if (settings.stochasticLookup) defines.push_back({"GHOST_REPLAY_STOCHASTIC", ""});
         if (settings.cameraCopy) defines.push_back({"GHOST_SHIFT_CAMERA_COPY", ""});
         if (settings.collisionEmission) defines.push_back({"GHOST_COLLISION_EMISSION", ""});
-        return mBuilt.get("ghost/" + file, std::move(defines), [&](std::vector<gpu::ShaderDefine> d) {
-            return createGhostKernel(mNode.device(), "ghost/" + file, std::move(d));
+        const std::string path = "ghost/" + file;
+        return mBuilt.get(path, std::move(defines), [&](std::vector<gpu::ShaderDefine> d) {
+            return createGhostKernel(mNode.device(), path, std::move(d));
         });
     }
 
