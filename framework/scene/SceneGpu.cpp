@@ -272,6 +272,11 @@ void SceneGpu::uploadVolumes(bool initial, const std::vector<uint32_t>& changed)
         majorantWords.insert(majorantWords.end(), h, h + sizeof(MajorantGridHeader) / 4);
         const auto* c = reinterpret_cast<const uint32_t*>(m.cells().data());
         majorantWords.insert(majorantWords.end(), c, c + m.cells().size());
+        r.params.occupancyOffset = kVolumeNoOccupancy;
+        if (m.hasOccupancy()) {
+            r.params.occupancyOffset = uint32_t(majorantWords.size());
+            majorantWords.insert(majorantWords.end(), m.occupancy().begin(), m.occupancy().end());
+        }
     }
     mVolumes = makeBuffer(*cmd, "gSceneVolumes", "the volume records", records.data(), bytesOf(records));
     mMajorants = makeBuffer(*cmd, "gSceneMajorants", "the majorant grids", majorantWords.data(), bytesOf(majorantWords));

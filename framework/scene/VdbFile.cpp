@@ -119,11 +119,11 @@ openvdb::FloatGrid::Ptr asFloatGrid(const openvdb::GridBase::Ptr& base, const st
     fail(what, " holds ", base->valueType(), " values; expected a scalar grid (float or half)");
 }
 
-MajorantGrid buildMajorant(const openvdb::FloatGrid& grid, uint32_t brickSize) {
+MajorantGrid buildMajorant(const openvdb::FloatGrid& grid, uint32_t brickSize, bool occupancyBits) {
     const openvdb::CoordBBox box = grid.evalActiveVoxelBoundingBox();
     const float background = grid.background();
     MajorantGrid majorant({box.min().x(), box.min().y(), box.min().z()}, {box.max().x(), box.max().y(), box.max().z()},
-                          brickSize, background);
+                          brickSize, background, occupancyBits);
     // Every stored value counts, active or not (an inactive voxel still answers lookups with its value).
     for (auto it = grid.tree().cbeginValueAll(); it; ++it) {
         if (it.isVoxelValue()) {
@@ -134,6 +134,7 @@ MajorantGrid buildMajorant(const openvdb::FloatGrid& grid, uint32_t brickSize) {
             majorant.addValue({t.min().x(), t.min().y(), t.min().z()}, {t.max().x(), t.max().y(), t.max().z()}, *it);
         }
     }
+    majorant.finishOccupancy();
     return majorant;
 }
 
@@ -212,7 +213,7 @@ VdbLoadResult loadVdbGrids(const fs::path& path, const std::vector<std::string>&
 
         if (name == options.majorantGrid && grid->activeVoxelCount() > 0) {
             t0 = std::chrono::steady_clock::now();
-            result.majorant = buildMajorant(*grid, options.majorantBrickSize);
+            result.majorant = buildMajorant(*grid, options.majorantBrickSize, options.occupancyBits);
             result.majorantSeconds += secondsSince(t0);
         }
     }

@@ -39,6 +39,7 @@ struct VdbLoadOptions {
     // Grid to build the majorant from ("" = none) and its brick size in voxels.
     std::string majorantGrid;
     uint32_t majorantBrickSize = 4;
+    bool occupancyBits = true;  // the majorant keeps its occupancy bits (MajorantGrid.h)
     // Prefixes error messages ("scene 'x': volume 'cloud'"); the file and grid are always named after it.
     std::string context;
 };

@@ -21,6 +21,7 @@ std::shared_ptr<const VolumeFrame> loadVolumeFrame(const VolumeDesc& desc, int f
     vdb.maxGridBytes = options.maxGridBytes;
     vdb.majorantGrid = desc.densityGrid;
     vdb.majorantBrickSize = options.majorantBrickSize;
+    vdb.occupancyBits = options.occupancyBits;
     vdb.context = context;
     VdbLoadResult loaded = loadVdbGrids(desc.framePath(frame), names, vdb);
 
@@ -48,7 +49,7 @@ std::shared_ptr<const VolumeFrame> loadVolumeFrame(const VolumeDesc& desc, int f
     out->temperature = take(desc.temperatureGrid);
     if (out->density && !out->majorant) {
         // An empty density grid: a one-cell zero majorant keeps the GPU side uniform.
-        out->majorant = MajorantGrid({0, 0, 0}, {0, 0, 0}, options.majorantBrickSize, 0.f);
+        out->majorant = MajorantGrid({0, 0, 0}, {0, 0, 0}, options.majorantBrickSize, 0.f, options.occupancyBits);
     }
     return out;
 }

@@ -8,7 +8,7 @@
 //     vec3 albedo; float densityScale;
 //     vec3 emissionColor; float emissionScale;
 //     float anisotropy; float temperatureScale; float temperatureOffset; uint flags;  // kVolumeHas*
-//     vec3 boundsMin; float majorantMax;  vec3 boundsMax; float pad;
+//     vec3 boundsMin; float majorantMax;  vec3 boundsMax; uint occupancyOffset;
 //   };
 #pragma once
 
@@ -24,6 +24,7 @@ namespace ghost {
 
 class VolumeSequence;
 
+constexpr uint32_t kVolumeNoOccupancy = ~0u;  // VolumeGpuParams::occupancyOffset: no bits kept
 constexpr uint32_t kVolumeHasDensity = 1, kVolumeHasEmission = 2, kVolumeHasTemperature = 4;  // VolumeGpuParams::flags
 
 struct VolumeFrame {
@@ -37,6 +38,7 @@ struct VolumeFrame {
 struct VolumeLoadOptions {
     uint64_t maxGridBytes = uint64_t(128) << 20;  // the device's maxStorageBufferRange
     uint32_t majorantBrickSize = 4;  // voxels per majorant cell and axis (ghost-bench-pathtracer --levers: 4 beat 8 and 16)
+    bool occupancyBits = true;  // keep the majorant's occupancy bits (MajorantGrid.h); false: the G-buffer reads the grid
     int prefetchFrames = 3;     // sequences: frames loaded ahead of the current one
     bool waitForFrames = false; // sequences: block in update() until the exact frame is ready (offline renders)
 };
@@ -54,7 +56,9 @@ struct alignas(16) VolumeGpuParams {
     float3 boundsMin;
     float majorantMax;
     float3 boundsMax;
-    float pad;
+    // Word offset in gSceneMajorants of the density majorant's occupancy bits (MajorantGrid.h), or
+    // kVolumeNoOccupancy; set by SceneGpu, which packs them.
+    uint32_t occupancyOffset = ~0u;
 };
 static_assert(sizeof(VolumeGpuParams) == 144, "std430 layout");
 

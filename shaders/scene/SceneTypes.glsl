@@ -73,6 +73,7 @@ struct PackedLight {
 
 // Volume.h: VolumeGpuParams (144 bytes) and SceneGpu.h: SceneVolume (224 bytes).
 const uint kVolumeHasDensity = 1u, kVolumeHasEmission = 2u, kVolumeHasTemperature = 4u;
+const uint kVolumeNoOccupancy = 0xffffffffu;  // VolumeGpuParams.occupancyOffset: no occupancy bits (MajorantGrid.h)
 const uint kNoGrid = 0xffffffffu;
 struct VolumeGpuParams {
     mat4 worldToIndex;  // density grid (or the first grid present)
@@ -80,7 +81,7 @@ struct VolumeGpuParams {
     vec3 emissionColor; float emissionScale;
     float anisotropy, temperatureScale, temperatureOffset; uint flags;
     vec3 boundsMin; float majorantMax;  // world bounds; majorantMax = densityScale * max majorant cell
-    vec3 boundsMax; float pad;
+    vec3 boundsMax; uint occupancyOffset;  // the majorant's occupancy bits in gSceneMajorants, or kVolumeNoOccupancy
 };
 struct SceneVolume {
     VolumeGpuParams params;

@@ -35,6 +35,34 @@ float majorantCell(uint base, ivec3 dims, ivec3 c) {
     return uintBitsToFloat(gSceneMajorants.words[base + 8u + uint(c.x + dims.x * (c.y + dims.y * c.z))]);
 }
 
+// Volume v's occupancy bits (MajorantGrid.h): where the trilinear density can be non-zero, one bit per dual cell of
+// the majorant's domain, in rows along x. The volume must have them (params.occupancyOffset != kVolumeNoOccupancy).
+struct MajorantOccupancy {
+    uint words;        // word offset of the bits in gSceneMajorants
+    uint wordsPerRow;
+    ivec3 origin, size;  // the domain's first dual cell and its size in dual cells (brickSize * dims)
+};
+
+MajorantOccupancy majorantOccupancy(SceneVolume vol) {
+    uint base = vol.majorantOffset;
+    MajorantOccupancy o;
+    o.words = vol.params.occupancyOffset;
+    o.origin = ivec3(gSceneMajorants.words[base], gSceneMajorants.words[base + 1u], gSceneMajorants.words[base + 2u]);
+    int brick = int(gSceneMajorants.words[base + 3u]);
+    o.size = brick * ivec3(gSceneMajorants.words[base + 4u], gSceneMajorants.words[base + 5u], gSceneMajorants.words[base + 6u]);
+    o.wordsPerRow = uint(o.size.x + 31) / 32u;
+    return o;
+}
+
+// Whether dual cell d (index space: the cell between voxel centres d .. d + 1) has a voxel above 0 among its 8
+// corners. False outside the majorant's domain, where the density is 0.
+bool majorantDualCellOccupied(MajorantOccupancy o, ivec3 d) {
+    ivec3 l = d - o.origin;
+    if (any(lessThan(l, ivec3(0))) || any(greaterThanEqual(l, o.size))) return false;
+    uint row = uint(l.z) * uint(o.size.y) + uint(l.y);
+    return ((gSceneMajorants.words[o.words + row * o.wordsPerRow + uint(l.x) / 32u] >> (uint(l.x) % 32u)) & 1u) != 0u;
+}
+
 float majorantNextCrossing(MajorantDDA it, int a) {
     if (it.step[a] == 0) return 1.0 / 0.0;
     return (float(it.cell[a] + (it.step[a] > 0 ? 1 : 0)) - it.localOrigin[a]) / it.localDir[a];

@@ -3,7 +3,8 @@
 // plane; pixels above the horizon are misses (background, w = -1, unless a ray through a corner of the pixel hits
 // the floor: w = -2); a static camera has zero motion; a pixel seeing a medium is reprojected
 // from the depth where its transmittance falls to one half; all of it also with an output at half the camera's
-// resolution (the editor's render scale).
+// resolution (the editor's render scale). The background test's cache and its occupancy bits give the answers of
+// tracing and integrating every frame.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -21,6 +22,18 @@ using namespace ghost::test;
 namespace fs = std::filesystem;
 
 class GBufferTest : public GpuTest {};
+
+// Renders a frame with both runners and expects every named output bit for bit the same.
+template <size_t N>
+void renderBothAndCompare(graph::GraphRunner& a, graph::GraphRunner& b, const char* const (&outputs)[N]) {
+    a.renderFrame();
+    b.renderFrame();
+    for (const char* output : outputs) {
+        const Image x = a.readOutput(output), y = b.readOutput(output);
+        ASSERT_EQ(x.rgba.size(), y.rgba.size());
+        EXPECT_EQ(std::memcmp(x.rgba.data(), y.rgba.data(), x.rgba.size() * sizeof(float)), 0) << output;
+    }
+}
 
 TEST_F(GBufferTest, PrimaryHitsMatchTheCpuCameraAndPlane) {
     gen::GltfWriter gltf;
@@ -201,13 +214,7 @@ TEST_F(GBufferTest, BackgroundCacheGivesTheTracedAnswers) {
         SceneChanges changes = scene->update(times[f], f);
         if (f == 5) changes.volumeParams = true;
         scene->gpu()->update(changes);
-        a.renderFrame();
-        b.renderFrame();
-        for (const char* output : outputs) {
-            const Image x = a.readOutput(output), y = b.readOutput(output);
-            ASSERT_EQ(x.rgba.size(), y.rgba.size());
-            EXPECT_EQ(std::memcmp(x.rgba.data(), y.rgba.data(), x.rgba.size() * sizeof(float)), 0) << output;
-        }
+        renderBothAndCompare(a, b, outputs);
         const Image posW = a.readOutput("G.posW");
         for (uint32_t i = 0; i < 24 * 24; ++i) {
             const float w = posW.rgba[i * 4 + 3];
@@ -229,4 +236,74 @@ TEST_F(GBufferTest, BackgroundCacheGivesTheTracedAnswers) {
     EXPECT_EQ(metrics.at("keptFrames"), 3.0);              // frames 1, 2 and 6
     EXPECT_EQ(traced.passInstance("G")->metrics().at("backgroundReusedFrames"), 0.0);
     EXPECT_EQ(traced.passInstance("G")->metrics().at("keptFrames"), 0.0);
+}
+
+// The background test from the majorant's occupancy bits gives the answers of the test that integrates the grid
+// along every ray: a soup of single voxels (many edges, rays in every direction between them) under a camera that
+// moves, the G-buffer's outputs compared bit for bit with the same scene loaded without the bits, every frame. Many
+// of the background pixels' centre rays cross majorant cells above zero (counted on the CPU), so the bits decide
+// them, not the majorant; bits that forgot a dual cell of a voxel (no widening) or set a neighbour's fail here.
+TEST_F(GBufferTest, BackgroundFromTheOccupancyBitsIsTheGridsAnswer) {
+    const fs::path vdb = writeVdb("gbuffer_soup.vdb", {"density"}, 16, [](const std::string&, int x, int y, int z) {
+        const uint32_t h = (uint32_t(x) * 73856093u) ^ (uint32_t(y) * 19349663u) ^ (uint32_t(z) * 83492791u);
+        return (h % 29u) == 0u ? 1.0f : 0.0f;
+    });
+    const std::string json =
+        "{\"camera\": {\"position\": [0.3, 0.2, 1.3], \"target\": [0, 0, 0], \"fovY\": 50,\n"
+        "  \"keyframes\": [{\"time\": 0, \"position\": [0.3, 0.2, 1.3], \"target\": [0, 0, 0]},\n"
+        "                 {\"time\": 1, \"position\": [-0.4, 0.3, 1.2], \"target\": [0.05, 0, 0]}]},\n"
+        "\"volumes\": [{\"file\": \"" +
+        vdb.string() +
+        "\", \"densityScale\": 20, \"transform\": {\"scale\": 0.0625, \"translate\": [-0.5, -0.5, -0.5]}}],\n"
+        "\"environment\": {\"color\": [1, 1, 1]}, \"render\": {\"resolution\": [40, 40]}}\n";
+    const fs::path file = writeScene("gbuffer_soup.json", json);
+    auto withBits = loadGpuScene(file, 40, 40);
+    SceneLoadOptions o;
+    o.volume.waitForFrames = true;
+    o.volume.maxGridBytes = gpuDevice()->info().maxStorageBufferRange;
+    o.volume.occupancyBits = false;
+    auto withoutBits = Scene::load(file, o);
+    withoutBits->camera().setResolution(40, 40);
+    SceneGpu::attach(gpuDevice(), *withoutBits);
+    ASSERT_TRUE(withBits->volumes()[0].frame().majorant->hasOccupancy());
+    ASSERT_FALSE(withoutBits->volumes()[0].frame().majorant->hasOccupancy());
+
+    passes::registerBuiltinPasses();
+    graph::RenderGraph ga("gbuffer_bits"), gb("gbuffer_grid");
+    const char* outputs[] = {"G.posW", "G.normW", "G.viewW", "G.materialId", "G.motion"};
+    for (graph::RenderGraph* g : {&ga, &gb}) {
+        g->addPass("G", "GBuffer", Properties(nlohmann::json{{"backgroundCache", false}, {"keepStill", false}}));
+        for (const char* output : outputs) g->markOutput(output);
+    }
+    graph::GraphRunner a(device, ga), b(device, gb);
+    a.setResolution(40, 40), b.setResolution(40, 40);
+    a.setScene(withBits.get()), b.setScene(withoutBits.get());
+    const MajorantGrid& majorant = *withBits->volumes()[0].frame().majorant;
+    int background = 0, notBackground = 0, decidedByBits = 0;
+    for (uint32_t f = 0; f < 3; ++f) {
+        SCOPED_TRACE("frame " + std::to_string(f));
+        const double time = 0.5 * f;
+        withBits->gpu()->update(withBits->update(time, f));
+        withoutBits->gpu()->update(withoutBits->update(time, f));
+        renderBothAndCompare(a, b, outputs);
+        const Image posW = a.readOutput("G.posW");
+        for (uint32_t y = 0; y < 40; ++y)
+            for (uint32_t x = 0; x < 40; ++x) {
+                const float w = posW.pixel(x, y)[3];
+                background += w == -1.f, notBackground += w == -2.f;
+                if (w != -1.f) continue;
+                // Index space: world * 16 + 8. Does the centre ray pass a majorant cell above zero?
+                const Ray r = withBits->camera().primaryRay(float(x) + 0.5f, float(y) + 0.5f);
+                bool crosses = false;
+                for (float t = 0.f; t < 4.f && !crosses; t += 0.002f) {
+                    const float3 p = r.o + r.d * t;
+                    crosses = majorant.lookup({p.x * 16.f + 8.f, p.y * 16.f + 8.f, p.z * 16.f + 8.f}) > 0.f;
+                }
+                decidedByBits += crosses;
+            }
+    }
+    std::printf("[ bits     ] 3 frames: %d background pixels (%d of them through majorant cells above zero), %d other "
+                "misses\n", background, decidedByBits, notBackground);
+    EXPECT_GT(notBackground, 100);
+    EXPECT_GT(decidedByBits, 30);
 }

@@ -48,3 +48,56 @@ TEST(MajorantGrid, TilesAndLookups) {
     MajorantGrid fog({0, 0, 0}, {3, 3, 3}, 4, 0.25f);
     EXPECT_EQ(fog.lookup({100.f, 0.f, 0.f}), 0.25f);  // a non-zero background bounds everything
 }
+
+// The occupancy bits against their definition, counted by brute force: dual cell d is occupied when one of the
+// voxels d + {0,1}^3 holds a value above 0. Random sparse voxels (a few negative or zero, which occupy nothing)
+// and a tile, for several brick sizes (rows of one and two words); a bit set or missed for any dual cell of the
+// domain fails it.
+TEST(MajorantGrid, OccupancyBitsMarkTheDualCellsWithACornerAboveZero) {
+    for (uint32_t brick : {2u, 3u, 4u, 8u}) {
+        SCOPED_TRACE("brick " + std::to_string(brick));
+        const int3 lo{-3, 2, 5}, hi{40, 12, 20};  // rows of 48-56 dual cells: two words
+        MajorantGrid m(lo, hi, brick, 0.f);
+        ASSERT_TRUE(m.hasOccupancy());
+        ASSERT_EQ(m.occupancyWordsPerRow(), 2u);
+        std::vector<std::pair<int3, float>> voxels;
+        uint32_t state = 12345u;
+        auto next = [&state](int n) {
+            state = state * 1664525u + 1013904223u;
+            return int((state >> 8) % uint32_t(n));
+        };
+        for (int i = 0; i < 80; ++i) {
+            const int3 c{lo[0] + next(hi[0] - lo[0] + 1), lo[1] + next(hi[1] - lo[1] + 1), lo[2] + next(hi[2] - lo[2] + 1)};
+            const float v = i % 8 == 0 ? -1.f : (i % 8 == 1 ? 0.f : 0.5f);
+            voxels.push_back({c, v});
+            m.addValue(c, c, v);
+        }
+        const int3 tileLo{8, 8, 8}, tileHi{11, 11, 11};
+        m.addValue(tileLo, tileHi, 2.f);
+        m.finishOccupancy();
+        auto above = [&](int3 v) {
+            bool in = true;
+            for (int a = 0; a < 3; ++a) in = in && v[a] >= tileLo[a] && v[a] <= tileHi[a];
+            if (in) return true;
+            for (const auto& [c, value] : voxels)
+                if (c == v && value > 0.f) return true;
+            return false;
+        };
+        const MajorantGridHeader& h = m.header();
+        int occupied = 0, mismatched = 0;
+        for (int z = h.origin[2] - 2; z < h.origin[2] + int(h.dims[2] * brick) + 2; ++z)
+            for (int y = h.origin[1] - 2; y < h.origin[1] + int(h.dims[1] * brick) + 2; ++y)
+                for (int x = h.origin[0] - 2; x < h.origin[0] + int(h.dims[0] * brick) + 2; ++x) {
+                    bool expected = false;
+                    for (int k = 0; k < 8; ++k) expected = expected || above({x + (k & 1), y + ((k >> 1) & 1), z + (k >> 2)});
+                    occupied += expected;
+                    mismatched += m.occupied({x, y, z}) != expected;
+                }
+        EXPECT_EQ(mismatched, 0);
+        EXPECT_GT(occupied, 64 + 8 * 20);  // the tile's 5^3 dual cells and most of the voxels' 8
+        EXPECT_EQ(m.occupancy().size(), size_t(m.occupancyWordsPerRow()) * h.dims[1] * brick * h.dims[2] * brick);
+    }
+    // Not kept: asked not to, or a non-zero background (every dual cell would count).
+    EXPECT_FALSE(MajorantGrid({0, 0, 0}, {7, 7, 7}, 4, 0.f, false).hasOccupancy());
+    EXPECT_FALSE(MajorantGrid({0, 0, 0}, {7, 7, 7}, 4, 0.25f).hasOccupancy());
+}
