@@ -159,8 +159,8 @@ void main() {
 
     Ray mediumRay = ray;
     if (onSurface) mediumRay.tMax = hit.t;
-    float tMedium = medianMediumDepth(mediumRay);
     if (onSurface) {
+        float tMedium = medianMediumDepth(mediumRay);
         SurfaceHit s = surfaceAt(ray, hit);
         imageStore(gPosW, ip, vec4(s.position, s.t));
         imageStore(gNormalW, ip, vec4(s.shadingNormal, 0.0));
@@ -185,6 +185,9 @@ void main() {
             if (pc.backgroundCache == 1u) gBackgroundFlags.flags[flag] = throughMedium ? 1u : 0u;
         }
         imageStore(gPosW, ip, vec4(0.0, 0.0, 0.0, throughMedium ? kGBufferMissNotBackground : kGBufferBackground));
+        // A density-tested background pixel's centre ray crosses no dual cell with a corner above 0, so the nearest
+        // density (one of those corners) is 0 along it too and its median depth is kInf: no walk needed.
+        float tMedium = pc.densityBackground != 0u && !throughMedium ? kInf : medianMediumDepth(mediumRay);
         imageStore(gNormalW, ip, vec4(0.0));
         imageStore(gFaceNormalW, ip, vec4(0.0));
         imageStore(gMaterialId, ip, uvec4(0xffffffffu));
