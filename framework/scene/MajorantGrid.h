@@ -58,7 +58,7 @@ public:
     // Whether dual cell d (index space: the cell between voxel centres d .. d + 1) has a voxel above 0 among its 8
     // corners, from the bits (false outside the domain); requires hasOccupancy().
     bool occupied(int3 d) const;
-    static constexpr size_t kMaxOccupancyBytes = size_t(64) << 20;
+    static constexpr size_t kMaxOccupancyBytes = size_t(32) << 20;  // a quarter of lavapipe's 128 MiB binding
     bool empty() const { return mCells.empty(); }
     uint32_t cellIndex(uint32_t x, uint32_t y, uint32_t z) const {
         return x + mHeader.dims[0] * (y + mHeader.dims[1] * z);

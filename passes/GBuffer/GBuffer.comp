@@ -66,10 +66,8 @@ bool dualCellsClear(MajorantOccupancy occ, Ray indexRay, float tStart, float tEn
 bool noDensityAlong(Ray ray) {
     for (uint v = 0u; v < gScene.volumeCount; ++v) {
         SceneVolume vol = sceneVolume(v);
+        // Without the bits (VolumeLoadOptions::occupancyBits off: GBufferTest's reference) the grid is integrated.
         bool bits = vol.params.occupancyOffset != kVolumeNoOccupancy;
-#ifdef GHOST_BACKGROUND_READS_GRID
-        bits = false;  // the reference the occupancy bits are tested against (GBufferTest)
-#endif
         // With the bits, one index-space ray and clip serve every cell: a regular walk begun per cell (as the
         // integrating branch does) clips [t0, t1] to the same bounds and steps the same dual cells.
         float clip0 = 0.0, clip1 = 0.0;
