@@ -30,31 +30,6 @@ float medianMediumDepth(Ray ray) {
     return kInf;
 }
 
-// True when no dual cell of the volume's density that the index-space ray's piece [tStart, tEnd] crosses over a
-// positive length has a corner above 0 (the occupancy bits). The cells are stepped as a trilinear regular walk
-// (RegularTracking.glsl regularNextCell) steps them, with the same arithmetic; a walk the guard ends is not clear.
-bool dualCellsClear(MajorantOccupancy occ, Ray indexRay, float tStart, float tEnd) {
-    if (!(tStart < tEnd)) return true;
-    vec3 q = indexRay.o, dq = indexRay.d;
-    ivec3 cell = ivec3(floor(q + tStart * dq)), step;
-    vec3 tNext;
-    for (int a = 0; a < 3; ++a) {
-        step[a] = dq[a] > 0.0 ? 1 : (dq[a] < 0.0 ? -1 : 0);
-        tNext[a] = step[a] == 0 ? kInf : (float(cell[a] + (step[a] > 0 ? 1 : 0)) - q[a]) / dq[a];
-    }
-    float t = tStart;
-    for (uint i = 0u; i < kMaxRegularTrilinearSteps; ++i) {
-        if (!(t < tEnd)) return true;
-        int a = tNext.x < tNext.y ? (tNext.x < tNext.z ? 0 : 2) : (tNext.y < tNext.z ? 1 : 2);
-        float t1 = max(min(tNext[a], tEnd), t);
-        if (t1 > t && majorantDualCellOccupied(occ, cell)) return false;
-        cell[a] += step[a];
-        tNext[a] = step[a] == 0 ? kInf : (float(cell[a] + (step[a] > 0 ? 1 : 0)) - q[a]) / dq[a];
-        t = t1;
-    }
-    return !(t < tEnd);
-}
-
 // True when the density tracking sees is zero all along `ray` in every volume: no path along this ray has a real
 // collision. Majorant cells of zero are skipped; inside the others a regular walk over the trilinear density's dual
 // cells finds whether it is zero along the ray (zero wherever it is, a nearest or stochastic lookup is zero too):
@@ -68,12 +43,6 @@ bool noDensityAlong(Ray ray) {
         SceneVolume vol = sceneVolume(v);
         // Without the bits (VolumeLoadOptions::occupancyBits off: GBufferTest's reference) the grid is integrated.
         bool bits = vol.params.occupancyOffset != kVolumeNoOccupancy;
-        // With the bits, one index-space ray and clip serve every cell: a regular walk begun per cell (as the
-        // integrating branch does) clips [t0, t1] to the same bounds and steps the same dual cells.
-        float clip0 = 0.0, clip1 = 0.0;
-        bool meets = volumeClipRay(vol, ray, clip0, clip1);
-        if (bits && !meets) continue;
-        Ray indexRay = volumeRayToIndex(vol, ray);
         MajorantOccupancy occ;
         if (bits) occ = majorantOccupancy(vol);
         MajorantDDA it = majorantDDABegin(v, ray);
@@ -81,15 +50,17 @@ bool noDensityAlong(Ray ray) {
         int cells = 0;
         for (; cells < kMaxMajorantSteps && majorantNextSegment(it, t0, t1, mu_bar); ++cells) {
             if (!(mu_bar > 0.0)) continue;
-            if (bits) {
-                if (!dualCellsClear(occ, indexRay, max(t0, clip0), min(t1, clip1))) return false;
-                continue;
-            }
             RegularWalk w;
             if (!regularWalkBegin(regularFullResolution(v, true), makeRay(ray.o, ray.d, t0, t1), w)) continue;
             float a, b, tau;
-            for (uint i = 0u; i < kMaxRegularTrilinearSteps && regularNextPiece(w, a, b, tau); ++i)
-                if (tau > 0.0) return false;
+            ivec3 c;
+            if (bits) {
+                for (uint i = 0u; i < kMaxRegularTrilinearSteps && regularNextCell(w, c, a, b); ++i)
+                    if (b > a && majorantDualCellOccupied(occ, c)) return false;
+            } else {
+                for (uint i = 0u; i < kMaxRegularTrilinearSteps && regularNextPiece(w, a, b, tau); ++i)
+                    if (tau > 0.0) return false;
+            }
             if (!regularWalkDone(w)) return false;
         }
         if (it.running) return false;
